@@ -236,13 +236,29 @@ def systems(as_json: bool) -> None:
             },
         }
     )
+    from geomotion.systems.locomotors import LOCOMOTORS
+
+    for entry in LOCOMOTORS.values():
+        rows.append(
+            {
+                "name": entry.name,
+                "description": entry.description + f" (locomotor; frame {entry.frame})",
+                "parameters": {
+                    k: (v if isinstance(v, str) else float(v)) for k, v in entry.defaults.items()
+                },
+                "locomotor": True,
+                "frame": entry.frame,
+            }
+        )
     if as_json:
         _emit({"systems": rows})
         return
     for row in rows:
-        params = ", ".join(f"{k}={v:g}" for k, v in row["parameters"].items())
-        click.echo(f"{row['name']:<15} {row['description']}  [{params}]")
-    click.echo("(or the path of a .toml file describing a planar serial chain)")
+        params = ", ".join(
+            f"{k}={v}" if isinstance(v, str) else f"{k}={v:g}" for k, v in row["parameters"].items()
+        )
+        click.echo(f"{row['name']:<24} {row['description']}  [{params}]")
+    click.echo("(or the path of a .toml file describing a planar serial chain or a locomotor)")
 
 
 @main.command("plan")
@@ -1045,6 +1061,324 @@ def jump_sweep(
     click.echo(f"{len(rows)} jumps: " + ", ".join(f"{k} {v}" for k, v in sorted(types.items())))
     if out_csv:
         click.echo(f"table written to {out_csv}")
+
+
+# --- locomotion (ch. 4, app. A) --------------------------------------------------------------
+def _locomotor_params(items: Sequence[str]) -> dict[str, float | str]:
+    out: dict[str, float | str] = {}
+    for item in items:
+        if "=" not in item:
+            raise InvalidParameterError(f"--param needs NAME=VALUE, got {item!r}")
+        key, value = (part.strip() for part in item.split("=", 1))
+        try:
+            out[key] = float(value)
+        except ValueError:
+            out[key] = value
+    return out
+
+
+def _connection(
+    system: str,
+    params: Sequence[str],
+    frame: str | None,
+    shape_range: str | None = None,
+    grid: int | None = None,
+) -> tuple[Any, Any]:
+    from geomotion.locomotion import MINIMUM_PERTURBATION, build_connection
+    from geomotion.systems.locomotors import get_locomotor
+
+    derived = frame == MINIMUM_PERTURBATION
+    locomotor = get_locomotor(system, _locomotor_params(params), None if derived else frame)
+    span = _vector(shape_range, "--range")
+    bounds = None if span is None else (float(span[0]), float(span[-1]))
+    if span is not None and span.size != 2:
+        raise InvalidParameterError(f"--range needs LO,HI, got {shape_range!r}")
+    connection = build_connection(
+        locomotor,
+        frame=MINIMUM_PERTURBATION if derived else None,
+        shape_range=bounds,
+        grid=grid,
+        progress=sys.stderr.isatty(),
+    )
+    return locomotor, connection
+
+
+_FRAME_HELP = (
+    "body frame: com, middle, head, tail, link:K, link:K:start, link:K:end (chains), or "
+    "minimum-perturbation (default: the system's own)"
+)
+
+
+def _locomotion_options(func: F) -> F:
+    options = [
+        click.argument("system"),
+        click.option("--frame", help=_FRAME_HELP),
+        click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)"),
+        click.option(
+            "--range",
+            "shape_range",
+            help="shape range LO,HI used for tabulated fields and the minimum-perturbation "
+            "frame (default: the system's)",
+        ),
+    ]
+    return _apply(options, func)
+
+
+def _ccf_dict(values: Any) -> dict[str, Any]:
+    from geomotion.locomotion import constraint_curvature, shape_pairs
+
+    ccf = constraint_curvature(values)
+    n = values.connection.shape[-1]
+    if n == 2:
+        return {c: float(ccf[k, 0]) for k, c in enumerate(("x", "y", "theta"))}
+    out: dict[str, Any] = {c: ccf[k].tolist() for k, c in enumerate(("x", "y", "theta"))}
+    out["pairs"] = [list(p) for p in shape_pairs(n)]
+    return out
+
+
+@main.command()
+@_locomotion_options
+@click.option("--shape", required=True, help="shape A1,A2,… (rad; serpenoids: rad/m)")
+@click.option("--json", "as_json", is_flag=True, help="print JSON")
+@_friendly
+def connection(
+    system: str,
+    frame: str | None,
+    params: tuple[str, ...],
+    shape_range: str | None,
+    shape: str,
+    as_json: bool,
+) -> None:
+    """Local connection A (ξ = −A ṙ), reduced metric and constraint curvature at one shape."""
+    locomotor, conn = _connection(system, params, frame, shape_range)
+    point = _required(shape, "--shape")
+    if point.size != conn.dim:
+        raise InvalidParameterError(
+            f"{conn.name} has {conn.dim} shape variables; --shape gave {point.size}"
+        )
+    values = conn.values(point)
+    data = {
+        "system": conn.name,
+        "frame": conn.frame,
+        "kind": conn.kind,
+        "metric_name": locomotor.metric_name,
+        "shape": point.tolist(),
+        "A": values.connection.tolist(),
+        "dA": values.connection_derivative.tolist(),
+        "metric": values.metric.tolist(),
+        "ccf": _ccf_dict(values),
+        "parameters": locomotor.parameters(),
+    }
+    if as_json:
+        _emit(data)
+        return
+    click.echo(f"{conn.name} at shape {point.tolist()} (frame {conn.frame}, ξ = −A ṙ)")
+    for label, row in zip(("x", "y", "θ"), values.connection, strict=True):
+        click.echo(f"  A_{label} = " + "  ".join(f"{v: .6g}" for v in row))
+    click.echo(f"  {locomotor.metric_name} metric = {np.array2string(values.metric, precision=6)}")
+    ccf = data["ccf"]
+    click.echo(f"  CCF  x {ccf['x']}  y {ccf['y']}  θ {ccf['theta']}")
+
+
+def _gait(
+    kind: str,
+    center: str | None,
+    amplitude: float | None,
+    semi_axes: str | None,
+    angle_deg: float,
+    points: str | None,
+    csv_path: str | None,
+    mean: str | None,
+    cos: str | None,
+    sin: str | None,
+    clockwise: bool,
+) -> Any:
+    from geomotion.locomotion import (
+        CircleGait,
+        EllipseGait,
+        FourierGait,
+        PolygonGait,
+        gait_from_csv,
+    )
+
+    def rows(text: str | None, what: str) -> np.ndarray:
+        if not text:
+            raise InvalidParameterError(f"{what} is required for --gait {kind}")
+        parsed = [_required(part, what) for part in text.split(";") if part.strip()]
+        if len({p.size for p in parsed}) != 1:
+            raise InvalidParameterError(f"{what}: every row needs the same number of values")
+        return np.array(parsed)
+
+    if kind in ("circle", "ellipse"):
+        c = _required(center, "--center")
+        if kind == "circle":
+            if amplitude is None:
+                raise InvalidParameterError("--amplitude (the radius) is required for a circle")
+            return CircleGait(c, amplitude, clockwise=clockwise)
+        axes = _required(semi_axes, "--semi-axes")
+        return EllipseGait(c, axes, np.deg2rad(angle_deg), clockwise=clockwise)
+    if kind == "polygon":
+        vertices = rows(points, "--points")
+        return PolygonGait(vertices[::-1] if clockwise else vertices)
+    if kind == "fourier":
+        a0 = _required(mean, "--mean")
+        cos_rows, sin_rows = rows(cos, "--cos"), rows(sin, "--sin")
+        return FourierGait(a0, cos_rows, -sin_rows if clockwise else sin_rows)
+    if kind == "csv":
+        if not csv_path:
+            raise InvalidParameterError("--csv FILE is required for --gait csv")
+        gait = gait_from_csv(csv_path)
+        if clockwise:
+            raise InvalidParameterError("a CSV gait runs as sampled; reverse the file instead")
+        return gait
+    raise InvalidParameterError(f"unknown gait {kind!r}")
+
+
+@main.command()
+@_locomotion_options
+@click.option(
+    "--gait",
+    "gait_kind",
+    type=click.Choice(["circle", "ellipse", "fourier", "polygon", "csv"]),
+    default="circle",
+    show_default=True,
+    help="gait curve in shape space",
+)
+@click.option("--center", help="circle/ellipse centre C1,C2")
+@click.option("--amplitude", type=float, help="circle radius")
+@click.option("--semi-axes", help="ellipse semi-axes A,B")
+@click.option("--angle-deg", type=float, default=0.0, help="ellipse axis angle, degrees")
+@click.option("--points", help='polygon waypoints "X1,Y1;X2,Y2;…" (closed automatically)')
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="gait samples CSV")
+@click.option("--mean", help="Fourier mean A0_1,A0_2")
+@click.option("--cos", help='Fourier cosine coefficients, one row per harmonic "a1,a2;…"')
+@click.option("--sin", help='Fourier sine coefficients, one row per harmonic "b1,b2;…"')
+@click.option("--clockwise", is_flag=True, help="run the gait clockwise")
+@click.option("--json", "as_json", is_flag=True, help="print JSON")
+@_friendly
+def displacement(
+    system: str,
+    frame: str | None,
+    params: tuple[str, ...],
+    shape_range: str | None,
+    gait_kind: str,
+    center: str | None,
+    amplitude: float | None,
+    semi_axes: str | None,
+    angle_deg: float,
+    points: str | None,
+    csv_path: str | None,
+    mean: str | None,
+    cos: str | None,
+    sin: str | None,
+    clockwise: bool,
+    as_json: bool,
+) -> None:
+    """Net displacement of one gait cycle: exact (SE(2) reconstruction) and Stokes (∬ D)."""
+    from geomotion.locomotion import displacement as net_displacement
+
+    _, conn = _connection(system, params, frame, shape_range)
+    gait = _gait(
+        gait_kind,
+        center,
+        amplitude,
+        semi_axes,
+        angle_deg,
+        points,
+        csv_path,
+        mean,
+        cos,
+        sin,
+        clockwise,
+    )
+    result = net_displacement(conn, gait)
+    if as_json:
+        _emit(result.to_dict())
+        return
+    fmt = "  ".join
+    click.echo(f"{conn.name}, {gait.kind} gait, frame {conn.frame}")
+    click.echo("  exact  (x, y, θ) = " + fmt(f"{v: .6g}" for v in result.exact))
+    click.echo("  stokes (x, y, θ) = " + fmt(f"{v: .6g}" for v in result.stokes))
+    click.echo(f"  {result.metric_name} path length = {result.path_length:.6g}")
+
+
+@main.command()
+@_locomotion_options
+@click.option(
+    "--kind",
+    type=click.Choice(["connection", "ccf", "metric"]),
+    default="ccf",
+    show_default=True,
+    help="connection vector field (−A row), constraint curvature, or metric ellipses",
+)
+@click.option(
+    "--component",
+    type=click.Choice(["x", "y", "theta"]),
+    default="x",
+    show_default=True,
+    help="body-velocity component (connection, ccf)",
+)
+@click.option("--grid", type=int, default=41, show_default=True, help="points per shape axis")
+@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--json", "as_json", is_flag=True, help="print JSON (the grid values)")
+@_friendly
+def field(
+    system: str,
+    frame: str | None,
+    params: tuple[str, ...],
+    shape_range: str | None,
+    kind: str,
+    component: str,
+    grid: int,
+    plot: str | None,
+    as_json: bool,
+) -> None:
+    """A field over shape space: connection, constraint curvature (CCF) or metric."""
+    from geomotion.locomotion import constraint_curvature, shape_grid
+
+    if grid < 2:
+        raise InvalidParameterError(f"--grid must be at least 2, got {grid}")
+    locomotor, conn = _connection(system, params, frame, shape_range)
+    span = conn.shape_range
+    if shape_range is not None:
+        bounds = _required(shape_range, "--range")
+        span = (float(bounds[0]), float(bounds[-1]))
+    axes, mesh = shape_grid([span] * conn.dim, grid)
+    values = conn.values(mesh)
+    index = {"x": 0, "y": 1, "theta": 2}[component]
+    if kind == "ccf":
+        data = constraint_curvature(values)[..., index, :]
+        data = data[..., 0] if conn.dim == 2 else data
+    elif kind == "connection":
+        data = values.connection[..., index, :]
+    else:
+        data = values.metric
+    if plot:
+        from geomotion.plots.locomotion import field_figure
+
+        fig = field_figure(locomotor, conn, kind, component, grid=grid, shape_range=span)
+        _save(fig, plot)
+    if as_json:
+        _emit(
+            {
+                "system": conn.name,
+                "frame": conn.frame,
+                "kind": kind,
+                "component": component if kind != "metric" else None,
+                "metric_name": locomotor.metric_name,
+                "axes": [a.tolist() for a in axes],
+                "values": data.tolist(),
+                "plot": plot,
+            }
+        )
+        return
+    click.echo(
+        f"{conn.name} {kind}{'' if kind == 'metric' else ' ' + component} on a "
+        f"{'×'.join([str(grid)] * conn.dim)} grid over [{span[0]:g}, {span[1]:g}]: "
+        f"min {np.min(data):.4g}, max {np.max(data):.4g}"
+    )
+    if plot:
+        click.echo(f"figure written to {plot}")
 
 
 @main.command()

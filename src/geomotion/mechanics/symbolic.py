@@ -48,17 +48,24 @@ class CompiledArray:
         The coordinates ``q_1 … q_n``.
     expression : sympy.Matrix or sympy.Array
         Any shape; entries are functions of ``symbols`` only (parameters substituted).
+    shared : bool
+        Compile all entries into one NumPy function with common subexpressions shared across
+        entries (faster for large related entries, e.g. link Jacobians); each result is still
+        broadcast to the batch shape separately.
     """
 
-    def __init__(self, symbols: Sequence[sp.Symbol], expression: Any) -> None:
+    def __init__(self, symbols: Sequence[sp.Symbol], expression: Any, shared: bool = False) -> None:
         self.symbols = tuple(symbols)
+        self.shared = shared
         arr = sp.Array(expression)
         self.shape: tuple[int, ...] = tuple(int(s) for s in arr.shape)
         flat = [sp.sympify(e) for e in arr.reshape(len(arr)).tolist()] if len(arr) else []
         self._flat = flat
-        self._numpy: list[Callable[..., Any]] = [
-            sp.lambdify(self.symbols, e, modules="numpy", cse=True) for e in flat
-        ]
+        self._numpy: list[Callable[..., Any]] = (
+            [sp.lambdify(self.symbols, flat, modules="numpy", cse=True)]
+            if shared and flat
+            else [sp.lambdify(self.symbols, e, modules="numpy", cse=True) for e in flat]
+        )
         self._casadi: list[Callable[..., Any]] = [
             sp.lambdify(self.symbols, e, modules=[_CASADI_MODULE, "math"], cse=True) for e in flat
         ]
@@ -73,9 +80,13 @@ class CompiledArray:
         arr = np.asarray(q, dtype=float)
         batch = arr.shape[:-1]
         parts = [arr[..., i] for i in range(arr.shape[-1])]
-        out = np.empty(batch + (len(self._numpy),))
-        for index, fn in enumerate(self._numpy):
-            out[..., index] = np.broadcast_to(fn(*parts), batch)
+        out = np.empty(batch + (len(self._flat),))
+        if self.shared and self._flat:
+            for index, value in enumerate(self._numpy[0](*parts)):
+                out[..., index] = np.broadcast_to(value, batch)
+        else:
+            for index, fn in enumerate(self._numpy):
+                out[..., index] = np.broadcast_to(fn(*parts), batch)
         return out.reshape(batch + self.shape)
 
     def casadi(self, q: Any) -> Any:
@@ -96,4 +107,5 @@ class CompiledArray:
         size = len(self._flat)
         n = len(self.symbols)
         entries = [[derived[k, i] for k in range(n)] for i in range(size)]
-        return CompiledArray(self.symbols, sp.Array(entries).reshape(*(self.shape + (n,))))
+        shaped = sp.Array(entries).reshape(*(self.shape + (n,)))
+        return CompiledArray(self.symbols, shaped, shared=self.shared)

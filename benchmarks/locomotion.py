@@ -1,0 +1,114 @@
+"""Locomotion benchmark: CCF grids, exact displacement, coupled added mass per shape.
+
+Run with ``python benchmarks/locomotion.py``. Prints best-of-N wall times of
+
+* the constraint curvature functions (x, y, θ) on a 101×101 shape grid for each three-link
+  system (target ≤ 50 ms), and for the serpenoid continua (33 Chebyshev points),
+* the exact displacement (SE(2) reconstruction, rtol 1e-10) of a circle gait,
+* the coupled potential-flow added mass of the three-link swimmer per shape point (BEM with
+  96 panels per link), and the whole-Pfaffian cost per shape,
+
+each against a baseline measured in the same run: the CCF from central finite differences of A
+on the same grid (what a hand-written script would do) and, for the BEM, the decoupled
+closed-form added mass.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from geomotion.locomotion import (
+    CircleGait,
+    build_connection,
+    constraint_curvature,
+    exact_displacement,
+    shape_grid,
+)
+from geomotion.locomotion.curvature import lie_bracket
+from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
+from geomotion.systems.locomotors import get_locomotor
+
+THREE_LINK = ("floating-snake", "high-re-swimmer", "low-re-swimmer")
+CONTINUA = ("serpenoid-low-re", "serpenoid-high-re", "contact-snake")
+
+
+def best(func: Callable[[], Any], repeats: int) -> float:
+    func()  # warm-up (compilation, caches)
+    wall = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        func()
+        wall = min(wall, time.perf_counter() - start)
+    return wall
+
+
+def finite_difference_ccf(conn: Any, mesh: np.ndarray, h: float = 1e-5) -> np.ndarray:
+    """Baseline: D from A alone, derivatives by central differences (4 extra grid evaluations)."""
+    a = conn.values(mesh).connection
+    d = []
+    for k in range(2):
+        e = np.zeros(2)
+        e[k] = h
+        d.append((conn.values(mesh + e).connection - conn.values(mesh - e).connection) / (2 * h))
+    curl = d[0][..., :, 1] - d[1][..., :, 0]
+    return -curl + lie_bracket(a[..., :, 0], a[..., :, 1])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--grid", type=int, default=101, help="CCF grid points per axis")
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+
+    print(f"CCF (x, y, θ) on a {args.grid}×{args.grid} grid, exact derivatives vs finite diff.")
+    for name in THREE_LINK + CONTINUA:
+        conn = build_connection(get_locomotor(name))
+        _, mesh = shape_grid([conn.shape_range] * 2, args.grid)
+        repeats = args.repeats if name in THREE_LINK else 1
+        exact = best(lambda c=conn, m=mesh: constraint_curvature(c.values(m)), repeats)
+        fd = best(lambda c=conn, m=mesh: finite_difference_ccf(c, m), repeats)
+        gap = np.max(
+            np.abs(
+                finite_difference_ccf(conn, mesh) - constraint_curvature(conn.values(mesh))[..., 0]
+            )
+        )
+        target = "  (target ≤ 50 ms)" if name in THREE_LINK else ""
+        print(
+            f"  {name:<20} {exact * 1e3:8.1f} ms   finite differences {fd * 1e3:8.1f} ms "
+            f"(×{fd / exact:.1f}, max |ΔD| {gap:.1e}){target}"
+        )
+
+    print("exact displacement of a circle gait (centre 0,0, radius 1, rtol 1e-10)")
+    for name in THREE_LINK + ("serpenoid-low-re",):
+        conn = build_connection(get_locomotor(name))
+        radius = 1.0 if name in THREE_LINK else 3.0
+        gait = CircleGait([0.0, 0.0], radius)
+        wall = best(lambda c=conn, g=gait: exact_displacement(c, g), 3)
+        g = exact_displacement(conn, gait)
+        print(f"  {name:<20} {wall * 1e3:8.1f} ms   g = ({g[0]:+.5f}, {g[1]:+.5f}, {g[2]:+.5f})")
+
+    print("coupled added mass of the three-link swimmer (96 panels per link), per shape")
+    swimmer = get_locomotor("high-re-swimmer-coupled")
+    decoupled = get_locomotor("high-re-swimmer")
+    poses = swimmer.element_poses(np.array([0.7, -0.4]))  # type: ignore[attr-defined]
+    axes = np.array([link.semi_axes for link in swimmer.links])  # type: ignore[attr-defined]
+    bem = best(lambda: ellipse_chain_added_mass(poses[:, :2], poses[:, 2], axes, 1.0), 10)
+    whole = best(lambda: swimmer.pfaffian_values(np.array([0.7, -0.4])), 10)  # type: ignore[attr-defined]
+    closed = best(lambda: decoupled.pfaffian(np.array([0.7, -0.4])), 10)
+    print(f"  BEM fluid mass matrix     {bem * 1e3:8.2f} ms")
+    print(
+        f"  coupled Pfaffian          {whole * 1e3:8.2f} ms   (decoupled closed form "
+        f"{closed * 1e3:.3f} ms, ×{whole / closed:.0f})"
+    )
+    count = 25 * 25
+    print(f"  default 25×25 tabulation  ≈ {count * whole:6.1f} s (cached on disk after the first)")
+
+
+if __name__ == "__main__":
+    main()

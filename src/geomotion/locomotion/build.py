@@ -1,0 +1,167 @@
+"""From a locomotor and a body-frame choice to a :class:`~geomotion.locomotion.Connection`.
+
+Closed-form models give a :class:`LocalConnection` (exact derivatives). The coupled fluid is
+tabulated on a shape grid (cached on disk: ``$GEOMOTION_CACHE`` or ``~/.cache/geomotion``) and
+interpolated. The minimum-perturbation frame is found on a grid over the shape range by
+:func:`~geomotion.locomotion.min_perturbation.minimum_perturbation_frame` and the transformed
+connection interpolated; the metric does not depend on the body frame.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geomotion.errors import InvalidParameterError
+from geomotion.locomotion.connection import (
+    Connection,
+    LocalConnection,
+    TabulatedConnection,
+    _tensor_spline,
+    shape_grid,
+)
+from geomotion.mechanics.locomotor import Locomotor, check_range
+
+__all__ = ["MINIMUM_PERTURBATION", "build_connection", "cache_folder", "tabulate"]
+
+FloatArray = NDArray[np.float64]
+
+MINIMUM_PERTURBATION = "minimum-perturbation"
+
+#: grid points per axis for tabulating the coupled fluid, and for minimum-perturbation frames
+TABULATION_GRID = 25
+FRAME_GRID = 41
+
+
+def cache_folder() -> Path:
+    """Where tabulated connections are cached."""
+    base = os.environ.get("GEOMOTION_CACHE")
+    if base:
+        return Path(base)
+    home = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(home) / "geomotion" / "connections"
+
+
+def _key(locomotor: Locomotor, axes: tuple[FloatArray, ...]) -> str:
+    blob = json.dumps(
+        {
+            "model": type(locomotor).__name__,
+            "name": locomotor.name,
+            "frame": locomotor.frame,
+            "parameters": locomotor.parameters(),
+            "axes": [[float(a[0]), float(a[-1]), len(a)] for a in axes],
+            "version": 1,
+        },
+        sort_keys=True,
+    )
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]
+
+
+def tabulate(
+    locomotor: Any, axes: tuple[FloatArray, ...], *, cache: bool = True, progress: bool = False
+) -> TabulatedConnection:
+    """Tabulate a locomotor without closed-form derivatives (``pfaffian_values``) on ``axes``."""
+    from geomotion.locomotion.connection import connection_from_pfaffian
+
+    file = cache_folder() / f"{_key(locomotor, axes)}.npz"
+    if cache and file.is_file():
+        data = np.load(file)
+        a, m = data["connection"], data["metric"]
+    else:
+        mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
+        locomotor.check_shape(mesh)
+        flat = mesh.reshape(-1, len(axes))
+        rows = flat
+        if progress:
+            from tqdm import tqdm
+
+            rows = tqdm(flat, desc=f"tabulating {locomotor.name}", leave=False, unit="shape")
+        pfaffian = np.stack([locomotor.pfaffian_values(r) for r in rows])
+        zeros = np.zeros(pfaffian.shape + (len(axes),))
+        values = connection_from_pfaffian(pfaffian, zeros)
+        a = values.connection.reshape(mesh.shape[:-1] + values.connection.shape[-2:])
+        m = values.metric.reshape(mesh.shape[:-1] + values.metric.shape[-2:])
+        if cache:
+            file.parent.mkdir(parents=True, exist_ok=True)
+            temporary = file.with_suffix(".tmp.npz")
+            np.savez(temporary, connection=a, metric=m)
+            temporary.replace(file)
+    return TabulatedConnection(
+        axes,
+        a,
+        m,
+        name=locomotor.name,
+        frame=locomotor.frame,
+        kind=locomotor.kind,
+        shape_labels=locomotor.shape_labels,
+        extra={
+            "tabulated": {
+                "grid": [len(x) for x in axes],
+                "range": [float(axes[0][0]), float(axes[0][-1])],
+            }
+        },
+    )
+
+
+def build_connection(
+    locomotor: Locomotor,
+    *,
+    frame: str | None = None,
+    shape_range: tuple[float, float] | None = None,
+    grid: int | None = None,
+    cache: bool = True,
+    progress: bool = False,
+) -> Connection:
+    """The connection of ``locomotor`` in its own frame, or in minimum-perturbation coordinates.
+
+    Parameters
+    ----------
+    frame : str, optional
+        ``None`` (the locomotor's frame) or ``"minimum-perturbation"``.
+    shape_range : (float, float), optional
+        Box used for tabulation and for the minimum-perturbation frame (default: the model's).
+    grid : int, optional
+        Points per axis of that box (defaults: 25 for tabulation, 41 for the frame).
+    """
+    span = check_range(shape_range or locomotor.shape_range)
+    n = locomotor.shape_dim
+    if frame not in (None, locomotor.frame, MINIMUM_PERTURBATION):
+        raise InvalidParameterError(
+            f"frame {frame!r} must be set when the locomotor is built; here only "
+            f"{MINIMUM_PERTURBATION!r} can be derived"
+        )
+    base: Connection
+    if locomotor.tabulated:
+        count = grid or TABULATION_GRID
+        axes, _ = shape_grid([span] * n, count)
+        base = tabulate(locomotor, axes, cache=cache, progress=progress)
+    else:
+        base = LocalConnection(locomotor)
+    if frame != MINIMUM_PERTURBATION:
+        return base
+    from geomotion.locomotion.min_perturbation import minimum_perturbation_frame
+
+    axes, mesh = shape_grid([span] * n, grid or FRAME_GRID)
+    values = base.values(mesh)
+    shift = minimum_perturbation_frame(axes, values.connection)
+    return TabulatedConnection(
+        axes,
+        shift.connection,
+        values.metric,
+        name=locomotor.name,
+        frame=MINIMUM_PERTURBATION,
+        kind=locomotor.kind,
+        shape_labels=locomotor.shape_labels,
+        extra={
+            "base_frame": locomotor.frame,
+            "base": base,
+            "frame_shift": shift,
+            "pose": _tensor_spline(axes, shift.pose),
+        },
+    )

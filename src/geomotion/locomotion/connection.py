@@ -1,0 +1,271 @@
+"""The local connection A(r) and the reduced shape-space metric of a locomotor.
+
+From the Pfaffian 𝓜 (:mod:`geomotion.mechanics.locomotor`): ``A = 𝓜_gg⁻¹ 𝓜_gr`` so that the body
+velocity is ``ξ = −A ṙ`` (eqs. 4.1, 4.3, A.8), and the metric ``M = 𝓜_rr − 𝓜_grᵀ A`` (eq. 4.7).
+Their exact derivatives follow from ∂𝓜:
+
+    ∂_k A = 𝓜_gg⁻¹ (∂_k 𝓜_gr − ∂_k 𝓜_gg A),
+    ∂_k M = ∂_k 𝓜_rr − ∂_k 𝓜_grᵀ A − 𝓜_grᵀ ∂_k A.
+
+A connection is also a :class:`~geomotion.geometry.MetricField` of its reduced metric, so the
+geometry layer (geodesics, Christoffel symbols, ellipse fields) applies to shape space unchanged.
+Fields with no closed form (the coupled fluid, a minimum-perturbation frame, empirical data) are
+:class:`TabulatedConnection` s: cubic tensor-product splines of grid values, differentiated
+analytically.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.interpolate import NdBSpline, make_interp_spline
+
+from geomotion.errors import InvalidParameterError, SingularConfigurationError
+from geomotion.mechanics.locomotor import Locomotor
+
+__all__ = [
+    "Connection",
+    "ConnectionValues",
+    "LocalConnection",
+    "TabulatedConnection",
+    "connection_from_pfaffian",
+    "shape_grid",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class ConnectionValues:
+    """A, its derivative, the metric and its derivative at a batch of shapes.
+
+    Attributes
+    ----------
+    connection : ndarray, shape=(..., 3, n)
+        Rows x, y, θ; ``ξ = −A ṙ``.
+    connection_derivative : ndarray, shape=(..., 3, n, n)
+        ``[..., c, i, k] = ∂A^c_i/∂r_k``.
+    metric : ndarray, shape=(..., n, n)
+    metric_derivative : ndarray, shape=(..., n, n, n)
+        ``[..., i, j, k] = ∂M_ij/∂r_k``.
+    """
+
+    connection: FloatArray
+    connection_derivative: FloatArray
+    metric: FloatArray
+    metric_derivative: FloatArray
+
+
+@runtime_checkable
+class Connection(Protocol):
+    """What locomotion algorithms need of a system: A, M and their derivatives on shape space."""
+
+    name: str
+    frame: str
+    kind: str
+    shape_labels: tuple[str, ...]
+    shape_range: tuple[float, float]
+
+    @property
+    def dim(self) -> int:
+        """Number of shape variables."""
+        ...
+
+    def values(self, r: ArrayLike) -> ConnectionValues:
+        """Everything at ``r (..., n)``."""
+        ...
+
+    def metric(self, q: ArrayLike) -> FloatArray:
+        """Reduced metric, ``(..., n, n)``."""
+        ...
+
+    def metric_derivative(self, q: ArrayLike) -> FloatArray:
+        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        ...
+
+
+def connection_from_pfaffian(m: FloatArray, dm: FloatArray) -> ConnectionValues:
+    """A, ∂A, M, ∂M from the Pfaffian ``(..., 3+n, 3+n)`` and its derivative (module docstring)."""
+    mgg, mgr, mrr = m[..., :3, :3], m[..., :3, 3:], m[..., 3:, 3:]
+    if not np.all(np.isfinite(m)):
+        raise SingularConfigurationError("the model is not defined at this shape (non-finite)")
+    det = np.linalg.det(mgg)
+    scale = np.abs(np.diagonal(mgg, axis1=-2, axis2=-1)).prod(axis=-1)
+    if np.any(~(np.abs(det) > 1e-12 * np.maximum(scale, 1e-300))):
+        raise SingularConfigurationError(
+            "the locked inertia (or drag) of the body frame is singular at this shape"
+        )
+    inverse = np.linalg.inv(mgg)
+    a = inverse @ mgr
+    dmgg = np.moveaxis(dm[..., :3, :3, :], -1, -3)  # (..., n, 3, 3)
+    dmgr = np.moveaxis(dm[..., :3, 3:, :], -1, -3)  # (..., n, 3, n)
+    dmrr = np.moveaxis(dm[..., 3:, 3:, :], -1, -3)  # (..., n, n, n)
+    da = inverse[..., None, :, :] @ (dmgr - dmgg @ a[..., None, :, :])  # (..., k, 3, n)
+    metric = mrr - np.swapaxes(mgr, -1, -2) @ a
+    metric = 0.5 * (metric + np.swapaxes(metric, -1, -2))
+    dmetric = (
+        dmrr
+        - np.swapaxes(dmgr, -1, -2) @ a[..., None, :, :]
+        - np.swapaxes(mgr, -1, -2)[..., None, :, :] @ da
+    )
+    dmetric = 0.5 * (dmetric + np.swapaxes(dmetric, -1, -2))
+    return ConnectionValues(
+        connection=a,
+        connection_derivative=np.moveaxis(da, -3, -1),
+        metric=metric,
+        metric_derivative=np.moveaxis(dmetric, -3, -1),
+    )
+
+
+class LocalConnection:
+    """The connection of a :class:`~geomotion.mechanics.locomotor.Locomotor`, from its Pfaffian."""
+
+    def __init__(self, locomotor: Locomotor) -> None:
+        self.locomotor = locomotor
+        self.name = locomotor.name
+        self.frame = locomotor.frame
+        self.kind = locomotor.kind
+        self.shape_labels = locomotor.shape_labels
+        self.shape_range = locomotor.shape_range
+
+    @property
+    def dim(self) -> int:
+        """Number of shape variables."""
+        return self.locomotor.shape_dim
+
+    def values(self, r: ArrayLike) -> ConnectionValues:
+        """A, ∂A, M, ∂M at ``r (..., n)``, exact."""
+        pts = self.locomotor.points(r)
+        self.locomotor.check_shape(pts)
+        return connection_from_pfaffian(*self.locomotor.pfaffian(pts))
+
+    def metric(self, q: ArrayLike) -> FloatArray:
+        """Reduced metric, ``(..., n, n)``."""
+        return self.values(q).metric
+
+    def metric_derivative(self, q: ArrayLike) -> FloatArray:
+        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        return self.values(q).metric_derivative
+
+
+def shape_grid(
+    axes_range: Sequence[tuple[float, float]], count: int | Sequence[int]
+) -> tuple[tuple[FloatArray, ...], FloatArray]:
+    """Uniform axes and the ``'ij'`` meshgrid points ``grid_shape + (n,)`` of a box."""
+    counts = [int(count)] * len(axes_range) if isinstance(count, int | np.integer) else [int(c) for c in count]
+    if any(c < 2 for c in counts):
+        raise InvalidParameterError(f"a grid needs at least 2 points per axis, got {counts}")
+    axes = []
+    for (lo, hi), c in zip(axes_range, counts, strict=True):
+        if not (np.isfinite(lo) and np.isfinite(hi)) or hi <= lo:
+            raise InvalidParameterError(f"grid range must have lo < hi, got {lo}, {hi}")
+        axes.append(np.linspace(lo, hi, c))
+    mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
+    return tuple(axes), mesh
+
+
+def _tensor_spline(axes: Sequence[FloatArray], values: FloatArray) -> NdBSpline:
+    """Cubic interpolating tensor-product spline of ``values (grid..., ...)``."""
+    coef = values
+    knots = []
+    for axis, x in enumerate(axes):
+        spline = make_interp_spline(x, np.moveaxis(coef, axis, 0), k=3)
+        coef = np.moveaxis(spline.c, 0, axis)
+        knots.append(spline.t)
+    return NdBSpline(tuple(knots), coef, 3, extrapolate=True)
+
+
+class TabulatedConnection:
+    """A connection and metric given on a uniform shape grid, cubic-spline interpolated.
+
+    Derivatives are those of the interpolant (exact for it, approximate for the model it
+    samples). Points outside the grid raise :class:`InvalidParameterError`.
+    """
+
+    def __init__(
+        self,
+        axes: Sequence[ArrayLike],
+        connection: ArrayLike,
+        metric: ArrayLike,
+        *,
+        name: str,
+        frame: str,
+        kind: str,
+        shape_labels: Sequence[str],
+        extra: dict[str, Any] | None = None,
+    ) -> None:
+        self.axes = tuple(np.asarray(a, dtype=float) for a in axes)
+        n = len(self.axes)
+        a = np.asarray(connection, dtype=float)
+        m = np.asarray(metric, dtype=float)
+        grid = tuple(len(x) for x in self.axes)
+        if any(c < 4 for c in grid):
+            raise InvalidParameterError("a tabulated connection needs ≥ 4 points per axis")
+        if a.shape != grid + (3, n) or m.shape != grid + (n, n):
+            raise InvalidParameterError(
+                f"tabulated connection must be {grid + (3, n)} and metric {grid + (n, n)}, "
+                f"got {a.shape} and {m.shape}"
+            )
+        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(m))):
+            raise InvalidParameterError("tabulated connection and metric must be finite")
+        self.name = name
+        self.frame = frame
+        self.kind = kind
+        self.shape_labels = tuple(shape_labels)
+        lows = [float(x[0]) for x in self.axes]
+        highs = [float(x[-1]) for x in self.axes]
+        self.shape_range = (max(lows), min(highs))
+        self.grid_connection = a
+        self.grid_metric = m
+        self.extra = dict(extra or {})
+        self._a = _tensor_spline(self.axes, a)
+        self._m = _tensor_spline(self.axes, m)
+
+    @property
+    def dim(self) -> int:
+        """Number of shape variables."""
+        return len(self.axes)
+
+    def _check(self, r: ArrayLike) -> FloatArray:
+        pts = np.asarray(r, dtype=float)
+        if pts.ndim == 0 or pts.shape[-1] != self.dim:
+            raise InvalidParameterError(f"shape must have {self.dim} entries, got {pts.shape}")
+        if not np.all(np.isfinite(pts)):
+            raise InvalidParameterError("shape values must be finite")
+        slack = [1e-9 * (x[-1] - x[0]) for x in self.axes]
+        for k, x in enumerate(self.axes):
+            if np.any(pts[..., k] < x[0] - slack[k]) or np.any(pts[..., k] > x[-1] + slack[k]):
+                raise InvalidParameterError(
+                    f"shape {self.shape_labels[k]} outside the tabulated range "
+                    f"[{x[0]:g}, {x[-1]:g}] of {self.name}"
+                )
+        return pts
+
+    def _eval(self, spline: NdBSpline, pts: FloatArray, nu: Sequence[int] | None = None) -> Any:
+        flat = pts.reshape(-1, self.dim)
+        out = spline(flat) if nu is None else spline(flat, nu=tuple(nu))
+        return out.reshape(pts.shape[:-1] + out.shape[1:])
+
+    def values(self, r: ArrayLike) -> ConnectionValues:
+        """A, ∂A, M, ∂M of the interpolant at ``r (..., n)``."""
+        pts = self._check(r)
+        eye = np.eye(self.dim, dtype=int)
+        a = self._eval(self._a, pts)
+        m = self._eval(self._m, pts)
+        da = np.stack([self._eval(self._a, pts, eye[k]) for k in range(self.dim)], axis=-1)
+        dm = np.stack([self._eval(self._m, pts, eye[k]) for k in range(self.dim)], axis=-1)
+        m = 0.5 * (m + np.swapaxes(m, -1, -2))
+        dm = 0.5 * (dm + np.swapaxes(dm, -2, -3))
+        return ConnectionValues(a, da, m, dm)
+
+    def metric(self, q: ArrayLike) -> FloatArray:
+        """Reduced metric, ``(..., n, n)``."""
+        return np.asarray(self._eval(self._m, self._check(q)))
+
+    def metric_derivative(self, q: ArrayLike) -> FloatArray:
+        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        return self.values(q).metric_derivative

@@ -1,0 +1,351 @@
+"""Gaits: closed curves in shape space, parametrised by the phase ``t ∈ [0, 1)``.
+
+Each gait gives points ``γ(t)``, velocities ``γ'(t)`` and a quadrature rule over one cycle that
+is accurate for it: the periodic trapezoid rule (spectrally accurate) for smooth curves, Gauss
+rules per edge for polygons. A circle starts at ``(c1 + R, c2)`` and runs counter-clockwise
+unless ``clockwise``.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.interpolate import CubicSpline
+
+from geomotion.errors import InvalidParameterError
+
+__all__ = [
+    "CircleGait",
+    "EllipseGait",
+    "FourierGait",
+    "Gait",
+    "PolygonGait",
+    "SplineGait",
+    "gait_from_csv",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+class Gait(ABC):
+    """A closed shape-space curve over one cycle ``t ∈ [0, 1)``."""
+
+    dim: int
+    kind: str
+
+    @abstractmethod
+    def point(self, t: ArrayLike) -> FloatArray:
+        """``γ(t)``, ``shape=(..., n)``."""
+
+    @abstractmethod
+    def velocity(self, t: ArrayLike) -> FloatArray:
+        """``dγ/dt``, ``shape=(..., n)``."""
+
+    def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
+        """Nodes and weights over one cycle (periodic trapezoid rule)."""
+        t = np.arange(count) / count
+        return t, np.full(count, 1.0 / count)
+
+    @property
+    def breaks(self) -> FloatArray:
+        """Phases where the curve is not smooth (for step control in integrators)."""
+        return np.array([0.0, 1.0])
+
+    def signed_area(self) -> float:
+        """Area enclosed in the plane of the first two shape variables (counter-clockwise > 0)."""
+        t, w = self.quadrature(512)
+        p, v = self.point(t), self.velocity(t)
+        return float(0.5 * np.sum(w * (p[:, 0] * v[:, 1] - p[:, 1] * v[:, 0])))
+
+    def spread(self) -> float:
+        """Size of the curve (largest coordinate range), for tolerances."""
+        p = self.point(np.linspace(0.0, 1.0, 257))
+        return float(np.max(np.ptp(p, axis=0)))
+
+    def require_area(self) -> None:
+        """Raise where the gait encloses no area (no Stokes approximation, no net motion)."""
+        t, w = self.quadrature(512)
+        p, v = self.point(t), self.velocity(t)
+        size = self.spread()
+        areas = 0.5 * np.einsum("t,ti,tj->ij", w, p, v)
+        if size <= 0 or np.max(np.abs(areas - areas.T)) <= 1e-9 * size**2:
+            raise InvalidParameterError("the gait encloses zero area; it produces no net motion")
+
+    def to_dict(self) -> dict[str, Any]:
+        """The gait's definition, plain numbers."""
+        return {"kind": self.kind}
+
+
+def _vector(value: ArrayLike, name: str, dim: int | None = None) -> FloatArray:
+    arr = np.atleast_1d(np.asarray(value, dtype=float))
+    if arr.ndim != 1 or (dim is not None and arr.size != dim) or arr.size < 2:
+        want = f"{dim} numbers" if dim else "at least two numbers"
+        raise InvalidParameterError(f"{name} needs {want}, got {np.asarray(value).tolist()}")
+    if not np.all(np.isfinite(arr)):
+        raise InvalidParameterError(f"{name} must be finite")
+    return arr
+
+
+class EllipseGait(Gait):
+    """An ellipse in the plane of shape variables ``plane = (i, j)`` (other variables fixed).
+
+    ``γ(t) = c + a cos(2πt) u + b sin(±2πt) v`` with ``u, v`` the semi-axis directions rotated by
+    ``angle`` from the ``(i, j)`` axes.
+    """
+
+    kind = "ellipse"
+
+    def __init__(
+        self,
+        center: ArrayLike,
+        semi_axes: ArrayLike,
+        angle: float = 0.0,
+        clockwise: bool = False,
+        plane: tuple[int, int] = (0, 1),
+    ) -> None:
+        self.center = _vector(center, "center")
+        self.dim = self.center.size
+        a, b = (float(v) for v in _vector(semi_axes, "semi-axes", 2))
+        if not (a > 0 and b > 0):
+            raise InvalidParameterError(f"gait amplitudes must be > 0, got {a}, {b}")
+        i, j = plane
+        if not (0 <= i < self.dim and 0 <= j < self.dim and i != j):
+            raise InvalidParameterError(f"gait plane {plane} is not a pair of shape variables")
+        self.semi_axes = (a, b)
+        self.angle = float(angle)
+        self.clockwise = bool(clockwise)
+        self.plane = (i, j)
+        self._u = np.zeros(self.dim)
+        self._v = np.zeros(self.dim)
+        c, s = np.cos(self.angle), np.sin(self.angle)
+        self._u[i], self._u[j] = c, s
+        self._v[i], self._v[j] = -s, c
+
+    def point(self, t: ArrayLike) -> FloatArray:
+        """``γ(t)``."""
+        phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None]
+        sign = -1.0 if self.clockwise else 1.0
+        a, b = self.semi_axes
+        return self.center + a * np.cos(phase) * self._u + sign * b * np.sin(phase) * self._v
+
+    def velocity(self, t: ArrayLike) -> FloatArray:
+        """``γ'(t)``."""
+        phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None]
+        sign = -1.0 if self.clockwise else 1.0
+        a, b = self.semi_axes
+        return 2.0 * np.pi * (-a * np.sin(phase) * self._u + sign * b * np.cos(phase) * self._v)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Definition."""
+        return {
+            "kind": self.kind,
+            "center": self.center.tolist(),
+            "semi_axes": list(self.semi_axes),
+            "angle": self.angle,
+            "clockwise": self.clockwise,
+        }
+
+
+class CircleGait(EllipseGait):
+    """A circle of ``radius`` about ``center``, from ``(c1 + R, c2)``, counter-clockwise."""
+
+    kind = "circle"
+
+    def __init__(
+        self,
+        center: ArrayLike,
+        radius: float,
+        clockwise: bool = False,
+        plane: tuple[int, int] = (0, 1),
+    ) -> None:
+        super().__init__(center, (radius, radius), 0.0, clockwise, plane)
+        self.radius = float(radius)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Definition."""
+        return {
+            "kind": self.kind,
+            "center": self.center.tolist(),
+            "radius": self.radius,
+            "clockwise": self.clockwise,
+        }
+
+
+class FourierGait(Gait):
+    """``γ(t) = a_0 + Σ_k a_k cos(2πkt) + b_k sin(2πkt)``; ``cos`` and ``sin`` are ``(K, n)``."""
+
+    kind = "fourier"
+
+    def __init__(self, mean: ArrayLike, cos: ArrayLike, sin: ArrayLike) -> None:
+        self.mean = _vector(mean, "mean")
+        self.dim = self.mean.size
+        self.cos = np.atleast_2d(np.asarray(cos, dtype=float))
+        self.sin = np.atleast_2d(np.asarray(sin, dtype=float))
+        if self.cos.shape != self.sin.shape or self.cos.shape[-1] != self.dim:
+            raise InvalidParameterError(
+                f"Fourier coefficients must both be (K, {self.dim}); got "
+                f"{self.cos.shape} and {self.sin.shape}"
+            )
+        if not (np.all(np.isfinite(self.cos)) and np.all(np.isfinite(self.sin))):
+            raise InvalidParameterError("Fourier coefficients must be finite")
+        self._k = np.arange(1, self.cos.shape[0] + 1)
+
+    def point(self, t: ArrayLike) -> FloatArray:
+        """``γ(t)``."""
+        phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None] * self._k
+        return self.mean + np.cos(phase) @ self.cos + np.sin(phase) @ self.sin
+
+    def velocity(self, t: ArrayLike) -> FloatArray:
+        """``γ'(t)``."""
+        phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None] * self._k
+        w = 2.0 * np.pi * self._k
+        return (-np.sin(phase) * w) @ self.cos + (np.cos(phase) * w) @ self.sin
+
+    def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
+        """Trapezoid rule with enough nodes for the highest harmonic."""
+        return super().quadrature(max(count, 16 * int(self._k[-1])))
+
+    def to_dict(self) -> dict[str, Any]:
+        """Definition."""
+        return {
+            "kind": self.kind,
+            "mean": self.mean.tolist(),
+            "cos": self.cos.tolist(),
+            "sin": self.sin.tolist(),
+        }
+
+
+def _closed_points(points: ArrayLike, what: str, require_closed: bool) -> FloatArray:
+    pts = np.asarray(points, dtype=float)
+    if pts.ndim != 2 or pts.shape[1] < 2 or pts.shape[0] < 3:
+        raise InvalidParameterError(f"{what} needs at least 3 points of ≥ 2 shape variables")
+    if not np.all(np.isfinite(pts)):
+        raise InvalidParameterError(f"{what} points must be finite")
+    size = float(np.max(np.ptp(pts, axis=0)))
+    gap = float(np.linalg.norm(pts[-1] - pts[0]))
+    if require_closed:
+        if gap > 1e-6 * max(size, 1e-12):
+            raise InvalidParameterError(
+                f"the {what} is not closed: it ends at {pts[-1].tolist()} but starts at "
+                f"{pts[0].tolist()} (repeat the first point at the end)"
+            )
+        pts = pts[:-1]
+    elif gap <= 1e-12 * max(size, 1e-12):
+        pts = pts[:-1]
+    steps = np.linalg.norm(np.diff(np.vstack([pts, pts[:1]]), axis=0), axis=1)
+    if np.any(steps <= 1e-12 * max(size, 1e-12)):
+        raise InvalidParameterError(f"the {what} has repeated consecutive points")
+    return pts
+
+
+class PolygonGait(Gait):
+    """A closed polygon through waypoints, at constant speed along each edge.
+
+    The phase spent on an edge is proportional to its length; the last waypoint joins the first.
+    """
+
+    kind = "polygon"
+
+    def __init__(self, vertices: ArrayLike) -> None:
+        self.vertices = _closed_points(vertices, "waypoint polygon", require_closed=False)
+        self.dim = self.vertices.shape[1]
+        closed = np.vstack([self.vertices, self.vertices[:1]])
+        lengths = np.linalg.norm(np.diff(closed, axis=0), axis=1)
+        self._edges = np.diff(closed, axis=0)
+        self._start = np.concatenate([[0.0], np.cumsum(lengths)])[:-1] / lengths.sum()
+        self._span = lengths / lengths.sum()
+
+    def _edge(self, t: FloatArray) -> tuple[NDArray[np.intp], FloatArray]:
+        phase = np.mod(t, 1.0)
+        index = np.clip(
+            np.searchsorted(self._start, phase, side="right") - 1, 0, len(self._span) - 1
+        )
+        return index, (phase - self._start[index]) / self._span[index]
+
+    def point(self, t: ArrayLike) -> FloatArray:
+        """``γ(t)``."""
+        index, u = self._edge(np.asarray(t, dtype=float))
+        return self.vertices[index] + u[..., None] * self._edges[index]
+
+    def velocity(self, t: ArrayLike) -> FloatArray:
+        """``γ'(t)`` (one-sided at the vertices)."""
+        index, _ = self._edge(np.asarray(t, dtype=float))
+        return self._edges[index] / self._span[index][..., None]
+
+    @property
+    def breaks(self) -> FloatArray:
+        """The vertices' phases."""
+        return np.concatenate([self._start, [1.0]])
+
+    def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
+        """Gauss–Legendre on every edge."""
+        per_edge = max(8, count // len(self._span))
+        x, w = np.polynomial.legendre.leggauss(per_edge)
+        t = (self._start[:, None] + 0.5 * (x + 1.0) * self._span[:, None]).ravel()
+        weights = (0.5 * w * self._span[:, None]).ravel()
+        return t, weights
+
+    def to_dict(self) -> dict[str, Any]:
+        """Definition."""
+        return {"kind": self.kind, "vertices": self.vertices.tolist()}
+
+
+class SplineGait(Gait):
+    """A periodic cubic spline through samples (uniform in phase), e.g. from a CSV file."""
+
+    kind = "spline"
+
+    def __init__(self, samples: ArrayLike, require_closed: bool = True) -> None:
+        self.samples = _closed_points(samples, "gait", require_closed=require_closed)
+        self.dim = self.samples.shape[1]
+        count = self.samples.shape[0]
+        t = np.arange(count + 1) / count
+        self._spline = CubicSpline(
+            t, np.vstack([self.samples, self.samples[:1]]), bc_type="periodic"
+        )
+
+    def point(self, t: ArrayLike) -> FloatArray:
+        """``γ(t)``."""
+        return np.asarray(self._spline(np.mod(np.asarray(t, dtype=float), 1.0)))
+
+    def velocity(self, t: ArrayLike) -> FloatArray:
+        """``γ'(t)``."""
+        return np.asarray(self._spline(np.mod(np.asarray(t, dtype=float), 1.0), 1))
+
+    def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
+        """Gauss–Legendre on every spline piece (the spline is only C² at the samples)."""
+        knots = np.arange(self.samples.shape[0] + 1) / self.samples.shape[0]
+        x, w = np.polynomial.legendre.leggauss(6)
+        span = np.diff(knots)
+        t = (knots[:-1, None] + 0.5 * (x + 1.0) * span[:, None]).ravel()
+        return t, (0.5 * w * span[:, None]).ravel()
+
+    def to_dict(self) -> dict[str, Any]:
+        """Definition."""
+        return {"kind": self.kind, "samples": self.samples.tolist()}
+
+
+def gait_from_csv(path: str | Path) -> SplineGait:
+    """A gait from a CSV file of shape samples, one row per sample (a header row is allowed).
+
+    The last row must repeat the first (that is how the file says the gait is closed).
+    """
+    file = Path(path)
+    if not file.is_file():
+        raise InvalidParameterError(f"gait file {str(file)!r} does not exist")
+    try:
+        rows = np.genfromtxt(file, delimiter=",", dtype=float)
+    except ValueError as exc:
+        raise InvalidParameterError(f"gait file {file.name}: {exc}") from None
+    rows = np.atleast_2d(rows)
+    if rows.size and np.all(np.isnan(rows[0])):
+        rows = rows[1:]
+    if rows.size == 0 or not np.all(np.isfinite(rows)):
+        raise InvalidParameterError(
+            f"gait file {file.name} must hold numbers only, one sample a row"
+        )
+    return SplineGait(rows, require_closed=True)

@@ -1,0 +1,411 @@
+"""Planar N-link locomotors (floating snake, three-link swimmers, user chains).
+
+Joint angles follow eqs. 4.38–4.40: ``α_j`` is the orientation of link ``j+1`` minus that of link
+``j``, so a positive joint angle turns the next link counter-clockwise; with the middle link of a
+three-link chain at orientation θ, link 1 is at ``θ − α1`` and link 3 at ``θ + α2``. Element
+poses are written symbolically (sympy) in the frame of link 1, moved into the chosen body frame,
+differentiated exactly and compiled to vectorised NumPy (and CasADi) through
+:class:`~geomotion.mechanics.symbolic.CompiledArray`.
+
+Body frames: ``link:K`` (centre of link K, along it), ``link:K:start`` / ``link:K:end`` (its
+proximal / distal joint, along it), ``tail`` (= ``link:1:start``), ``head`` (= ``link:N:end``),
+``middle`` (the middle link; for even N the middle joint, at the mean orientation of the two
+links meeting there), ``com`` (centre of mass — of length where the links are massless — at the
+length-weighted mean link orientation).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+import sympy as sp
+from numpy.typing import ArrayLike, NDArray
+
+from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
+from geomotion.mechanics.locomotor import Locomotor, check_range
+from geomotion.mechanics.media import Medium, ellipse_added_mass_diagonal, link_tensor
+from geomotion.mechanics.symbolic import CompiledArray
+
+__all__ = ["ChainLink", "LinkChain", "chain_frame_names", "element_jacobian"]
+
+FloatArray = NDArray[np.float64]
+
+_FRAME = re.compile(r"^link:(\d+)(?::(start|end))?$")
+
+
+@dataclass(frozen=True)
+class ChainLink:
+    """One rigid link of a locomotor chain.
+
+    Attributes
+    ----------
+    length : float
+        Joint-to-joint length, m.
+    mass, inertia : float
+        Body mass (kg) and moment of inertia about the link centre (kg·m²).
+    semi_axes : (float, float) or None
+        Ellipse semi-axes ``(a, b)`` (m) of the link's wetted body, ``a`` along the link; gives
+        the ideal-fluid added mass (eq. 4.42) and the coupled-flow boundary.
+    added_mass : (float, float, float) or None
+        Explicit decoupled added mass (surge, sway, rotation); overrides ``semi_axes``.
+    """
+
+    length: float
+    mass: float = 0.0
+    inertia: float = 0.0
+    semi_axes: tuple[float, float] | None = None
+    added_mass: tuple[float, float, float] | None = None
+
+    def check(self, index: int) -> None:
+        """Raise :class:`SpecificationError` on non-physical values (1-based ``index``)."""
+        values = [self.length, self.mass, self.inertia]
+        values += list(self.semi_axes or ()) + list(self.added_mass or ())
+        if not all(np.isfinite(v) for v in values):
+            raise SpecificationError(f"link {index}: values must be finite")
+        if self.length <= 0:
+            raise SpecificationError(f"link {index}: length must be > 0, got {self.length}")
+        if self.mass < 0 or self.inertia < 0:
+            raise SpecificationError(f"link {index}: mass and inertia must be ≥ 0")
+        if self.semi_axes is not None and (len(self.semi_axes) != 2 or min(self.semi_axes) <= 0):
+            raise SpecificationError(f"link {index}: semi_axes must be two numbers > 0")
+        if self.added_mass is not None and (len(self.added_mass) != 3 or min(self.added_mass) < 0):
+            raise SpecificationError(f"link {index}: added_mass must be three numbers ≥ 0")
+
+    def decoupled_added_mass(self, density: float) -> tuple[float, float, float] | None:
+        """Surge, sway and rotation added mass, explicit or from the ellipse."""
+        if self.added_mass is not None:
+            return self.added_mass
+        if self.semi_axes is None:
+            return None
+        a, b = self.semi_axes
+        return tuple(float(v) for v in ellipse_added_mass_diagonal(a, b, density))  # type: ignore[return-value]
+
+
+def chain_frame_names(count: int) -> list[str]:
+    """Every body-frame name a chain of ``count`` links accepts."""
+    names = ["com", "middle", "head", "tail"]
+    for k in range(1, count + 1):
+        names += [f"link:{k}", f"link:{k}:start", f"link:{k}:end"]
+    return names
+
+
+def element_jacobian(position: sp.Matrix, angle: sp.Expr, shape: Sequence[sp.Symbol]) -> sp.Matrix:
+    """``J_e`` (3 × (3+n)) of an element at ``(position, angle)`` in the body frame."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    rot_t = sp.Matrix([[c, s], [-s, c]])
+    perp = sp.Matrix([-position[1], position[0]])
+    top = rot_t.row_join(rot_t * perp).row_join(rot_t * position.jacobian(list(shape)))
+    bottom = sp.Matrix([[0, 0, 1]]).row_join(sp.Matrix([[angle]]).jacobian(list(shape)))
+    return top.col_join(bottom)
+
+
+class LinkChain(Locomotor):
+    """A planar chain of ``N ≥ 2`` rigid links in a medium, with ``N − 1`` joint angles.
+
+    Parameters
+    ----------
+    name : str
+    links : sequence of ChainLink
+    medium : Medium
+        ``vacuum``, ``ideal-fluid`` or ``viscous`` (``ideal-fluid-coupled`` is
+        :class:`~geomotion.mechanics.coupled_chain.CoupledFluidChain`).
+    frame : str
+        Body frame (module docstring).
+    shape_range : (float, float)
+        Default range of every joint angle, rad.
+    """
+
+    def __init__(
+        self,
+        name: str,
+        links: Sequence[ChainLink],
+        medium: Medium,
+        frame: str = "com",
+        shape_range: tuple[float, float] = (-2.0, 2.0),
+        description: str = "",
+    ) -> None:
+        if len(links) < 2:
+            raise SpecificationError("a locomotor chain needs at least two links")
+        for index, link in enumerate(links, start=1):
+            link.check(index)
+        if medium.name == "ideal-fluid":
+            for index, link in enumerate(links, start=1):
+                if link.decoupled_added_mass(medium.density) is None:
+                    raise SpecificationError(
+                        f"link {index}: an ideal-fluid chain needs semi_axes or added_mass"
+                    )
+        elif medium.name not in ("vacuum", "viscous", "ideal-fluid-coupled"):
+            raise SpecificationError(f"a link chain cannot move in medium {medium.name!r}")
+        if frame not in chain_frame_names(len(links)):
+            choices = ", ".join(chain_frame_names(len(links))[:7])
+            raise InvalidParameterError(
+                f"unknown body frame {frame!r} for {name}; choose {choices}, … or "
+                "minimum-perturbation"
+            )
+        self.name = name
+        self.links = tuple(links)
+        self.medium = medium
+        self.frame = frame
+        self.shape_range = check_range(shape_range)
+        self.shape_labels = tuple(f"α{j}" for j in range(1, len(links)))
+        self.description = description
+
+    # --- symbolic kinematics -------------------------------------------------------------
+
+    @cached_property
+    def _symbols(self) -> tuple[sp.Symbol, ...]:
+        return tuple(sp.symbols(f"a1:{len(self.links)}", real=True))
+
+    def _raw_poses(self) -> tuple[list[sp.Matrix], list[sp.Expr]]:
+        """Link centres and orientations in the frame of link 1 (at its centre)."""
+        alphas = self._symbols
+        angles: list[sp.Expr] = [sp.Integer(0)]
+        for a in alphas:
+            angles.append(angles[-1] + a)
+        centres = [sp.zeros(2, 1)]
+        for k in range(1, len(self.links)):
+            prev, cur = self.links[k - 1].length / 2, self.links[k].length / 2
+            step = sp.Matrix([sp.cos(angles[k - 1]), sp.sin(angles[k - 1])]) * prev
+            step += sp.Matrix([sp.cos(angles[k]), sp.sin(angles[k])]) * cur
+            centres.append(centres[-1] + step)
+        return centres, angles
+
+    def _frame_pose(self, centres: list[sp.Matrix], angles: list[sp.Expr]) -> tuple[Any, Any]:
+        count = len(self.links)
+
+        def end(k: int, which: str | None) -> tuple[Any, Any]:
+            half = self.links[k].length / 2
+            direction = sp.Matrix([sp.cos(angles[k]), sp.sin(angles[k])])
+            offset = {None: 0, "start": -half, "end": half}[which]
+            return centres[k] + direction * offset, angles[k]
+
+        if self.frame == "com":
+            masses = [link.mass for link in self.links]
+            if sum(masses) <= 0:
+                masses = [link.length for link in self.links]
+            total = sum(masses)
+            centre = sum(
+                (c * (m / total) for c, m in zip(centres, masses, strict=True)), sp.zeros(2, 1)
+            )
+            lengths = [link.length for link in self.links]
+            angle = sum(a * (w / sum(lengths)) for a, w in zip(angles, lengths, strict=True))
+            return centre, angle
+        if self.frame == "middle":
+            if count % 2:
+                return end(count // 2, None)
+            left, right = count // 2 - 1, count // 2
+            point, _ = end(left, "end")
+            return point, (angles[left] + angles[right]) / 2
+        if self.frame == "tail":
+            return end(0, "start")
+        if self.frame == "head":
+            return end(count - 1, "end")
+        match = _FRAME.match(self.frame)
+        assert match is not None  # validated in __init__
+        return end(int(match.group(1)) - 1, match.group(2))
+
+    @cached_property
+    def _element_poses(self) -> tuple[list[sp.Matrix], list[sp.Expr]]:
+        """Link centres and orientations in the chosen body frame."""
+        centres, angles = self._raw_poses()
+        origin, phi = self._frame_pose(centres, angles)
+        rot_t = sp.Matrix([[sp.cos(phi), sp.sin(phi)], [-sp.sin(phi), sp.cos(phi)]])
+        return [rot_t * (c - origin) for c in centres], [a - phi for a in angles]
+
+    @cached_property
+    def _jacobians(self) -> list[sp.Matrix]:
+        positions, angles = self._element_poses
+        return [
+            element_jacobian(p, a, self._symbols) for p, a in zip(positions, angles, strict=True)
+        ]
+
+    def body_tensors(self, include_fluid: bool = True) -> list[FloatArray]:
+        """Per-link 3×3 tensors of the medium (without the coupled fluid when that applies)."""
+        out = []
+        for link in self.links:
+            added = link.decoupled_added_mass(self.medium.density) if include_fluid else None
+            medium = self.medium if include_fluid else Medium("vacuum")
+            out.append(link_tensor(medium, link.length, link.mass, link.inertia, added))
+        return out
+
+    @cached_property
+    def _stacked_jacobian(self) -> CompiledArray:
+        return CompiledArray(self._symbols, sp.Matrix.vstack(*self._jacobians), shared=True)
+
+    @cached_property
+    def _stacked_jacobian_derivative(self) -> CompiledArray:
+        return self._stacked_jacobian.jacobian()
+
+    @cached_property
+    def _tensors(self) -> FloatArray:
+        return np.stack(self.body_tensors())
+
+    @cached_property
+    def _poses(self) -> CompiledArray:
+        positions, angles = self._element_poses
+        rows = [[p[0], p[1], a] for p, a in zip(positions, angles, strict=True)]
+        return CompiledArray(self._symbols, sp.Matrix(rows))
+
+    # --- numeric interface ----------------------------------------------------------------
+
+    @cached_property
+    def _block_tensor(self) -> FloatArray:
+        """All link tensors as one block-diagonal ``3N × 3N`` matrix."""
+        count = len(self.links)
+        out = np.zeros((3 * count, 3 * count))
+        for e, tensor in enumerate(self._tensors):
+            out[3 * e : 3 * e + 3, 3 * e : 3 * e + 3] = tensor
+        return out
+
+    def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """``(𝓜, ∂𝓜/∂r)``, exact: ``Σ J_eᵀ C_e J_e`` and its product-rule derivative."""
+        pts = self.points(r)
+        jac = self._stacked_jacobian(pts)  # (..., 3N, m)
+        djac = np.moveaxis(self._stacked_jacobian_derivative(pts), -1, -3)  # (..., k, 3N, m)
+        tj = self._block_tensor @ jac
+        pfaffian = np.swapaxes(jac, -1, -2) @ tj
+        half = np.moveaxis(np.swapaxes(djac, -1, -2) @ tj[..., None, :, :], -3, -1)
+        return pfaffian, half + np.swapaxes(half, -2, -3)
+
+    def pfaffian_casadi(self, r: Any) -> Any:
+        """CasADi expression of 𝓜 for a symbolic shape ``r`` (for the gait optimizers)."""
+        import casadi as ca
+
+        jac = self._stacked_jacobian.casadi(r)
+        total = 0
+        for e, tensor in enumerate(self._tensors):
+            block = jac[3 * e : 3 * e + 3, :]
+            total = total + block.T @ ca.DM(tensor) @ block
+        return total
+
+    def element_poses(self, r: ArrayLike) -> FloatArray:
+        """Link centre and orientation ``(x, y, θ)`` in the body frame, ``(..., N, 3)``."""
+        return self._poses(self.points(r))
+
+    def element_jacobians(self, r: ArrayLike) -> FloatArray:
+        """Stacked ``J_e`` of every link, ``(..., 3N, 3+n)``."""
+        return self._stacked_jacobian(self.points(r))
+
+    def outlines(self, r: ArrayLike) -> list[FloatArray]:
+        """Each link as a segment, or its ellipse where it has semi-axes."""
+        poses = self.element_poses(np.asarray(r, dtype=float).reshape(self.shape_dim))
+        out = []
+        for (x, y, th), link in zip(poses, self.links, strict=True):
+            u = np.array([np.cos(th), np.sin(th)])
+            if link.semi_axes is None:
+                out.append(np.array([[x, y] - u * link.length / 2, [x, y] + u * link.length / 2]))
+                continue
+            a, b = link.semi_axes
+            t = np.linspace(0.0, 2.0 * np.pi, 41)
+            v = np.array([-u[1], u[0]])
+            out.append(np.array([x, y]) + np.outer(a * np.cos(t), u) + np.outer(b * np.sin(t), v))
+        return out
+
+    def parameters(self) -> dict[str, Any]:
+        """Links and medium, plain numbers."""
+        links = []
+        for link in self.links:
+            entry: dict[str, Any] = {
+                "length": link.length,
+                "mass": link.mass,
+                "inertia": link.inertia,
+            }
+            if link.semi_axes is not None:
+                entry["semi_axes"] = [float(v) for v in link.semi_axes]
+            added = link.decoupled_added_mass(self.medium.density)
+            if added is not None and self.medium.name == "ideal-fluid":
+                entry["added_mass"] = [float(v) for v in added]
+            links.append(entry)
+        medium: dict[str, Any] = {"name": self.medium.name}
+        if self.medium.kind == "viscous":
+            medium.update(drag=self.medium.drag, drag_ratio=self.medium.drag_ratio)
+        else:
+            medium["density"] = self.medium.density
+        return {"links": links, "medium": medium}
+
+
+class CoupledFluidChain(LinkChain):
+    """A chain of elliptic links in an ideal fluid solved as one flow (eqs. 4.43–4.48).
+
+    The fluid's kinetic energy for the whole chain at each shape comes from the boundary-element
+    solution of :func:`~geomotion.mechanics.potential_flow.ellipse_chain_added_mass` (Kanso et
+    al. 2005), so links shield each other; ``𝓜 = Σ J_eᵀ C_e J_e + Jᵀ 𝓜_f J`` with ``J`` the
+    stacked link Jacobians. There is no closed form, so the connection is tabulated on a shape
+    grid and interpolated (:mod:`geomotion.locomotion.build`).
+    """
+
+    tabulated = True
+
+    def __init__(self, *args: Any, panels: int = 96, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        if self.medium.name != "ideal-fluid-coupled":
+            raise SpecificationError("CoupledFluidChain needs the ideal-fluid-coupled medium")
+        for index, link in enumerate(self.links, start=1):
+            if link.semi_axes is None:
+                raise SpecificationError(f"link {index}: a coupled-fluid link needs semi_axes")
+        if int(panels) != panels or panels < 16:
+            raise InvalidParameterError(f"panels must be an integer ≥ 16, got {panels}")
+        self.panels = int(panels)
+
+    def _fluid(self, shape: FloatArray) -> FloatArray:
+        from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
+
+        poses = self.element_poses(shape)
+        axes = np.array([link.semi_axes for link in self.links], dtype=float)
+        return ellipse_chain_added_mass(
+            poses[:, :2], poses[:, 2], axes, self.medium.density, panels=self.panels
+        )
+
+    def check_shape(self, r: ArrayLike) -> None:
+        """Raise :class:`SingularConfigurationError` where links overlap (or touch)."""
+        from geomotion.mechanics.potential_flow import check_separated, ellipse_polygon
+
+        pts = self.points(r).reshape(-1, self.shape_dim)
+        for shape in pts:
+            poses = self.element_poses(shape)
+            polygons = [
+                ellipse_polygon(p[:2], p[2], link.semi_axes[0], link.semi_axes[1], 48)  # type: ignore[index]
+                for p, link in zip(poses, self.links, strict=True)
+            ]
+            clearance = 0.05 * min(link.semi_axes[1] for link in self.links)  # type: ignore[index]
+            try:
+                check_separated(polygons, clearance)
+            except SingularConfigurationError as exc:
+                where = ", ".join(f"{v:.3g}" for v in shape)
+                raise SingularConfigurationError(
+                    f"{self.name} at shape ({where}): {exc}; the coupled flow is not defined "
+                    "there (use a smaller shape range)"
+                ) from None
+
+    def pfaffian_values(self, r: ArrayLike) -> FloatArray:
+        """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 3+n, 3+n)``; no derivative."""
+        pts = self.points(r)
+        flat = pts.reshape(-1, self.shape_dim)
+        count, m = len(self.links), 3 + self.shape_dim
+        jac = self._stacked_jacobian(flat)
+        body = (
+            np.swapaxes(jac.reshape(-1, count, 3, m), -1, -2)
+            @ (self._tensors @ jac.reshape(-1, count, 3, m))
+        ).sum(axis=1)
+        out = np.empty((flat.shape[0], m, m))
+        for index, shape in enumerate(flat):
+            out[index] = body[index] + jac[index].T @ self._fluid(shape) @ jac[index]
+        return out.reshape(pts.shape[:-1] + (m, m))
+
+    def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """Not available in closed form: use the tabulated connection."""
+        raise InvalidParameterError(
+            f"{self.name} has no closed-form Pfaffian derivative; build its connection with "
+            "geomotion.locomotion.build_connection (tabulated)"
+        )
+
+    def parameters(self) -> dict[str, Any]:
+        """Links, medium and panel count."""
+        out = super().parameters()
+        out["panels_per_link"] = self.panels
+        return out

@@ -1,0 +1,406 @@
+"""Continuous serpenoid backbones (app. A.3.3, §4.7.5) as locomotors.
+
+The backbone has fixed length ``L`` and curvature ``κ(s) = α1 sin(2πns/L) + α2 cos(2πns/L)``
+(``n`` wavelengths). Its tangent angle is ``θ(s) = ∫₀ˢ κ`` in closed form and its positions
+``p(s) = ∫₀ˢ (cos θ, sin θ)`` (eq. A.9, written here with counter-clockwise-positive
+curvature, the convention of the link chains). The body is a continuum: every integral along
+``s`` — positions, drag, inertia — is evaluated by Chebyshev spectral integration at ``K``
+Chebyshev–Lobatto points with Clenshaw–Curtis weights, which converges exponentially in ``K``
+(the integrands are analytic); it is not an N-link approximation.
+
+Each backbone point is an element with a per-unit-length tensor (:func:`strip_tensor`): drag
+(``viscous``), drag weighted by a Gaussian contact distribution (``viscous-contact``,
+eqs. A.12–A.14), or body inertia plus the cross-flow added mass of a slender body
+(``ideal-fluid``). The Pfaffian is built with CasADi from the same expressions and
+differentiated by automatic differentiation (exact), then evaluated in batches.
+
+Body frames: ``com`` (centroid at the mean tangent angle; the default), ``middle`` (the point
+``s = L/2``, along the tangent), ``head`` (``s = L``), ``tail`` (``s = 0``).
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+from typing import Any
+
+import casadi as ca
+import numpy as np
+from numpy.polynomial import chebyshev as cheb
+from numpy.typing import ArrayLike, NDArray
+
+from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
+from geomotion.mechanics.locomotor import Locomotor, check_range
+from geomotion.mechanics.media import Medium
+
+__all__ = ["CONTACT_MODES", "SERPENOID_FRAMES", "Serpenoid", "spectral_integration"]
+
+FloatArray = NDArray[np.float64]
+
+SERPENOID_FRAMES = ("com", "middle", "head", "tail")
+CONTACT_MODES = ("normal", "elbow-up", "elbow-down")
+
+
+def spectral_integration(count: int, length: float) -> tuple[FloatArray, FloatArray]:
+    """Chebyshev–Lobatto points on ``[0, L]`` and the matrix ``Q`` with ``(Qf)_k ≈ ∫₀^{s_k} f``.
+
+    The last row of ``Q`` is the Clenshaw–Curtis rule over the whole interval.
+    """
+    x = -np.cos(np.pi * np.arange(count) / (count - 1))
+    vander = cheb.chebvander(x, count - 1)
+    inverse = np.linalg.inv(vander)
+    q = np.empty((count, count))
+    for j in range(count):
+        coefficients = cheb.chebint(inverse[:, j], lbnd=-1.0)
+        q[:, j] = cheb.chebval(x, coefficients) * length / 2.0
+    return (x + 1.0) * length / 2.0, q
+
+
+class Serpenoid(Locomotor):
+    """A serpenoid continuum in a medium.
+
+    Parameters
+    ----------
+    medium : Medium
+        ``viscous``, ``viscous-contact``, ``ideal-fluid`` or ``vacuum``.
+    length : float
+        Backbone length L, m.
+    wavelengths : float
+        Number ``n`` of curvature wavelengths along the body.
+    line_density : float
+        Body mass per unit length μ, kg/m (inertial media).
+    half_depth : float
+        Half-depth ``h`` of the body's cross-section, m: cross-flow added mass ``πρh²`` per unit
+        length (``ideal-fluid``).
+    contact : str
+        ``normal``, ``elbow-up`` or ``elbow-down`` (``viscous-contact``).
+    sharpness : float
+        The participation coefficient ``a`` of the Gaussian contact distribution.
+    nodes : int
+        Chebyshev points ``K`` (odd, so that ``s = L/2`` is one of them).
+    """
+
+    def __init__(
+        self,
+        name: str,
+        medium: Medium,
+        *,
+        length: float = 1.0,
+        wavelengths: float = 1.0,
+        line_density: float = 1.0,
+        half_depth: float = 0.05,
+        contact: str = "normal",
+        sharpness: float = 4.0,
+        frame: str = "com",
+        nodes: int = 33,
+        shape_range: tuple[float, float] = (-6.0, 6.0),
+        description: str = "",
+    ) -> None:
+        if medium.name not in ("viscous", "viscous-contact", "ideal-fluid", "vacuum"):
+            raise SpecificationError(f"a serpenoid cannot move in medium {medium.name!r}")
+        for key, value in (
+            ("length", length),
+            ("wavelengths", wavelengths),
+            ("line_density", line_density),
+            ("half_depth", half_depth),
+            ("sharpness", sharpness),
+        ):
+            if not np.isfinite(value) or value <= 0:
+                raise InvalidParameterError(f"serpenoid {key} must be > 0, got {value}")
+        if contact not in CONTACT_MODES:
+            raise InvalidParameterError(f"contact must be one of {', '.join(CONTACT_MODES)}")
+        if frame not in SERPENOID_FRAMES:
+            raise InvalidParameterError(
+                f"unknown body frame {frame!r} for {name}; choose "
+                f"{', '.join(SERPENOID_FRAMES)} or minimum-perturbation"
+            )
+        if int(nodes) != nodes or nodes < 5 or nodes % 2 == 0:
+            raise InvalidParameterError(f"nodes must be an odd integer ≥ 5, got {nodes}")
+        self.name = name
+        self.medium = medium
+        self.length = float(length)
+        self.wavelengths = float(wavelengths)
+        self.line_density = float(line_density)
+        self.half_depth = float(half_depth)
+        self.contact = contact if medium.name == "viscous-contact" else "normal"
+        self.sharpness = float(sharpness)
+        self.frame = frame
+        self.nodes = int(nodes)
+        self.shape_range = check_range(shape_range)
+        self.shape_labels = ("α1", "α2")
+        self.description = description
+
+    # --- symbolic model (CasADi) ---------------------------------------------------------
+
+    def _kinematics(self, r: Any) -> tuple[Any, Any, Any, FloatArray]:
+        """Element positions ``(qx, qy)`` and angles in the body frame, and the weights."""
+        s, q = spectral_integration(self.nodes, self.length)
+        k = 2.0 * np.pi * self.wavelengths / self.length
+        theta = r[0] * (1.0 - np.cos(k * s)) / k + r[1] * np.sin(k * s) / k
+        px = ca.mtimes(ca.DM(q), ca.cos(theta))
+        py = ca.mtimes(ca.DM(q), ca.sin(theta))
+        weights = q[-1]
+        if self.frame == "com":
+            cx = ca.dot(ca.DM(weights), px) / self.length
+            cy = ca.dot(ca.DM(weights), py) / self.length
+            phi = ca.dot(ca.DM(weights), theta) / self.length
+        else:
+            index = {"tail": 0, "head": self.nodes - 1, "middle": self.nodes // 2}[self.frame]
+            cx, cy, phi = px[index], py[index], theta[index]
+        c, sn = ca.cos(phi), ca.sin(phi)
+        qx = c * (px - cx) + sn * (py - cy)
+        qy = -sn * (px - cx) + c * (py - cy)
+        return qx, qy, theta - phi, weights
+
+    def _contact(self, r: Any) -> Any:
+        """Gaussian contact weight along the body (eqs. A.12–A.14, see Modelling choices)."""
+        s, _ = spectral_integration(self.nodes, self.length)
+        k = 2.0 * np.pi * self.wavelengths / self.length
+        kappa = r[0] * np.sin(k * s) + r[1] * np.cos(k * s)
+        norm = ca.sqrt(r[0] ** 2 + r[1] ** 2 + 1e-6)
+        big_k = kappa / norm  # normalised curvature in [−1, 1]
+        if self.contact == "elbow-up":
+            return ca.exp(-self.sharpness * big_k**2)
+        if self.contact == "elbow-down":
+            return ca.exp(-self.sharpness * (ca.fabs(big_k) - 1.0) ** 2)
+        return ca.DM.ones(self.nodes)
+
+    @cached_property
+    def _functions(self) -> tuple[ca.Function, ca.Function]:
+        r = ca.SX.sym("r", 2)
+        qx, qy, th, weights = self._kinematics(r)
+        dqx, dqy = ca.jacobian(qx, r), ca.jacobian(qy, r)
+        c, s = ca.cos(th), ca.sin(th)
+        ones = ca.DM.ones(self.nodes)
+        # first two rows of every element Jacobian J_e, (K, 3+n); a thin backbone has no
+        # rotational tensor, so the angular row is not needed
+        row1 = ca.horzcat(
+            c, s, c * (-qy) + s * qx, ca.repmat(c, 1, 2) * dqx + ca.repmat(s, 1, 2) * dqy
+        )
+        row2 = ca.horzcat(
+            -s, c, s * qy + c * qx, -ca.repmat(s, 1, 2) * dqx + ca.repmat(c, 1, 2) * dqy
+        )
+        medium = self.medium
+        if medium.kind == "viscous":
+            contact = self._contact(r)
+            c1 = medium.drag * contact
+            c2 = medium.drag * medium.drag_ratio * contact
+        else:
+            added = (
+                np.pi * medium.density * self.half_depth**2 if medium.name == "ideal-fluid" else 0.0
+            )
+            c1 = self.line_density * ones
+            c2 = (self.line_density + added) * ones
+        w1 = ca.DM(weights) * c1
+        w2 = ca.DM(weights) * c2
+        pfaffian = ca.mtimes(row1.T, ca.repmat(w1, 1, 5) * row1)
+        pfaffian += ca.mtimes(row2.T, ca.repmat(w2, 1, 5) * row2)
+        flat = ca.reshape(pfaffian.T, 25, 1)
+        derivative = ca.reshape(ca.jacobian(flat, r).T, 50, 1)
+        model = ca.Function("serpenoid_pfaffian", [r], [flat, derivative])
+        poses = ca.Function("serpenoid_poses", [r], [ca.horzcat(qx, qy, th)])
+        return model, poses
+
+    # --- numeric interface ----------------------------------------------------------------
+
+    def _batched(self, fn: ca.Function, pts: FloatArray) -> list[FloatArray]:
+        flat = pts.reshape(-1, 2)
+        mapped = fn.map(flat.shape[0])
+        return [np.asarray(out) for out in mapped(flat.T)]
+
+    def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """``(𝓜, ∂𝓜/∂r)``, exact (automatic differentiation of the quadrature)."""
+        pts = self.points(r)
+        model, _ = self._functions
+        flat, derivative = self._batched(model, pts)
+        batch = pts.shape[:-1]
+        m = flat.T.reshape(batch + (5, 5))
+        dm = derivative.T.reshape(batch + (5, 5, 2))
+        return m, dm
+
+    def pfaffian_casadi(self, r: Any) -> Any:
+        """CasADi expression of 𝓜 for a symbolic shape ``r``."""
+        model, _ = self._functions
+        return ca.reshape(model(r)[0], 5, 5).T
+
+    def element_poses(self, r: ArrayLike) -> FloatArray:
+        """Backbone points and tangent angles ``(x, y, θ)`` in the body frame, ``(K, 3)``."""
+        _, poses = self._functions
+        return np.asarray(poses(np.asarray(r, dtype=float).reshape(2)))
+
+    def outlines(self, r: ArrayLike) -> list[FloatArray]:
+        """The backbone as one polyline (Chebyshev points)."""
+        return [self.element_poses(r)[:, :2]]
+
+    def parameters(self) -> dict[str, Any]:
+        """Model parameters, plain values."""
+        out: dict[str, Any] = {
+            "length": self.length,
+            "wavelengths": self.wavelengths,
+            "nodes": self.nodes,
+            "medium": {"name": self.medium.name},
+        }
+        if self.medium.kind == "viscous":
+            out["medium"].update(drag=self.medium.drag, drag_ratio=self.medium.drag_ratio)
+            if self.medium.name == "viscous-contact":
+                out.update(contact=self.contact, sharpness=self.sharpness)
+        else:
+            out["line_density"] = self.line_density
+            if self.medium.name == "ideal-fluid":
+                out["medium"]["density"] = self.medium.density
+                out["half_depth"] = self.half_depth
+        return out
+
+
+class CoupledSerpenoid(Serpenoid):
+    """A serpenoid body in a 2-D ideal fluid solved as one potential flow (§4.7.5).
+
+    The body is a slender planform of half-width ``w(s) = w₀ √(1 − (2s/L − 1)²)`` around the
+    backbone (rounded ends), of areal density ``ρ_b`` (mass ``2ρ_b w(s)`` per unit length). The
+    fluid's kinetic energy at each shape comes from the boundary-element solution of
+    :func:`~geomotion.mechanics.potential_flow.fluid_mass_matrix` with the outline's vertex
+    velocities for every generalised velocity ``(ξ, ṙ)`` — a deforming body, coupled along its
+    whole length. Like the coupled three-link swimmer it is tabulated on a shape grid.
+    """
+
+    tabulated = True
+
+    def __init__(
+        self,
+        name: str,
+        medium: Medium,
+        *,
+        half_width: float = 0.05,
+        body_density: float = 1.0,
+        **kwargs: Any,
+    ) -> None:
+        if medium.name != "ideal-fluid-coupled":
+            raise SpecificationError("CoupledSerpenoid needs the ideal-fluid-coupled medium")
+        super().__init__(name, Medium("vacuum"), **kwargs)
+        for key, value in (("half_width", half_width), ("body_density", body_density)):
+            if not np.isfinite(value) or value <= 0:
+                raise InvalidParameterError(f"serpenoid {key} must be > 0, got {value}")
+        self.medium = medium
+        self.half_width = float(half_width)
+        self.body_density = float(body_density)
+        s, _ = spectral_integration(self.nodes, self.length)
+        self._width = self.half_width * np.sqrt(
+            np.clip(1.0 - (2.0 * s / self.length - 1.0) ** 2, 0, 1)
+        )
+        # body mass per unit length of the planform replaces the uniform line density
+        self.line_density = 1.0
+
+    @cached_property
+    def _kinematics_function(self) -> ca.Function:
+        r = ca.SX.sym("r", 2)
+        qx, qy, th, _ = self._kinematics(r)
+        return ca.Function(
+            "serpenoid_kinematics",
+            [r],
+            [ca.horzcat(qx, qy, th), ca.jacobian(qx, r), ca.jacobian(qy, r), ca.jacobian(th, r)],
+        )
+
+    @cached_property
+    def _body_function(self) -> ca.Function:
+        r = ca.SX.sym("r", 2)
+        qx, qy, th, weights = self._kinematics(r)
+        dqx, dqy = ca.jacobian(qx, r), ca.jacobian(qy, r)
+        c, s = ca.cos(th), ca.sin(th)
+        row1 = ca.horzcat(
+            c, s, c * (-qy) + s * qx, ca.repmat(c, 1, 2) * dqx + ca.repmat(s, 1, 2) * dqy
+        )
+        row2 = ca.horzcat(
+            -s, c, s * qy + c * qx, -ca.repmat(s, 1, 2) * dqx + ca.repmat(c, 1, 2) * dqy
+        )
+        mass = ca.DM(weights * 2.0 * self.body_density * self._width)
+        body = ca.mtimes(row1.T, ca.repmat(mass, 1, 5) * row1)
+        body += ca.mtimes(row2.T, ca.repmat(mass, 1, 5) * row2)
+        return ca.Function("serpenoid_body", [r], [body])
+
+    def _outline(self, shape: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Counter-clockwise outline ``(V, 2)`` and its vertex velocities ``(V, 2, 5)``."""
+        poses, dqx, dqy, dth = (np.asarray(v) for v in self._kinematics_function(shape))
+        q, th, w = poses[:, :2], poses[:, 2], self._width
+        tangent = np.column_stack([np.cos(th), np.sin(th)])
+        normal = np.column_stack([-np.sin(th), np.cos(th)])
+        dq = np.stack([dqx, dqy], axis=1)  # (K, 2, n)
+        sides = []
+        for sign, order in ((-1.0, slice(None)), (1.0, slice(None, None, -1))):
+            points = q + sign * w[:, None] * normal
+            dn = -tangent[:, :, None] * dth[:, None, :]
+            shape_velocity = dq + sign * w[:, None, None] * dn
+            velocity = np.zeros(points.shape + (5,))
+            velocity[:, 0, 0] = 1.0
+            velocity[:, 1, 1] = 1.0
+            velocity[:, 0, 2] = -points[:, 1]
+            velocity[:, 1, 2] = points[:, 0]
+            velocity[:, :, 3:] = shape_velocity
+            sides.append((points[order], velocity[order]))
+        (low, vlow), (high, vhigh) = sides
+        # the two sides meet at the tips (w = 0): keep each tip once
+        polygon = np.vstack([low, high[1:-1]])
+        velocity = np.concatenate([vlow, vhigh[1:-1]])
+        # The true planform area is invariant (the offsets ±w(s)n(s) integrate to 2∫w ds);
+        # the polygon's chords are not, to O(h²). Cancel that discretisation flux with a
+        # uniform dilation about the centroid so the fluid sees no net source.
+        x, y = polygon[:, 0], polygon[:, 1]
+        xn, yn = np.roll(x, -1), np.roll(y, -1)
+        area = 0.5 * np.sum(x * yn - xn * y)
+        vx, vy = velocity[:, 0, :], velocity[:, 1, :]
+        vxn, vyn = np.roll(vx, -1, axis=0), np.roll(vy, -1, axis=0)
+        rate = 0.5 * np.sum(
+            x[:, None] * vyn + vx * yn[:, None] - xn[:, None] * vy - vxn * y[:, None], axis=0
+        )
+        centred = polygon - polygon.mean(axis=0)
+        velocity = velocity - (rate / (2.0 * area))[None, None, :] * centred[:, :, None]
+        return polygon, velocity
+
+    def check_shape(self, r: ArrayLike) -> None:
+        """Raise :class:`SingularConfigurationError` where the outline folds onto itself."""
+        from geomotion.mechanics.potential_flow import check_separated
+
+        for shape in self.points(r).reshape(-1, 2):
+            polygon, _ = self._outline(shape)
+            try:
+                check_separated([polygon])
+            except SingularConfigurationError as exc:
+                where = ", ".join(f"{v:.3g}" for v in shape)
+                raise SingularConfigurationError(
+                    f"{self.name} at shape ({where}): {exc}; the body folds onto itself "
+                    "(use a smaller shape range)"
+                ) from None
+
+    def pfaffian_values(self, r: ArrayLike) -> FloatArray:
+        """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 5, 5)``; no derivative."""
+        from geomotion.mechanics.potential_flow import fluid_mass_matrix
+
+        pts = self.points(r)
+        flat = pts.reshape(-1, 2)
+        out = np.empty((flat.shape[0], 5, 5))
+        for index, shape in enumerate(flat):
+            polygon, velocity = self._outline(shape)
+            fluid = fluid_mass_matrix([polygon], [velocity], self.medium.density)
+            out[index] = np.asarray(self._body_function(shape)) + fluid
+        return out.reshape(pts.shape[:-1] + (5, 5))
+
+    def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """Not available in closed form: use the tabulated connection."""
+        raise InvalidParameterError(
+            f"{self.name} has no closed-form Pfaffian derivative; build its connection with "
+            "geomotion.locomotion.build_connection (tabulated)"
+        )
+
+    def outlines(self, r: ArrayLike) -> list[FloatArray]:
+        """The body outline (closed)."""
+        polygon, _ = self._outline(np.asarray(r, dtype=float).reshape(2))
+        return [np.vstack([polygon, polygon[:1]])]
+
+    def parameters(self) -> dict[str, Any]:
+        """Model parameters, plain values."""
+        return {
+            "length": self.length,
+            "wavelengths": self.wavelengths,
+            "nodes": self.nodes,
+            "half_width": self.half_width,
+            "body_density": self.body_density,
+            "medium": {"name": self.medium.name, "density": self.medium.density},
+        }

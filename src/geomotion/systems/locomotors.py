@@ -1,0 +1,409 @@
+"""The dissertation's moving-base systems (ch. 4, app. A) and user TOML locomotor chains.
+
+Defaults (Modelling choices in the README): links of length 1 m; the floating snake's links have
+m = 1 kg and I = mL²/12; the swimmers' links are ellipses with semi-axes ``a = 0.45 L`` and
+``b = a/9`` (leaving a gap of 0.1 L at each joint, so the coupled flow is defined), neutrally
+buoyant in a fluid of density 1 kg/m²; the low-Reynolds swimmers have drag 1 N·s/m² per unit
+length with lateral/longitudinal ratio 2.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from geomotion.errors import InvalidParameterError, SpecificationError, UnknownSystemError
+from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkChain
+from geomotion.mechanics.locomotor import Locomotor
+from geomotion.mechanics.media import MEDIA, Medium
+from geomotion.mechanics.serpenoid import CONTACT_MODES, CoupledSerpenoid, Serpenoid
+
+__all__ = [
+    "LOCOMOTORS",
+    "LocomotorEntry",
+    "build_locomotor",
+    "get_locomotor",
+    "locomotor_from_spec",
+]
+
+Param = float | str
+
+
+@dataclass(frozen=True)
+class LocomotorEntry:
+    """A catalogue locomotor: defaults, its builder and the default body frame."""
+
+    name: str
+    description: str
+    defaults: dict[str, Param]
+    builder: Callable[[str, Mapping[str, Param], str], Locomotor]
+    frame: str
+    positive: tuple[str, ...] = field(default_factory=tuple)
+
+
+def _three(link: ChainLink) -> list[ChainLink]:
+    return [link, link, link]
+
+
+def _floating_snake(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
+    length, mass = float(p["L"]), float(p["m"])
+    link = ChainLink(length, mass, mass * length**2 / 12.0)
+    return LinkChain(
+        name,
+        _three(link),
+        Medium("vacuum"),
+        frame,
+        shape_range=(-2.0, 2.0),
+        description=LOCOMOTORS[name].description,
+    )
+
+
+def _ellipse_link(p: Mapping[str, Param]) -> ChainLink:
+    length = float(p["L"])
+    a = float(p["semi_major"]) * length
+    b = a / float(p["aspect"])
+    mass = float(p["body_density"]) * np.pi * a * b
+    return ChainLink(length, mass, mass * (a**2 + b**2) / 4.0, (a, b))
+
+
+def _swimmer(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
+    medium = Medium("ideal-fluid", density=float(p["density"]))
+    return LinkChain(
+        name,
+        _three(_ellipse_link(p)),
+        medium,
+        frame,
+        shape_range=(-2.0, 2.0),
+        description=LOCOMOTORS[name].description,
+    )
+
+
+def _coupled_swimmer(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
+    medium = Medium("ideal-fluid-coupled", density=float(p["density"]))
+    panels = float(p["panels"])
+    if panels != int(panels):
+        raise InvalidParameterError(f"panels must be an integer, got {panels}")
+    return CoupledFluidChain(
+        name,
+        _three(_ellipse_link(p)),
+        medium,
+        frame,
+        shape_range=(-2.0, 2.0),
+        description=LOCOMOTORS[name].description,
+        panels=int(panels),
+    )
+
+
+def _low_re(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
+    length = float(p["L"])
+    medium = Medium("viscous", drag=float(p["drag"]), drag_ratio=float(p["drag_ratio"]))
+    link = ChainLink(length, length, length**3 / 12.0)  # uniform density: com is the centroid
+    return LinkChain(
+        name,
+        _three(link),
+        medium,
+        frame,
+        shape_range=(-2.0, 2.0),
+        description=LOCOMOTORS[name].description,
+    )
+
+
+def _nodes(p: Mapping[str, Param]) -> int:
+    nodes = float(p["nodes"])
+    if nodes != int(nodes):
+        raise InvalidParameterError(f"nodes must be an integer, got {nodes}")
+    return int(nodes)
+
+
+def _serpenoid_low_re(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
+    medium = Medium("viscous", drag=float(p["drag"]), drag_ratio=float(p["drag_ratio"]))
+    return Serpenoid(
+        name,
+        medium,
+        length=float(p["L"]),
+        wavelengths=float(p["wavelengths"]),
+        frame=frame,
+        nodes=_nodes(p),
+        description=LOCOMOTORS[name].description,
+    )
+
+
+def _serpenoid_high_re(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
+    fluid = str(p["fluid"])
+    common: dict[str, Any] = {
+        "length": float(p["L"]),
+        "wavelengths": float(p["wavelengths"]),
+        "frame": frame,
+        "nodes": _nodes(p),
+        "description": LOCOMOTORS[name].description,
+    }
+    width, rho_b = float(p["half_width"]), float(p["body_density"])
+    if fluid == "coupled":
+        medium = Medium("ideal-fluid-coupled", density=float(p["density"]))
+        return CoupledSerpenoid(name, medium, half_width=width, body_density=rho_b, **common)
+    if fluid == "strip":
+        # slender-body (cross-flow) added mass of a round section of radius half_width
+        medium = Medium("ideal-fluid", density=float(p["density"]))
+        return Serpenoid(
+            name, medium, line_density=rho_b * np.pi * width**2, half_depth=width, **common
+        )
+    raise InvalidParameterError(f"fluid must be coupled or strip, got {fluid!r}")
+
+
+def _contact_snake(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
+    contact = str(p["contact"])
+    if contact not in CONTACT_MODES:
+        raise InvalidParameterError(
+            f"contact must be one of {', '.join(CONTACT_MODES)}, got {contact!r}"
+        )
+    medium = Medium("viscous-contact", drag=float(p["drag"]), drag_ratio=float(p["drag_ratio"]))
+    return Serpenoid(
+        name,
+        medium,
+        length=float(p["L"]),
+        wavelengths=float(p["wavelengths"]),
+        contact=contact,
+        sharpness=float(p["sharpness"]),
+        frame=frame,
+        nodes=_nodes(p),
+        description=LOCOMOTORS[name].description,
+    )
+
+
+_SWIM = {"L": 1.0, "semi_major": 0.45, "aspect": 9.0, "density": 1.0, "body_density": 1.0}
+_VISCOUS = {"L": 1.0, "drag": 1.0, "drag_ratio": 2.0}
+_SERPENOID = {"L": 1.0, "wavelengths": 1.0, "nodes": 33.0}
+
+LOCOMOTORS: dict[str, LocomotorEntry] = {
+    e.name: e
+    for e in (
+        LocomotorEntry(
+            "floating-snake",
+            "three equal links in vacuum; momentum conserved (§4.7.2)",
+            {"L": 1.0, "m": 1.0},
+            _floating_snake,
+            "middle",
+            ("L", "m"),
+        ),
+        LocomotorEntry(
+            "high-re-swimmer",
+            "three elliptic links in an ideal fluid, decoupled added mass (§4.7.3)",
+            dict(_SWIM),
+            _swimmer,
+            "com",
+            tuple(_SWIM),
+        ),
+        LocomotorEntry(
+            "high-re-swimmer-coupled",
+            "three elliptic links in an ideal fluid, coupled potential flow (§4.7.4)",
+            {**_SWIM, "panels": 96.0},
+            _coupled_swimmer,
+            "com",
+            (*_SWIM, "panels"),
+        ),
+        LocomotorEntry(
+            "low-re-swimmer",
+            "three links in a viscous fluid, resistive-force drag (app. A)",
+            dict(_VISCOUS),
+            _low_re,
+            "com",
+            tuple(_VISCOUS),
+        ),
+        LocomotorEntry(
+            "serpenoid-low-re",
+            "serpenoid continuum in a viscous fluid (app. A.3.3, fig. 4.11)",
+            {**_VISCOUS, **_SERPENOID},
+            _serpenoid_low_re,
+            "com",
+            (*_VISCOUS, *_SERPENOID),
+        ),
+        LocomotorEntry(
+            "serpenoid-high-re",
+            "serpenoid continuum in an ideal fluid, coupled potential flow (§4.7.5)",
+            {
+                "L": 1.0,
+                "wavelengths": 1.0,
+                "nodes": 33.0,
+                "density": 1.0,
+                "half_width": 0.05,
+                "body_density": 1.0,
+                "fluid": "coupled",
+            },
+            _serpenoid_high_re,
+            "com",
+            ("L", "wavelengths", "nodes", "density", "half_width", "body_density"),
+        ),
+        LocomotorEntry(
+            "contact-snake",
+            "serpenoid snake with Gaussian contact-weighted drag (app. A.3.4)",
+            {**_VISCOUS, **_SERPENOID, "contact": "elbow-up", "sharpness": 4.0},
+            _contact_snake,
+            "com",
+            (*_VISCOUS, *_SERPENOID, "sharpness"),
+        ),
+    )
+}
+
+
+@lru_cache(maxsize=64)
+def _build_cached(name: str, items: tuple[tuple[str, Param], ...], frame: str) -> Locomotor:
+    return LOCOMOTORS[name].builder(name, dict(items), frame)
+
+
+def build_locomotor(
+    name: str, params: Mapping[str, Param] | None = None, frame: str | None = None
+) -> Locomotor:
+    """A catalogue locomotor with some parameters changed, in body frame ``frame``."""
+    if name not in LOCOMOTORS:
+        known = ", ".join(LOCOMOTORS)
+        raise UnknownSystemError(f"unknown locomotor {name!r}; known locomotors: {known}")
+    entry = LOCOMOTORS[name]
+    merged: dict[str, Param] = dict(entry.defaults)
+    for key, value in (params or {}).items():
+        if key not in merged:
+            raise InvalidParameterError(
+                f"system {name!r} has no parameter {key!r}; parameters: {', '.join(merged)}"
+            )
+        if isinstance(merged[key], str):
+            merged[key] = str(value)
+            continue
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            raise InvalidParameterError(
+                f"parameter {key} must be a number, got {value!r}"
+            ) from None
+        if not np.isfinite(number):
+            raise InvalidParameterError(f"parameter {key} must be finite")
+        merged[key] = number
+    for key in entry.positive:
+        if not float(merged[key]) > 0:
+            raise InvalidParameterError(f"parameter {key} must be > 0, got {merged[key]}")
+    return _build_cached(name, tuple(sorted(merged.items())), frame or entry.frame)
+
+
+# --- user chains in TOML ----------------------------------------------------------------------
+
+
+def _number(table: Mapping[str, Any], key: str, where: str, default: float | None = None) -> float:
+    if key not in table:
+        if default is None:
+            raise SpecificationError(f"{where}: missing '{key}'")
+        return default
+    value = table[key]
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise SpecificationError(f"{where}: '{key}' must be a number, got {value!r}")
+    return float(value)
+
+
+def _pair(table: Mapping[str, Any], key: str, where: str, size: int) -> tuple[float, ...] | None:
+    if key not in table:
+        return None
+    value = table[key]
+    if not isinstance(value, list) or len(value) != size:
+        raise SpecificationError(f"{where}: '{key}' must be a list of {size} numbers")
+    if any(isinstance(v, bool) or not isinstance(v, int | float) for v in value):
+        raise SpecificationError(f"{where}: '{key}' must hold numbers only")
+    return tuple(float(v) for v in value)
+
+
+def locomotor_from_spec(
+    spec: Mapping[str, Any], source: str = "spec", frame: str | None = None
+) -> Locomotor:
+    """A user locomotor chain from a parsed TOML table.
+
+    Format::
+
+        name = "eel"                 # optional
+        [locomotor]
+        medium = "ideal-fluid"       # vacuum | ideal-fluid | ideal-fluid-coupled | viscous
+        frame = "com"                # optional body frame (default com)
+        density = 1.0                # fluid density (ideal fluids)
+        drag = 1.0                   # drag per unit length (viscous)
+        drag_ratio = 2.0             # lateral / longitudinal (viscous)
+        shape_range = [-2.0, 2.0]    # optional default range of the joint angles, rad
+        [[links]]                    # one table per link, tail first
+        length = 1.0
+        mass = 1.0                   # optional (0)
+        inertia = 0.083              # optional (m L²/12)
+        semi_axes = [0.45, 0.05]     # ellipse (ideal fluids); or
+        added_mass = [0.1, 0.6, 0.02]  # explicit decoupled added mass (surge, sway, rotation)
+    """
+    table = spec.get("locomotor")
+    if not isinstance(table, dict):
+        raise SpecificationError(f"{source}: missing [locomotor] table")
+    medium_name = table.get("medium", "vacuum")
+    if medium_name not in MEDIA or medium_name in ("viscous-contact", "empirical"):
+        raise SpecificationError(
+            f"{source}: medium must be vacuum, ideal-fluid, ideal-fluid-coupled or viscous"
+        )
+    medium = Medium(
+        medium_name,
+        density=_number(table, "density", source, 1.0),
+        drag=_number(table, "drag", source, 1.0),
+        drag_ratio=_number(table, "drag_ratio", source, 2.0),
+    )
+    raw_links = spec.get("links")
+    if not isinstance(raw_links, list) or not raw_links:
+        raise SpecificationError(f"{source}: needs at least two [[links]] tables")
+    links = []
+    for index, raw in enumerate(raw_links, start=1):
+        where = f"{source}: link {index}"
+        if not isinstance(raw, dict):
+            raise SpecificationError(f"{where} must be a table")
+        unknown = set(raw) - {"length", "mass", "inertia", "semi_axes", "added_mass"}
+        if unknown:
+            raise SpecificationError(f"{where}: unknown keys {sorted(unknown)}")
+        length = _number(raw, "length", where)
+        mass = _number(raw, "mass", where, 0.0)
+        inertia = _number(raw, "inertia", where, mass * length**2 / 12.0)
+        links.append(
+            ChainLink(
+                length,
+                mass,
+                inertia,
+                _pair(raw, "semi_axes", where, 2),  # type: ignore[arg-type]
+                _pair(raw, "added_mass", where, 3),  # type: ignore[arg-type]
+            )
+        )
+    span = _pair(table, "shape_range", source, 2) or (-2.0, 2.0)
+    name = str(spec.get("name", Path(source).stem))
+    chosen = frame or str(table.get("frame", "com"))
+    cls = CoupledFluidChain if medium.name == "ideal-fluid-coupled" else LinkChain
+    return cls(
+        name,
+        links,
+        medium,
+        chosen,
+        shape_range=(span[0], span[1]),
+        description=str(spec.get("description", "user locomotor chain")),
+    )
+
+
+def get_locomotor(
+    name: str, params: Mapping[str, Param] | None = None, frame: str | None = None
+) -> Locomotor:
+    """A catalogue locomotor by name, or a user chain from a ``.toml`` file."""
+    if name in LOCOMOTORS:
+        return build_locomotor(name, params, frame)
+    if name.endswith(".toml") or Path(name).is_file():
+        if params:
+            raise InvalidParameterError("parameters of a TOML locomotor are set in its file")
+        path = Path(name)
+        if not path.is_file():
+            raise SpecificationError(f"system file {name!r} does not exist")
+        try:
+            spec = tomllib.loads(path.read_text())
+        except tomllib.TOMLDecodeError as exc:
+            raise SpecificationError(f"{path.name}: malformed TOML ({exc})") from None
+        return locomotor_from_spec(spec, str(path), frame)
+    known = ", ".join(LOCOMOTORS)
+    raise UnknownSystemError(
+        f"unknown locomotor {name!r}; known locomotors: {known} (or a .toml file)"
+    )
