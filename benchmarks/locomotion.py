@@ -69,7 +69,9 @@ def main() -> None:
     print(f"CCF (x, y, θ) on a {args.grid}×{args.grid} grid, exact derivatives vs finite diff.")
     for name in THREE_LINK + CONTINUA:
         conn = build_connection(get_locomotor(name))
-        _, mesh = shape_grid([conn.shape_range] * 2, args.grid)
+        lo, hi = conn.shape_range
+        inset = 1e-4 * (hi - lo)  # room for the finite-difference baseline's steps
+        _, mesh = shape_grid([(lo + inset, hi - inset)] * 2, args.grid)
         repeats = args.repeats if name in THREE_LINK else 1
         exact = best(lambda c=conn, m=mesh: constraint_curvature(c.values(m)), repeats)
         fd = best(lambda c=conn, m=mesh: finite_difference_ccf(c, m), repeats)

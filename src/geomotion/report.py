@@ -58,6 +58,15 @@ STUDIES: list[StudyEntry] = [
         "Chapter 3 — fixed-base planning", "geomotion.studies.fixed_base:prismatic_leg_study"
     ),
     StudyEntry("Chapter 3 — fixed-base planning", "geomotion.studies.tracking:tracking_study"),
+    StudyEntry(
+        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:locomotion_fields_study"
+    ),
+    StudyEntry(
+        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:body_frames_study"
+    ),
+    StudyEntry(
+        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:coupled_flow_study"
+    ),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:impulse_bounce_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:energy_ellipse_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:spring_tether_study"),

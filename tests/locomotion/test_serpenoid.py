@@ -134,3 +134,34 @@ def test_bad_serpenoids():
         Serpenoid("s", Medium("viscous"), wavelengths=0.0)
     with pytest.raises(InvalidParameterError, match="unknown body frame"):
         get_locomotor("serpenoid-low-re", frame="link:2")
+
+
+@pytest.mark.parametrize("contact", ["elbow-up", "elbow-down"])
+def test_contact_snakes_keep_the_mirror_symmetry(contact):
+    """Eq. A.13 as printed (branches swapped) would break D_x(−r) = D_x(r); ours keeps it."""
+    conn = build_connection(get_locomotor("contact-snake", {"contact": contact}))
+    r = np.array([[2.0, 3.0], [4.0, -1.0], [-1.5, 5.0]])
+    d, dm = constraint_curvature(conn.values(r)), constraint_curvature(conn.values(-r))
+    np.testing.assert_allclose(dm[:, 0], d[:, 0], atol=1e-12)
+    np.testing.assert_allclose(dm[:, 1:], -d[:, 1:], atol=1e-12)
+
+
+@pytest.mark.parametrize("frame", ["com", "middle", "head", "tail"])
+@pytest.mark.parametrize(
+    ("medium", "contact"),
+    [
+        ("viscous", "normal"),
+        ("viscous-contact", "elbow-up"),
+        ("viscous-contact", "elbow-down"),
+        ("ideal-fluid", "normal"),
+        ("vacuum", "normal"),
+    ],
+)
+def test_vectorised_pfaffian_equals_automatic_differentiation(frame, medium, contact):
+    """The hand-derived NumPy Pfaffian and its derivative against CasADi's AD of the model."""
+    body = Serpenoid("s", Medium(medium), frame=frame, contact=contact)
+    r = np.random.default_rng(5).uniform(-8, 8, (20, 2))
+    m, dm = body.pfaffian(r)
+    m_ad, dm_ad = body.pfaffian_ad(r)
+    np.testing.assert_allclose(m, m_ad, rtol=1e-12, atol=1e-14 * np.abs(m_ad).max())
+    np.testing.assert_allclose(dm, dm_ad, rtol=1e-11, atol=1e-13 * np.abs(dm_ad).max())

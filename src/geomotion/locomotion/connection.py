@@ -156,7 +156,11 @@ def shape_grid(
     axes_range: Sequence[tuple[float, float]], count: int | Sequence[int]
 ) -> tuple[tuple[FloatArray, ...], FloatArray]:
     """Uniform axes and the ``'ij'`` meshgrid points ``grid_shape + (n,)`` of a box."""
-    counts = [int(count)] * len(axes_range) if isinstance(count, int | np.integer) else [int(c) for c in count]
+    counts = (
+        [int(count)] * len(axes_range)
+        if isinstance(count, int | np.integer)
+        else [int(c) for c in count]
+    )
     if any(c < 2 for c in counts):
         raise InvalidParameterError(f"a grid needs at least 2 points per axis, got {counts}")
     axes = []

@@ -147,6 +147,73 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "presents a linear stiffness k/(L1+L2)² at the leg's length scale, so "
         "ρ = ω_n²/(g/(L1+L2)); the initial push is ≈ 4.9ρ body weights.",
     ),
+    (
+        "Locomotors: one pipeline",
+        "Every moving-base model is a set of elements (links or backbone points) whose body "
+        "velocity is ζ_e = J_e(r)(ξ, ṙ); with the medium's element tensor C_e the Pfaffian "
+        "𝓜 = Σ J_eᵀ C_e J_e is the kinetic-energy matrix (inertial media) or the dissipation "
+        "matrix (viscous media). A = 𝓜_gg⁻¹ 𝓜_gr with ξ = −A ṙ (rows x, y, θ) and the reduced "
+        "metric is 𝓜_rr − 𝓜_grᵀ A (eq. 4.7: kinetic energy or dissipated power per shape "
+        "velocity). D_ij = −(∂_i A_j − ∂_j A_i) + [A_i, A_j], one 2-form per pair i < j.",
+    ),
+    (
+        "Locomotor frames and joint angles",
+        "α_j is the orientation of link j+1 minus that of link j (eqs. 4.38–4.40). Frames: com "
+        "(centre of mass — of length for massless links — at the length-weighted mean "
+        "orientation; the default of every system but the floating snake), middle (the "
+        "floating snake's default), head, tail, link:K, link:K:start, link:K:end, and "
+        "minimum-perturbation (built on a 41×41 grid over the shape range).",
+    ),
+    (
+        "Three-link defaults",
+        "Links of length 1 m. Floating snake: m = 1 kg, I = mL²/12. High-Re swimmers: each link "
+        "an ellipse a = 0.45 L, b = a/9, neutrally buoyant (ρ_b = ρ = 1 kg/m², m = ρπab, "
+        "I = m(a² + b²)/4); the 0.1 L gaps at the joints keep the coupled flow defined, and its "
+        "links overlap beyond |α| ≈ 2.1, so every three-link shape range is ±2 rad. Low-Re "
+        "swimmer: drag c = 1 N·s/m² per unit length, lateral/longitudinal ratio 2.",
+    ),
+    (
+        "Serpenoid continua",
+        "κ(s) = α1 sin(2πns/L) + α2 cos(2πns/L), n = 1, L = 1 m, with counter-clockwise-positive "
+        "curvature and p(s) = ∫(cos θ, sin θ) (eq. A.9 is the mirror image). Integrals along s "
+        "use 33 Chebyshev–Lobatto points with spectral integration (exponential convergence, "
+        "tested); not an N-link approximation. Shape range ±8 rad/m. serpenoid-high-re is "
+        "coupled: a 2-D planform of half-width 0.05√(1 − (2s/L − 1)²) m and ρ_b = 1 solved by the "
+        "BEM as one deforming body; the polygon's O(h²) area change is cancelled by a uniform "
+        "dilation so the fluid sees no source. fluid=strip gives slender-body (cross-flow) added "
+        "mass instead — whose connection equals the low-Re serpenoid's when (μ + m_a)/μ = k.",
+    ),
+    (
+        "Contact weighting (app. A.3.4)",
+        "Drag per unit length is multiplied by exp(−aK²) (elbow-up) or exp(−a(|K| − 1)²) "
+        "(elbow-down) with K = κ(s)/‖α‖ (eq. A.14 for sine/cosine modes, ‖α‖ regularised as "
+        "√(‖α‖² + 10⁻⁶)), a = 4 by default; contact=normal is uniform.",
+    ),
+    (
+        "Coupled potential flow",
+        "Direct boundary-element method (Green's identity) with constant-strength straight panels, "
+        "exact panel integrals and midpoint collocation; fluid energy −½ρ∮φ∂φ/∂n. 96 panels per "
+        "link (error 1.4·10⁻³ on a single a/b = 9 ellipse, second order). The connection is "
+        "tabulated on a 25×25 shape grid (cached in ~/.cache/geomotion/connections or "
+        "$GEOMOTION_CACHE) and interpolated by cubic tensor splines, whose derivatives give D.",
+    ),
+    (
+        "Minimum-perturbation coordinates",
+        "The frame pose h(r) = (p, φ) minimises ∫‖A'‖² over the shape range, with the exact "
+        "transformation A'^θ = A^θ − ∇φ, A'^xy = R(−φ)(A^xy + p^⊥A^θ − ∇p). Rotation first (a "
+        "Neumann Poisson problem, φ = 0 at the grid centre), then the translation as the exact "
+        "affine least-squares problem (Hatton & Choset linearise it), both on the grid by sparse "
+        "least squares. Exact displacements in this frame are conjugated from the model's own "
+        "frame by h at the gait's start.",
+    ),
+    (
+        "Gaits and displacement",
+        "Gaits are closed curves over the phase t ∈ [0, 1); a circle starts at (c1 + R, c2) and "
+        "runs counter-clockwise unless --clockwise. Exact displacement: DOP853 on SE(2), rtol "
+        "1e-10. Stokes: ∬D over the cone from the gait's centroid (valid in any dimension; the "
+        "region integral in the plane, winding-weighted if the gait crosses itself). Path length: "
+        "∫√(γ'ᵀMγ')dt for a cycle of unit duration.",
+    ),
 ]
 
 ERRATA: list[tuple[str, str]] = [
@@ -252,5 +319,40 @@ ERRATA: list[tuple[str, str]] = [
         "Eq. (6.1), stiffness ratio",
         "ρ = k/(m g L) is dimensionless only for a linear spring; for the torsional knee spring "
         "it is ρ = k/(m g (L1 + L2)). Test: tests/jumping (ρ is unit-invariant).",
+    ),
+    (
+        "Eq. (4.40), misprinted entry",
+        "Row 2 of the link-3 Jacobian has its L/2 in the α̇1 column; it belongs in the α̇2 column "
+        "(link 3 moves with α2 only). Test: tests/locomotion/test_chains.py checks eqs. "
+        "4.38–4.39 and the corrected 4.40 against the derived Jacobians.",
+    ),
+    (
+        "Eq. (4.3), off-diagonal sign",
+        "With ξ = −A ṙ and zero momentum the coupling block is +I A (and (IA)ᵀ = AᵀI), as eqs. "
+        "4.6–4.7 use it, not −I A. Test: the floating snake against an independent Lagrangian "
+        "simulation (tests/locomotion/test_displacement.py).",
+    ),
+    (
+        "Eq. (4.4), sign of the curl",
+        "For ξ = −A ṙ the net displacement is ∮−A dr ≈ ∬(−curl A + [A1, A2]), as eq. A.2 has "
+        "it; eq. 4.4 writes +dA. Test: the Stokes error vanishes like the cube of the amplitude.",
+    ),
+    (
+        "Eqs. (A.3)–(A.5), drag integrals",
+        "Integrating per-length drag along a link of length L gives F_x = cLζx, F_y = kcLζy, "
+        "M = kcL³ζθ/12; the printed integrands carry an extra L over [−L, L] and a 2/3 factor "
+        "that belongs to half-length links. Test: the link tensor against a fine numerical "
+        "integration of resistive force theory.",
+    ),
+    (
+        "Eq. (A.8), connection",
+        "0 = ω_g ξ + ω_r α̇ gives ξ = −ω_g⁻¹ω_r α̇, so A = ω_g⁻¹ω_r (the printed A includes α̇ and "
+        "a second minus sign). Test: −A ṙ makes the net drag force and moment vanish.",
+    ),
+    (
+        "Eq. (A.13), elbow-down cases",
+        "The two branches are swapped: for K < 0 the peak must sit at K = −1, so both read "
+        "exp(−a(|K| − 1)²); the isolated value 0 at K = 0 is dropped (measure zero). Test: the "
+        "elbow-down snake keeps the mirror symmetry D_x(−r) = D_x(r).",
     ),
 ]

@@ -1,4 +1,4 @@
-"""Tabulated connections are cached in a temporary folder, never in the user's cache."""
+"""Tabulated connections (locomotion) are cached in a temporary folder, not the user's cache."""
 
 import pytest
 

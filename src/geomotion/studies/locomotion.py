@@ -1,0 +1,381 @@
+"""Studies of chapter 4 and appendix A: locomotion geometry of the moving-base systems.
+
+* :func:`locomotion_fields_study` — constraint curvature functions (figs. 4.4, A.4) and the
+  inertia / power metric fields (figs. 4.8b–4.10b) of every catalogue locomotor, with the exact
+  and Stokes displacement of one reference gait each.
+* :func:`body_frames_study` — the Stokes approximation's error against gait size in the default
+  and the minimum-perturbation body frames (app. A.3: "most accurate in minimum perturbation
+  coordinates").
+* :func:`coupled_flow_study` — the boundary-element ideal fluid: validation against the
+  analytic ellipse, panel convergence, and coupled against decoupled swimmers (§4.7.4).
+
+``quick=True`` lowers the grid resolutions (a smoke test of the pipeline).
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+from geomotion.locomotion import (
+    MINIMUM_PERTURBATION,
+    CircleGait,
+    build_connection,
+    constraint_curvature,
+    displacement,
+    exact_displacement,
+    shape_grid,
+    stokes_displacement,
+)
+from geomotion.mechanics.media import ellipse_added_mass_diagonal
+from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
+from geomotion.plots.locomotion import locomotor_figure, plot_ccf
+from geomotion.studies.section import FigureItem, Section, Table
+from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
+
+__all__ = ["body_frames_study", "coupled_flow_study", "locomotion_fields_study"]
+
+#: reference gait per system kind: clockwise circle about the straight shape (radius, rad or rad/m)
+REFERENCE_RADIUS = {"chain": 1.0, "serpenoid": 4.0}
+
+
+def _radius(name: str) -> float:
+    return REFERENCE_RADIUS["serpenoid" if "serpenoid" in name or "contact" in name else "chain"]
+
+
+def _r(x: float, digits: int = 4) -> float:
+    return float(f"{x:.{digits}g}")
+
+
+def locomotion_fields_study(quick: bool = False) -> Section:
+    """CCFs and metric ellipse fields of every catalogue locomotor (figs. 4.4, 4.8–4.10, A.4)."""
+    t0 = time.perf_counter()
+    grid = 21 if quick else 41
+    figures, rows = [], []
+    numbers: dict[str, Any] = {"systems": {}}
+    for name, entry in LOCOMOTORS.items():
+        locomotor = get_locomotor(name)
+        conn = build_connection(locomotor)
+        radius = _radius(name)
+        # the floating snake turns with gaits in the corners (fig. 4.8); the others swim with
+        # gaits about the straight shape
+        centre = [1.0, 1.0] if name == "floating-snake" else [0.0, 0.0]
+        radius = 0.8 if name == "floating-snake" else radius
+        gait = CircleGait(centre, radius, clockwise=True)
+        result = displacement(conn, gait)
+        _, mesh = shape_grid([conn.shape_range] * 2, grid)
+        ccf = constraint_curvature(conn.values(mesh))[..., 0]
+        peaks = np.max(np.abs(ccf), axis=(0, 1))
+        fig = locomotor_figure(
+            locomotor, conn, grid=grid, gait_points=gait.point(np.linspace(0, 1, 200))
+        )
+        figures.append(
+            FigureItem(
+                f"fig_4_locomotion_{name.replace('-', '_')}",
+                fig,
+                f"{name} ({entry.description}), body frame {conn.frame}: (a–c) constraint "
+                "curvature functions D_x, D_y, D_θ (red positive, white zero, black negative; "
+                "grey: zero contour) with the reference gait (blue, clockwise circle of radius "
+                f"{radius:g} about ({centre[0]:g}, {centre[1]:g})); (d) the "
+                f"{locomotor.metric_name} metric's unit ellipses (long axis: "
+                "cheap direction) with the body drawn at each shape.",
+            )
+        )
+        rows.append(
+            [
+                name,
+                conn.frame,
+                locomotor.metric_name,
+                *(_r(v, 3) for v in peaks),
+                *(_r(v) for v in result.exact),
+                *(_r(v) for v in result.stokes),
+                _r(result.path_length),
+            ]
+        )
+        numbers["systems"][name] = {
+            "frame": conn.frame,
+            "ccf_peak": [float(v) for v in peaks],
+            "gait_radius": radius,
+            "exact": [float(v) for v in result.exact],
+            "stokes": [float(v) for v in result.stokes],
+            "path_length": result.path_length,
+        }
+    numbers["runtime_s"] = time.perf_counter() - t0
+    table = Table(
+        "Reference gait (clockwise circle; about (1, 1) for the floating snake, about the "
+        "straight shape otherwise): net displacement per cycle",
+        [
+            "system",
+            "frame",
+            "metric",
+            "max|D_x|",
+            "max|D_y|",
+            "max|D_θ|",
+            "exact x",
+            "exact y",
+            "exact θ",
+            "Stokes x",
+            "Stokes y",
+            "Stokes θ",
+            "path length",
+        ],
+        rows,
+    )
+    paragraphs = [
+        "Every moving-base system of the dissertation, from one pipeline: the body velocity of "
+        "each link (or backbone element) is linear in the frame's body velocity and the shape "
+        "velocity (eqs. 4.38–4.40 generalised), the medium gives each element a tensor (inertia "
+        "and added mass, eqs. 4.41–4.42, or resistive drag, eqs. A.3–A.5), and the summed "
+        "Pfaffian gives the local connection A (ξ = −A ṙ) and the reduced metric (eq. 4.7). "
+        "Constraint curvature D = −curl A + [A₁, A₂] (eq. A.2) is evaluated from exact "
+        "derivatives (tabulated and spline-differentiated for the coupled fluid).",
+        "The floating snake's D_x and D_y vanish in its centre-of-mass frame (momentum "
+        "conservation, fig. 4.4b); shown here in the middle-link frame they do not, because that "
+        "frame itself moves. The three-link swimmers' D_x is sign-definite around the straight "
+        "shape, so clockwise circles there swim forward (+x), as in figs. 4.9–4.10. The serpenoid "
+        "continua (κ = α₁ sin 2πs/L + α₂ cos 2πs/L, one wavelength) turn a clockwise circle — a "
+        "travelling wave — into forward swimming with no net rotation (D_θ is odd in α₂).",
+        f"Grid {grid}×{grid}; runtime {numbers['runtime_s']:.1f} s.",
+    ]
+    return Section(
+        title="Locomotion geometry: constraint curvature and metric fields of every locomotor",
+        paragraphs=paragraphs,
+        tables=[table],
+        figures=figures,
+        numbers=numbers,
+    )
+
+
+FRAMES = ("middle", "com", MINIMUM_PERTURBATION)
+_FRAME_STYLE = {
+    "middle": ("^-", "0.6"),
+    "com": ("o-", "0.2"),
+    MINIMUM_PERTURBATION: ("s-", "#c0392b"),
+}
+
+
+def _frame_errors(name: str, radii: np.ndarray, grid: int) -> dict[str, np.ndarray]:
+    """Relative Stokes error of clockwise circles in each of :data:`FRAMES`."""
+    connections = {
+        "middle": build_connection(get_locomotor(name, frame="middle")),
+        "com": build_connection(get_locomotor(name, frame="com")),
+        MINIMUM_PERTURBATION: build_connection(
+            get_locomotor(name), frame=MINIMUM_PERTURBATION, grid=grid
+        ),
+    }
+    out = {}
+    for frame, conn in connections.items():
+        errors = []
+        for radius in radii:
+            result = displacement(conn, CircleGait([0.0, 0.0], radius, clockwise=True))
+            errors.append(
+                np.linalg.norm(result.stokes - result.exact) / np.linalg.norm(result.exact)
+            )
+        out[frame] = np.array(errors)
+    return out
+
+
+def body_frames_study(quick: bool = False) -> Section:
+    """Stokes error in a link frame, the com frame and minimum-perturbation coordinates."""
+    t0 = time.perf_counter()
+    grid = 25 if quick else 41
+    cases = {
+        "low-re-swimmer": np.array([0.25, 0.5, 1.0, 1.5]),
+        "high-re-swimmer": np.array([0.25, 0.5, 1.0, 1.5]),
+        "serpenoid-low-re": np.array([1.0, 2.0, 4.0, 6.0]),
+    }
+    fig = Figure(figsize=(11.5, 3.8), layout="constrained")
+    axes = fig.subplots(1, 3)
+    rows: list[list[Any]] = []
+    numbers: dict[str, Any] = {}
+    for ax, (letter, (name, radii)) in zip(
+        axes, zip("abc", cases.items(), strict=True), strict=True
+    ):
+        errors = _frame_errors(name, radii, grid)
+        for frame, values in errors.items():
+            marker, colour = _FRAME_STYLE[frame]
+            ax.loglog(radii, values, marker, color=colour, label=f"{frame} frame")
+        ax.set_xlabel("gait radius (rad/m)" if "serpenoid" in name else "gait radius (rad)")
+        ax.set_ylabel("|Stokes − exact| / |exact|")
+        ax.set_title(f"({letter}) {name}", loc="left", fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.set_xticks(radii)
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.legend(fontsize=8)
+        for k, radius in enumerate(radii):
+            rows.append([name, _r(radius), *(_r(float(errors[f][k]), 3) for f in FRAMES)])
+        numbers[name] = {"radii": radii.tolist(), **{f: errors[f].tolist() for f in FRAMES}}
+    # the error of the Stokes approximation is cubic in the amplitude for small gaits
+    conn = build_connection(get_locomotor("low-re-swimmer"))
+    small = np.array([0.04, 0.02, 0.01])
+    errors_small = []
+    for radius in small:
+        gait = CircleGait([0.5, 0.3], radius)
+        errors_small.append(
+            float(np.linalg.norm(stokes_displacement(conn, gait) - exact_displacement(conn, gait)))
+        )
+    orders = np.log2(np.array(errors_small[:-1]) / np.array(errors_small[1:]))
+    numbers["cubic_scaling"] = {
+        "radii": small.tolist(),
+        "errors": errors_small,
+        "orders": orders.tolist(),
+    }
+    numbers["runtime_s"] = time.perf_counter() - t0
+    ratio = {
+        name: float(
+            np.min(
+                np.array(numbers[name]["middle"]) / np.array(numbers[name][MINIMUM_PERTURBATION])
+            )
+        )
+        for name in cases
+    }
+    paragraphs = [
+        "The Stokes approximation (the area integral of D over the region a gait encloses, "
+        "eq. A.2) neglects the non-commutativity of SE(2) beyond the Lie bracket, and how much "
+        "it misses depends on the body frame. Hatton & Choset's minimum-perturbation "
+        "coordinates choose the frame (a function of shape) that makes ∫‖A‖² over the shape "
+        "range as small as possible, by a Hodge–Helmholtz (least-squares) decomposition, and so "
+        "make the approximation accurate (app. A.3). The exact displacement is the "
+        "reconstruction integrated on SE(2), conjugated into each frame.",
+        "Measured: against a link frame (the middle link) the minimum-perturbation frame cuts "
+        "the error at least "
+        + ", ".join(f"{ratio[n]:.0f}× ({n})" for n in cases)
+        + ". Against the centre-of-mass frame it wins clearly for the viscous systems "
+        "(low-Re swimmer, serpenoid) and is on par for the high-Re swimmer, whose com frame is "
+        "already nearly optimal — minimising ‖A‖² bounds the neglected terms but is not the "
+        "same as minimising the error of each gait. For small gaits the error falls like the "
+        f"cube of the amplitude: halving a circle about (0.5, 0.3) on the low-Re swimmer "
+        f"divides it by 2^{orders[0]:.2f} and 2^{orders[1]:.2f}.",
+        f"Frame grid {grid}×{grid}; runtime {numbers['runtime_s']:.1f} s.",
+    ]
+    return Section(
+        title="Body frames: the minimum-perturbation frame and the Stokes approximation",
+        paragraphs=paragraphs,
+        tables=[
+            Table(
+                "Relative Stokes error |Stokes − exact| / |exact| of clockwise circles about the "
+                "straight shape",
+                ["system", "radius", "middle link", "com", "min. perturbation"],
+                rows,
+            )
+        ],
+        figures=[
+            FigureItem(
+                "fig_A_stokes_error_frames",
+                fig,
+                "Relative error of the Stokes approximation against gait radius in the "
+                "middle-link frame (light grey), the centre-of-mass frame (dark grey) and "
+                "minimum-perturbation coordinates (red).",
+            )
+        ],
+        numbers=numbers,
+    )
+
+
+def coupled_flow_study(quick: bool = False) -> Section:
+    """BEM validation and the hydrodynamically coupled against the decoupled swimmer."""
+    t0 = time.perf_counter()
+    density = 1.0
+    a, b = 0.45, 0.05
+    exact = ellipse_added_mass_diagonal(a, b, density)
+    validation = []
+    previous = None
+    for panels in (24, 48, 96, 192):
+        bem = np.diag(
+            ellipse_chain_added_mass(np.zeros((1, 2)), np.zeros(1), [[a, b]], density, panels)
+        )
+        error = np.abs(bem - exact) / exact
+        validation.append(
+            [
+                panels,
+                *(_r(v, 4) for v in bem),
+                _r(float(error.max()), 3),
+                "" if previous is None else _r(previous / float(error.max()), 3),
+            ]
+        )
+        previous = float(error.max())
+    coupled_sys = get_locomotor("high-re-swimmer-coupled")
+    coupled = build_connection(coupled_sys)
+    decoupled_sys = get_locomotor("high-re-swimmer")
+    decoupled = build_connection(decoupled_sys)
+    grid = 21 if quick else 41
+    axes_, mesh = shape_grid([coupled.shape_range] * 2, grid)
+    dc = constraint_curvature(coupled.values(mesh))[..., 0]
+    dd = constraint_curvature(decoupled.values(mesh))[..., 0]
+    fig = Figure(figsize=(11.0, 7.4), layout="compressed")
+    panels_ax = fig.subplots(2, 3)
+    labels = ("D_x (m/rad²)", "D_y (m/rad²)", "D_θ (rad/rad²)")
+    for col in range(3):
+        for row, (data, title) in enumerate(((dd, "decoupled"), (dc, "coupled"))):
+            ax = panels_ax[row, col]
+            plot_ccf(ax, axes_, data[..., col], label=labels[col])
+            ax.set_title(
+                f"({'abcdef'[3 * row + col]}) {title} {labels[col].split()[0]}",
+                loc="left",
+                fontsize=10,
+            )
+            ax.set_xlabel("α1 (rad)")
+            ax.set_ylabel("α2 (rad)")
+    fig.suptitle(
+        "Three-link swimmer in an ideal fluid: decoupled (eq. 4.42) and coupled "
+        "(BEM, eqs. 4.43–4.48)"
+    )
+    gaits = [
+        ("clockwise circle r = 1", CircleGait([0, 0], 1.0, clockwise=True)),
+        ("clockwise circle r = 0.5", CircleGait([0, 0], 0.5, clockwise=True)),
+        ("corner circle (1, 1), r = 0.6", CircleGait([1.0, 1.0], 0.6)),
+    ]
+    rows = []
+    numbers: dict[str, Any] = {"validation": validation, "gaits": {}}
+    for label, gait in gaits:
+        g_c, g_d = exact_displacement(coupled, gait), exact_displacement(decoupled, gait)
+        rows.append([label, *(_r(v) for v in g_d), *(_r(v) for v in g_c)])
+        numbers["gaits"][label] = {"decoupled": g_d.tolist(), "coupled": g_c.tolist()}
+    numbers["ccf_peak_decoupled"] = np.max(np.abs(dd), axis=(0, 1)).tolist()
+    numbers["ccf_peak_coupled"] = np.max(np.abs(dc), axis=(0, 1)).tolist()
+    numbers["runtime_s"] = time.perf_counter() - t0
+    paragraphs = [
+        "The coupled fluid's kinetic energy is found for the whole chain at each shape by a "
+        "boundary-element solution of 2-D potential flow (direct formulation, constant-strength "
+        "straight panels with exact panel integrals), so that the links shield each other "
+        "(Kanso et al. 2005). A single ellipse checks it against the closed-form added masses "
+        "(surge πρb², sway πρa², rotation πρ(a² − b²)²/8): the error falls at second order with "
+        "the panel count. The connection is tabulated on a 25×25 shape grid (cached) and "
+        "interpolated by cubic splines.",
+        "As §4.7.4 says, the decoupled model is not precise but captures the behaviour: the "
+        "curvature maps have the same structure and signs, and the coupled swimmer moves "
+        "4–10 % less per cycle about the straight shape (table), consistent with neighbouring "
+        "links shielding each other's sway added mass once the body bends.",
+        f"Runtime {numbers['runtime_s']:.1f} s (tabulation is cached between runs).",
+    ]
+    return Section(
+        title="Hydrodynamically coupled swimmer: boundary-element ideal fluid",
+        paragraphs=paragraphs,
+        tables=[
+            Table(
+                f"Single ellipse a = {a}, b = {b} (ρ = 1): BEM against the analytic added mass "
+                f"({', '.join(f'{v:.5g}' for v in exact)})",
+                ["panels", "surge", "sway", "rotation", "max rel. error", "error ratio"],
+                validation,
+            ),
+            Table(
+                "Net displacement per cycle (x, y, θ): decoupled and coupled",
+                ["gait", "dec. x", "dec. y", "dec. θ", "coupled x", "coupled y", "coupled θ"],
+                rows,
+            ),
+        ],
+        figures=[
+            FigureItem(
+                "fig_4_10_coupled_vs_decoupled",
+                fig,
+                "Constraint curvature of the three-link high-Reynolds swimmer (com frame), "
+                "decoupled added mass (top) and coupled potential flow (bottom).",
+            )
+        ],
+        numbers=numbers,
+    )
