@@ -4,7 +4,8 @@ Run with ``python benchmarks/locomotion.py``. Prints best-of-N wall times of
 
 * the constraint curvature functions (x, y, θ) on a 101×101 shape grid for each three-link
   system (target ≤ 50 ms), and for the serpenoid continua (33 Chebyshev points),
-* the exact displacement (SE(2) reconstruction, rtol 1e-10) of a circle gait,
+* the exact displacement (SE(2) reconstruction, rtol 1e-10) of a circle gait, against DOP853
+  with one connection evaluation per right-hand side,
 * the coupled potential-flow added mass of the three-link swimmer per shape point (BEM with
   96 panels per link), and the whole-Pfaffian cost per shape,
 
@@ -60,6 +61,20 @@ def finite_difference_ccf(conn: Any, mesh: np.ndarray, h: float = 1e-5) -> np.nd
     return -curl + lie_bracket(a[..., :, 0], a[..., :, 1])
 
 
+def adaptive_baseline(conn: Any, gait: Any) -> np.ndarray:
+    """Baseline: DOP853 (solve_ivp) calling the connection once per right-hand side."""
+    from scipy.integrate import solve_ivp
+
+    def rhs(t: float, g: np.ndarray) -> np.ndarray:
+        point = gait.point(np.array([t]))
+        xi = -conn.values(point).connection[0] @ gait.velocity(np.array([t]))[0]
+        c, s = np.cos(g[2]), np.sin(g[2])
+        return np.array([c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2]])
+
+    sol = solve_ivp(rhs, (0.0, 1.0), np.zeros(3), method="DOP853", rtol=1e-10, atol=1e-12)
+    return sol.y[:, -1]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--grid", type=int, default=101, help="CCF grid points per axis")
@@ -92,8 +107,14 @@ def main() -> None:
         radius = 1.0 if name in THREE_LINK else 3.0
         gait = CircleGait([0.0, 0.0], radius)
         wall = best(lambda c=conn, g=gait: exact_displacement(c, g), 3)
+        base = best(lambda c=conn, g=gait: adaptive_baseline(c, g), 1)
         g = exact_displacement(conn, gait)
-        print(f"  {name:<20} {wall * 1e3:8.1f} ms   g = ({g[0]:+.5f}, {g[1]:+.5f}, {g[2]:+.5f})")
+        gap = np.max(np.abs(g - adaptive_baseline(conn, gait)))
+        print(
+            f"  {name:<20} {wall * 1e3:8.1f} ms   DOP853 per point {base * 1e3:8.1f} ms "
+            f"(×{base / wall:.0f}, max |Δg| {gap:.1e})   "
+            f"g = ({g[0]:+.5f}, {g[1]:+.5f}, {g[2]:+.5f})"
+        )
 
     print("coupled added mass of the three-link swimmer (96 panels per link), per shape")
     swimmer = get_locomotor("high-re-swimmer-coupled")

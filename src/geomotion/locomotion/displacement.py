@@ -2,8 +2,8 @@
 
 *Exact*: integrate the reconstruction equation ``ġ = g ξ̂``, ``ξ = −A(γ(t)) γ'(t)`` (eq. 4.1) on
 SE(2) from the identity over one cycle, in coordinates
-``ẋ = cos θ ξx − sin θ ξy, ẏ = sin θ ξx + cos θ ξy, θ̇ = ξθ`` (DOP853, tight tolerances,
-restarted at the gait's corners).
+by a 4th-order Magnus method with exact SE(2) exponentials (step doubling to a relative
+tolerance of 1e-10, piece by piece between the gait's corners).
 
 *Stokes*: the integral of the curvature 2-form D (eqs. 4.4, A.2) over a surface the gait bounds.
 We use the cone from the gait's centroid ``c``, ``S(u, t) = c + u (γ(t) − c)``, which is valid in
@@ -21,11 +21,10 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.integrate import solve_ivp
 
 from geomotion.errors import SolverError
 from geomotion.locomotion.connection import Connection
-from geomotion.locomotion.curvature import constraint_curvature, shape_pairs
+from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.gaits import Gait
 
 __all__ = [
@@ -67,33 +66,71 @@ def _body_velocity(connection: Connection, gait: Gait, t: FloatArray) -> FloatAr
     return -np.einsum("...ci,...i->...c", values.connection, gait.velocity(t))
 
 
+def se2_exp(v: FloatArray) -> FloatArray:
+    """Group exponential of ``(..., 3)`` twists ``(v_x, v_y, ω)`` as poses ``(x, y, θ)``."""
+    w = v[..., 2]
+    small = np.abs(w) < 1e-6
+    safe = np.where(small, 1.0, w)
+    a = np.where(small, 1.0 - w**2 / 6.0, np.sin(safe) / safe)  # sin ω / ω
+    b = np.where(small, w / 2.0 - w**3 / 24.0, (1.0 - np.cos(safe)) / safe)  # (1 − cos ω) / ω
+    return np.stack([a * v[..., 0] - b * v[..., 1], b * v[..., 0] + a * v[..., 1], w], axis=-1)
+
+
+def _product(poses: FloatArray) -> FloatArray:
+    """Ordered product ``p_0 · p_1 ⋯ p_{N−1}`` by pairwise (tree) reduction, vectorised."""
+    while poses.shape[0] > 1:
+        if poses.shape[0] % 2:
+            poses = np.vstack([poses, np.zeros((1, 3))])
+        poses = se2_compose(poses[0::2], poses[1::2])
+    return poses[0]
+
+
+def _magnus_piece(
+    connection: Connection, gait: Gait, start: float, stop: float, steps: int
+) -> FloatArray:
+    """4th-order Magnus integrator on one smooth piece, from the identity.
+
+    With Gauss nodes ``t±`` in each step, ``Ω = h/2 (ξ₋ + ξ₊) + (√3/12) h² [ξ₋, ξ₊]`` and
+    ``g ← g · exp(Ω)`` (right-invariant form ``ġ = g ξ̂``). The body velocity depends on the
+    phase only, so every node is evaluated in one vectorised call and the product of the step
+    exponentials is a tree reduction: no Python loop over steps.
+    """
+    h = (stop - start) / steps
+    left = start + h * (np.arange(steps) + 0.5 - np.sqrt(3.0) / 6.0)
+    right = start + h * (np.arange(steps) + 0.5 + np.sqrt(3.0) / 6.0)
+    xi = _body_velocity(connection, gait, np.concatenate([left, right]))
+    xl, xr = xi[:steps], xi[steps:]
+    omega = 0.5 * h * (xl + xr) + (np.sqrt(3.0) / 12.0) * h**2 * lie_bracket(xl, xr)
+    return _product(se2_exp(omega))
+
+
 def exact_displacement(
     connection: Connection, gait: Gait, *, rtol: float = 1e-10, atol: float = 1e-12
 ) -> FloatArray:
-    """Net ``(x, y, θ)`` after one cycle from the identity, in the connection's body frame."""
+    """Net ``(x, y, θ)`` after one cycle from the identity, in the connection's body frame.
 
-    def rhs(t: float, g: FloatArray) -> FloatArray:
-        xi = _body_velocity(connection, gait, np.array(t))
-        c, s = np.cos(g[2]), np.sin(g[2])
-        return np.array([c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2]])
-
+    Each smooth piece of the gait is integrated by a 4th-order Magnus method (exact SE(2)
+    exponentials) with step doubling until two successive results agree to
+    ``atol + rtol·|g|`` after Richardson extrapolation; the pieces are composed on SE(2).
+    """
     g = np.zeros(3)
     breaks = gait.breaks
     for start, stop in zip(breaks[:-1], breaks[1:], strict=True):
-        # stay strictly inside each smooth piece so one-sided velocities are used at corners
-        span = stop - start
-        sol = solve_ivp(
-            rhs,
-            (start + 1e-13 * span, stop - 1e-13 * span),
-            g,
-            method="DOP853",
-            rtol=rtol,
-            atol=atol,
-            max_step=span / 8,
-        )
-        if not sol.success:
-            raise SolverError(f"reconstruction did not integrate: {sol.message}")
-        g = sol.y[:, -1]
+        steps = 64
+        coarse = _magnus_piece(connection, gait, start, stop, steps)
+        while True:
+            steps *= 2
+            fine = _magnus_piece(connection, gait, start, stop, steps)
+            estimate = np.abs(fine - coarse) / 15.0  # error of the extrapolated value is smaller
+            if np.all(estimate <= atol + rtol * np.abs(fine)):
+                piece = fine + (fine - coarse) / 15.0
+                break
+            if steps >= 2**18:
+                raise SolverError(
+                    "reconstruction did not converge; the gait or connection is not smooth enough"
+                )
+            coarse = fine
+        g = se2_compose(g, piece)
     return g
 
 
