@@ -212,3 +212,20 @@ def test_bad_gaits():
         PolygonGait([[0, 0], [1, 0], [1, 0], [0, 1]])
     with pytest.raises(InvalidParameterError, match="shape variables"):
         displacement(conn, CircleGait([0, 0, 0], 1.0))
+
+
+def test_stokes_in_three_shape_dimensions():
+    """n = 3: one 2-form per shape pair; the cone integral converges on the exact displacement."""
+    from geomotion.mechanics.link_chain import ChainLink, LinkChain
+    from geomotion.mechanics.media import Medium
+
+    chain = LinkChain("four", [ChainLink(1.0, 1.0, 1 / 12)] * 4, Medium("viscous"), "com")
+    conn = build_connection(chain)
+    errors = []
+    for size in (0.2, 0.1, 0.05):
+        tilted = FourierGait([0.3, -0.2, 0.1], [[size, 0.5 * size, 0.0]], [[0.0, size, 0.7 * size]])
+        g = exact_displacement(conn, tilted)
+        errors.append(np.linalg.norm(stokes_displacement(conn, tilted) - g))
+        assert np.linalg.norm(g) > 10 * errors[-1]
+    ratios = np.array(errors[:-1]) / np.array(errors[1:])
+    assert np.all(ratios > 6.0), ratios
