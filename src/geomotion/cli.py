@@ -1181,18 +1181,20 @@ def connection(
 
 
 def _gait(
-    kind: str,
-    center: str | None,
-    amplitude: float | None,
-    semi_axes: str | None,
-    angle_deg: float,
-    points: str | None,
-    csv_path: str | None,
-    mean: str | None,
-    cos: str | None,
-    sin: str | None,
-    clockwise: bool,
+    gait_kind: str,
+    center: str | None = None,
+    amplitude: float | None = None,
+    semi_axes: str | None = None,
+    angle_deg: float = 0.0,
+    points: str | None = None,
+    csv_path: str | None = None,
+    mean: str | None = None,
+    cos: str | None = None,
+    sin: str | None = None,
+    clockwise: bool = False,
 ) -> Any:
+    """A gait from the ``displacement`` command's options."""
+    kind = gait_kind
     from geomotion.locomotion import (
         CircleGait,
         EllipseGait,
@@ -1261,36 +1263,14 @@ def displacement(
     frame: str | None,
     params: tuple[str, ...],
     shape_range: str | None,
-    gait_kind: str,
-    center: str | None,
-    amplitude: float | None,
-    semi_axes: str | None,
-    angle_deg: float,
-    points: str | None,
-    csv_path: str | None,
-    mean: str | None,
-    cos: str | None,
-    sin: str | None,
-    clockwise: bool,
     as_json: bool,
+    **gait_options: Any,
 ) -> None:
     """Net displacement of one gait cycle: exact (SE(2) reconstruction) and Stokes (∬ D)."""
     from geomotion.locomotion import displacement as net_displacement
 
     _, conn = _connection(system, params, frame, shape_range)
-    gait = _gait(
-        gait_kind,
-        center,
-        amplitude,
-        semi_axes,
-        angle_deg,
-        points,
-        csv_path,
-        mean,
-        cos,
-        sin,
-        clockwise,
-    )
+    gait = _gait(**gait_options)
     result = net_displacement(conn, gait)
     if as_json:
         _emit(result.to_dict())

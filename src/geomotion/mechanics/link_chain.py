@@ -27,7 +27,7 @@ import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
-from geomotion.mechanics.locomotor import Locomotor, check_range
+from geomotion.mechanics.locomotor import Locomotor, check_range, undefined_shape
 from geomotion.mechanics.media import Medium, ellipse_added_mass_diagonal, link_tensor
 from geomotion.mechanics.symbolic import CompiledArray
 
@@ -376,11 +376,8 @@ class CoupledFluidChain(LinkChain):
             try:
                 check_separated(polygons, clearance)
             except SingularConfigurationError as exc:
-                where = ", ".join(f"{v:.3g}" for v in shape)
-                raise SingularConfigurationError(
-                    f"{self.name} at shape ({where}): {exc}; the coupled flow is not defined "
-                    "there (use a smaller shape range)"
-                ) from None
+                why = "the coupled flow is not defined there"
+                raise undefined_shape(self.name, shape, exc, why) from None
 
     def pfaffian_values(self, r: ArrayLike) -> FloatArray:
         """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 3+n, 3+n)``; no derivative."""

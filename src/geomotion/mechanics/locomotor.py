@@ -27,10 +27,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from geomotion.errors import InvalidParameterError
+from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.mechanics.media import Medium
 
-__all__ = ["Locomotor", "pfaffian_blocks"]
+__all__ = ["Locomotor", "pfaffian_blocks", "undefined_shape"]
 
 FloatArray = NDArray[np.float64]
 
@@ -112,3 +112,13 @@ def check_range(bounds: Sequence[float], what: str = "shape range") -> tuple[flo
     if not (np.isfinite(lo) and np.isfinite(hi)) or hi <= lo:
         raise InvalidParameterError(f"{what} must have lo < hi, got {lo}, {hi}")
     return lo, hi
+
+
+def undefined_shape(
+    name: str, shape: FloatArray, cause: Exception, why: str
+) -> SingularConfigurationError:
+    """One readable error for a shape where a model is not defined (overlap, fold)."""
+    where = ", ".join(f"{v:.3g}" for v in shape)
+    return SingularConfigurationError(
+        f"{name} at shape ({where}): {cause}; {why} (use a smaller shape range)"
+    )

@@ -31,7 +31,7 @@ from numpy.polynomial import chebyshev as cheb
 from numpy.typing import ArrayLike, NDArray
 
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
-from geomotion.mechanics.locomotor import Locomotor, check_range
+from geomotion.mechanics.locomotor import Locomotor, check_range, undefined_shape
 from geomotion.mechanics.media import Medium
 
 __all__ = ["CONTACT_MODES", "SERPENOID_FRAMES", "Serpenoid", "spectral_integration"]
@@ -508,11 +508,7 @@ class CoupledSerpenoid(Serpenoid):
             try:
                 check_separated([polygon])
             except SingularConfigurationError as exc:
-                where = ", ".join(f"{v:.3g}" for v in shape)
-                raise SingularConfigurationError(
-                    f"{self.name} at shape ({where}): {exc}; the body folds onto itself "
-                    "(use a smaller shape range)"
-                ) from None
+                raise undefined_shape(self.name, shape, exc, "the body folds onto itself") from None
 
     def pfaffian_values(self, r: ArrayLike) -> FloatArray:
         """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 5, 5)``; no derivative."""

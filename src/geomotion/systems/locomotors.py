@@ -23,6 +23,7 @@ from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkCha
 from geomotion.mechanics.locomotor import Locomotor
 from geomotion.mechanics.media import MEDIA, Medium
 from geomotion.mechanics.serpenoid import CONTACT_MODES, CoupledSerpenoid, Serpenoid
+from geomotion.systems.spec import number_field as _number
 
 __all__ = [
     "LOCOMOTORS",
@@ -289,17 +290,6 @@ def build_locomotor(
 
 
 # --- user chains in TOML ----------------------------------------------------------------------
-
-
-def _number(table: Mapping[str, Any], key: str, where: str, default: float | None = None) -> float:
-    if key not in table:
-        if default is None:
-            raise SpecificationError(f"{where}: missing '{key}'")
-        return default
-    value = table[key]
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise SpecificationError(f"{where}: '{key}' must be a number, got {value!r}")
-    return float(value)
 
 
 def _pair(table: Mapping[str, Any], key: str, where: str, size: int) -> tuple[float, ...] | None:

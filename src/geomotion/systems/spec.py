@@ -3,16 +3,20 @@
 from __future__ import annotations
 
 import tomllib
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from geomotion.errors import SpecificationError
 from geomotion.mechanics import Link, Mechanism, planar_serial_chain
 
-__all__ = ["load_system_file", "chain_from_spec"]
+__all__ = ["load_system_file", "chain_from_spec", "number_field"]
 
 
-def _number(table: dict[str, Any], key: str, where: str, default: float | None = None) -> float:
+def number_field(
+    table: Mapping[str, Any], key: str, where: str, default: float | None = None
+) -> float:
+    """``table[key]`` as a float (``default`` if absent); a clear error if not a number."""
     if key not in table:
         if default is None:
             raise SpecificationError(f"{where}: missing '{key}'")
@@ -51,12 +55,12 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
         if not isinstance(table, dict):
             raise SpecificationError(f"{source}: link {i} must be a table")
         where = f"{source}: link {i}"
-        length = _number(table, "length", where)
-        mass = _number(table, "mass", where)
-        com = _number(table, "com", where, length / 2.0)
-        inertia = _number(table, "inertia", where, mass * length**2 / 12.0)
+        length = number_field(table, "length", where)
+        mass = number_field(table, "mass", where)
+        com = number_field(table, "com", where, length / 2.0)
+        inertia = number_field(table, "inertia", where, mass * length**2 / 12.0)
         links.append(Link(length, mass, com, inertia))
-    tip = _number(spec, "tip_mass", source, 0.0)
+    tip = number_field(spec, "tip_mass", source, 0.0)
     bounds = spec.get("bounds", {})
     if not isinstance(bounds, dict):
         raise SpecificationError(f"{source}: [bounds] must be a table")
