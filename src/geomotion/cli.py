@@ -1256,6 +1256,13 @@ def _gait(
 @click.option("--cos", help='Fourier cosine coefficients, one row per harmonic "a1,a2;…"')
 @click.option("--sin", help='Fourier sine coefficients, one row per harmonic "b1,b2;…"')
 @click.option("--clockwise", is_flag=True, help="run the gait clockwise")
+@click.option(
+    "--waypoints",
+    type=int,
+    default=64,
+    show_default=True,
+    help="waypoints (evenly spaced in time) for the gait costs",
+)
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @_friendly
 def displacement(
@@ -1263,6 +1270,7 @@ def displacement(
     frame: str | None,
     params: tuple[str, ...],
     shape_range: str | None,
+    waypoints: int,
     as_json: bool,
     **gait_options: Any,
 ) -> None:
@@ -1271,7 +1279,9 @@ def displacement(
 
     _, conn = _connection(system, params, frame, shape_range)
     gait = _gait(**gait_options)
-    result = net_displacement(conn, gait)
+    if waypoints < 3:
+        raise InvalidParameterError(f"--waypoints must be at least 3, got {waypoints}")
+    result = net_displacement(conn, gait, waypoints=waypoints)
     if as_json:
         _emit(result.to_dict())
         return
@@ -1280,6 +1290,12 @@ def displacement(
     click.echo("  exact  (x, y, θ) = " + fmt(f"{v: .6g}" for v in result.exact))
     click.echo("  stokes (x, y, θ) = " + fmt(f"{v: .6g}" for v in result.stokes))
     click.echo(f"  {result.metric_name} path length = {result.path_length:.6g}")
+    if result.costs is not None:
+        c = result.costs
+        click.echo(
+            f"  inertial costs (unit period): C_i = {c['cost_pointwise']:.6g}, "
+            f"C_ii = {c['cost_mean_effort']:.6g}, ∫‖τ‖² = {c['torque_squared']:.6g}"
+        )
 
 
 @main.command()

@@ -58,6 +58,10 @@ def test_displacement_json_contract():
     assert data["exact"][0] > 0.5  # clockwise about the centre swims forward (fig. 4.9)
     assert data["path_length"] > 0
     assert data["gait"]["clockwise"] is True
+    costs = data["costs"]
+    for key in ("cost_pointwise", "cost_mean_effort", "torque_squared", "path_length"):
+        assert costs[key] > 0
+    assert costs["path_length"] == pytest.approx(data["path_length"], rel=1e-6)
 
 
 @pytest.mark.parametrize(

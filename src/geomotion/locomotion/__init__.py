@@ -19,6 +19,7 @@ from geomotion.locomotion.displacement import (
     se2_inverse,
     stokes_displacement,
 )
+from geomotion.locomotion.gait_costs import GaitCosts, gait_costs, trajectory_costs
 from geomotion.locomotion.gaits import (
     CircleGait,
     EllipseGait,
@@ -28,6 +29,7 @@ from geomotion.locomotion.gaits import (
     SplineGait,
     gait_from_csv,
 )
+from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
 
 __all__ = [
     "MINIMUM_PERTURBATION",
@@ -37,6 +39,8 @@ __all__ = [
     "DisplacementResult",
     "EllipseGait",
     "FourierGait",
+    "GaitCosts",
+    "PacedGait",
     "Gait",
     "LocalConnection",
     "PolygonGait",
@@ -47,6 +51,7 @@ __all__ = [
     "constraint_curvature",
     "displacement",
     "exact_displacement",
+    "gait_costs",
     "gait_from_csv",
     "gait_path_length",
     "lie_bracket",
@@ -56,4 +61,6 @@ __all__ = [
     "shape_pairs",
     "stokes_displacement",
     "tabulate",
+    "trajectory_costs",
+    "trig_matrices",
 ]

@@ -187,6 +187,7 @@ class DisplacementResult:
     stokes: FloatArray
     path_length: float
     area: float
+    costs: dict[str, float] | None = None
 
     @property
     def stokes_error(self) -> FloatArray:
@@ -205,11 +206,18 @@ class DisplacementResult:
             "path_length": self.path_length,
             "metric": self.metric_name,
             "area": self.area,
+            **({"costs": self.costs} if self.costs is not None else {}),
         }
 
 
-def displacement(connection: Connection, gait: Gait) -> DisplacementResult:
-    """Exact and Stokes displacement and the metric length of ``gait``."""
+def displacement(
+    connection: Connection, gait: Gait, *, waypoints: int | None = None
+) -> DisplacementResult:
+    """Exact and Stokes displacement and the metric length of ``gait``.
+
+    With ``waypoints``, the gait is also paced at constant phase rate over a unit period and its
+    gait costs (:func:`~geomotion.locomotion.gait_costs.gait_costs`) are added.
+    """
     if gait.dim != connection.dim:
         from geomotion.errors import InvalidParameterError
 
@@ -226,7 +234,14 @@ def displacement(connection: Connection, gait: Gait) -> DisplacementResult:
         exact = se2_compose(se2_inverse(start), se2_compose(moved, start))
     else:
         exact = exact_displacement(connection, gait)
+    costs = None
+    if waypoints is not None:
+        from geomotion.locomotion.gait_costs import gait_costs
+        from geomotion.locomotion.paced_gait import PacedGait
+
+        costs = gait_costs(connection, PacedGait.from_gait(gait, waypoints)).to_dict()
     return DisplacementResult(
+        costs=costs,
         system=connection.name,
         frame=connection.frame,
         metric_name="inertia" if connection.kind == "inertial" else "power",

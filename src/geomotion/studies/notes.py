@@ -207,6 +207,14 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "frame by h at the gait's start.",
     ),
     (
+        "Paced gaits and gait costs",
+        "A paced gait is N waypoints evenly spaced in time over a period T, joined by the "
+        "trigonometric interpolant, so waypoints and Fourier series are the same object (exact "
+        "conversions). τ = M r̈ + C ṙ in the reduced metric; costs use the periodic trapezoid rule "
+        "(spectrally accurate). geomotion displacement reports them for the gait paced at "
+        "constant phase rate over a unit period.",
+    ),
+    (
         "Gaits and displacement",
         "Gaits are closed curves over the phase t ∈ [0, 1); a circle starts at (c1 + R, c2) and "
         "runs counter-clockwise unless --clockwise. Exact displacement: DOP853 on SE(2), rtol "
@@ -348,6 +356,15 @@ ERRATA: list[tuple[str, str]] = [
         "Eq. (A.8), connection",
         "0 = ω_g ξ + ω_r α̇ gives ξ = −ω_g⁻¹ω_r α̇, so A = ω_g⁻¹ω_r (the printed A includes α̇ and "
         "a second minus sign). Test: −A ṙ makes the net drag force and moment vanish.",
+    ),
+    (
+        "Eq. (4.14), pointwise gait cost",
+        "C_i = ∫(‖τ‖²)^¼ dt is time-scale invariant but concave in ‖τ‖: coasting along geodesics "
+        "with near-impulsive turns of duration ε costs ∝ √ε, so its infimum over pacings is zero "
+        "and an optimizer on it converges to nothing physical. The mean-effort form "
+        "C_ii = T^¾(∫₀ᵀ‖τ‖²dt)^¼ (the time to run the gait at unit mean-square torque) is also "
+        "invariant and grows without bound on the same family; use C_ii to optimise. Test: "
+        "tests/locomotion/test_gait_costs.py (a coast-and-kick family).",
     ),
     (
         "Eq. (A.13), elbow-down cases",

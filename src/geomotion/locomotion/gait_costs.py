@@ -1,0 +1,88 @@
+"""Costs and efficiency of paced gaits (§4.3.3–4.5).
+
+For a shape trajectory ``r(t)`` over one period ``T`` and the reduced metric ``M`` of a
+connection (a :class:`~geomotion.geometry.MetricField`):
+
+* path length ``L = ∫ √(ṙᵀMṙ) dt`` — the cost of a drag-dominated gait under the power metric
+  (§4.3.3), independent of the pacing;
+* torque squared ``∫‖τ‖² dt`` with ``τ = M r̈ + C(r, ṙ)ṙ`` (the reduced shape dynamics; equal to
+  ``[a_t, κv²] JJᵀ [a_t, κv²]ᵀ`` through the geometry core's decomposition);
+* covariant acceleration ``∫ AᵀMA dt`` (IC_F, ``A = r̈ + Γ(ṙ, ṙ)``), for comparison;
+* the two time-scale-invariant inertial costs: the pointwise ``C_i = ∫(‖τ‖²)^¼ dt`` (eq. 4.14)
+  and the mean-effort ``C_ii = T^¾ (∫₀ᵀ‖τ‖² dt)^¼`` (the time to run the gait at unit mean-square
+  torque). Optimise with ``C_ii``: ``C_i`` is concave in ‖τ‖ and its infimum over pacings is zero
+  (coast along geodesics, kick at the corners; see Errata).
+
+Efficiency is ``η = |g| / cost`` (§4.3.3).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geomotion.geometry import MetricField, inverse_dynamics
+from geomotion.locomotion.paced_gait import PacedGait
+
+__all__ = ["GaitCosts", "gait_costs", "trajectory_costs"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class GaitCosts:
+    """Costs of one gait cycle (module docstring); SI units of the metric."""
+
+    period: float
+    path_length: float
+    torque_squared: float
+    covariant_acceleration: float
+    cost_pointwise: float
+    cost_mean_effort: float
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain numbers."""
+        return {
+            "period": self.period,
+            "path_length": self.path_length,
+            "torque_squared": self.torque_squared,
+            "covariant_acceleration": self.covariant_acceleration,
+            "cost_pointwise": self.cost_pointwise,
+            "cost_mean_effort": self.cost_mean_effort,
+        }
+
+
+def trajectory_costs(
+    metric: MetricField,
+    weights: FloatArray,
+    r: FloatArray,
+    rdot: FloatArray,
+    rddot: FloatArray,
+    period: float,
+) -> GaitCosts:
+    """Costs from samples ``(r, ṙ, r̈)`` at quadrature nodes with ``weights`` summing to ``T``."""
+    m = metric.metric(r)
+    tau = inverse_dynamics(metric, r, rdot, rddot)
+    tau2 = np.einsum("ti,ti->t", tau, tau)
+    speed2 = np.einsum("ti,tij,tj->t", rdot, m, rdot)
+    cov = np.einsum("ti,ti->t", tau, np.linalg.solve(m, tau[..., None])[..., 0])
+    torque_squared = float(weights @ tau2)
+    return GaitCosts(
+        period=float(period),
+        path_length=float(weights @ np.sqrt(np.maximum(speed2, 0.0))),
+        torque_squared=torque_squared,
+        covariant_acceleration=float(weights @ cov),
+        cost_pointwise=float(weights @ np.maximum(tau2, 0.0) ** 0.25),
+        cost_mean_effort=float(period**0.75 * torque_squared**0.25),
+    )
+
+
+def gait_costs(metric: MetricField, gait: PacedGait, samples: int | None = None) -> GaitCosts:
+    """Costs of a paced gait (periodic trapezoid rule, spectrally accurate for it)."""
+    count = samples or max(256, 8 * gait.count)
+    t = np.arange(count) * gait.period / count
+    r, rd, rdd = gait.evaluate(t)
+    return trajectory_costs(metric, np.full(count, gait.period / count), r, rd, rdd, gait.period)
