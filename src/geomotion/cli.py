@@ -1180,6 +1180,30 @@ def connection(
     click.echo(f"  CCF  x {ccf['x']}  y {ccf['y']}  θ {ccf['theta']}")
 
 
+def _gait_options(func: F) -> F:
+    options = [
+        click.option(
+            "--gait",
+            "gait_kind",
+            type=click.Choice(["circle", "ellipse", "fourier", "polygon", "csv"]),
+            default="circle",
+            show_default=True,
+            help="gait curve in shape space",
+        ),
+        click.option("--center", help="circle/ellipse centre C1,C2"),
+        click.option("--amplitude", type=float, help="circle radius"),
+        click.option("--semi-axes", help="ellipse semi-axes A,B"),
+        click.option("--angle-deg", type=float, default=0.0, help="ellipse axis angle, degrees"),
+        click.option("--points", help='polygon waypoints "X1,Y1;X2,Y2;…" (closed automatically)'),
+        click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="gait samples CSV"),
+        click.option("--mean", help="Fourier mean A0_1,A0_2"),
+        click.option("--cos", help='Fourier cosine coefficients, one row per harmonic "a1,a2;…"'),
+        click.option("--sin", help='Fourier sine coefficients, one row per harmonic "b1,b2;…"'),
+        click.option("--clockwise", is_flag=True, help="run the gait clockwise"),
+    ]
+    return _apply(options, func)
+
+
 def _gait(
     gait_kind: str,
     center: str | None = None,
@@ -1238,24 +1262,7 @@ def _gait(
 
 @main.command()
 @_locomotion_options
-@click.option(
-    "--gait",
-    "gait_kind",
-    type=click.Choice(["circle", "ellipse", "fourier", "polygon", "csv"]),
-    default="circle",
-    show_default=True,
-    help="gait curve in shape space",
-)
-@click.option("--center", help="circle/ellipse centre C1,C2")
-@click.option("--amplitude", type=float, help="circle radius")
-@click.option("--semi-axes", help="ellipse semi-axes A,B")
-@click.option("--angle-deg", type=float, default=0.0, help="ellipse axis angle, degrees")
-@click.option("--points", help='polygon waypoints "X1,Y1;X2,Y2;…" (closed automatically)')
-@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), help="gait samples CSV")
-@click.option("--mean", help="Fourier mean A0_1,A0_2")
-@click.option("--cos", help='Fourier cosine coefficients, one row per harmonic "a1,a2;…"')
-@click.option("--sin", help='Fourier sine coefficients, one row per harmonic "b1,b2;…"')
-@click.option("--clockwise", is_flag=True, help="run the gait clockwise")
+@_gait_options
 @click.option(
     "--waypoints",
     type=int,
@@ -1296,6 +1303,67 @@ def displacement(
             f"  inertial costs (unit period): C_i = {c['cost_pointwise']:.6g}, "
             f"C_ii = {c['cost_mean_effort']:.6g}, ∫‖τ‖² = {c['torque_squared']:.6g}"
         )
+
+
+@main.command()
+@_locomotion_options
+@_gait_options
+@click.option(
+    "--cost",
+    type=click.Choice(["pathlength", "inertial"]),
+    default="inertial",
+    show_default=True,
+    help="pathlength: constant metric speed; inertial: minimum ∫‖τ‖² at fixed period",
+)
+@click.option("--period", type=float, default=1.0, show_default=True, help="gait period T, s")
+@click.option("--nodes", type=int, default=128, show_default=True, help="pacing nodes")
+@click.option(
+    "--waypoints", type=int, default=64, show_default=True, help="waypoints evenly in time"
+)
+@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--json", "as_json", is_flag=True, help="print JSON")
+@_friendly
+def pacing(
+    system: str,
+    frame: str | None,
+    params: tuple[str, ...],
+    shape_range: str | None,
+    cost: str,
+    period: float,
+    nodes: int,
+    waypoints: int,
+    plot: str | None,
+    as_json: bool,
+    **gait_options: Any,
+) -> None:
+    """Pace a fixed gait curve (fig. 4.11): only the timing along it is optimised."""
+    from geomotion.locomotion.pacing import pace_gait
+
+    locomotor, conn = _connection(system, params, frame, shape_range)
+    gait = _gait(**gait_options)
+    if gait.dim != conn.dim:
+        raise InvalidParameterError(
+            f"gait has {gait.dim} shape variables but {conn.name} has {conn.dim}"
+        )
+    result = pace_gait(
+        conn, gait, cost=cost, period=period, nodes=nodes, waypoints=waypoints, name=conn.name
+    )
+    if plot:
+        from geomotion.plots.pacing import pacing_figure
+
+        _save(pacing_figure(locomotor, conn, gait, result), plot)
+    if as_json:
+        _emit(result.to_dict())
+        return
+    c, u = result.costs, result.uniform_costs
+    click.echo(f"{conn.name}: {gait.kind} gait paced for the {cost} cost over T = {period:g} s")
+    click.echo(
+        f"  ∫‖τ‖² = {c.torque_squared:.6g} (constant phase rate: {u.torque_squared:.6g}), "
+        f"C_ii = {c.cost_mean_effort:.6g}, C_i = {c.cost_pointwise:.6g}"
+    )
+    click.echo(f"  metric speed {result.metric_speed.min():.4g} … {result.metric_speed.max():.4g}")
+    if plot:
+        click.echo(f"figure written to {plot}")
 
 
 @main.command()

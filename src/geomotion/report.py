@@ -67,6 +67,7 @@ STUDIES: list[StudyEntry] = [
     StudyEntry(
         "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:coupled_flow_study"
     ),
+    StudyEntry("Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:pacing_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:impulse_bounce_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:energy_ellipse_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:spring_tether_study"),

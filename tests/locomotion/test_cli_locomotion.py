@@ -237,3 +237,31 @@ def test_bad_toml(tmp_path, text, message):
         get_locomotor(str(path))
     result = run("connection", str(path), "--shape", "0,0")
     assert result.exit_code == 2
+
+
+def test_pacing_json_and_plot(tmp_path):
+    png = tmp_path / "pacing.png"
+    result = run(
+        "pacing",
+        "serpenoid-low-re",
+        "--center",
+        "0,0",
+        "--amplitude",
+        "4",
+        "--clockwise",
+        "--cost",
+        "inertial",
+        "--waypoints",
+        "32",
+        "--plot",
+        str(png),
+        "--json",
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert len(data["waypoints"]) == 32 and len(data["times"]) == 32
+    assert data["costs"]["torque_squared"] <= data["uniform_costs"]["torque_squared"]
+    assert data["success"] is True
+    assert png.stat().st_size > 1000
+    bad = run("pacing", "low-re-swimmer", "--gait", "polygon", "--points", "0,0;1,0;1,1")
+    assert bad.exit_code == 2 and "corners" in bad.output

@@ -45,6 +45,13 @@ class Gait(ABC):
     def velocity(self, t: ArrayLike) -> FloatArray:
         """``dγ/dt``, ``shape=(..., n)``."""
 
+    def acceleration(self, t: ArrayLike) -> FloatArray:
+        """``d²γ/dt²``, ``shape=(..., n)``, for smooth gaits."""
+        raise InvalidParameterError(
+            f"a {self.kind} gait has corners; this needs a smooth gait (circle, ellipse, "
+            "Fourier or CSV spline)"
+        )
+
     def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
         """Nodes and weights over one cycle (periodic trapezoid rule)."""
         t = np.arange(count) / count
@@ -139,6 +146,10 @@ class EllipseGait(Gait):
         a, b = self.semi_axes
         return 2.0 * np.pi * (-a * np.sin(phase) * self._u + sign * b * np.cos(phase) * self._v)
 
+    def acceleration(self, t: ArrayLike) -> FloatArray:
+        """``γ''(t)``."""
+        return -((2.0 * np.pi) ** 2) * (self.point(t) - self.center)
+
     def to_dict(self) -> dict[str, Any]:
         """Definition."""
         return {
@@ -204,6 +215,12 @@ class FourierGait(Gait):
         phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None] * self._k
         w = 2.0 * np.pi * self._k
         return (-np.sin(phase) * w) @ self.cos + (np.cos(phase) * w) @ self.sin
+
+    def acceleration(self, t: ArrayLike) -> FloatArray:
+        """``γ''(t)``."""
+        phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None] * self._k
+        w2 = (2.0 * np.pi * self._k) ** 2
+        return -(np.cos(phase) * w2) @ self.cos - (np.sin(phase) * w2) @ self.sin
 
     def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
         """Trapezoid rule with enough nodes for the highest harmonic."""
@@ -315,6 +332,10 @@ class SplineGait(Gait):
     def velocity(self, t: ArrayLike) -> FloatArray:
         """``γ'(t)``."""
         return np.asarray(self._spline(np.mod(np.asarray(t, dtype=float), 1.0), 1))
+
+    def acceleration(self, t: ArrayLike) -> FloatArray:
+        """``γ''(t)`` (continuous: the spline is C²)."""
+        return np.asarray(self._spline(np.mod(np.asarray(t, dtype=float), 1.0), 2))
 
     def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
         """Gauss–Legendre on every spline piece (the spline is only C² at the samples)."""

@@ -37,7 +37,12 @@ from geomotion.plots.locomotion import locomotor_figure, plot_ccf
 from geomotion.studies.section import FigureItem, Section, Table
 from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
 
-__all__ = ["body_frames_study", "coupled_flow_study", "locomotion_fields_study"]
+__all__ = [
+    "body_frames_study",
+    "coupled_flow_study",
+    "locomotion_fields_study",
+    "pacing_study",
+]
 
 #: reference gait per system kind: clockwise circle about the straight shape (radius, rad or rad/m)
 REFERENCE_RADIUS = {"chain": 1.0, "serpenoid": 4.0}
@@ -375,6 +380,95 @@ def coupled_flow_study(quick: bool = False) -> Section:
                 fig,
                 "Constraint curvature of the three-link high-Reynolds swimmer (com frame), "
                 "decoupled added mass (top) and coupled potential flow (bottom).",
+            )
+        ],
+        numbers=numbers,
+    )
+
+
+def pacing_study(quick: bool = False) -> Section:
+    """Fig. 4.11: pacing a fixed circular gait of the low-Re serpenoid for both costs."""
+    from geomotion.locomotion.pacing import pace_gait
+    from geomotion.plots.pacing import pacing_figure
+
+    t0 = time.perf_counter()
+    locomotor = get_locomotor("serpenoid-low-re")
+    conn = build_connection(locomotor)
+    gait = CircleGait([0.0, 0.0], 4.0, clockwise=True)
+    nodes = 64 if quick else 128
+    results = {
+        cost: pace_gait(conn, gait, cost=cost, nodes=nodes) for cost in ("pathlength", "inertial")
+    }
+    rows = []
+    numbers: dict[str, Any] = {}
+    for cost, result in results.items():
+        c = result.costs
+        rows.append(
+            [
+                cost,
+                _r(c.torque_squared),
+                _r(c.cost_pointwise),
+                _r(c.cost_mean_effort),
+                _r(float(result.metric_speed.min())),
+                _r(float(result.metric_speed.max())),
+            ]
+        )
+        numbers[cost] = {
+            "torque_squared": c.torque_squared,
+            "cost_pointwise": c.cost_pointwise,
+            "cost_mean_effort": c.cost_mean_effort,
+            "metric_speed_range": [
+                float(result.metric_speed.min()),
+                float(result.metric_speed.max()),
+            ],
+        }
+    uniform = results["inertial"].uniform_costs
+    rows.append(
+        [
+            "constant phase rate",
+            _r(uniform.torque_squared),
+            _r(uniform.cost_pointwise),
+            _r(uniform.cost_mean_effort),
+            "",
+            "",
+        ]
+    )
+    fig = pacing_figure(locomotor, conn, gait, results["inertial"])
+    ratio = results["inertial"].costs.torque_squared / results["pathlength"].costs.torque_squared
+    numbers["torque_squared_ratio_inertial_to_pathlength"] = ratio
+    speeds = results["inertial"].metric_speed
+    spread = 100 * np.ptp(speeds) / (2 * np.mean(speeds))
+    numbers["runtime_s"] = time.perf_counter() - t0
+    paragraphs = [
+        "Fig. 4.11: the low-Reynolds serpenoid runs a fixed circle in shape space (radius "
+        "4 rad/m about the straight shape, clockwise) in a fixed period; only the pacing along "
+        "it changes. The path-length cost does not depend on the pacing, and the pacing it "
+        "implies is constant metric speed. The inertial cost ∫‖τ‖² (τ = M r̈ + C ṙ in the power "
+        "metric, the reduced dynamics) is minimised over the phase rate at fixed period by IPOPT "
+        "with the exact Hessian.",
+        f"The inertial pacing varies its metric speed by ±{spread:.0f} % "
+        "around the gait — speeding up and slowing down where the metric's curvature changes, "
+        "as the dissertation describes — and needs "
+        f"{100 * (1 - ratio):.0f} % less ∫‖τ‖² than the constant-metric-speed pacing.",
+        f"Runtime {numbers['runtime_s']:.1f} s.",
+    ]
+    return Section(
+        title="Pacing a fixed gait: path-length against inertial cost (fig. 4.11)",
+        paragraphs=paragraphs,
+        tables=[
+            Table(
+                "Costs of the paced circle (period 1 s)",
+                ["pacing", "∫‖τ‖²", "C_i", "C_ii", "min |ṙ|_M", "max |ṙ|_M"],
+                rows,
+            )
+        ],
+        figures=[
+            FigureItem(
+                "fig_4_11_pacing",
+                fig,
+                "(a) The circular gait over the x constraint curvature with points evenly spaced "
+                "in time for the path-length (blue) and inertial (orange) pacings; (b) the metric "
+                "speed along the gait; (c) the shape velocities over one period.",
             )
         ],
         numbers=numbers,

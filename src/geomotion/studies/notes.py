@@ -215,6 +215,13 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "constant phase rate over a unit period.",
     ),
     (
+        "Pacing a fixed gait (fig. 4.11)",
+        "The phase rate u(φ) is optimised at fixed period; along the fixed curve "
+        "τ = u u′ Mγ′ + u²(Mγ″ + Γ̃(γ′, γ′)), so ∫‖τ‖² dt needs only M and ∂M on the curve. 128 "
+        "nodes, u linear between them, midpoint rule, IPOPT with the exact Hessian. The "
+        "path-length cost does not depend on the pacing; its pacing is constant metric speed.",
+    ),
+    (
         "Gaits and displacement",
         "Gaits are closed curves over the phase t ∈ [0, 1); a circle starts at (c1 + R, c2) and "
         "runs counter-clockwise unless --clockwise. Exact displacement: DOP853 on SE(2), rtol "
