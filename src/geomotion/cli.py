@@ -17,7 +17,7 @@ from typing import Any, TypeVar
 import click
 import numpy as np
 
-from geomotion.errors import GeomotionError, InvalidParameterError
+from geomotion.errors import GeomotionError, InvalidParameterError, SolverError
 
 __all__ = ["main"]
 
@@ -1362,6 +1362,105 @@ def pacing(
         f"C_ii = {c.cost_mean_effort:.6g}, C_i = {c.cost_pointwise:.6g}"
     )
     click.echo(f"  metric speed {result.metric_speed.min():.4g} … {result.metric_speed.max():.4g}")
+    if plot:
+        click.echo(f"figure written to {plot}")
+
+
+def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> Any:
+    """``circle:R`` (about the range's centre) or ``circle:R@C1,C2``; clockwise if R < 0."""
+    from geomotion.locomotion import CircleGait, PacedGait
+
+    if not text.startswith("circle:"):
+        raise InvalidParameterError(f"--initial must be circle:R or circle:R@C1,C2, got {text!r}")
+    body = text[len("circle:") :]
+    radius_text, _, centre_text = body.partition("@")
+    radius = _required(radius_text, "--initial radius")[0]
+    centre = (
+        _required(centre_text, "--initial centre")
+        if centre_text
+        else np.full(2, 0.5 * (shape_range[0] + shape_range[1]))
+    )
+    gait = CircleGait(centre, abs(radius), clockwise=radius < 0)
+    return PacedGait.from_gait(gait, count)
+
+
+@main.command()
+@_locomotion_options
+@click.option(
+    "--objective",
+    type=click.Choice(["displacement", "efficiency"]),
+    default="efficiency",
+    show_default=True,
+)
+@click.option("--direction", type=click.Choice(["x", "y", "theta"]), default="x", show_default=True)
+@click.option(
+    "--cost",
+    type=click.Choice(["pathlength", "inertial"]),
+    default="pathlength",
+    show_default=True,
+    help="pathlength: metric length; inertial: mean-effort C_ii = T^¾(∫‖τ‖²)^¼",
+)
+@click.option("--waypoints", type=int, default=16, show_default=True, help="waypoints N")
+@click.option(
+    "--initial",
+    default="circle:-1",
+    show_default=True,
+    help="initial gait circle:R or circle:R@C1,C2 (R < 0: clockwise)",
+)
+@click.option("--max-iterations", type=int, default=200, show_default=True)
+@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--json", "as_json", is_flag=True, help="print JSON")
+@_friendly
+def gait(
+    system: str,
+    frame: str | None,
+    params: tuple[str, ...],
+    shape_range: str | None,
+    objective: str,
+    direction: str,
+    cost: str,
+    waypoints: int,
+    initial: str,
+    max_iterations: int,
+    plot: str | None,
+    as_json: bool,
+) -> None:
+    """Optimise a gait for maximum displacement or efficiency (§4.6) from the geometry."""
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+
+    if waypoints < 5:
+        raise InvalidParameterError(f"--waypoints must be at least 5, got {waypoints}")
+    _, conn = _connection(system, params, frame, shape_range)
+    start = _initial_gait(initial, conn.shape_range, waypoints)
+    result = optimize_gait(
+        conn,
+        start,
+        objective=objective,
+        direction=direction,
+        cost=cost,
+        max_iterations=max_iterations,
+    )
+    if not result.success:
+        raise SolverError(f"the gait optimiser did not converge: {result.status}")
+    if plot:
+        from geomotion.plots.gait import gait_figure
+
+        _save(gait_figure(conn, result, start), plot)
+    if as_json:
+        _emit(result.to_dict())
+        return
+    g = result.displacement
+    click.echo(
+        f"{conn.name} ({conn.frame}): max {objective} in {direction}, {cost} cost, "
+        f"{result.iterations} iterations in {result.solve_time_s:.2f} s"
+    )
+    click.echo(f"  displacement (x, y, θ) = ({g[0]:.6g}, {g[1]:.6g}, {g[2]:.6g})")
+    click.echo(
+        f"  cost {result.cost:.6g}, efficiency {result.efficiency:.6g} "
+        f"(initial {result.initial_efficiency:.6g})"
+    )
+    if result.active_bounds:
+        click.echo(f"  active shape bounds: {result.active_bounds}")
     if plot:
         click.echo(f"figure written to {plot}")
 

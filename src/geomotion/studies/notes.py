@@ -215,6 +215,15 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "constant phase rate over a unit period.",
     ),
     (
+        "Gait optimisation (§4.6)",
+        "N waypoints evenly in time (default 16), trigonometric interpolant. Objective: "
+        "efficiency |g|/cost or displacement |g| of the 4th-order Magnus displacement (4 steps per "
+        "waypoint); x/y: the norm of the translation with zero net rotation, θ: the rotation. "
+        "Exact gradients (chain rule through ξ = −A(r)ṙ, the Magnus terms, SE(2) exponentials and "
+        "the ordered product; CasADi AD for ∂‖τ‖²), SLSQP; curve inside the shape range and "
+        "star-shaped about its centroid; re-evaluated with the adaptive integrator.",
+    ),
+    (
         "Pacing a fixed gait (fig. 4.11)",
         "The phase rate u(φ) is optimised at fixed period; along the fixed curve "
         "τ = u u′ Mγ′ + u²(Mγ″ + Γ̃(γ′, γ′)), so ∫‖τ‖² dt needs only M and ∂M on the curve. 128 "

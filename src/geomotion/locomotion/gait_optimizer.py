@@ -1,0 +1,457 @@
+"""Maximum-displacement and maximum-efficiency gaits from the geometry (§4.6).
+
+The gait is a :class:`~geomotion.locomotion.paced_gait.PacedGait`: ``N`` waypoints evenly spaced
+in time, joined by the trigonometric interpolant. For it this module evaluates, with exact
+gradients with respect to the waypoints,
+
+* the net displacement ``g`` of one cycle by the 4th-order Magnus scheme of
+  :func:`~geomotion.locomotion.exact_displacement` at fixed steps (its gradient by the chain rule
+  through ``ξ = −A(r)ṙ``, the Magnus terms, the SE(2) exponentials and the ordered product);
+* the cost: the metric path length (drag-dominated systems, §4.3.3) or the mean-effort inertial
+  cost ``C_ii = (∫₀¹‖τ‖²dt)^¼`` for a unit period, ``τ = M r̈ + C ṙ`` (its node gradients by
+  CasADi automatic differentiation of the same reduced metric);
+
+and maximises ``|g| / cost`` (efficiency) or ``|g|`` (displacement), eq. 4.16–4.17, with SciPy's
+SLSQP. ``direction`` ``x`` / ``y`` maximises the norm of the net translation subject to zero net
+rotation (invariant to the gait's start point and to rotations of the body frame); ``theta``
+maximises the net rotation in the sign of the initial gait. The gait is kept inside the shape
+range at every quadrature node, and simple: star-shaped about its centroid and winding once.
+The optimum is re-evaluated with the adaptive integrator.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+from scipy.optimize import minimize
+
+from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.locomotion.connection import Connection, LocalConnection, TabulatedConnection
+from geomotion.locomotion.displacement import exact_displacement, se2_compose, se2_exp
+from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
+from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
+
+__all__ = ["GaitProblem", "GaitResult", "optimize_gait", "self_intersects"]
+
+FloatArray = NDArray[np.float64]
+
+OBJECTIVES = ("displacement", "efficiency")
+DIRECTIONS = ("x", "y", "theta")
+COSTS = ("pathlength", "inertial")
+_C = np.sqrt(3.0) / 12.0
+
+
+def self_intersects(points: FloatArray) -> bool:
+    """Whether a closed planar polyline ``(k, 2)`` crosses itself (non-adjacent edges)."""
+    p = np.asarray(points, dtype=float)
+    a, b = p, np.roll(p, -1, axis=0)
+    count = len(p)
+
+    def orient(x: FloatArray, y: FloatArray, z: FloatArray) -> FloatArray:
+        return (y[..., 0] - x[..., 0]) * (z[..., 1] - x[..., 1]) - (y[..., 1] - x[..., 1]) * (
+            z[..., 0] - x[..., 0]
+        )
+
+    i, j = np.triu_indices(count, k=2)
+    keep = ~((i == 0) & (j == count - 1))
+    i, j = i[keep], j[keep]
+    d1, d2 = orient(a[i], b[i], a[j]), orient(a[i], b[i], b[j])
+    d3, d4 = orient(a[j], b[j], a[i]), orient(a[j], b[j], b[i])
+    return bool(np.any((d1 * d2 < 0) & (d3 * d4 < 0)))
+
+
+def _torque_function(connection: Connection) -> ca.Function:
+    """CasADi ``(r, ṙ, r̈) ↦ (‖τ‖², ∂/∂r, ∂/∂ṙ, ∂/∂r̈)`` of the reduced metric."""
+    n = connection.dim
+    if isinstance(connection, LocalConnection) and hasattr(connection.locomotor, "pfaffian_casadi"):
+        sym: Any = ca.SX
+        r = sym.sym("r", n)
+        m_full = connection.locomotor.pfaffian_casadi(r)  # type: ignore[attr-defined]
+        metric = m_full[3:, 3:] - m_full[:3, 3:].T @ ca.solve(m_full[:3, :3], m_full[:3, 3:])
+    elif isinstance(connection, TabulatedConnection):
+        sym = ca.MX
+        r = sym.sym("r", n)
+        axes = [list(map(float, x)) for x in connection.axes]
+        grid: FloatArray = np.asarray(connection.grid_metric).reshape(
+            tuple(connection.grid_metric.shape[:n]) + (n * n,)
+        )
+        flat = grid.reshape((-1, n * n), order="F")
+        spline = ca.interpolant("M", "bspline", axes, flat.T.ravel(order="F"))
+        metric = ca.reshape(spline(r), n, n).T
+    else:
+        raise InvalidParameterError(f"{connection.name} has no CasADi form for the inertial cost")
+    metric = 0.5 * (metric + metric.T)
+    rd, rdd = sym.sym("rd", n), sym.sym("rdd", n)
+    mrd = metric @ rd
+    tau = metric @ rdd + ca.jtimes(mrd, r, rd) - 0.5 * ca.gradient(ca.dot(rd, mrd), r)
+    tau2 = ca.dot(tau, tau)
+    grads = [ca.gradient(tau2, v) for v in (r, rd, rdd)]
+    return ca.Function("torque", [r, rd, rdd], [tau2, *grads])
+
+
+def _exp_jacobian(v: FloatArray) -> FloatArray:
+    """``∂ exp(v) / ∂v`` for twists ``(..., 3)``, shape ``(..., 3, 3)`` (pose coordinates)."""
+    w = v[..., 2]
+    small = np.abs(w) < 1e-4
+    safe = np.where(small, 1.0, w)
+    s, c = np.sin(safe), np.cos(safe)
+    a = np.where(small, 1 - w**2 / 6, s / safe)
+    b = np.where(small, w / 2 - w**3 / 24, (1 - c) / safe)
+    da = np.where(small, -w / 3 + w**3 / 30, (safe * c - s) / safe**2)
+    db = np.where(small, 0.5 - w**2 / 8, (safe * s - (1 - c)) / safe**2)
+    out = np.zeros(v.shape + (3,))
+    out[..., 0, 0], out[..., 0, 1], out[..., 0, 2] = a, -b, da * v[..., 0] - db * v[..., 1]
+    out[..., 1, 0], out[..., 1, 1], out[..., 1, 2] = b, a, db * v[..., 0] + da * v[..., 1]
+    out[..., 2, 2] = 1.0
+    return out
+
+
+def _bracket_jacobians(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """``∂[a, b]/∂a`` and ``∂[a, b]/∂b`` (se(2) bracket of eq. 4.5), ``(..., 3, 3)``."""
+    za = np.zeros(a.shape + (3,))
+    zb = np.zeros(a.shape + (3,))
+    za[..., 0, 1], za[..., 0, 2] = b[..., 2], -b[..., 1]
+    za[..., 1, 0], za[..., 1, 2] = -b[..., 2], b[..., 0]
+    zb[..., 0, 1], zb[..., 0, 2] = -a[..., 2], a[..., 1]
+    zb[..., 1, 0], zb[..., 1, 2] = a[..., 2], -a[..., 0]
+    return za, zb
+
+
+class GaitProblem:
+    """The discrete gait problem: displacement, costs and constraints with exact gradients."""
+
+    def __init__(
+        self,
+        connection: Connection,
+        count: int,
+        *,
+        steps_per_waypoint: int = 4,
+        quadrature_per_waypoint: int = 4,
+        shape_range: tuple[float, float] | None = None,
+    ) -> None:
+        if connection.dim != 2:
+            raise InvalidParameterError("gait optimisation is implemented for two shape variables")
+        self.connection = connection
+        self.count = int(count)
+        self.n = connection.dim
+        self.bounds = shape_range or connection.shape_range
+        steps = steps_per_waypoint * self.count
+        self.steps = steps
+        self.h = 1.0 / steps
+        centres = (np.arange(steps) + 0.5) * self.h
+        offset = self.h * np.sqrt(3.0) / 6.0
+        gl, gr = (
+            trig_matrices(self.count, centres - offset),
+            trig_matrices(self.count, centres + offset),
+        )
+        self._g0 = np.vstack([gl[0], gr[0]])  # (2S, N)
+        self._g1 = np.vstack([gl[1], gr[1]])
+        quad = quadrature_per_waypoint * self.count
+        self.quad = quad
+        self._q0, self._q1, self._q2 = trig_matrices(self.count, np.arange(quad) / quad)
+        self._torque: ca.Function | None = None
+
+    # --- displacement -------------------------------------------------------------------
+
+    def displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Net ``g`` of the fixed-step Magnus scheme and ``∂g/∂W`` ``(3, N, n)``."""
+        r, rd = self._g0 @ w, self._g1 @ w
+        values = self.connection.values(r)
+        a, da = values.connection, values.connection_derivative  # (2S,3,n), (2S,3,n,n)
+        xi = -np.einsum("qci,qi->qc", a, rd)
+        jr = -np.einsum("qcik,qi->qck", da, rd)  # ∂ξ/∂r
+        jd = -a  # ∂ξ/∂ṙ
+        s, h = self.steps, self.h
+        xl, xr = xi[:s], xi[s:]
+        bl, br = _bracket_jacobians(xl, xr)
+        bracket = np.stack(
+            [
+                xl[:, 1] * xr[:, 2] - xr[:, 1] * xl[:, 2],
+                xr[:, 0] * xl[:, 2] - xl[:, 0] * xr[:, 2],
+                np.zeros(s),
+            ],
+            axis=1,
+        )
+        omega = 0.5 * h * (xl + xr) + _C * h**2 * bracket
+        eye = np.eye(3)
+        d_left = 0.5 * h * eye + _C * h**2 * bl
+        d_right = 0.5 * h * eye + _C * h**2 * br
+        poses = se2_exp(omega)
+        dexp = _exp_jacobian(omega)
+        prefix = np.zeros((s + 1, 3))
+        for k in range(s):
+            prefix[k + 1] = se2_compose(prefix[k], poses[k])
+        suffix = np.zeros((s + 1, 3))
+        for k in range(s - 1, -1, -1):
+            suffix[k] = se2_compose(poses[k], suffix[k + 1])
+        g = prefix[s]
+        # ∂g/∂P_k for g = L_k · P_k · R_k (pose coordinates)
+        lt = prefix[:s, 2]
+        rot_l = np.zeros((s, 3, 3))
+        rot_l[:, 0, 0], rot_l[:, 0, 1] = np.cos(lt), -np.sin(lt)
+        rot_l[:, 1, 0], rot_l[:, 1, 1] = np.sin(lt), np.cos(lt)
+        rot_l[:, 2, 2] = 1.0
+        pt = poses[:, 2]
+        rx, ry = suffix[1:, 0], suffix[1:, 1]
+        inner = np.tile(eye, (s, 1, 1))
+        inner[:, 0, 2] = -np.sin(pt) * rx - np.cos(pt) * ry
+        inner[:, 1, 2] = np.cos(pt) * rx - np.sin(pt) * ry
+        dg_domega = rot_l @ inner @ dexp  # (S, 3, 3)
+        dg_dxi = np.concatenate([dg_domega @ d_left, dg_domega @ d_right])  # (2S, 3, 3)
+        dg_dr = dg_dxi @ jr  # (2S, 3, n)
+        dg_drd = dg_dxi @ jd
+        grad = np.einsum("qck,qm->cmk", dg_dr, self._g0) + np.einsum(
+            "qck,qm->cmk", dg_drd, self._g1
+        )
+        return g, grad
+
+    # --- costs --------------------------------------------------------------------------
+
+    def path_length(self, w: FloatArray) -> tuple[float, FloatArray]:
+        """``∫√(ṙᵀMṙ)dt`` and its gradient ``(N, n)``."""
+        r, rd = self._q0 @ w, self._q1 @ w
+        values = self.connection.values(r)
+        m, dm = values.metric, values.metric_derivative
+        mrd = np.einsum("qij,qj->qi", m, rd)
+        speed = np.sqrt(np.maximum(np.einsum("qi,qi->q", rd, mrd), 1e-24))
+        d_rd = mrd / speed[:, None]
+        d_r = 0.5 * np.einsum("qi,qijk,qj->qk", rd, dm, rd) / speed[:, None]
+        weight = 1.0 / self.quad
+        grad = (self._q1.T @ d_rd + self._q0.T @ d_r) * weight
+        return float(np.sum(speed) * weight), grad
+
+    def mean_effort(self, w: FloatArray) -> tuple[float, FloatArray]:
+        """``C_ii = (∫₀¹‖τ‖²dt)^¼`` (unit period) and its gradient ``(N, n)``."""
+        if self._torque is None:
+            self._torque = _torque_function(self.connection).map(self.quad)
+        r, rd, rdd = self._q0 @ w, self._q1 @ w, self._q2 @ w
+        tau2, gr, grd, grdd = (np.asarray(v) for v in self._torque(r.T, rd.T, rdd.T))
+        weight = 1.0 / self.quad
+        energy = float(np.sum(tau2) * weight)
+        d_energy = (self._q0.T @ gr.T + self._q1.T @ grd.T + self._q2.T @ grdd.T) * weight
+        value = max(energy, 1e-300) ** 0.25
+        return value, 0.25 * value / max(energy, 1e-300) * d_energy
+
+    # --- simplicity and bounds ------------------------------------------------------------
+
+    def star_constraints(self, w: FloatArray, orientation: float) -> tuple[FloatArray, FloatArray]:
+        """Signed cross products about the centroid (≥ 0 keeps the gait star-shaped)."""
+        r = self._q0 @ w
+        q = self.quad
+        centre = r.mean(axis=0)
+        rel = r - centre
+        nxt = np.roll(rel, -1, axis=0)
+        cross = orientation * (rel[:, 0] * nxt[:, 1] - rel[:, 1] * nxt[:, 0])
+        # ∂cross/∂r at node j and j+1; the centroid's share is −1/q per node on both
+        d_rel = orientation * np.stack([nxt[:, 1], -nxt[:, 0]], axis=1)
+        d_nxt = orientation * np.stack([-rel[:, 1], rel[:, 0]], axis=1)
+        jac = np.zeros((q, q, 2))
+        idx = np.arange(q)
+        jac[idx, idx] += d_rel
+        jac[idx, (idx + 1) % q] += d_nxt
+        jac -= (d_rel + d_nxt)[:, None, :] / q
+        return cross, np.einsum("cqk,qm->cmk", jac, self._q0)
+
+    def curve(self, w: FloatArray) -> FloatArray:
+        """The gait at the quadrature nodes ``(Q, n)``."""
+        return self._q0 @ w
+
+
+@dataclass(frozen=True)
+class GaitResult:
+    """An optimised gait with its exact displacement, costs and solver report."""
+
+    system: str
+    frame: str
+    objective: str
+    direction: str
+    cost_name: str
+    gait: PacedGait
+    displacement: FloatArray
+    costs: GaitCosts
+    cost: float
+    efficiency: float
+    active_bounds: list[dict[str, Any]]
+    iterations: int
+    solve_time_s: float
+    success: bool
+    status: str
+    self_intersecting: bool
+    initial_efficiency: float
+    initial_displacement: FloatArray
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain numbers for ``--json``."""
+        out = {
+            "system": self.system,
+            "frame": self.frame,
+            "objective": self.objective,
+            "direction": self.direction,
+            "cost_name": self.cost_name,
+            "displacement": [float(v) for v in self.displacement],
+            "cost": self.cost,
+            "efficiency": self.efficiency,
+            "waypoints": self.gait.waypoints.tolist(),
+            "times": self.gait.times.tolist(),
+            "period": self.gait.period,
+            "active_bounds": self.active_bounds,
+            "iterations": self.iterations,
+            "solve_time_s": self.solve_time_s,
+            "success": self.success,
+            "status": self.status,
+            "self_intersecting": self.self_intersecting,
+            "initial_efficiency": self.initial_efficiency,
+            "initial_displacement": [float(v) for v in self.initial_displacement],
+            "path_length": self.costs.path_length,
+        }
+        if self.cost_name == "inertial":
+            out["cost_pointwise"] = self.costs.cost_pointwise
+            out["cost_mean_effort"] = self.costs.cost_mean_effort
+        return out
+
+
+def _magnitude(g: FloatArray, direction: str) -> float:
+    return float(np.hypot(g[0], g[1]) if direction in ("x", "y") else abs(g[2]))
+
+
+def optimize_gait(
+    connection: Connection,
+    initial: PacedGait,
+    *,
+    objective: str = "efficiency",
+    direction: str = "x",
+    cost: str = "pathlength",
+    shape_range: tuple[float, float] | None = None,
+    max_iterations: int = 200,
+) -> GaitResult:
+    """Optimise the waypoints of ``initial`` (module docstring)."""
+    if objective not in OBJECTIVES:
+        raise InvalidParameterError(f"objective must be one of {', '.join(OBJECTIVES)}")
+    if direction not in DIRECTIONS:
+        raise InvalidParameterError(f"direction must be one of {', '.join(DIRECTIONS)}")
+    if cost not in COSTS:
+        raise InvalidParameterError(f"cost must be one of {', '.join(COSTS)}")
+    if initial.dim != connection.dim:
+        raise InvalidParameterError(
+            f"initial gait has {initial.dim} shape variables, {connection.name} has "
+            f"{connection.dim}"
+        )
+    problem = GaitProblem(connection, initial.count, shape_range=shape_range)
+    lo, hi = problem.bounds
+    w0 = initial.waypoints
+    start_curve = problem.curve(w0)
+    if np.any(start_curve < lo - 1e-12) or np.any(start_curve > hi + 1e-12):
+        raise InvalidParameterError(
+            f"the initial gait leaves the valid shape range [{lo:g}, {hi:g}] of {connection.name}"
+        )
+    if self_intersects(start_curve):
+        raise InvalidParameterError("the initial gait crosses itself; start from a simple curve")
+    initial_g = exact_displacement(connection, initial.as_gait())
+    scale = _magnitude(initial_g, direction)
+    if scale < 1e-9:
+        raise InvalidParameterError(
+            f"the initial gait produces no net {direction} motion; efficiency is undefined "
+            "(move or enlarge it)"
+        )
+    sign = float(np.sign(initial_g[2])) if direction == "theta" else 1.0
+    orientation = float(np.sign(initial.as_gait().signed_area()) or 1.0)
+    cost_fn = problem.path_length if cost == "pathlength" else problem.mean_effort
+    cost0, _ = cost_fn(w0)
+    shape = w0.shape
+
+    def moved(w: FloatArray) -> tuple[float, FloatArray]:
+        g, dg = problem.displacement(w)
+        if direction == "theta":
+            return sign * g[2], sign * dg[2]
+        norm = float(np.hypot(g[0], g[1]))
+        return norm, (g[0] * dg[0] + g[1] * dg[1]) / max(norm, 1e-300)
+
+    def fun(x: FloatArray) -> tuple[float, FloatArray]:
+        w = x.reshape(shape)
+        d, dd = moved(w)
+        if objective == "displacement":
+            return -d / scale, -dd.ravel() / scale
+        c, dc = cost_fn(w)
+        eta = d / c
+        deta = dd / c - d / c**2 * dc
+        norm = scale / cost0
+        return -eta / norm, -deta.ravel() / norm
+
+    constraints: list[dict[str, Any]] = [
+        {
+            "type": "ineq",
+            "fun": lambda x: problem.star_constraints(x.reshape(shape), orientation)[0],
+            "jac": lambda x: problem.star_constraints(x.reshape(shape), orientation)[1].reshape(
+                problem.quad, -1
+            ),
+        },
+        {
+            "type": "ineq",
+            "fun": lambda x: np.concatenate(
+                [
+                    (problem.curve(x.reshape(shape)) - lo).ravel(),
+                    (hi - problem.curve(x.reshape(shape))).ravel(),
+                ]
+            ),
+            "jac": lambda x: np.vstack(
+                [np.kron(problem._q0, np.eye(2)), -np.kron(problem._q0, np.eye(2))]
+            ),
+        },
+    ]
+    if direction != "theta":
+        constraints.append(
+            {
+                "type": "eq",
+                "fun": lambda x: np.array([problem.displacement(x.reshape(shape))[0][2]]),
+                "jac": lambda x: problem.displacement(x.reshape(shape))[1][2].reshape(1, -1),
+            }
+        )
+    t0 = time.perf_counter()
+    sol = minimize(
+        fun,
+        w0.ravel(),
+        jac=True,
+        method="SLSQP",
+        constraints=constraints,
+        options={"maxiter": int(max_iterations), "ftol": 1e-10},
+    )
+    solve_time = time.perf_counter() - t0
+    if not np.all(np.isfinite(sol.x)):
+        raise SolverError(f"gait optimisation failed: {sol.message}")
+    final = PacedGait(sol.x.reshape(shape), 1.0)
+    exact = exact_displacement(connection, final.as_gait())
+    costs = gait_costs(connection, final)
+    value = costs.path_length if cost == "pathlength" else costs.cost_mean_effort
+    curve = problem.curve(final.waypoints)
+    tol = 1e-6 * (hi - lo)
+    active = [
+        {"shape": var + 1, "side": side, "bound": float(bound)}
+        for var in range(problem.n)
+        for side, bound in (("lower", lo), ("upper", hi))
+        if np.any(np.abs(curve[:, var] - bound) < tol)
+    ]
+    return GaitResult(
+        system=connection.name,
+        frame=connection.frame,
+        objective=objective,
+        direction=direction,
+        cost_name=cost,
+        gait=final,
+        displacement=exact,
+        costs=costs,
+        cost=float(value),
+        efficiency=_magnitude(exact, direction) / float(value),
+        active_bounds=active,
+        iterations=int(sol.nit),
+        solve_time_s=solve_time,
+        success=bool(sol.success),
+        status=str(sol.message),
+        self_intersecting=self_intersects(curve),
+        initial_efficiency=scale / cost0,
+        initial_displacement=initial_g,
+    )

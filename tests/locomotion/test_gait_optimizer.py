@@ -1,0 +1,146 @@
+"""The geometric gait optimizer: exact gradients, optima, bounds, bad input, CLI contract."""
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from geomotion.cli import main
+from geomotion.errors import InvalidParameterError
+from geomotion.locomotion import (
+    CircleGait,
+    EllipseGait,
+    FourierGait,
+    build_connection,
+    exact_displacement,
+)
+from geomotion.locomotion.gait_optimizer import GaitProblem, optimize_gait, self_intersects
+from geomotion.locomotion.paced_gait import PacedGait
+from geomotion.systems.locomotors import get_locomotor
+
+
+@pytest.fixture(scope="module")
+def low_re():
+    return build_connection(get_locomotor("low-re-swimmer"))
+
+
+def initial(radius=1.0, count=16, centre=(0.0, 0.0)):
+    return PacedGait.from_gait(CircleGait(list(centre), radius, clockwise=True), count)
+
+
+@pytest.mark.parametrize("name", ["low-re-swimmer", "floating-snake"])
+def test_exact_gradients_against_finite_differences(name):
+    conn = build_connection(get_locomotor(name))
+    problem = GaitProblem(conn, 12)
+    w = initial(0.8, 12, (0.3, -0.2)).waypoints
+    d = np.random.default_rng(2).normal(size=w.shape)
+    h = 1e-6
+    g, dg = problem.displacement(w)
+    fd = (problem.displacement(w + h * d)[0] - problem.displacement(w - h * d)[0]) / (2 * h)
+    np.testing.assert_allclose(np.einsum("cmk,mk->c", dg, d), fd, rtol=1e-6, atol=1e-9)
+    for fn in (problem.path_length, problem.mean_effort):
+        value, grad = fn(w)
+        fd = (fn(w + h * d)[0] - fn(w - h * d)[0]) / (2 * h)
+        assert np.sum(grad * d) == pytest.approx(fd, rel=1e-6)
+    cross, jac = problem.star_constraints(w, -1.0)
+    fd = (
+        problem.star_constraints(w + h * d, -1.0)[0] - problem.star_constraints(w - h * d, -1.0)[0]
+    ) / (2 * h)
+    np.testing.assert_allclose(np.einsum("cmk,mk->c", jac, d), fd, atol=1e-7)
+    # the fixed-step Magnus displacement is the adaptive one to high accuracy
+    exact = exact_displacement(conn, PacedGait(w).as_gait())
+    np.testing.assert_allclose(g, exact, atol=1e-4 * np.max(np.abs(exact)))
+
+
+def test_max_efficiency_gait_is_the_same_from_different_starts(low_re):
+    a = optimize_gait(low_re, initial(1.0))
+    b = optimize_gait(
+        low_re, PacedGait.from_gait(EllipseGait([0.1, -0.1], [1.1, 0.7], 0.5, True), 16)
+    )
+    for res in (a, b):
+        assert res.success and not res.self_intersecting
+        assert abs(res.displacement[2]) < 1e-8
+        assert res.efficiency > 1.05 * res.initial_efficiency
+        curve = res.gait.evaluate(np.linspace(0, 1, 200))[0]
+        assert np.all(np.abs(curve) <= 2.0 + 1e-6)
+    assert a.efficiency == pytest.approx(b.efficiency, rel=1e-4)
+    # IPOPT with exact Hessians on the same discrete objective reached 0.064198 (issue note)
+    assert a.efficiency == pytest.approx(0.064198, rel=2e-4)
+
+
+def test_max_displacement_is_larger_but_less_efficient(low_re):
+    eff = optimize_gait(low_re, initial(1.0))
+    disp = optimize_gait(low_re, initial(1.0), objective="displacement")
+    assert np.hypot(*disp.displacement[:2]) > np.hypot(*eff.displacement[:2])
+    assert disp.efficiency < eff.efficiency
+    assert not disp.self_intersecting
+
+
+def test_floating_snake_turning_gait_presses_on_the_shape_bounds():
+    conn = build_connection(get_locomotor("floating-snake"))
+    res = optimize_gait(conn, initial(0.6, 16, (1.2, 1.2)), direction="theta", cost="inertial")
+    assert res.success
+    assert res.efficiency > 2 * res.initial_efficiency
+    assert {b["side"] for b in res.active_bounds} == {"upper"}
+    data = res.to_dict()
+    assert data["cost_mean_effort"] == pytest.approx(res.cost)
+    assert data["cost_pointwise"] > 0
+
+
+def test_bad_gait_problems(low_re):
+    with pytest.raises(InvalidParameterError, match="shape range"):
+        optimize_gait(low_re, initial(2.5))
+    com_snake = build_connection(get_locomotor("floating-snake", frame="com"))
+    with pytest.raises(InvalidParameterError, match="no net x motion"):
+        optimize_gait(com_snake, initial(1.0))
+    eight = PacedGait.from_fourier(
+        FourierGait([0, 0], [[0.8, 0.0], [0.0, 0.0]], [[0.0, 0.0], [0.0, 0.6]]), 16
+    )
+    assert self_intersects(eight.evaluate(np.linspace(0, 1, 64, endpoint=False))[0])
+    with pytest.raises(InvalidParameterError, match="crosses itself"):
+        optimize_gait(low_re, eight)
+    with pytest.raises(InvalidParameterError, match="objective"):
+        optimize_gait(low_re, initial(1.0), objective="speed")
+
+
+def test_gait_cli_contract(tmp_path):
+    png = tmp_path / "gait.png"
+    result = CliRunner().invoke(
+        main,
+        [
+            "gait",
+            "low-re-swimmer",
+            "--objective",
+            "efficiency",
+            "--direction",
+            "x",
+            "--cost",
+            "inertial",
+            "--waypoints",
+            "12",
+            "--plot",
+            str(png),
+            "--json",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    for key in (
+        "displacement",
+        "cost",
+        "efficiency",
+        "waypoints",
+        "times",
+        "active_bounds",
+        "iterations",
+        "solve_time_s",
+        "success",
+        "cost_pointwise",
+        "cost_mean_effort",
+    ):
+        assert key in data
+    assert len(data["waypoints"]) == 12 and data["success"] is True
+    assert png.stat().st_size > 1000
+    bad = CliRunner().invoke(main, ["gait", "low-re-swimmer", "--initial", "square:1"])
+    assert bad.exit_code == 2 and bad.output.startswith("error:")
