@@ -1088,11 +1088,13 @@ def _connection(
     from geomotion.systems.locomotors import get_locomotor
 
     derived = frame == MINIMUM_PERTURBATION
-    locomotor = get_locomotor(system, _locomotor_params(params), None if derived else frame)
     span = _vector(shape_range, "--range")
-    bounds = None if span is None else (float(span[0]), float(span[-1]))
     if span is not None and span.size != 2:
         raise InvalidParameterError(f"--range needs LO,HI, got {shape_range!r}")
+    bounds = None if span is None else (float(span[0]), float(span[-1]))
+    if system.endswith((".npz", ".json")):
+        return _fitted_connection(system, params, frame, bounds, grid)
+    locomotor = get_locomotor(system, _locomotor_params(params), None if derived else frame)
     connection = build_connection(
         locomotor,
         frame=MINIMUM_PERTURBATION if derived else None,
@@ -1101,6 +1103,46 @@ def _connection(
         progress=sys.stderr.isatty(),
     )
     return locomotor, connection
+
+
+class _FittedBody:
+    """What the plots need of a body for a fitted (empirical) model: a name, no outline."""
+
+    metric_name = "power"
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+
+    def outlines(self, r: Any) -> list[np.ndarray]:
+        return [np.array([[-0.05, 0.0], [0.05, 0.0]])]
+
+    def parameters(self) -> dict[str, Any]:
+        return {"medium": "empirical"}
+
+
+def _fitted_connection(
+    path: str,
+    params: Sequence[str],
+    frame: str | None,
+    bounds: tuple[float, float] | None,
+    grid: int | None,
+) -> tuple[Any, Any]:
+    from geomotion.empirical import EmpiricalFit
+    from geomotion.locomotion import MINIMUM_PERTURBATION
+    from geomotion.locomotion.build import FRAME_GRID, minimum_perturbation_connection
+
+    if params:
+        raise InvalidParameterError("a fitted model has no parameters to set")
+    fit = EmpiricalFit.load(path)
+    conn = fit.connection_field(name=Path(path).stem)
+    if frame not in (None, "empirical", MINIMUM_PERTURBATION):
+        raise InvalidParameterError(
+            f"a fitted model is in its measured frame; only {MINIMUM_PERTURBATION!r} can be "
+            f"derived, not {frame!r}"
+        )
+    if frame == MINIMUM_PERTURBATION:
+        conn = minimum_perturbation_connection(conn, bounds or conn.shape_range, grid or FRAME_GRID)
+    return _FittedBody(conn.name), conn
 
 
 _FRAME_HELP = (
@@ -1407,7 +1449,7 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
     show_default=True,
     help="initial gait circle:R or circle:R@C1,C2 (R < 0: clockwise)",
 )
-@click.option("--max-iterations", type=int, default=200, show_default=True)
+@click.option("--max-iterations", type=int, default=500, show_default=True)
 @click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @_friendly
@@ -1425,12 +1467,16 @@ def gait(
     plot: str | None,
     as_json: bool,
 ) -> None:
-    """Optimise a gait for maximum displacement or efficiency (§4.6) from the geometry."""
+    """Optimise a gait for maximum displacement or efficiency (§4.6) from the geometry.
+
+    The body frame defaults to minimum-perturbation coordinates.
+    """
     from geomotion.locomotion.gait_optimizer import optimize_gait
 
     if waypoints < 5:
         raise InvalidParameterError(f"--waypoints must be at least 5, got {waypoints}")
-    _, conn = _connection(system, params, frame, shape_range)
+    # minimum-perturbation coordinates by default (the frame the dissertation optimises in)
+    _, conn = _connection(system, params, frame or "minimum-perturbation", shape_range)
     start = _initial_gait(initial, conn.shape_range, waypoints)
     result = optimize_gait(
         conn,
@@ -1461,6 +1507,68 @@ def gait(
     )
     if result.active_bounds:
         click.echo(f"  active shape bounds: {result.active_bounds}")
+    if plot:
+        click.echo(f"figure written to {plot}")
+
+
+@main.command()
+@click.option(
+    "--connection-data",
+    type=click.Path(dir_okay=False),
+    help="CSV alpha1,alpha2,dalpha1,dalpha2,xi_x,xi_y,xi_theta (default: the shipped SYNTHETIC "
+    "dataset)",
+)
+@click.option(
+    "--metric-data",
+    type=click.Path(dir_okay=False),
+    help="CSV alpha1,alpha2,dalpha1,dalpha2,dt,power (default with the shipped data: its power "
+    "samples)",
+)
+@click.option("--grid", type=int, default=15, show_default=True, help="fit grid points per axis")
+@click.option("--range", "shape_range", help="fit box LO,HI (default: the samples' extent)")
+@click.option(
+    "--out", type=click.Path(dir_okay=False), help="save the fit (.npz or .json) for reuse"
+)
+@click.option("--plot", type=click.Path(dir_okay=False), help="write figs. 7.1–7.2")
+@click.option("--json", "as_json", is_flag=True, help="print JSON (the fit's summary)")
+@_friendly
+def fit(
+    connection_data: str | None,
+    metric_data: str | None,
+    grid: int,
+    shape_range: str | None,
+    out: str | None,
+    plot: str | None,
+    as_json: bool,
+) -> None:
+    """Fit a local connection and a power metric to measured test motions (ch. 7).
+
+    The saved fit is a system: pass its file wherever a system name is accepted.
+    """
+    from geomotion.empirical import fit_from_csv, shipped_dataset
+
+    if connection_data is None:
+        connection_data = str(shipped_dataset("connection"))
+        metric_data = metric_data or str(shipped_dataset("power"))
+    span = _vector(shape_range, "--range")
+    bounds = None if span is None else (float(span[0]), float(span[-1]))
+    result = fit_from_csv(connection_data, metric_data, grid=grid, shape_range=bounds)
+    saved = str(result.save(out)) if out else None
+    if plot:
+        from geomotion.plots.empirical import empirical_figure
+
+        _save(empirical_figure(result), plot)
+    if as_json:
+        _emit({**result.summary(), "saved": saved, "plot": plot})
+        return
+    summary = result.summary()
+    click.echo(
+        f"fitted {summary.get('connection_samples')} connection and "
+        f"{summary.get('power_samples')} power samples on a {grid}×{grid} grid"
+        + (" (SYNTHETIC data)" if result.synthetic else "")
+    )
+    if saved:
+        click.echo(f"fit saved to {saved}: use it as a system, e.g. geomotion field {saved}")
     if plot:
         click.echo(f"figure written to {plot}")
 

@@ -68,6 +68,10 @@ STUDIES: list[StudyEntry] = [
         "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:coupled_flow_study"
     ),
     StudyEntry("Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:pacing_study"),
+    StudyEntry(
+        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:gait_optimizer_study"
+    ),
+    StudyEntry("Chapter 7 — empirical models", "geomotion.studies.locomotion:empirical_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:impulse_bounce_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:energy_ellipse_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:spring_tether_study"),

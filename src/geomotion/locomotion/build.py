@@ -28,7 +28,13 @@ from geomotion.locomotion.connection import (
 )
 from geomotion.mechanics.locomotor import Locomotor, check_range
 
-__all__ = ["MINIMUM_PERTURBATION", "build_connection", "cache_folder", "tabulate"]
+__all__ = [
+    "MINIMUM_PERTURBATION",
+    "build_connection",
+    "cache_folder",
+    "minimum_perturbation_connection",
+    "tabulate",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -145,21 +151,28 @@ def build_connection(
         base = LocalConnection(locomotor)
     if frame != MINIMUM_PERTURBATION:
         return base
+    return minimum_perturbation_connection(base, span, grid or FRAME_GRID)
+
+
+def minimum_perturbation_connection(
+    base: Connection, span: tuple[float, float], grid: int = FRAME_GRID
+) -> TabulatedConnection:
+    """``base`` seen from minimum-perturbation coordinates built on a ``grid``-point box."""
     from geomotion.locomotion.min_perturbation import minimum_perturbation_frame
 
-    axes, mesh = shape_grid([span] * n, grid or FRAME_GRID)
+    axes, mesh = shape_grid([span] * base.dim, grid)
     values = base.values(mesh)
     shift = minimum_perturbation_frame(axes, values.connection)
     return TabulatedConnection(
         axes,
         shift.connection,
         values.metric,
-        name=locomotor.name,
+        name=base.name,
         frame=MINIMUM_PERTURBATION,
-        kind=locomotor.kind,
-        shape_labels=locomotor.shape_labels,
+        kind=base.kind,
+        shape_labels=base.shape_labels,
         extra={
-            "base_frame": locomotor.frame,
+            "base_frame": base.frame,
             "base": base,
             "frame_shift": shift,
             "pose": _tensor_spline(axes, shift.pose),

@@ -139,7 +139,13 @@ class GaitProblem:
         self.connection = connection
         self.count = int(count)
         self.n = connection.dim
-        self.bounds = shape_range or connection.shape_range
+        lo, hi = connection.shape_range
+        self._domain = (lo, hi)
+        if shape_range is None and isinstance(connection, TabulatedConnection):
+            # keep the gait strictly inside the table: iterates may step slightly outside
+            inset = 0.01 * (hi - lo)
+            shape_range = (lo + inset, hi - inset)
+        self.bounds = shape_range or (lo, hi)
         steps = steps_per_waypoint * self.count
         self.steps = steps
         self.h = 1.0 / steps
@@ -156,12 +162,21 @@ class GaitProblem:
         self._q0, self._q1, self._q2 = trig_matrices(self.count, np.arange(quad) / quad)
         self._torque: ca.Function | None = None
 
+    def _values(self, r: FloatArray) -> Any:
+        """Connection values; a tabulated field is read at the nearest point of its table.
+
+        Only infeasible iterates of the solver ever reach outside it.
+        """
+        if isinstance(self.connection, TabulatedConnection):
+            r = np.clip(r, *self._domain)
+        return self.connection.values(r)
+
     # --- displacement -------------------------------------------------------------------
 
     def displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
         """Net ``g`` of the fixed-step Magnus scheme and ``∂g/∂W`` ``(3, N, n)``."""
         r, rd = self._g0 @ w, self._g1 @ w
-        values = self.connection.values(r)
+        values = self._values(r)
         a, da = values.connection, values.connection_derivative  # (2S,3,n), (2S,3,n,n)
         xi = -np.einsum("qci,qi->qc", a, rd)
         jr = -np.einsum("qcik,qi->qck", da, rd)  # ∂ξ/∂r
@@ -215,7 +230,7 @@ class GaitProblem:
     def path_length(self, w: FloatArray) -> tuple[float, FloatArray]:
         """``∫√(ṙᵀMṙ)dt`` and its gradient ``(N, n)``."""
         r, rd = self._q0 @ w, self._q1 @ w
-        values = self.connection.values(r)
+        values = self._values(r)
         m, dm = values.metric, values.metric_derivative
         mrd = np.einsum("qij,qj->qi", m, rd)
         speed = np.sqrt(np.maximum(np.einsum("qi,qi->q", rd, mrd), 1e-24))
@@ -327,7 +342,7 @@ def optimize_gait(
     direction: str = "x",
     cost: str = "pathlength",
     shape_range: tuple[float, float] | None = None,
-    max_iterations: int = 200,
+    max_iterations: int = 500,
 ) -> GaitResult:
     """Optimise the waypoints of ``initial`` (module docstring)."""
     if objective not in OBJECTIVES:

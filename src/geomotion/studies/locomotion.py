@@ -41,6 +41,8 @@ __all__ = [
     "body_frames_study",
     "coupled_flow_study",
     "locomotion_fields_study",
+    "empirical_study",
+    "gait_optimizer_study",
     "pacing_study",
 ]
 
@@ -471,5 +473,192 @@ def pacing_study(quick: bool = False) -> Section:
                 "speed along the gait; (c) the shape velocities over one period.",
             )
         ],
+        numbers=numbers,
+    )
+
+
+def empirical_study(quick: bool = False) -> Section:
+    """Ch. 7: fitting a connection and a power metric to (SYNTHETIC) test motions."""
+    from geomotion.empirical import fit_from_csv, fit_samples, shipped_dataset, synthetic_samples
+    from geomotion.plots.empirical import empirical_figure
+
+    t0 = time.perf_counter()
+    truth_model = build_connection(get_locomotor("serpenoid-low-re"))
+    fitted = fit_from_csv(shipped_dataset("connection"), shipped_dataset("power"))
+    axes_, mesh = shape_grid([(-6.0, 6.0)] * 2, 15)
+    true = truth_model.values(mesh)
+    rows = []
+    numbers: dict[str, Any] = {"recovery": []}
+    for per_shape in (2, 4) if quick else (2, 4, 8, 16):
+        conn_samples, power_samples = synthetic_samples(
+            truth_model, shapes=mesh.reshape(-1, 2), per_shape=per_shape, noise=0.02, seed=3
+        )
+        result = fit_samples(conn_samples, power_samples, axes=axes_)
+        err_a = float(
+            np.linalg.norm(result.connection - true.connection) / np.linalg.norm(true.connection)
+        )
+        err_m = float(np.linalg.norm(result.metric - true.metric) / np.linalg.norm(true.metric))
+        rows.append(
+            [per_shape, conn_samples.shape.shape[0], _r(100 * err_a, 3), _r(100 * err_m, 3)]
+        )
+        numbers["recovery"].append(
+            {"per_shape": per_shape, "connection_error": err_a, "metric_error": err_m}
+        )
+    fig = empirical_figure(fitted)
+    gait = optimize_gait_summary(fitted, truth_model)
+    numbers["gait"] = gait
+    numbers["runtime_s"] = time.perf_counter() - t0
+    paragraphs = [
+        "Chapter 7 fits a local connection and a dissipative power metric to small test motions "
+        "of a snake on granular media. The CMU measurements are not available, so the data here "
+        "are SYNTHETIC: test motions of the serpenoid-low-re model with 2 % noise (shipped as "
+        "CSV in the package, and the default input of geomotion fit). A is fitted by "
+        "kernel-weighted local-linear regression of ξ on α̇ around each grid node; the metric "
+        "by the least-squares solution of eqs. 7.4–7.6 (with the cross term c·dα1·dα2; see "
+        "Errata), clipped to be positive definite.",
+        "The fit recovers the known model to about 1 %, improving as the samples grow (table). "
+        "Its curvature in minimum-perturbation coordinates and its Tissot ellipses reproduce "
+        "the structure of figs. 7.1–7.2; the cartographic reparameterisation (grid nodes "
+        "relaxed as springs whose rest lengths are their metric lengths) cuts the metric's "
+        "distortion by about half. A maximum-efficiency gait optimised on the fitted model "
+        f"reaches η = {gait['fitted']:.4g} against {gait['true']:.4g} on the true model "
+        f"(the fitted model's gait, run on the true model: {gait['fitted_on_true']:.4g}).",
+        f"Runtime {numbers['runtime_s']:.1f} s.",
+    ]
+    return Section(
+        title="Empirical connection and power metric (ch. 7, SYNTHETIC data)",
+        paragraphs=paragraphs,
+        tables=[
+            Table(
+                "Recovery of the known model (15×15 grid over ±6 rad/m, 2 % noise): relative "
+                "error, %",
+                ["motions per shape", "samples", "connection A", "power metric"],
+                rows,
+            )
+        ],
+        figures=[
+            FigureItem(
+                "fig_7_1_7_2_empirical",
+                fig,
+                "Fit of SYNTHETIC test motions: (a) the −A_x vector field over D_x and (b) D_θ "
+                "in minimum-perturbation coordinates (fig. 7.1); (c) the fitted power metric's "
+                "Tissot ellipses (fig. 7.2A); (d) the same after the cartographic "
+                "reparameterisation (fig. 7.2B).",
+            )
+        ],
+        numbers=numbers,
+    )
+
+
+def optimize_gait_summary(fitted: Any, truth: Any) -> dict[str, float]:
+    """Max-efficiency x gait on a fitted and on the true model (path-length cost)."""
+    from geomotion.locomotion import PacedGait, exact_displacement, gait_path_length
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+
+    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0, clockwise=True), 16)
+    on_fit = optimize_gait(fitted.connection_field(), start)
+    on_true = optimize_gait(truth, start)
+    g = exact_displacement(truth, on_fit.gait.as_gait())
+    return {
+        "fitted": on_fit.efficiency,
+        "true": on_true.efficiency,
+        "fitted_on_true": float(
+            np.hypot(g[0], g[1]) / gait_path_length(truth, on_fit.gait.as_gait())
+        ),
+    }
+
+
+GAIT_CASES: list[tuple[str, str, tuple[float, float], float, str]] = [
+    ("floating-snake", "theta", (1.2, 1.2), 0.6, "fig. 4.8"),
+    ("high-re-swimmer", "x", (0.0, 0.0), 1.0, "fig. 4.9"),
+    ("high-re-swimmer-coupled", "x", (0.0, 0.0), 1.0, "fig. 4.10"),
+    ("serpenoid-high-re", "x", (0.0, 0.0), 3.0, "fig. 4.12"),
+]
+
+
+def gait_optimizer_study(quick: bool = False) -> Section:
+    """Figs. 4.8–4.10, 4.12: max-efficiency gaits for the inertial and the path-length cost."""
+    from geomotion.locomotion import PacedGait
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+    from geomotion.plots.gait import gait_figure
+
+    t0 = time.perf_counter()
+    rows, figures = [], []
+    numbers: dict[str, Any] = {}
+    cases = GAIT_CASES[:2] if quick else GAIT_CASES
+    for name, direction, centre, radius, figure in cases:
+        conn = build_connection(get_locomotor(name))
+        start = PacedGait.from_gait(CircleGait(list(centre), radius, clockwise=True), 16)
+        results = {}
+        for cost in ("pathlength", "inertial"):
+            res = optimize_gait(conn, start, direction=direction, cost=cost)
+            results[cost] = res
+            moved = res.displacement[2] if direction == "theta" else np.hypot(*res.displacement[:2])
+            area = abs(res.gait.as_gait().signed_area())
+            rows.append(
+                [
+                    name,
+                    cost,
+                    _r(float(moved)),
+                    _r(res.cost),
+                    _r(res.efficiency),
+                    _r(res.initial_efficiency),
+                    _r(area),
+                    res.iterations,
+                    _r(res.solve_time_s, 3),
+                    ", ".join(f"α{b['shape']} {b['side']}" for b in res.active_bounds) or "—",
+                ]
+            )
+            numbers[f"{name}/{cost}"] = {
+                "displacement": res.displacement.tolist(),
+                "efficiency": res.efficiency,
+                "cost": res.cost,
+                "area": area,
+                "success": res.success,
+                "solve_time_s": res.solve_time_s,
+            }
+        figures.append(
+            FigureItem(
+                f"fig_4_gait_{name.replace('-', '_')}",
+                gait_figure(conn, results["inertial"], start),
+                f"{name} ({figure}): maximum-efficiency {direction} gait for the inertial cost "
+                "C_ii (blue, dots evenly spaced in time) from a clockwise circle (dashed), over "
+                "the curvature (a) and the metric ellipses (b).",
+            )
+        )
+    numbers["runtime_s"] = time.perf_counter() - t0
+    paragraphs = [
+        "Maximum-efficiency gaits found from the geometry alone (§4.6): the discrete gait's "
+        "exact displacement (Magnus integration of the reconstruction) and cost, both with "
+        "exact gradients, maximised by SLSQP with the gait kept simple and inside the shape "
+        "range. Each is found in about a second; optimisation by forward simulation of the same "
+        "gaits takes 90–230 s for equal or lower efficiency (benchmarks/gaits.py).",
+        "As §4.5.1 predicts, the inertial-cost gait encloses more area than the path-length one "
+        "(its cost grows like √r rather than r). The floating snake's turning gait presses on "
+        "the shape bounds (active bounds in the table): it has no interior optimum.",
+        f"Runtime {numbers['runtime_s']:.1f} s.",
+    ]
+    return Section(
+        title="Optimal gaits: inertial against path-length cost (figs. 4.8–4.10, 4.12)",
+        paragraphs=paragraphs,
+        tables=[
+            Table(
+                "Maximum-efficiency gaits (x: |translation| with zero net rotation; θ: rotation)",
+                [
+                    "system",
+                    "cost",
+                    "displacement",
+                    "cost value",
+                    "efficiency",
+                    "initial η",
+                    "area",
+                    "iterations",
+                    "solve s",
+                    "active bounds",
+                ],
+                rows,
+            )
+        ],
+        figures=figures,
         numbers=numbers,
     )

@@ -224,6 +224,15 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "star-shaped about its centroid; re-evaluated with the adaptive integrator.",
     ),
     (
+        "Empirical models (ch. 7)",
+        "A is fitted by Gaussian-kernel local-linear regression of ξ on α̇ around each grid node "
+        "(kernel width = grid spacing); M_p from P²dt² = dαᵀM_p dα the same way (eqs. 7.4–7.6), "
+        "eigenvalues floored at 10⁻³ of the median so it stays positive definite. The CMU data "
+        "are unavailable: the shipped data (and geomotion fit's default) are SYNTHETIC test "
+        "motions of serpenoid-low-re with 2 % noise. The cartographic map relaxes the grid as "
+        "springs of metric rest length (sparse least squares, exact Jacobian).",
+    ),
+    (
         "Pacing a fixed gait (fig. 4.11)",
         "The phase rate u(φ) is optimised at fixed period; along the fixed curve "
         "τ = u u′ Mγ′ + u²(Mγ″ + Γ̃(γ′, γ′)), so ∫‖τ‖² dt needs only M and ∂M on the curve. 128 "
@@ -381,6 +390,14 @@ ERRATA: list[tuple[str, str]] = [
         "C_ii = T^¾(∫₀ᵀ‖τ‖²dt)^¼ (the time to run the gait at unit mean-square torque) is also "
         "invariant and grows without bound on the same family; use C_ii to optimise. Test: "
         "tests/locomotion/test_gait_costs.py (a coast-and-kick family).",
+    ),
+    (
+        "Eq. (7.4), cross term",
+        "The metric's cross term is c·dα1·dα2 (dαᵀM_p dα with M_p = [[a, c/2], [c/2, b]]), not "
+        "c(dα1²)(dα2²); eqs. 7.5–7.6 multiply the columns [dα1², dα1dα2, dα2²] by [a, c, b] (the "
+        "printed [a, b, c] does not match them); and eq. 7.3's 'path length weighted by M_p' is "
+        "E = ∫√(dαᵀM_p dα), not its square. Test: tests/empirical (exact recovery of a known "
+        "metric).",
     ),
     (
         "Eq. (A.13), elbow-down cases",

@@ -1,0 +1,75 @@
+"""Empirical local connection and power metric from test motions (dissertation ch. 7).
+
+The pipeline of §7.1: sample shapes ``α``, command small shape velocities ``α̇``, measure the
+body velocity ``ξ`` and the power ``P`` over ``dt``, then fit
+
+* the local connection ``A(α)`` (``ξ = −A α̇``) by kernel-weighted local-linear regression on a
+  shape grid (:func:`fit_connection`), and
+* the dissipative power metric ``M_p(α)`` (``P² = α̇ᵀ M_p α̇``, eqs. 7.1–7.2) from
+  ``P² dt² = dαᵀ M_p dα`` (eqs. 7.4–7.6, :func:`fit_power_metric`),
+
+bundled as an :class:`EmpiricalFit` that becomes a
+:class:`~geomotion.locomotion.TabulatedConnection` (:meth:`EmpiricalFit.connection_field`) and
+saves to / loads from JSON or NPZ. :func:`cartographic_map` finds coordinates in which the metric
+is as Euclidean as possible (fig. 7.2B). CSV formats are in :mod:`geomotion.empirical.synthetic`,
+which also synthesises samples from a known model; the shipped datasets
+(:func:`shipped_dataset`) are SYNTHETIC, generated from ``serpenoid-low-re``.
+
+Errata (eqs. 7.3–7.6 as printed)
+--------------------------------
+* Eq. 7.4 writes the cross term as ``c (dα1²)(dα2²)``. With ``M_p = [[a, c/2], [c/2, b]]``
+  (eq. 7.2), ``dαᵀ M_p dα = a dα1² + c dα1 dα2 + b dα2²``: the term is ``c dα1 dα2``, as the
+  middle column of eq. 7.5's matrix has it (a quartic term would not be a metric).
+* Eqs. 7.5–7.6 multiply the columns ``[dα1², dα1 dα2, dα2²]`` by the unknowns ``[a, b, c]``;
+  matching the columns they are ``[a, c, b]``. The fit solves for ``(a, c, b)`` in column order.
+* Eq. 7.3, ``E_cost² = ∫ dαᵀ M_p dα``, is not the "pathlength weighted by M_p" the text
+  describes; that (and ``∫ P dt`` by eq. 7.1) is ``E_cost = ∫ √(dαᵀ M_p dα)``.
+"""
+
+from __future__ import annotations
+
+from geomotion.empirical.cartographic import CartographicMap, cartographic_map, spring_network
+from geomotion.empirical.fit import (
+    FIT_FORMAT,
+    EmpiricalFit,
+    fit_connection,
+    fit_from_csv,
+    fit_power_metric,
+    fit_samples,
+)
+from geomotion.empirical.synthetic import (
+    CONNECTION_COLUMNS,
+    POWER_COLUMNS,
+    ConnectionSamples,
+    PowerSamples,
+    make_shipped_datasets,
+    read_connection_csv,
+    read_power_csv,
+    shipped_dataset,
+    synthetic_samples,
+    write_connection_csv,
+    write_power_csv,
+)
+
+__all__ = [
+    "CONNECTION_COLUMNS",
+    "FIT_FORMAT",
+    "POWER_COLUMNS",
+    "CartographicMap",
+    "ConnectionSamples",
+    "EmpiricalFit",
+    "PowerSamples",
+    "cartographic_map",
+    "fit_connection",
+    "fit_from_csv",
+    "fit_power_metric",
+    "fit_samples",
+    "make_shipped_datasets",
+    "read_connection_csv",
+    "read_power_csv",
+    "shipped_dataset",
+    "spring_network",
+    "synthetic_samples",
+    "write_connection_csv",
+    "write_power_csv",
+]

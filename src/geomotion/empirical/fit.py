@@ -1,0 +1,619 @@
+"""Fit a local connection and a power metric on a shape grid from test motions (ch. 7, §7.1).
+
+Both fits are *local polynomial regressions* on the shape grid: around each grid node ``g`` the
+samples get Gaussian kernel weights ``w = exp(−½ Σ_k ((α_k − g_k)/h_k)²)`` (bandwidth ``h``,
+default the grid spacing), so samples need not sit on the nodes, and the unknown field is
+expanded to ``degree`` in ``u = (α − g)/h`` (default 1, local-linear, which removes the first-order
+bias a plain weighted average has where samples are unevenly spread, e.g. at the grid edge).
+The value at the node is the constant term of the expansion.
+
+*Connection* (§7.1 steps 1–4): per node, the weighted least-squares solution of
+``ξ_s ≈ −(A + Σ_k u_sk A_k + ...) α̇_s`` over the samples ``s``. A degree-0 fit needs at least
+``n`` samples (one per shape direction, for each row of A) with independent ``α̇`` near each
+node; degree 1 needs ``n (1 + n)``, degree 2 ``n (1 + n + n(n+1)/2)``.
+
+*Power metric* (eqs. 7.4–7.6): ``P² dt² = dαᵀ M_p dα`` with ``M_p = [[a, c/2], [c/2, b]]``
+(eq. 7.2) is linear in ``(a, c, b)`` with regressors ``[dα1², dα1 dα2, dα2²]`` — the column order
+of eq. 7.5, solved for the unknowns in that order (eq. 7.5 lists them as ``[a, b, c]``, which
+does not match its columns, and eq. 7.4 prints the cross term as ``c (dα1²)(dα2²)``, a misprint
+of ``c dα1 dα2``: see the errata in :mod:`geomotion.empirical`). The pseudo-inverse of eq. 7.6
+is the unweighted, degree-0 special case of the weighted fit here. In ``n`` dimensions the
+regressors are ``dα_i dα_j, i ≤ j`` (row-major upper triangle), with coefficient ``M_ii`` or
+``2 M_ij``. A degree-0 fit needs ``n(n+1)/2`` samples with independent directions per node.
+Fitted metrics are made symmetric positive definite by clipping eigenvalues below a floor.
+
+:class:`EmpiricalFit` bundles the grids, turns them into a
+:class:`~geomotion.locomotion.TabulatedConnection` and saves / loads them (JSON or NPZ, see
+:meth:`EmpiricalFit.save`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from itertools import combinations_with_replacement
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from geomotion.empirical.synthetic import (
+    ConnectionSamples,
+    PowerSamples,
+    read_connection_csv,
+    read_power_csv,
+)
+from geomotion.errors import InvalidParameterError, SpecificationError
+from geomotion.locomotion.connection import TabulatedConnection
+
+__all__ = [
+    "FIT_FORMAT",
+    "EmpiricalFit",
+    "fit_connection",
+    "fit_from_csv",
+    "fit_power_metric",
+    "fit_samples",
+]
+
+FloatArray = NDArray[np.float64]
+
+#: the ``format`` tag of a saved fit
+FIT_FORMAT = "geomotion-empirical-fit"
+_VERSION = 1
+#: a kernel width in shape units: one for all axes or one per axis; None for the grid spacing
+Bandwidth = float | Sequence[float] | FloatArray | None
+#: nodes × samples × regressors handled at once
+_CHUNK = 4_000_000
+
+
+# --------------------------------------------------------------------------------------------
+# the local regression
+
+
+def _axes(axes: Sequence[ArrayLike], n: int) -> tuple[FloatArray, ...]:
+    out = tuple(np.asarray(a, dtype=float) for a in axes)
+    if len(out) != n:
+        raise InvalidParameterError(f"need one grid axis per shape variable ({n}), got {len(out)}")
+    for k, a in enumerate(out):
+        if a.ndim != 1 or len(a) < 2 or not np.all(np.isfinite(a)) or np.any(np.diff(a) <= 0):
+            raise InvalidParameterError(
+                f"grid axis {k + 1} must be ≥ 2 finite increasing values, got {a.shape} values"
+            )
+    return out
+
+
+def _bandwidth(bandwidth: Bandwidth, axes: Sequence[FloatArray]) -> FloatArray:
+    if bandwidth is None:
+        return np.array([(a[-1] - a[0]) / (len(a) - 1) for a in axes])
+    h = np.broadcast_to(np.asarray(bandwidth, dtype=float), (len(axes),)).copy()
+    if not np.all(np.isfinite(h)) or np.any(h <= 0):
+        raise InvalidParameterError(f"bandwidth must be > 0 (one or one per axis), got {bandwidth}")
+    return h
+
+
+def _monomials(u: FloatArray, degree: int) -> FloatArray:
+    """``1, u_k, u_k u_l (k ≤ l), ...`` up to ``degree``, stacked on a new last axis."""
+    n = u.shape[-1]
+    terms = [np.ones(u.shape[:-1])]
+    for d in range(1, degree + 1):
+        for combo in combinations_with_replacement(range(n), d):
+            term = np.ones(u.shape[:-1])
+            for k in combo:
+                term = term * u[..., k]
+            terms.append(term)
+    return np.stack(terms, axis=-1)
+
+
+def _local_fit(
+    points: FloatArray,
+    regressors: FloatArray,
+    targets: FloatArray,
+    axes: Sequence[FloatArray],
+    h: FloatArray,
+    degree: int,
+    what: str,
+) -> tuple[FloatArray, FloatArray]:
+    """Kernel-weighted local-polynomial least squares at every grid node.
+
+    Solves ``targets_s ≈ Σ_j regressors_sj C_j(α_s)`` with each ``C_j`` a polynomial of
+    ``degree`` in ``(α − node)/h``; returns the constant terms ``(grid..., f, t)`` and the
+    effective number of samples ``(Σw)²/Σw²`` at every node ``(grid...)``.
+    """
+    if degree not in (0, 1, 2):
+        raise InvalidParameterError(f"fit degree must be 0, 1 or 2, got {degree}")
+    n = points.shape[1]
+    f = regressors.shape[1]
+    n_mono = math.comb(n + degree, degree)
+    p = n_mono * f
+    if len(points) < p:
+        raise InvalidParameterError(
+            f"fitting {what} needs at least {p} samples for a degree-{degree} fit "
+            f"({f} per node for degree 0, one per unknown), got {len(points)}"
+        )
+    scale = np.sqrt(np.mean(regressors**2, axis=0))
+    scale[scale == 0] = 1.0
+    x = regressors / scale
+    mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
+    grid = mesh.shape[:-1]
+    nodes = mesh.reshape(-1, n)
+    coef = np.empty((len(nodes), f, targets.shape[1]))
+    effective = np.empty(len(nodes))
+    chunk = max(1, _CHUNK // max(1, len(points) * p))
+    for start in range(0, len(nodes), chunk):
+        g = nodes[start : start + chunk]
+        u = (points[None, :, :] - g[:, None, :]) / h
+        w = np.exp(-0.5 * np.sum(u**2, axis=-1))
+        design = (_monomials(u, degree)[..., :, None] * x[None, :, None, :]).reshape(
+            len(g), len(points), p
+        )
+        normal = np.einsum("gs,gsp,gsq->gpq", w, design, design)
+        rhs = np.einsum("gs,gsp,st->gpt", w, design, targets)
+        sw = np.sum(w, axis=1)
+        effective[start : start + len(g)] = sw**2 / np.maximum(np.sum(w**2, axis=1), 1e-300)
+        eigval, eigvec = np.linalg.eigh(normal)
+        top = np.maximum(eigval[:, -1:], 1e-300)
+        bad = ~(eigval[:, 0] > 1e-10 * top[:, 0])
+        if np.any(bad):
+            k = int(np.flatnonzero(bad)[0])
+            where = ", ".join(f"α{i + 1}={v:.4g}" for i, v in enumerate(g[k]))
+            raise InvalidParameterError(
+                f"too few samples near the node ({where}) to fit {what} there: "
+                f"{effective[start + k]:.1f} effective samples within the bandwidth, a "
+                f"degree-{degree} fit needs at least {p} with independent motions; widen the "
+                "bandwidth, coarsen the grid, shrink the shape range or lower the degree"
+            )
+        inverse = np.einsum("gpk,gk,gqk->gpq", eigvec, 1.0 / eigval, eigvec)
+        solution = inverse @ rhs
+        coef[start : start + len(g)] = solution[:, :f, :] / scale[None, :, None]
+    return coef.reshape(grid + (f, targets.shape[1])), effective.reshape(grid)
+
+
+def _check_points(samples_shape: FloatArray, axes: Sequence[FloatArray]) -> None:
+    if samples_shape.shape[1] != len(axes):
+        raise InvalidParameterError(
+            f"samples have {samples_shape.shape[1]} shape variables but the grid {len(axes)}"
+        )
+
+
+def fit_connection(
+    samples: ConnectionSamples,
+    axes: Sequence[ArrayLike],
+    bandwidth: Bandwidth = None,
+    *,
+    degree: int = 1,
+) -> FloatArray:
+    """The local connection A on the grid ``axes`` from test motions (module docstring).
+
+    Parameters
+    ----------
+    samples : ConnectionSamples
+    axes : sequence of array_like
+        One increasing axis per shape variable ('ij' grid).
+    bandwidth : float or sequence of float, optional
+        Gaussian kernel width in shape units, per axis or for all; default the grid spacing.
+    degree : int
+        Local polynomial degree (0, 1 or 2).
+
+    Returns
+    -------
+    ndarray, shape=grid + (3, n)
+        Rows x, y, θ; ``ξ = −A α̇``.
+    """
+    grid_axes = _axes(axes, samples.dim)
+    _check_points(samples.shape, grid_axes)
+    h = _bandwidth(bandwidth, grid_axes)
+    coef, _ = _local_fit(
+        samples.shape,
+        samples.velocity,
+        samples.body_velocity,
+        grid_axes,
+        h,
+        degree,
+        "the connection A",
+    )
+    return np.asarray(-np.swapaxes(coef, -1, -2))
+
+
+def _pairs(n: int) -> list[tuple[int, int]]:
+    return [(i, j) for i in range(n) for j in range(i, n)]
+
+
+def fit_power_metric(
+    samples: PowerSamples,
+    axes: Sequence[ArrayLike],
+    bandwidth: Bandwidth = None,
+    *,
+    degree: int = 1,
+    spd_floor: float = 1e-3,
+) -> tuple[FloatArray, int]:
+    """The power metric M_p on the grid ``axes`` from test motions (eqs. 7.4–7.6, module doc).
+
+    Parameters
+    ----------
+    samples : PowerSamples
+    axes : sequence of array_like
+        One increasing axis per shape variable ('ij' grid).
+    bandwidth : float or sequence of float, optional
+        Gaussian kernel width in shape units, per axis or for all; default the grid spacing.
+    degree : int
+        Local polynomial degree (0, 1 or 2).
+    spd_floor : float
+        Eigenvalues below ``spd_floor`` times the median (over nodes) largest eigenvalue are
+        raised to it, so that every node's metric is positive definite.
+
+    Returns
+    -------
+    metric : ndarray, shape=grid + (n, n)
+    clipped : int
+        Number of nodes whose metric needed the floor.
+    """
+    grid_axes = _axes(axes, samples.dim)
+    _check_points(samples.shape, grid_axes)
+    if not (math.isfinite(spd_floor) and 0 < spd_floor < 1):
+        raise InvalidParameterError(f"spd_floor must be in (0, 1), got {spd_floor}")
+    h = _bandwidth(bandwidth, grid_axes)
+    n = samples.dim
+    pairs = _pairs(n)
+    d = samples.change
+    regressors = np.stack([d[:, i] * d[:, j] for i, j in pairs], axis=-1)
+    coef, _ = _local_fit(
+        samples.shape,
+        regressors,
+        samples.energy_squared[:, None],
+        grid_axes,
+        h,
+        degree,
+        "the power metric",
+    )
+    metric = np.zeros(coef.shape[:-2] + (n, n))
+    for k, (i, j) in enumerate(pairs):
+        if i == j:
+            metric[..., i, i] = coef[..., k, 0]
+        else:
+            metric[..., i, j] = metric[..., j, i] = 0.5 * coef[..., k, 0]
+    eigval, eigvec = np.linalg.eigh(metric)
+    top = float(np.median(eigval[..., -1]))
+    if not top > 0:
+        raise InvalidParameterError(
+            "the fitted power metric is not positive anywhere: check the power data"
+        )
+    floor = spd_floor * top
+    low = eigval < floor
+    clipped = int(np.count_nonzero(np.any(low, axis=-1)))
+    if clipped:
+        eigval = np.maximum(eigval, floor)
+        metric = np.einsum("...ik,...k,...jk->...ij", eigvec, eigval, eigvec)
+    return 0.5 * (metric + np.swapaxes(metric, -1, -2)), clipped
+
+
+# --------------------------------------------------------------------------------------------
+# the fitted system
+
+
+@dataclass(frozen=True, eq=False)
+class EmpiricalFit:
+    """A connection and power metric fitted on a shape grid from test motions.
+
+    Attributes
+    ----------
+    axes : tuple of ndarray
+        Grid axes, one per shape variable ('ij' indexing).
+    connection : ndarray, shape=grid + (3, n)
+        Fitted A, rows x, y, θ (``ξ = −A α̇``).
+    metric : ndarray, shape=grid + (n, n)
+        Fitted power metric M_p (``P² = α̇ᵀ M_p α̇``), or the identity where
+        ``metric_source == "identity"`` (no power data).
+    connection_samples, power_samples : int
+        Samples used.
+    connection_residual_rms : tuple of float
+        RMS of ``ξ − (−A(α) α̇)`` (x, y, θ) over the samples inside the grid, A interpolated.
+    power_residual_rms : float or None
+        RMS of ``P − √(dαᵀ M_p(α) dα)/dt`` over the power samples inside the grid.
+    metric_clipped_nodes : int
+        Nodes whose fitted metric needed its eigenvalues raised to be positive definite.
+    bandwidth : tuple of float
+        Kernel width per axis.
+    degree : int
+        Local polynomial degree.
+    metric_source : str
+        ``"power"`` (fitted) or ``"identity"``.
+    comments : tuple of str
+        Provenance: the comment lines of the data (e.g. ``SYNTHETIC ...``).
+    """
+
+    axes: tuple[FloatArray, ...]
+    connection: FloatArray
+    metric: FloatArray
+    connection_samples: int
+    power_samples: int
+    connection_residual_rms: tuple[float, ...]
+    power_residual_rms: float | None
+    metric_clipped_nodes: int
+    bandwidth: tuple[float, ...]
+    degree: int
+    metric_source: str = "power"
+    comments: tuple[str, ...] = field(default=())
+
+    @property
+    def dim(self) -> int:
+        """Number of shape variables."""
+        return len(self.axes)
+
+    @property
+    def synthetic(self) -> bool:
+        """Whether the data say they are synthetic (a comment line starting ``SYNTHETIC``)."""
+        return any(c.upper().startswith("SYNTHETIC") for c in self.comments)
+
+    def connection_field(self, name: str = "empirical") -> TabulatedConnection:
+        """The fit as a :class:`TabulatedConnection` (kind viscous, frame "empirical")."""
+        summary = self.summary()
+        return TabulatedConnection(
+            self.axes,
+            self.connection,
+            self.metric,
+            name=name,
+            frame="empirical",
+            kind="viscous",
+            shape_labels=tuple(f"α{k + 1}" for k in range(self.dim)),
+            extra={"empirical": summary},
+        )
+
+    def summary(self) -> dict[str, Any]:
+        """The scalars of :meth:`to_dict` (no grids)."""
+        return {
+            "grid": [len(a) for a in self.axes],
+            "shape_range": [[float(a[0]), float(a[-1])] for a in self.axes],
+            "connection_samples": self.connection_samples,
+            "power_samples": self.power_samples,
+            "connection_residual_rms": list(self.connection_residual_rms),
+            "power_residual_rms": self.power_residual_rms,
+            "metric_clipped_nodes": self.metric_clipped_nodes,
+            "bandwidth": list(self.bandwidth),
+            "degree": self.degree,
+            "metric_source": self.metric_source,
+            "synthetic": self.synthetic,
+            "comments": list(self.comments),
+        }
+
+    def to_dict(self) -> dict[str, Any]:
+        """Everything as plain lists and numbers (the JSON file's content)."""
+        return {
+            "format": FIT_FORMAT,
+            "version": _VERSION,
+            **self.summary(),
+            "axes": [a.tolist() for a in self.axes],
+            "connection": self.connection.tolist(),
+            "metric": self.metric.tolist(),
+        }
+
+    def save(self, path: str | Path) -> Path:
+        """Write the fit to ``path``: ``.npz`` → NumPy archive, anything else → JSON.
+
+        The JSON file is :meth:`to_dict` (``format: "geomotion-empirical-fit"``, ``version``,
+        ``axes`` as lists, ``connection`` nested ``grid × 3 × n``, ``metric`` nested
+        ``grid × n × n``, and the scalars). The NPZ archive holds arrays ``axis0, axis1, ...``,
+        ``connection``, ``metric`` and ``meta``, a JSON string of the scalars.
+        """
+        file = Path(path)
+        if file.suffix.lower() == ".npz":
+            meta = {"format": FIT_FORMAT, "version": _VERSION, **self.summary()}
+            arrays: dict[str, Any] = {f"axis{k}": a for k, a in enumerate(self.axes)}
+            arrays.update(
+                connection=self.connection, metric=self.metric, meta=np.array(json.dumps(meta))
+            )
+            with file.open("wb") as handle:
+                np.savez_compressed(handle, **arrays)
+        else:
+            file.write_text(json.dumps(self.to_dict()), encoding="utf-8")
+        return file
+
+    @classmethod
+    def load(cls, path: str | Path) -> EmpiricalFit:
+        """Read a file written by :meth:`save` (format by suffix, as there)."""
+        file = Path(path)
+        if not file.is_file():
+            raise SpecificationError(f"empirical fit file {str(file)!r} does not exist")
+        try:
+            if file.suffix.lower() == ".npz":
+                with np.load(file, allow_pickle=False) as data:
+                    meta = json.loads(str(data["meta"])) if "meta" in data.files else None
+                    if isinstance(meta, dict) and meta.get("format") == FIT_FORMAT:
+                        count = len(meta["grid"])
+                        axes = [data[f"axis{k}"] for k in range(count)]
+                        connection, metric = data["connection"], data["metric"]
+            else:
+                meta = json.loads(file.read_text(encoding="utf-8"))
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise SpecificationError(
+                f"empirical fit file {file.name} is not readable: {type(exc).__name__} {exc}"
+            ) from None
+        if not isinstance(meta, dict) or meta.get("format") != FIT_FORMAT:
+            raise SpecificationError(f"{file.name} is not a geomotion empirical fit file")
+        if file.suffix.lower() != ".npz":
+            try:
+                axes, connection, metric = meta["axes"], meta["connection"], meta["metric"]
+            except KeyError as exc:
+                raise SpecificationError(
+                    f"empirical fit file {file.name} is malformed: no {exc}"
+                ) from None
+        try:
+            fit = cls(
+                axes=tuple(np.asarray(a, dtype=float) for a in axes),
+                connection=np.asarray(connection, dtype=float),
+                metric=np.asarray(metric, dtype=float),
+                connection_samples=int(meta["connection_samples"]),
+                power_samples=int(meta["power_samples"]),
+                connection_residual_rms=tuple(float(v) for v in meta["connection_residual_rms"]),
+                power_residual_rms=(
+                    None
+                    if meta["power_residual_rms"] is None
+                    else float(meta["power_residual_rms"])
+                ),
+                metric_clipped_nodes=int(meta["metric_clipped_nodes"]),
+                bandwidth=tuple(float(v) for v in meta["bandwidth"]),
+                degree=int(meta["degree"]),
+                metric_source=str(meta["metric_source"]),
+                comments=tuple(str(c) for c in meta["comments"]),
+            )
+            fit.connection_field()
+        except (KeyError, TypeError, ValueError) as exc:
+            raise SpecificationError(
+                f"empirical fit file {file.name} is malformed: {type(exc).__name__} {exc}"
+            ) from None
+        return fit
+
+
+def _grid_axes(
+    points: FloatArray,
+    grid: int | Sequence[int],
+    shape_range: tuple[float, float] | Sequence[tuple[float, float]] | None,
+) -> tuple[FloatArray, ...]:
+    n = points.shape[1]
+    counts = [int(grid)] * n if isinstance(grid, int | np.integer) else [int(g) for g in grid]
+    if len(counts) != n or any(c < 4 for c in counts):
+        raise InvalidParameterError(f"grid must be ≥ 4 points per axis ({n} axes), got {grid}")
+    if shape_range is None:
+        ranges = [
+            (float(lo), float(hi)) for lo, hi in zip(points.min(0), points.max(0), strict=True)
+        ]
+    else:
+        spec = np.asarray(shape_range, dtype=float)
+        if spec.shape == (2,):
+            spec = np.broadcast_to(spec, (n, 2))
+        if spec.shape != (n, 2):
+            raise InvalidParameterError(
+                f"shape_range must be (lo, hi) or one (lo, hi) per axis, got {shape_range}"
+            )
+        ranges = [(float(lo), float(hi)) for lo, hi in spec]
+    axes = []
+    for k, ((lo, hi), c) in enumerate(zip(ranges, counts, strict=True)):
+        if not (math.isfinite(lo) and math.isfinite(hi) and hi > lo):
+            raise InvalidParameterError(
+                f"shape range of α{k + 1} must have lo < hi, got [{lo:g}, {hi:g}]"
+            )
+        axes.append(np.linspace(lo, hi, c))
+    return tuple(axes)
+
+
+def _inside(points: FloatArray, axes: Sequence[FloatArray]) -> NDArray[np.bool_]:
+    ok = np.ones(len(points), dtype=bool)
+    for k, a in enumerate(axes):
+        ok &= (points[:, k] >= a[0]) & (points[:, k] <= a[-1])
+    return ok
+
+
+def fit_samples(
+    connection: ConnectionSamples,
+    power: PowerSamples | None = None,
+    *,
+    grid: int | Sequence[int] = 15,
+    shape_range: tuple[float, float] | Sequence[tuple[float, float]] | None = None,
+    axes: Sequence[ArrayLike] | None = None,
+    bandwidth: Bandwidth = None,
+    degree: int = 1,
+    spd_floor: float = 1e-3,
+) -> EmpiricalFit:
+    """Fit connection (and power metric, if given) on a grid.
+
+    The grid is ``axes`` if given, else ``grid`` points per axis over ``shape_range`` (one
+    ``(lo, hi)`` for every axis or one per axis; default the bounding box of the connection
+    samples' shapes). Without power samples the metric is the identity
+    (``metric_source="identity"``).
+    """
+    if axes is None:
+        grid_axes = _grid_axes(connection.shape, grid, shape_range)
+    else:
+        grid_axes = _axes(axes, connection.dim)
+    if any(len(a) < 4 for a in grid_axes):
+        raise InvalidParameterError("a fitted grid needs at least 4 points per axis")
+    h = _bandwidth(bandwidth, grid_axes)
+    a = fit_connection(connection, grid_axes, h, degree=degree)
+    n = connection.dim
+    comments = list(connection.comments)
+    if power is None:
+        metric = np.broadcast_to(np.eye(n), a.shape[:-2] + (n, n)).copy()
+        clipped = 0
+        source = "identity"
+    else:
+        if power.dim != n:
+            raise InvalidParameterError(
+                f"power data have {power.dim} shape variables, connection data {n}"
+            )
+        metric, clipped = fit_power_metric(power, grid_axes, h, degree=degree, spd_floor=spd_floor)
+        source = "power"
+        comments += [c for c in power.comments if c not in comments]
+    field_ = TabulatedConnection(
+        grid_axes,
+        a,
+        metric,
+        name="empirical",
+        frame="empirical",
+        kind="viscous",
+        shape_labels=tuple(f"α{k + 1}" for k in range(n)),
+    )
+    inside = _inside(connection.shape, grid_axes)
+    if np.any(inside):
+        predicted = -np.einsum(
+            "sci,si->sc",
+            field_.values(connection.shape[inside]).connection,
+            connection.velocity[inside],
+        )
+        residual = connection.body_velocity[inside] - predicted
+        rms = tuple(float(v) for v in np.sqrt(np.mean(residual**2, axis=0)))
+    else:
+        rms = (math.nan,) * 3
+    power_rms: float | None = None
+    if power is not None:
+        inside = _inside(power.shape, grid_axes)
+        if np.any(inside):
+            m = field_.metric(power.shape[inside])
+            d = power.change[inside]
+            energy = np.clip(np.einsum("si,sij,sj->s", d, m, d), 0.0, None)
+            predicted_power = np.sqrt(energy) / power.dt[inside]
+            power_rms = float(np.sqrt(np.mean((power.power[inside] - predicted_power) ** 2)))
+        else:
+            power_rms = math.nan
+    return EmpiricalFit(
+        axes=grid_axes,
+        connection=a,
+        metric=metric,
+        connection_samples=len(connection),
+        power_samples=0 if power is None else len(power),
+        connection_residual_rms=rms,
+        power_residual_rms=power_rms,
+        metric_clipped_nodes=clipped,
+        bandwidth=tuple(float(v) for v in h),
+        degree=degree,
+        metric_source=source,
+        comments=tuple(comments),
+    )
+
+
+def fit_from_csv(
+    connection_csv: str | Path,
+    power_csv: str | Path | None = None,
+    grid: int | Sequence[int] = 15,
+    shape_range: tuple[float, float] | Sequence[tuple[float, float]] | None = None,
+    *,
+    bandwidth: Bandwidth = None,
+    degree: int = 1,
+    spd_floor: float = 1e-3,
+) -> EmpiricalFit:
+    """Read the CSV files (formats in :mod:`geomotion.empirical.synthetic`) and fit them.
+
+    See :func:`fit_samples` for the grid, the bandwidth and the metric without power data.
+    """
+    samples = read_connection_csv(connection_csv)
+    power = None if power_csv is None else read_power_csv(power_csv)
+    return fit_samples(
+        samples,
+        power,
+        grid=grid,
+        shape_range=shape_range,
+        bandwidth=bandwidth,
+        degree=degree,
+        spd_floor=spd_floor,
+    )
