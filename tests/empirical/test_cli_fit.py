@@ -23,11 +23,22 @@ def test_fit_the_shipped_synthetic_data_and_use_it_as_a_system(tmp_path):
     fitted = json.loads(run("connection", str(saved), "--shape", "1,2", "--json").output)
     truth = json.loads(run("connection", "serpenoid-low-re", "--shape", "1,2", "--json").output)
     np.testing.assert_allclose(fitted["A"], truth["A"], atol=0.1 * np.max(np.abs(truth["A"])))
-    moved = run("displacement", str(saved), "--center", "0,0", "--amplitude", "3", "--clockwise",
-                "--frame", "minimum-perturbation", "--json")
+    moved = run(
+        "displacement",
+        str(saved),
+        "--center",
+        "0,0",
+        "--amplitude",
+        "3",
+        "--clockwise",
+        "--frame",
+        "minimum-perturbation",
+        "--json",
+    )
     assert moved.exit_code == 0, moved.output
-    field = run("field", str(saved), "--kind", "metric", "--grid", "7", "--plot",
-                str(tmp_path / "m.png"))
+    field = run(
+        "field", str(saved), "--kind", "metric", "--grid", "7", "--plot", str(tmp_path / "m.png")
+    )
     assert field.exit_code == 0, field.output
 
 

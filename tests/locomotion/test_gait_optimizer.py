@@ -144,3 +144,18 @@ def test_gait_cli_contract(tmp_path):
     assert png.stat().st_size > 1000
     bad = CliRunner().invoke(main, ["gait", "low-re-swimmer", "--initial", "square:1"])
     assert bad.exit_code == 2 and bad.output.startswith("error:")
+
+
+def test_soap_bubble_flow_and_the_nlp_reach_the_same_optimum(low_re):
+    """The dissertation's gradient flow (eq. 4.16) and SLSQP on the same discrete objective."""
+    from geomotion.locomotion.gait_optimizer import soap_bubble_flow, soap_bubble_terms
+
+    start = initial(1.0, 12)
+    flowed, eta, iterations = soap_bubble_flow(low_re, start, tolerance=1e-6)
+    nlp = optimize_gait(low_re, start)
+    assert iterations > 1
+    assert eta == pytest.approx(nlp.efficiency, rel=2e-4)
+    # at the equilibrium the pressure and the stiffness balance (eq. 4.17)
+    terms = soap_bubble_terms(GaitProblem(low_re, 12), flowed.waypoints)
+    assert np.max(np.abs(terms.pressure - terms.stiffness)) < 0.06 * np.max(np.abs(terms.pressure))
+    assert terms.displacement / terms.cost == pytest.approx(eta, rel=1e-2)

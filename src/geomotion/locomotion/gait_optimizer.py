@@ -36,7 +36,15 @@ from geomotion.locomotion.displacement import exact_displacement, se2_compose, s
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
 
-__all__ = ["GaitProblem", "GaitResult", "optimize_gait", "self_intersects"]
+__all__ = [
+    "GaitProblem",
+    "GaitResult",
+    "SoapBubbleTerms",
+    "optimize_gait",
+    "self_intersects",
+    "soap_bubble_flow",
+    "soap_bubble_terms",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -470,3 +478,93 @@ def optimize_gait(
         initial_efficiency=scale / cost0,
         initial_displacement=initial_g,
     )
+
+
+@dataclass(frozen=True)
+class SoapBubbleTerms:
+    """The two forces of eq. 4.17 on the waypoints, ``(N, n)`` each.
+
+    ``pressure = ∇g`` pushes the gait out over the sign-definite region of the curvature (the
+    boundary integral of D, eqs. 4.18–4.21); ``stiffness = (g/C)∇C`` holds it back (bending and
+    tension from the cost, eqs. 4.22–4.37). ``∇(g/C) = (pressure − stiffness)/C``, so at an
+    optimum they balance (eq. 4.17 with its normalisation corrected: after factoring out 1/C the
+    second term is (g/C)∇C, not (g/C²)∇C).
+    """
+
+    displacement: float
+    cost: float
+    pressure: FloatArray
+    stiffness: FloatArray
+
+    @property
+    def flow(self) -> FloatArray:
+        """``∇(g/C) = (pressure − stiffness)/C`` (eq. 4.16)."""
+        return (self.pressure - self.stiffness) / self.cost
+
+
+def soap_bubble_terms(
+    problem: GaitProblem, w: FloatArray, direction: str = "x", cost: str = "pathlength"
+) -> SoapBubbleTerms:
+    """Pressure and stiffness of eq. 4.17 at the waypoints ``w`` (exact gradients)."""
+    g, dg = problem.displacement(w)
+    if direction == "theta":
+        moved, grad = float(g[2]), dg[2]
+    else:
+        moved = float(np.hypot(g[0], g[1]))
+        grad = (g[0] * dg[0] + g[1] * dg[1]) / max(moved, 1e-300)
+    value, dcost = (problem.path_length if cost == "pathlength" else problem.mean_effort)(w)
+    return SoapBubbleTerms(moved, value, grad, moved / value * dcost)
+
+
+def soap_bubble_flow(
+    connection: Connection,
+    initial: PacedGait,
+    *,
+    direction: str = "x",
+    cost: str = "pathlength",
+    max_iterations: int = 3000,
+    tolerance: float = 1e-7,
+    rotation_penalty: float = 100.0,
+) -> tuple[PacedGait, float, int]:
+    """Integrate the soap-bubble gradient flow ``ẇ = ∇η`` (eq. 4.16) to its equilibrium.
+
+    Steepest ascent on ``η − μθ²`` (translations; ``θ`` itself for turning) with Barzilai–Borwein
+    steps and Armijo backtracking, waypoints held inside the shape range. Returns the gait, its
+    efficiency on the discrete problem and the iteration count. This is the dissertation's
+    optimizer; :func:`optimize_gait` solves the same discrete problem as a constrained NLP.
+    """
+    problem = GaitProblem(connection, initial.count)
+    lo, hi = problem.bounds
+    sign = 1.0
+    if direction == "theta":
+        sign = float(np.sign(problem.displacement(initial.waypoints)[0][2]) or 1.0)
+
+    def value(w: FloatArray) -> tuple[float, FloatArray]:
+        terms = soap_bubble_terms(problem, w, direction, cost)
+        eta, grad = sign * terms.displacement / terms.cost, sign * terms.flow
+        if direction != "theta":
+            g, dg = problem.displacement(w)
+            eta -= rotation_penalty * g[2] ** 2
+            grad = grad - 2 * rotation_penalty * g[2] * dg[2]
+        return eta, grad
+
+    w = np.clip(initial.waypoints, lo, hi)
+    f, grad = value(w)
+    step = 1e-2 / max(float(np.max(np.abs(grad))), 1e-12)
+    iterations = 0
+    while iterations < max_iterations:
+        iterations += 1
+        while True:
+            trial = np.clip(w + step * grad, lo, hi)
+            f_trial, grad_trial = value(trial)
+            if f_trial >= f + 1e-4 * np.sum(grad * (trial - w)) or step < 1e-14:
+                break
+            step *= 0.5
+        s, y = trial - w, grad_trial - grad
+        converged = np.max(np.abs(s)) < tolerance * max(1.0, float(np.max(np.abs(w))))
+        w, f, grad = trial, f_trial, grad_trial
+        if converged:
+            break
+        curvature = -float(np.sum(s * y))
+        step = float(np.sum(s * s)) / curvature if curvature > 0 else 2 * step
+    return PacedGait(w, 1.0), float(f), iterations

@@ -626,6 +626,23 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                 "the curvature (a) and the metric ellipses (b).",
             )
         )
+    from geomotion.locomotion.gait_optimizer import soap_bubble_flow
+
+    low_re = build_connection(get_locomotor("low-re-swimmer"))
+    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 16)
+    t_flow = time.perf_counter()
+    _, eta_flow, flow_iterations = soap_bubble_flow(low_re, start)
+    t_flow = time.perf_counter() - t_flow
+    t_nlp = time.perf_counter()
+    eta_nlp = optimize_gait(low_re, start).efficiency
+    t_nlp = time.perf_counter() - t_nlp
+    numbers["soap_bubble_vs_nlp"] = {
+        "flow": eta_flow,
+        "nlp": eta_nlp,
+        "flow_iterations": flow_iterations,
+        "flow_s": t_flow,
+        "nlp_s": t_nlp,
+    }
     numbers["runtime_s"] = time.perf_counter() - t0
     paragraphs = [
         "Maximum-efficiency gaits found from the geometry alone (§4.6): the discrete gait's "
@@ -636,6 +653,11 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         "As §4.5.1 predicts, the inertial-cost gait encloses more area than the path-length one "
         "(its cost grows like √r rather than r). The floating snake's turning gait presses on "
         "the shape bounds (active bounds in the table): it has no interior optimum.",
+        "The dissertation's own optimizer, the soap-bubble gradient flow ẇ = ∇η (eq. 4.16, the "
+        "Lie-bracket 'pressure' ∇g against the cost's 'stiffness' (g/C)∇C), run to equilibrium "
+        f"on the low-Re swimmer reaches η = {eta_flow:.6f} in {flow_iterations} steps "
+        f"({t_flow:.1f} s); the constrained NLP on the same discrete objective reaches "
+        f"η = {eta_nlp:.6f} in {t_nlp:.2f} s.",
         f"Runtime {numbers['runtime_s']:.1f} s.",
     ]
     return Section(

@@ -392,6 +392,12 @@ ERRATA: list[tuple[str, str]] = [
         "tests/locomotion/test_gait_costs.py (a coast-and-kick family).",
     ),
     (
+        "Eq. (4.17), normalisation",
+        "Factoring 1/C out of eq. 4.16, ∇(g/C) = (1/C)∇g − (g/C²)∇C, leaves ∇g − (g/C)∇C; eq. "
+        "4.17 keeps (g/C²). Test: at the soap-bubble flow's equilibrium ∇g balances (g/C)∇C "
+        "(tests/locomotion/test_gait_optimizer.py).",
+    ),
+    (
         "Eq. (7.4), cross term",
         "The metric's cross term is c·dα1·dα2 (dαᵀM_p dα with M_p = [[a, c/2], [c/2, b]]), not "
         "c(dα1²)(dα2²); eqs. 7.5–7.6 multiply the columns [dα1², dα1dα2, dα2²] by [a, c, b] (the "
