@@ -85,6 +85,18 @@ def _product(poses: FloatArray) -> FloatArray:
     return poses[0]
 
 
+def magnus_nodes(start: float, stop: float, steps: int) -> tuple[FloatArray, FloatArray]:
+    """The two Gauss nodes ``t∓`` of each of ``steps`` equal Magnus steps on ``[start, stop]``."""
+    h = (stop - start) / steps
+    centres = start + h * (np.arange(steps) + 0.5)
+    return centres - h * np.sqrt(3.0) / 6.0, centres + h * np.sqrt(3.0) / 6.0
+
+
+def magnus_twists(left: FloatArray, right: FloatArray, h: float) -> FloatArray:
+    """4th-order Magnus step ``Ω = h/2 (ξ₋ + ξ₊) + (√3/12) h² [ξ₋, ξ₊]``, ``(S, 3)``."""
+    return 0.5 * h * (left + right) + (np.sqrt(3.0) / 12.0) * h**2 * lie_bracket(left, right)
+
+
 def _magnus_piece(
     connection: Connection, gait: Gait, start: float, stop: float, steps: int
 ) -> FloatArray:
@@ -95,13 +107,9 @@ def _magnus_piece(
     phase only, so every node is evaluated in one vectorised call and the product of the step
     exponentials is a tree reduction: no Python loop over steps.
     """
-    h = (stop - start) / steps
-    left = start + h * (np.arange(steps) + 0.5 - np.sqrt(3.0) / 6.0)
-    right = start + h * (np.arange(steps) + 0.5 + np.sqrt(3.0) / 6.0)
+    left, right = magnus_nodes(start, stop, steps)
     xi = _body_velocity(connection, gait, np.concatenate([left, right]))
-    xl, xr = xi[:steps], xi[steps:]
-    omega = 0.5 * h * (xl + xr) + (np.sqrt(3.0) / 12.0) * h**2 * lie_bracket(xl, xr)
-    return _product(se2_exp(omega))
+    return _product(se2_exp(magnus_twists(xi[:steps], xi[steps:], (stop - start) / steps)))
 
 
 def exact_displacement(

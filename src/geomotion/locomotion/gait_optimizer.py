@@ -32,7 +32,13 @@ from scipy.optimize import minimize
 
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.locomotion.connection import Connection, LocalConnection, TabulatedConnection
-from geomotion.locomotion.displacement import exact_displacement, se2_compose, se2_exp
+from geomotion.locomotion.displacement import (
+    exact_displacement,
+    magnus_nodes,
+    magnus_twists,
+    se2_compose,
+    se2_exp,
+)
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
 
@@ -157,18 +163,17 @@ class GaitProblem:
         steps = steps_per_waypoint * self.count
         self.steps = steps
         self.h = 1.0 / steps
-        centres = (np.arange(steps) + 0.5) * self.h
-        offset = self.h * np.sqrt(3.0) / 6.0
-        gl, gr = (
-            trig_matrices(self.count, centres - offset),
-            trig_matrices(self.count, centres + offset),
-        )
+        left, right = magnus_nodes(0.0, 1.0, steps)
+        gl, gr = trig_matrices(self.count, left), trig_matrices(self.count, right)
         self._g0 = np.vstack([gl[0], gr[0]])  # (2S, N)
         self._g1 = np.vstack([gl[1], gr[1]])
         quad = quadrature_per_waypoint * self.count
         self.quad = quad
         self._q0, self._q1, self._q2 = trig_matrices(self.count, np.arange(quad) / quad)
         self._torque: ca.Function | None = None
+        self._last_displacement: tuple[bytes, tuple[FloatArray, FloatArray]] | None = None
+        #: ∂(curve at the quadrature nodes, flattened)/∂(waypoints, flattened): constant
+        self.curve_jacobian = np.kron(self._q0, np.eye(self.n))
 
     def _values(self, r: FloatArray) -> Any:
         """Connection values; a tabulated field is read at the nearest point of its table.
@@ -182,7 +187,19 @@ class GaitProblem:
     # --- displacement -------------------------------------------------------------------
 
     def displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """Net ``g`` of the fixed-step Magnus scheme and ``∂g/∂W`` ``(3, N, n)``."""
+        """Net ``g`` of the fixed-step Magnus scheme and ``∂g/∂W`` ``(3, N, n)``.
+
+        The last result is kept: the solver asks for it from the objective, the zero-rotation
+        constraint and that constraint's Jacobian at the same point.
+        """
+        key = np.asarray(w, dtype=float).tobytes()
+        if self._last_displacement is not None and self._last_displacement[0] == key:
+            return self._last_displacement[1]
+        result = self._displacement(w)
+        self._last_displacement = (key, result)
+        return result
+
+    def _displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
         r, rd = self._g0 @ w, self._g1 @ w
         values = self._values(r)
         a, da = values.connection, values.connection_derivative  # (2S,3,n), (2S,3,n,n)
@@ -192,15 +209,7 @@ class GaitProblem:
         s, h = self.steps, self.h
         xl, xr = xi[:s], xi[s:]
         bl, br = _bracket_jacobians(xl, xr)
-        bracket = np.stack(
-            [
-                xl[:, 1] * xr[:, 2] - xr[:, 1] * xl[:, 2],
-                xr[:, 0] * xl[:, 2] - xl[:, 0] * xr[:, 2],
-                np.zeros(s),
-            ],
-            axis=1,
-        )
-        omega = 0.5 * h * (xl + xr) + _C * h**2 * bracket
+        omega = magnus_twists(xl, xr, h)
         eye = np.eye(3)
         d_left = 0.5 * h * eye + _C * h**2 * bl
         d_right = 0.5 * h * eye + _C * h**2 * br
@@ -405,6 +414,7 @@ def optimize_gait(
         norm = scale / cost0
         return -eta / norm, -deta.ravel() / norm
 
+    bound_jacobian = np.vstack([problem.curve_jacobian, -problem.curve_jacobian])
     constraints: list[dict[str, Any]] = [
         {
             "type": "ineq",
@@ -421,9 +431,7 @@ def optimize_gait(
                     (hi - problem.curve(x.reshape(shape))).ravel(),
                 ]
             ),
-            "jac": lambda x: np.vstack(
-                [np.kron(problem._q0, np.eye(2)), -np.kron(problem._q0, np.eye(2))]
-            ),
+            "jac": lambda x: bound_jacobian,
         },
     ]
     if direction != "theta":
