@@ -27,7 +27,7 @@ from typing import Any
 
 import casadi as ca
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize
 
 from geomotion.errors import InvalidParameterError, SolverError
@@ -41,6 +41,7 @@ from geomotion.locomotion.displacement import (
 )
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
+from geomotion.mechanics.potential_flow import crosses_itself
 
 __all__ = [
     "GaitProblem",
@@ -60,23 +61,9 @@ COSTS = ("pathlength", "inertial")
 _C = np.sqrt(3.0) / 12.0
 
 
-def self_intersects(points: FloatArray) -> bool:
+def self_intersects(points: ArrayLike) -> bool:
     """Whether a closed planar polyline ``(k, 2)`` crosses itself (non-adjacent edges)."""
-    p = np.asarray(points, dtype=float)
-    a, b = p, np.roll(p, -1, axis=0)
-    count = len(p)
-
-    def orient(x: FloatArray, y: FloatArray, z: FloatArray) -> FloatArray:
-        return (y[..., 0] - x[..., 0]) * (z[..., 1] - x[..., 1]) - (y[..., 1] - x[..., 1]) * (
-            z[..., 0] - x[..., 0]
-        )
-
-    i, j = np.triu_indices(count, k=2)
-    keep = ~((i == 0) & (j == count - 1))
-    i, j = i[keep], j[keep]
-    d1, d2 = orient(a[i], b[i], a[j]), orient(a[i], b[i], b[j])
-    d3, d4 = orient(a[j], b[j], a[i]), orient(a[j], b[j], b[i])
-    return bool(np.any((d1 * d2 < 0) & (d3 * d4 < 0)))
+    return crosses_itself(points)
 
 
 def _torque_function(connection: Connection) -> ca.Function:

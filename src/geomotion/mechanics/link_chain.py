@@ -383,12 +383,9 @@ class CoupledFluidChain(LinkChain):
         """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 3+n, 3+n)``; no derivative."""
         pts = self.points(r)
         flat = pts.reshape(-1, self.shape_dim)
-        count, m = len(self.links), 3 + self.shape_dim
+        m = 3 + self.shape_dim
         jac = self._stacked_jacobian(flat)
-        body = (
-            np.swapaxes(jac.reshape(-1, count, 3, m), -1, -2)
-            @ (self._tensors @ jac.reshape(-1, count, 3, m))
-        ).sum(axis=1)
+        body = np.swapaxes(jac, -1, -2) @ (self._block_tensor @ jac)  # as in pfaffian()
         out = np.empty((flat.shape[0], m, m))
         for index, shape in enumerate(flat):
             out[index] = body[index] + jac[index].T @ self._fluid(shape) @ jac[index]

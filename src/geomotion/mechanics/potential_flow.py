@@ -50,6 +50,7 @@ from numpy.typing import ArrayLike, NDArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SolverError
 
 __all__ = [
+    "crosses_itself",
     "check_separated",
     "ellipse_added_mass",
     "ellipse_chain_added_mass",
@@ -215,17 +216,27 @@ def _inside(point: FloatArray, polygon: FloatArray) -> bool:
     return bool(np.count_nonzero(straddle & (point[0] < x_cross)) % 2)
 
 
-def _self_intersecting(polygon: FloatArray) -> bool:
-    k = len(polygon)
-    nxt = np.roll(polygon, -1, axis=0)
+def _non_adjacent(k: int) -> NDArray[np.bool_]:
+    """``(k, k)`` mask of edge pairs of a closed ``k``-gon that share no vertex."""
     i = np.arange(k)
     lag = (i[None, :] - i[:, None]) % k
-    non_adjacent = (lag > 1) & (lag < k - 1)
-    if np.any(_crossings(polygon, nxt, polygon, nxt) & non_adjacent):
+    return (lag > 1) & (lag < k - 1)
+
+
+def crosses_itself(polygon: ArrayLike) -> bool:
+    """Whether two non-adjacent edges of a closed polygon ``(k, 2)`` cross properly."""
+    p = np.asarray(polygon, dtype=float)
+    nxt = np.roll(p, -1, axis=0)
+    return bool(np.any(_crossings(p, nxt, p, nxt) & _non_adjacent(len(p))))
+
+
+def _self_intersecting(polygon: FloatArray) -> bool:
+    if crosses_itself(polygon):
         return True
     # A vertex lying on an edge not incident to it.
+    nxt = np.roll(polygon, -1, axis=0)
     touch = _segment_distances(polygon, polygon, nxt) == 0.0
-    return bool(np.any(touch & non_adjacent))
+    return bool(np.any(touch & _non_adjacent(len(polygon))))
 
 
 def check_separated(polygons: Sequence[ArrayLike], clearance: float = 0.0) -> None:
