@@ -1,41 +1,31 @@
-"""Contact-weighted snake study (app. A.4–A.5): optimal gaits against the number of wavelengths.
+"""Contact-weighted snake (app. A.4–A.5): time and result of each optimal gait of the study.
 
-Run with ``python benchmarks/contact_snake.py`` (about 3–4 minutes on 2 cores: the elbow-down
-cases need several hundred SLSQP iterations). For contact = normal, elbow-up and elbow-down and
-n = 1, 2, 3 wavelengths it prints the maximum-efficiency and the maximum-displacement gait's net
-translation per cycle (body lengths), efficiency (translation / power-metric path length), solver
-iterations and time, and whether a shape bound is active. Each optimisation starts from a
-clockwise circle of radius 3 rad/m about the straight shape.
+Run with ``python benchmarks/contact_snake.py`` (about 1–2 minutes on 2 cores, one case at a
+time). For contact = normal, elbow-up and elbow-down and n = 1…4 wavelengths it prints the
+maximum-displacement and the maximum-efficiency gait's net translation per cycle (body lengths),
+efficiency (translation / power-metric path length), SLSQP iterations, wall time and whether a
+shape bound is active — the cases of the report's contact-snake section
+(:func:`geomotion.studies.contact_snake.optimise_contact_case`), timed one by one.
 """
 
 from __future__ import annotations
 
-import time
-
-import numpy as np
-
-from geomotion.locomotion import CircleGait, PacedGait, build_connection
-from geomotion.locomotion.gait_optimizer import optimize_gait
-from geomotion.systems.locomotors import get_locomotor
+from geomotion.studies.contact_snake import BOUND, DEFAULT_SHARPNESS, optimise_contact_case
 
 
 def main() -> None:
-    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0, clockwise=True), 16)
-    print(f"{'contact':<11}{'n':>2}  {'objective':<13}{'|g_xy|':>8}{'η':>9}  it    s  bound")
+    print(f"{'contact':<11}{'n':>2}  {'objective':<13}{'|g_xy|':>8}{'η':>9}   it     s  bound")
     for contact in ("normal", "elbow-up", "elbow-down"):
-        for waves in (1, 2, 3):
-            params = {"contact": contact, "wavelengths": float(waves)}
-            conn = build_connection(get_locomotor("contact-snake", params))
+        for waves in (1.0, 2.0, 3.0, 4.0):
+            case = optimise_contact_case(contact, waves, DEFAULT_SHARPNESS, BOUND)
             for objective in ("efficiency", "displacement"):
-                t0 = time.perf_counter()
-                res = optimize_gait(conn, start, objective=objective)
-                wall = time.perf_counter() - t0
-                moved = float(np.hypot(*res.displacement[:2]))
-                flag = "yes" if res.active_bounds else "no"
-                state = "" if res.success else f"  ({res.status})"
+                res = case[objective]
+                flag = "yes" if res["bounds"] else "no"
+                state = "" if res["success"] else "  (not converged)"
                 print(
-                    f"{contact:<11}{waves:>2}  {objective:<13}{moved:8.4f}{res.efficiency:9.4f}"
-                    f"  {res.iterations:3d} {wall:5.1f}  {flag}{state}",
+                    f"{contact:<11}{waves:>2.0f}  {objective:<13}{res['moved']:8.4f}"
+                    f"{res['efficiency']:9.4f}  {res['iterations']:3d} {res['wall_s']:5.1f}"
+                    f"  {flag}{state}",
                     flush=True,
                 )
 

@@ -1449,7 +1449,18 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
     show_default=True,
     help="initial gait circle:R or circle:R@C1,C2 (R < 0: clockwise)",
 )
-@click.option("--max-iterations", type=int, default=500, show_default=True)
+@click.option(
+    "--method",
+    type=click.Choice(["nlp", "soap-bubble"]),
+    default="nlp",
+    show_default=True,
+    help="nlp: SLSQP with exact gradients; soap-bubble: the gradient flow of eq. 4.16",
+)
+@click.option(
+    "--max-iterations",
+    type=int,
+    help="iteration limit (default 500 for nlp, 3000 flow steps for soap-bubble)",
+)
 @click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @_friendly
@@ -1463,7 +1474,8 @@ def gait(
     cost: str,
     waypoints: int,
     initial: str,
-    max_iterations: int,
+    method: str,
+    max_iterations: int | None,
     plot: str | None,
     as_json: bool,
 ) -> None:
@@ -1484,7 +1496,8 @@ def gait(
         objective=objective,
         direction=direction,
         cost=cost,
-        max_iterations=max_iterations,
+        max_iterations=max_iterations or (500 if method == "nlp" else 3000),
+        method=method,
     )
     if not result.success:
         raise SolverError(f"the gait optimiser did not converge: {result.status}")
@@ -1497,7 +1510,7 @@ def gait(
         return
     g = result.displacement
     click.echo(
-        f"{conn.name} ({conn.frame}): max {objective} in {direction}, {cost} cost, "
+        f"{conn.name} ({conn.frame}): max {objective} in {direction}, {cost} cost, {method}: "
         f"{result.iterations} iterations in {result.solve_time_s:.2f} s"
     )
     click.echo(f"  displacement (x, y, θ) = ({g[0]:.6g}, {g[1]:.6g}, {g[2]:.6g})")

@@ -71,6 +71,9 @@ STUDIES: list[StudyEntry] = [
     StudyEntry(
         "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:gait_optimizer_study"
     ),
+    StudyEntry(
+        "Chapter 4 — moving-base locomotion", "geomotion.studies.contact_snake:contact_snake_study"
+    ),
     StudyEntry("Chapter 7 — empirical models", "geomotion.studies.locomotion:empirical_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:impulse_bounce_study"),
     StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:energy_ellipse_study"),

@@ -151,7 +151,9 @@ def test_soap_bubble_flow_and_the_nlp_reach_the_same_optimum(low_re):
     from geomotion.locomotion.gait_optimizer import soap_bubble_flow, soap_bubble_terms
 
     start = initial(1.0, 12)
-    flowed, eta, iterations = soap_bubble_flow(low_re, start, tolerance=1e-6)
+    flow = soap_bubble_flow(low_re, start, tolerance=1e-6)
+    flowed, eta, iterations = flow.gait, flow.value, flow.iterations
+    assert flow.converged
     nlp = optimize_gait(low_re, start)
     assert iterations > 1
     assert eta == pytest.approx(nlp.efficiency, rel=2e-4)
@@ -159,3 +161,47 @@ def test_soap_bubble_flow_and_the_nlp_reach_the_same_optimum(low_re):
     terms = soap_bubble_terms(GaitProblem(low_re, 12), flowed.waypoints)
     assert np.max(np.abs(terms.pressure - terms.stiffness)) < 0.06 * np.max(np.abs(terms.pressure))
     assert terms.displacement / terms.cost == pytest.approx(eta, rel=1e-2)
+
+
+def test_optimize_gait_by_the_soap_bubble_flow_matches_the_nlp(low_re):
+    """method="soap-bubble" returns a full result at the NLP's optimum (efficiency)."""
+    start = initial(1.0, 12)
+    flow = optimize_gait(low_re, start, method="soap-bubble", max_iterations=3000)
+    nlp = optimize_gait(low_re, start)
+    assert flow.success and flow.method == "soap-bubble" and not flow.self_intersecting
+    assert flow.efficiency == pytest.approx(nlp.efficiency, rel=2e-3)
+    assert abs(flow.displacement[2]) < 1e-2 * np.hypot(*flow.displacement[:2])
+    assert flow.to_dict()["method"] == "soap-bubble"
+
+
+def test_soap_bubble_displacement_flow_grows_the_gait_and_reports_an_unsettled_flow(low_re):
+    """Pressure alone (ẇ = ∇g) enlarges the gait; a flow cut short is not called an optimum."""
+    start = initial(0.5, 8)
+    cut = optimize_gait(
+        low_re, start, objective="displacement", method="soap-bubble", max_iterations=60
+    )
+    nlp = optimize_gait(low_re, start, objective="displacement")
+    assert not cut.success and "did not settle" in cut.status
+    moved = np.hypot(*cut.displacement[:2])
+    assert 2 * np.hypot(*cut.initial_displacement[:2]) < moved <= np.hypot(*nlp.displacement[:2])
+    assert not cut.self_intersecting
+
+
+def test_unknown_method_is_refused(low_re):
+    with pytest.raises(InvalidParameterError, match="method"):
+        optimize_gait(low_re, initial(), method="newton")
+
+
+def test_cli_gait_soap_bubble(tmp_path):
+    out = CliRunner().invoke(
+        main,
+        ["gait", "low-re-swimmer", "--method", "soap-bubble", "--waypoints", "12", "--json"],
+    )
+    assert out.exit_code == 0, out.output
+    data = json.loads(out.output)
+    assert data["method"] == "soap-bubble" and data["success"] is True
+    assert data["efficiency"] > data["initial_efficiency"]
+    short = CliRunner().invoke(
+        main, ["gait", "low-re-swimmer", "--method", "soap-bubble", "--max-iterations", "3"]
+    )
+    assert short.exit_code == 2 and "did not converge" in short.output

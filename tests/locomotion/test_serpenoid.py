@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion import build_connection, constraint_curvature
+from geomotion.locomotion import CircleGait, build_connection, constraint_curvature
 from geomotion.mechanics.media import Medium
 from geomotion.mechanics.serpenoid import Serpenoid, spectral_integration
 from geomotion.systems.locomotors import get_locomotor
@@ -165,3 +165,39 @@ def test_vectorised_pfaffian_equals_automatic_differentiation(frame, medium, con
     m_ad, dm_ad = body.pfaffian_ad(r)
     np.testing.assert_allclose(m, m_ad, rtol=1e-12, atol=1e-14 * np.abs(m_ad).max())
     np.testing.assert_allclose(dm, dm_ad, rtol=1e-11, atol=1e-13 * np.abs(dm_ad).max())
+
+
+def test_elbow_down_smoothing_converges_to_the_sharp_weight_and_restores_fourth_order():
+    """|K| ≈ √(K² + ε²): the model tends to eq. A.13 as ε → 0, and the Magnus steps converge
+    at 4th order on the smoothed model but not on the cornered one."""
+    from geomotion.locomotion.displacement import _magnus_piece
+
+    r = np.array([[2.0, 3.0], [-4.0, 1.0]])
+
+    def connection(eps):
+        return build_connection(
+            get_locomotor("contact-snake", {"contact": "elbow-down", "smoothing": eps})
+        )
+
+    sharp = connection(0.0).values(r).connection
+    gaps = [np.abs(connection(e).values(r).connection - sharp).max() for e in (0.04, 0.02, 0.01)]
+    assert gaps[0] > gaps[1] > gaps[2] and gaps[2] < 2e-3 * np.abs(sharp).max()
+    for body in (
+        Serpenoid("s", Medium("viscous-contact"), contact="elbow-down", smoothing=0.0),
+        Serpenoid("s", Medium("viscous-contact"), contact="elbow-down"),
+    ):
+        m, dm = body.pfaffian(r)
+        m_ad, dm_ad = body.pfaffian_ad(r)
+        np.testing.assert_allclose(dm, dm_ad, rtol=1e-11, atol=1e-13 * np.abs(dm_ad).max())
+    gait = CircleGait([0.0, 0.0], 3.0)
+
+    def order(eps):
+        conn = connection(eps)
+        g = [_magnus_piece(conn, gait, 0.0, 1.0, steps)[:2] for steps in (256, 512, 1024, 2048)]
+        e1, e2 = np.linalg.norm(g[1] - g[0]), np.linalg.norm(g[3] - g[2])
+        return np.log2(e1 / e2) / 2.0  # two doublings apart
+
+    assert order(0.05) > 3.5
+    assert order(0.0) < 3.0
+    with pytest.raises(InvalidParameterError, match="smoothing"):
+        Serpenoid("s", Medium("viscous-contact"), contact="elbow-down", smoothing=-0.1)

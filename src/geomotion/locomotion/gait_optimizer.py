@@ -16,7 +16,7 @@ SLSQP. ``direction`` ``x`` / ``y`` maximises the norm of the net translation sub
 rotation (invariant to the gait's start point and to rotations of the body frame); ``theta``
 maximises the net rotation in the sign of the initial gait. The gait is kept inside the shape
 range at every quadrature node, and simple: star-shaped about its centroid and winding once.
-The optimum is re-evaluated with the adaptive integrator.
+The optimum is re-evaluated with the adaptive integrator (relative tolerance 1e-8).
 """
 
 from __future__ import annotations
@@ -24,6 +24,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from typing import Any
+from weakref import WeakKeyDictionary
 
 import casadi as ca
 import numpy as np
@@ -44,6 +45,7 @@ from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
 from geomotion.mechanics.potential_flow import crosses_itself
 
 __all__ = [
+    "FlowResult",
     "GaitProblem",
     "GaitResult",
     "SoapBubbleTerms",
@@ -58,6 +60,11 @@ FloatArray = NDArray[np.float64]
 OBJECTIVES = ("displacement", "efficiency")
 DIRECTIONS = ("x", "y", "theta")
 COSTS = ("pathlength", "inertial")
+METHODS = ("nlp", "soap-bubble")
+# Relative tolerance of the adaptive re-evaluation of a gait's displacement: well below the
+# optimiser's own accuracy, and reachable where the connection is only piecewise smooth (the
+# elbow-down snake's |K| makes step doubling converge slowly below ~1e-9).
+REPORT_RTOL = 1e-8
 _C = np.sqrt(3.0) / 12.0
 
 
@@ -93,6 +100,17 @@ def _torque_function(connection: Connection) -> ca.Function:
     tau2 = ca.dot(tau, tau)
     grads = [ca.gradient(tau2, v) for v in (r, rd, rdd)]
     return ca.Function("torque", [r, rd, rdd], [tau2, *grads])
+
+
+_TORQUE_FUNCTIONS: WeakKeyDictionary[Connection, dict[int, ca.Function]] = WeakKeyDictionary()
+
+
+def _mapped_torque_function(connection: Connection, count: int) -> ca.Function:
+    """:func:`_torque_function` mapped over ``count`` nodes, built once per connection."""
+    built = _TORQUE_FUNCTIONS.setdefault(connection, {})
+    if count not in built:
+        built[count] = _torque_function(connection).map(count)
+    return built[count]
 
 
 def _exp_jacobian(v: FloatArray) -> FloatArray:
@@ -247,7 +265,7 @@ class GaitProblem:
     def mean_effort(self, w: FloatArray) -> tuple[float, FloatArray]:
         """``C_ii = (∫₀¹‖τ‖²dt)^¼`` (unit period) and its gradient ``(N, n)``."""
         if self._torque is None:
-            self._torque = _torque_function(self.connection).map(self.quad)
+            self._torque = _mapped_torque_function(self.connection, self.quad)
         r, rd, rdd = self._q0 @ w, self._q1 @ w, self._q2 @ w
         tau2, gr, grd, grdd = (np.asarray(v) for v in self._torque(r.T, rd.T, rdd.T))
         weight = 1.0 / self.quad
@@ -303,6 +321,7 @@ class GaitResult:
     self_intersecting: bool
     initial_efficiency: float
     initial_displacement: FloatArray
+    method: str = "nlp"
 
     def to_dict(self) -> dict[str, Any]:
         """Plain numbers for ``--json``."""
@@ -327,6 +346,7 @@ class GaitResult:
             "initial_efficiency": self.initial_efficiency,
             "initial_displacement": [float(v) for v in self.initial_displacement],
             "path_length": self.costs.path_length,
+            "method": self.method,
         }
         if self.cost_name == "inertial":
             out["cost_pointwise"] = self.costs.cost_pointwise
@@ -347,14 +367,23 @@ def optimize_gait(
     cost: str = "pathlength",
     shape_range: tuple[float, float] | None = None,
     max_iterations: int = 500,
+    method: str = "nlp",
 ) -> GaitResult:
-    """Optimise the waypoints of ``initial`` (module docstring)."""
+    """Optimise the waypoints of ``initial`` (module docstring).
+
+    ``method="nlp"`` solves the constrained problem with SLSQP; ``method="soap-bubble"`` runs the
+    dissertation's gradient flow (eq. 4.16, :func:`soap_bubble_flow`) on the same discrete
+    objective, with the shape bounds enforced by projection and zero net rotation by a penalty;
+    its ``success`` is false when the flow did not settle or the gait crossed itself.
+    """
     if objective not in OBJECTIVES:
         raise InvalidParameterError(f"objective must be one of {', '.join(OBJECTIVES)}")
     if direction not in DIRECTIONS:
         raise InvalidParameterError(f"direction must be one of {', '.join(DIRECTIONS)}")
     if cost not in COSTS:
         raise InvalidParameterError(f"cost must be one of {', '.join(COSTS)}")
+    if method not in METHODS:
+        raise InvalidParameterError(f"method must be one of {', '.join(METHODS)}")
     if initial.dim != connection.dim:
         raise InvalidParameterError(
             f"initial gait has {initial.dim} shape variables, {connection.name} has "
@@ -370,15 +399,92 @@ def optimize_gait(
         )
     if self_intersects(start_curve):
         raise InvalidParameterError("the initial gait crosses itself; start from a simple curve")
-    initial_g = exact_displacement(connection, initial.as_gait())
+    initial_g = exact_displacement(connection, initial.as_gait(), rtol=REPORT_RTOL)
     scale = _magnitude(initial_g, direction)
     if scale < 1e-9:
         raise InvalidParameterError(
             f"the initial gait produces no net {direction} motion; efficiency is undefined "
             "(move or enlarge it)"
         )
+    cost_fn = problem.path_length if cost == "pathlength" else problem.mean_effort
+    cost0, _ = cost_fn(w0)
+    t0 = time.perf_counter()
+    if method == "nlp":
+        waypoints, iterations, success, status = _solve_nlp(
+            problem, w0, initial_g, objective, direction, cost, max_iterations
+        )
+    else:
+        flowed = soap_bubble_flow(
+            connection,
+            initial,
+            objective=objective,
+            direction=direction,
+            cost=cost,
+            max_iterations=max_iterations,
+            shape_range=shape_range,
+        )
+        waypoints, iterations = flowed.gait.waypoints, flowed.iterations
+        success = flowed.converged
+        status = (
+            "the flow reached equilibrium"
+            if success
+            else f"the flow did not settle in {max_iterations} steps"
+        )
+    solve_time = time.perf_counter() - t0
+    if not np.all(np.isfinite(waypoints)):
+        raise SolverError(f"gait optimisation failed: {status}")
+    final = PacedGait(waypoints, 1.0)
+    exact = exact_displacement(connection, final.as_gait(), rtol=REPORT_RTOL)
+    costs = gait_costs(connection, final)
+    value = costs.path_length if cost == "pathlength" else costs.cost_mean_effort
+    curve = problem.curve(final.waypoints)
+    crossing = self_intersects(curve)
+    if crossing and success:
+        success, status = False, "the optimised gait crosses itself"
+    tol = 1e-6 * (hi - lo)
+    active = [
+        {"shape": var + 1, "side": side, "bound": float(bound)}
+        for var in range(problem.n)
+        for side, bound in (("lower", lo), ("upper", hi))
+        if np.any(np.abs(curve[:, var] - bound) < tol)
+    ]
+    return GaitResult(
+        system=connection.name,
+        frame=connection.frame,
+        objective=objective,
+        direction=direction,
+        cost_name=cost,
+        gait=final,
+        displacement=exact,
+        costs=costs,
+        cost=float(value),
+        efficiency=_magnitude(exact, direction) / float(value),
+        active_bounds=active,
+        iterations=int(iterations),
+        solve_time_s=solve_time,
+        success=bool(success),
+        status=status,
+        self_intersecting=crossing,
+        initial_efficiency=scale / cost0,
+        initial_displacement=initial_g,
+        method=method,
+    )
+
+
+def _solve_nlp(
+    problem: GaitProblem,
+    w0: FloatArray,
+    initial_g: FloatArray,
+    objective: str,
+    direction: str,
+    cost: str,
+    max_iterations: int,
+) -> tuple[FloatArray, int, bool, str]:
+    """SLSQP on the discrete problem: simple, inside the bounds, no net rotation for x/y."""
+    lo, hi = problem.bounds
+    scale = _magnitude(initial_g, direction)
     sign = float(np.sign(initial_g[2])) if direction == "theta" else 1.0
-    orientation = float(np.sign(initial.as_gait().signed_area()) or 1.0)
+    orientation = float(np.sign(PacedGait(w0, 1.0).as_gait().signed_area()) or 1.0)
     cost_fn = problem.path_length if cost == "pathlength" else problem.mean_effort
     cost0, _ = cost_fn(w0)
     shape = w0.shape
@@ -429,7 +535,6 @@ def optimize_gait(
                 "jac": lambda x: problem.displacement(x.reshape(shape))[1][2].reshape(1, -1),
             }
         )
-    t0 = time.perf_counter()
     sol = minimize(
         fun,
         w0.ravel(),
@@ -438,41 +543,7 @@ def optimize_gait(
         constraints=constraints,
         options={"maxiter": int(max_iterations), "ftol": 1e-10},
     )
-    solve_time = time.perf_counter() - t0
-    if not np.all(np.isfinite(sol.x)):
-        raise SolverError(f"gait optimisation failed: {sol.message}")
-    final = PacedGait(sol.x.reshape(shape), 1.0)
-    exact = exact_displacement(connection, final.as_gait())
-    costs = gait_costs(connection, final)
-    value = costs.path_length if cost == "pathlength" else costs.cost_mean_effort
-    curve = problem.curve(final.waypoints)
-    tol = 1e-6 * (hi - lo)
-    active = [
-        {"shape": var + 1, "side": side, "bound": float(bound)}
-        for var in range(problem.n)
-        for side, bound in (("lower", lo), ("upper", hi))
-        if np.any(np.abs(curve[:, var] - bound) < tol)
-    ]
-    return GaitResult(
-        system=connection.name,
-        frame=connection.frame,
-        objective=objective,
-        direction=direction,
-        cost_name=cost,
-        gait=final,
-        displacement=exact,
-        costs=costs,
-        cost=float(value),
-        efficiency=_magnitude(exact, direction) / float(value),
-        active_bounds=active,
-        iterations=int(sol.nit),
-        solve_time_s=solve_time,
-        success=bool(sol.success),
-        status=str(sol.message),
-        self_intersecting=self_intersects(curve),
-        initial_efficiency=scale / cost0,
-        initial_displacement=initial_g,
-    )
+    return sol.x.reshape(shape), int(sol.nit), bool(sol.success), str(sol.message)
 
 
 @dataclass(frozen=True)
@@ -511,24 +582,38 @@ def soap_bubble_terms(
     return SoapBubbleTerms(moved, value, grad, moved / value * dcost)
 
 
+@dataclass(frozen=True)
+class FlowResult:
+    """Where :func:`soap_bubble_flow` stopped: gait, objective value, steps, whether settled."""
+
+    gait: PacedGait
+    value: float
+    iterations: int
+    converged: bool
+
+
 def soap_bubble_flow(
     connection: Connection,
     initial: PacedGait,
     *,
+    objective: str = "efficiency",
     direction: str = "x",
     cost: str = "pathlength",
     max_iterations: int = 3000,
     tolerance: float = 1e-7,
     rotation_penalty: float = 100.0,
-) -> tuple[PacedGait, float, int]:
+    shape_range: tuple[float, float] | None = None,
+) -> FlowResult:
     """Integrate the soap-bubble gradient flow ``ẇ = ∇η`` (eq. 4.16) to its equilibrium.
 
     Steepest ascent on ``η − μθ²`` (translations; ``θ`` itself for turning) with Barzilai–Borwein
-    steps and Armijo backtracking, waypoints held inside the shape range. Returns the gait, its
-    efficiency on the discrete problem and the iteration count. This is the dissertation's
+    steps and Armijo backtracking, waypoints held inside the shape range. ``objective=
+    "displacement"`` flows on the pressure alone (``ẇ = ∇g``, the gait grows out to the zero
+    contour of the curvature or to the shape bounds). ``value`` is the flowed objective (the
+    efficiency, or the displacement, less the rotation penalty). This is the dissertation's
     optimizer; :func:`optimize_gait` solves the same discrete problem as a constrained NLP.
     """
-    problem = GaitProblem(connection, initial.count)
+    problem = GaitProblem(connection, initial.count, shape_range=shape_range)
     lo, hi = problem.bounds
     sign = 1.0
     if direction == "theta":
@@ -536,7 +621,10 @@ def soap_bubble_flow(
 
     def value(w: FloatArray) -> tuple[float, FloatArray]:
         terms = soap_bubble_terms(problem, w, direction, cost)
-        eta, grad = sign * terms.displacement / terms.cost, sign * terms.flow
+        if objective == "displacement":
+            eta, grad = sign * terms.displacement, sign * terms.pressure
+        else:
+            eta, grad = sign * terms.displacement / terms.cost, sign * terms.flow
         if direction != "theta":
             g, dg = problem.displacement(w)
             eta -= rotation_penalty * g[2] ** 2
@@ -547,6 +635,7 @@ def soap_bubble_flow(
     f, grad = value(w)
     step = 1e-2 / max(float(np.max(np.abs(grad))), 1e-12)
     iterations = 0
+    converged = False
     while iterations < max_iterations:
         iterations += 1
         while True:
@@ -562,4 +651,4 @@ def soap_bubble_flow(
             break
         curvature = -float(np.sum(s * y))
         step = float(np.sum(s * s)) / curvature if curvature > 0 else 2 * step
-    return PacedGait(w, 1.0), float(f), iterations
+    return FlowResult(PacedGait(w, 1.0), float(f), iterations, bool(converged))

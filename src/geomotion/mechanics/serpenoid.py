@@ -40,6 +40,10 @@ FloatArray = NDArray[np.float64]
 
 SERPENOID_FRAMES = ("com", "middle", "head", "tail")
 CONTACT_MODES = ("normal", "elbow-up", "elbow-down")
+#: default ε of the elbow-down weight's |K| ≈ √(K² + ε²) (Modelling choices)
+CONTACT_SMOOTHING = 0.05
+#: default α₀ of K = κ / √(‖α‖² + α₀²), rad/m (Modelling choices)
+CONTACT_SCALE = 0.5
 
 
 def spectral_integration(count: int, length: float) -> tuple[FloatArray, FloatArray]:
@@ -77,6 +81,11 @@ class Serpenoid(Locomotor):
         ``normal``, ``elbow-up`` or ``elbow-down`` (``viscous-contact``).
     sharpness : float
         The participation coefficient ``a`` of the Gaussian contact distribution.
+    smoothing : float
+        Elbow-down only: ``|K|`` is taken as ``√(K² + ε²)`` with this ``ε`` (see Modelling
+        choices). Eq. A.13's weight has a corner where the curvature changes sign; left sharp,
+        the discretised connection has derivative jumps along radial lines of shape space (one
+        per Chebyshev node) and integrators and optimisers converge slowly. ``0`` keeps it.
     nodes : int
         Chebyshev points ``K`` (odd, so that ``s = L/2`` is one of them).
     """
@@ -92,6 +101,8 @@ class Serpenoid(Locomotor):
         half_depth: float = 0.05,
         contact: str = "normal",
         sharpness: float = 4.0,
+        smoothing: float = CONTACT_SMOOTHING,
+        contact_scale: float = CONTACT_SCALE,
         frame: str = "com",
         nodes: int = 33,
         shape_range: tuple[float, float] = (-8.0, 8.0),
@@ -105,11 +116,14 @@ class Serpenoid(Locomotor):
             ("line_density", line_density),
             ("half_depth", half_depth),
             ("sharpness", sharpness),
+            ("contact_scale", contact_scale),
         ):
             if not np.isfinite(value) or value <= 0:
                 raise InvalidParameterError(f"serpenoid {key} must be > 0, got {value}")
         if contact not in CONTACT_MODES:
             raise InvalidParameterError(f"contact must be one of {', '.join(CONTACT_MODES)}")
+        if not (np.isfinite(smoothing) and 0.0 <= smoothing < 1.0):
+            raise InvalidParameterError(f"contact smoothing must be in [0, 1), got {smoothing}")
         if frame not in SERPENOID_FRAMES:
             raise InvalidParameterError(
                 f"unknown body frame {frame!r} for {name}; choose "
@@ -125,6 +139,8 @@ class Serpenoid(Locomotor):
         self.half_depth = float(half_depth)
         self.contact = contact if medium.name == "viscous-contact" else "normal"
         self.sharpness = float(sharpness)
+        self.smoothing = float(smoothing)
+        self.contact_scale = float(contact_scale)
         self.frame = frame
         self.nodes = int(nodes)
         self.shape_range = check_range(shape_range)
@@ -158,12 +174,13 @@ class Serpenoid(Locomotor):
         s, _ = spectral_integration(self.nodes, self.length)
         k = 2.0 * np.pi * self.wavelengths / self.length
         kappa = r[0] * np.sin(k * s) + r[1] * np.cos(k * s)
-        norm = ca.sqrt(r[0] ** 2 + r[1] ** 2 + 1e-6)
+        norm = ca.sqrt(r[0] ** 2 + r[1] ** 2 + self.contact_scale**2)
         big_k = kappa / norm  # normalised curvature in [−1, 1]
         if self.contact == "elbow-up":
             return ca.exp(-self.sharpness * big_k**2)
         if self.contact == "elbow-down":
-            return ca.exp(-self.sharpness * (ca.fabs(big_k) - 1.0) ** 2)
+            size = ca.sqrt(big_k**2 + self.smoothing**2) if self.smoothing else ca.fabs(big_k)
+            return ca.exp(-self.sharpness * (size - 1.0) ** 2)
         return ca.DM.ones(self.nodes)
 
     @cached_property
@@ -242,14 +259,19 @@ class Serpenoid(Locomotor):
         if self.contact == "normal":
             return np.ones((count, self.nodes)), np.zeros((count, self.nodes, 2))
         kappa = pts @ modes.T
-        norm = np.sqrt(np.sum(pts**2, axis=1) + 1e-6)[:, None]
+        norm = np.sqrt(np.sum(pts**2, axis=1) + self.contact_scale**2)[:, None]
         big = kappa / norm
         dbig = modes[None, :, :] / norm[..., None] - (kappa / norm**3)[..., None] * pts[:, None, :]
         if self.contact == "elbow-up":
             weight = np.exp(-self.sharpness * big**2)
             return weight, (-2.0 * self.sharpness * big * weight)[..., None] * dbig
-        weight = np.exp(-self.sharpness * (np.abs(big) - 1.0) ** 2)
-        slope = -2.0 * self.sharpness * (np.abs(big) - 1.0) * np.sign(big) * weight
+        if self.smoothing:
+            size = np.sqrt(big**2 + self.smoothing**2)
+            dsize = big / size
+        else:
+            size, dsize = np.abs(big), np.sign(big)
+        weight = np.exp(-self.sharpness * (size - 1.0) ** 2)
+        slope = -2.0 * self.sharpness * (size - 1.0) * dsize * weight
         return weight, slope[..., None] * dbig
 
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
@@ -387,7 +409,12 @@ class Serpenoid(Locomotor):
         if self.medium.kind == "viscous":
             out["medium"].update(drag=self.medium.drag, drag_ratio=self.medium.drag_ratio)
             if self.medium.name == "viscous-contact":
-                out.update(contact=self.contact, sharpness=self.sharpness)
+                out.update(
+                    contact=self.contact,
+                    sharpness=self.sharpness,
+                    smoothing=self.smoothing,
+                    contact_scale=self.contact_scale,
+                )
         else:
             out["line_density"] = self.line_density
             if self.medium.name == "ideal-fluid":

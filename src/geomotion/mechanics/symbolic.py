@@ -10,6 +10,7 @@ automatic differentiation of the same expressions).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from functools import cached_property
 from typing import Any
 
 import casadi as ca
@@ -66,9 +67,6 @@ class CompiledArray:
             if shared and flat
             else [sp.lambdify(self.symbols, e, modules="numpy", cse=True) for e in flat]
         )
-        self._casadi: list[Callable[..., Any]] = [
-            sp.lambdify(self.symbols, e, modules=[_CASADI_MODULE, "math"], cse=True) for e in flat
-        ]
 
     @property
     def entries(self) -> list[sp.Expr]:
@@ -89,13 +87,21 @@ class CompiledArray:
                 out[..., index] = np.broadcast_to(fn(*parts), batch)
         return out.reshape(batch + self.shape)
 
+    @cached_property
+    def _casadi(self) -> Callable[..., Any]:
+        """All entries as one CasADi function with shared subexpressions, built on first use.
+
+        Only the optimizers need it; symbolic arguments need no per-entry broadcasting.
+        """
+        return sp.lambdify(self.symbols, self._flat, modules=[_CASADI_MODULE, "math"], cse=True)
+
     def casadi(self, q: Any) -> Any:
         """CasADi expression (``SX``/``MX``) for symbolic ``q`` of length ``n``.
 
         Returns a ``(rows, cols)`` CasADi matrix for 1-D and 2-D shapes.
         """
         parts = [q[i] for i in range(len(self.symbols))]
-        values = [fn(*parts) for fn in self._casadi]
+        values = list(self._casadi(*parts)) if self._flat else []
         if len(self.shape) == 1:
             return ca.vertcat(*values)
         rows, cols = self.shape

@@ -631,7 +631,8 @@ def gait_optimizer_study(quick: bool = False) -> Section:
     low_re = build_connection(get_locomotor("low-re-swimmer"))
     start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 16)
     t_flow = time.perf_counter()
-    _, eta_flow, flow_iterations = soap_bubble_flow(low_re, start)
+    flowed = soap_bubble_flow(low_re, start)
+    eta_flow, flow_iterations = flowed.value, flowed.iterations
     t_flow = time.perf_counter() - t_flow
     t_nlp = time.perf_counter()
     eta_nlp = optimize_gait(low_re, start).efficiency

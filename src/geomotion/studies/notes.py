@@ -186,8 +186,16 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
     (
         "Contact weighting (app. A.3.4)",
         "Drag per unit length is multiplied by exp(−aK²) (elbow-up) or exp(−a(|K| − 1)²) "
-        "(elbow-down) with K = κ(s)/‖α‖ (eq. A.14 for sine/cosine modes, ‖α‖ regularised as "
-        "√(‖α‖² + 10⁻⁶)), a = 4 by default; contact=normal is uniform.",
+        "(elbow-down) with K = κ(s)/√(‖α‖² + α₀²) (eq. A.14 for sine/cosine modes), a = 4 by "
+        "default; contact=normal is uniform. Eq. A.14 depends on the direction of α only, so it "
+        "is discontinuous at the straight shape and optimal gaits of sharp contact pinched "
+        "through it (a = 8: 500 SLSQP steps, no convergence); α₀ = 0.5 rad/m (parameter "
+        "contact_scale) blends contact to uniform near it. The elbow-down |K| "
+        "is smoothed to √(K² + ε²), ε = 0.05 (parameter smoothing; 0 keeps eq. A.13's corner): "
+        "the corner where the curvature changes sign gives the discretised connection "
+        "derivative jumps along radial lines of shape space, which cut the Magnus integrator "
+        "to 2nd order and made one optimal gait take minutes; smoothed, 4th order returns "
+        "(tested) and displacements change by about 1.5 %.",
     ),
     (
         "Coupled potential flow",
@@ -221,7 +229,17 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "waypoint); x/y: the norm of the translation with zero net rotation, θ: the rotation. "
         "Exact gradients (chain rule through ξ = −A(r)ṙ, the Magnus terms, SE(2) exponentials and "
         "the ordered product; CasADi AD for ∂‖τ‖²), SLSQP; curve inside the shape range and "
-        "star-shaped about its centroid; re-evaluated with the adaptive integrator.",
+        "star-shaped about its centroid; re-evaluated with the adaptive integrator (rtol 1e-8). "
+        "method=soap-bubble runs the flow of eq. 4.16 instead (bounds by projection, zero net "
+        "rotation by a penalty); an unsettled flow is reported as not converged.",
+    ),
+    (
+        "Contact-weighted snake study (app. A.4–A.5)",
+        "Each optimum starts from a clockwise circle of 3/8 of the shape box, 16 waypoints. Fig. "
+        "A.5 is drawn for the fixed curvature bound ±8 rad/m and for ±8n rad/m (the same bending "
+        "angle per wave); the dissertation does not say which it held. Fig. A.4 draws D_x "
+        "(minimum perturbation) over the cartographic map of the power metric, each panel scaled "
+        "by its own max |D_x|.",
     ),
     (
         "Empirical models (ch. 7)",

@@ -22,7 +22,13 @@ from geomotion.errors import InvalidParameterError, SpecificationError, UnknownS
 from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkChain
 from geomotion.mechanics.locomotor import Locomotor
 from geomotion.mechanics.media import MEDIA, Medium
-from geomotion.mechanics.serpenoid import CONTACT_MODES, CoupledSerpenoid, Serpenoid
+from geomotion.mechanics.serpenoid import (
+    CONTACT_MODES,
+    CONTACT_SCALE,
+    CONTACT_SMOOTHING,
+    CoupledSerpenoid,
+    Serpenoid,
+)
 from geomotion.systems.spec import number_field as _number
 
 __all__ = [
@@ -171,6 +177,8 @@ def _contact_snake(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
         wavelengths=float(p["wavelengths"]),
         contact=contact,
         sharpness=float(p["sharpness"]),
+        smoothing=float(p["smoothing"]),
+        contact_scale=float(p["contact_scale"]),
         frame=frame,
         nodes=_nodes(p),
         description=LOCOMOTORS[name].description,
@@ -243,10 +251,17 @@ LOCOMOTORS: dict[str, LocomotorEntry] = {
         LocomotorEntry(
             "contact-snake",
             "serpenoid snake with Gaussian contact-weighted drag (app. A.3.4)",
-            {**_VISCOUS, **_SERPENOID, "contact": "elbow-up", "sharpness": 4.0},
+            {
+                **_VISCOUS,
+                **_SERPENOID,
+                "contact": "elbow-up",
+                "sharpness": 4.0,
+                "smoothing": CONTACT_SMOOTHING,
+                "contact_scale": CONTACT_SCALE,
+            },
             _contact_snake,
             "com",
-            (*_VISCOUS, *_SERPENOID, "sharpness"),
+            (*_VISCOUS, *_SERPENOID, "sharpness", "contact_scale"),
         ),
     )
 }

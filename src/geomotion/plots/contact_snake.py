@@ -1,0 +1,164 @@
+"""Figures of the contact-weighted snake study (app. A.4–A.5, figs. A.4–A.5)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike, NDArray
+from scipy.interpolate import RegularGridInterpolator
+
+from geomotion.empirical.cartographic import CartographicMap
+from geomotion.plots.locomotion import CCF_CMAP
+
+__all__ = ["chart_points", "height_function_figure", "sharpness_figure", "wavelength_figure"]
+
+FloatArray = NDArray[np.float64]
+
+#: one colour per contact mode, in every figure of the study
+CONTACT_COLOURS = {"normal": "#4d4d4d", "elbow-up": "#1f5fbf", "elbow-down": "#d95f02"}
+
+
+def chart_points(chart: CartographicMap, points: ArrayLike) -> FloatArray:
+    """Shape points ``(k, 2)`` in the chart's normalised coordinates (bilinear in the nodes)."""
+    pos = chart.normalized_positions
+    lo = [a[0] for a in chart.axes]
+    hi = [a[-1] for a in chart.axes]
+    pts = np.clip(np.asarray(points, dtype=float), lo, hi)
+    return np.stack(
+        [
+            RegularGridInterpolator(chart.axes, pos[..., k])(pts)  # type: ignore[arg-type]
+            for k in range(2)
+        ],
+        axis=-1,
+    )
+
+
+def height_function_figure(panels: Sequence[Mapping[str, Any]]) -> Figure:
+    """Fig. A.4: the x height function in normalised coordinates, one panel per case.
+
+    Each panel mapping holds ``contact``, ``wavelengths``, ``chart`` (a
+    :class:`~geomotion.empirical.cartographic.CartographicMap` of the power metric), ``ccf``
+    (``D_x`` on the chart's grid, minimum-perturbation frame) and ``gait`` (the
+    maximum-displacement gait's points in shape coordinates). Rows are contact modes, columns
+    numbers of wavelengths; each panel is scaled by its own largest ``|D_x|`` so that the shared
+    colour bar reads as a fraction of it. The grey curve is the zero contour, the black curve
+    the maximum-displacement gait.
+    """
+    contacts = list(dict.fromkeys(p["contact"] for p in panels))
+    waves = list(dict.fromkeys(p["wavelengths"] for p in panels))
+    fig = Figure(figsize=(3.4 * len(waves) + 1.0, 3.2 * len(contacts)), layout="constrained")
+    grid = fig.subplots(len(contacts), len(waves), squeeze=False)
+    mesh = None
+    for panel in panels:
+        ax = grid[contacts.index(panel["contact"]), waves.index(panel["wavelengths"])]
+        chart: CartographicMap = panel["chart"]
+        pos = chart.normalized_positions
+        z = np.asarray(panel["ccf"], dtype=float)
+        peak = float(np.max(np.abs(z))) or 1.0
+        mesh = ax.pcolormesh(
+            pos[..., 0],
+            pos[..., 1],
+            z / peak,
+            cmap=CCF_CMAP,
+            vmin=-1.0,
+            vmax=1.0,
+            shading="gouraud",
+            rasterized=True,
+        )
+        ax.contour(pos[..., 0], pos[..., 1], z, levels=[0.0], colors="0.45", linewidths=0.8)
+        rim = np.concatenate([pos[0, :], pos[1:, -1], pos[-1, -2::-1], pos[-2:0:-1, 0]])
+        ax.add_collection(LineCollection([np.vstack([rim, rim[:1]])], colors="0.3", linewidths=0.8))
+        gait = chart_points(chart, panel["gait"])
+        closed = np.vstack([gait, gait[:1]])
+        ax.plot(closed[:, 0], closed[:, 1], color="k", lw=1.6)
+        ax.plot(gait[:, 0], gait[:, 1], "o", color="k", ms=2.5)
+        ax.set_aspect("equal")
+        ax.set_title(
+            f"{panel['contact']}, n = {panel['wavelengths']:g}  (max |D_x| = {peak:.2g})",
+            fontsize=9,
+        )
+        ax.set_xlabel("φ1 (normalised, rad/m)", fontsize=8)
+        ax.set_ylabel("φ2 (normalised, rad/m)", fontsize=8)
+        ax.tick_params(labelsize=7)
+    if mesh is not None:
+        fig.colorbar(mesh, ax=grid, shrink=0.6, label="D_x / max |D_x|  (minimum perturbation)")
+    fig.suptitle(
+        "Contact-weighted snake: x height function in power-metric normalised coordinates, "
+        "its zero contour (grey) and the maximum-displacement gait (black)",
+        fontsize=10,
+    )
+    return fig
+
+
+def _by_contact(
+    ax: Any, rows: Sequence[Mapping[str, Any]], x_key: str, y_key: str, odd_even: bool
+) -> None:
+    """One line per (contact, series); series after the first are dashed."""
+    series = list(dict.fromkeys(str(r.get("series", "")) for r in rows))
+    for contact, colour in CONTACT_COLOURS.items():
+        for k, name in enumerate(series):
+            mine = sorted(
+                (r for r in rows if r["contact"] == contact and str(r.get("series", "")) == name),
+                key=lambda r: r[x_key],
+            )
+            if not mine:
+                continue
+            x = np.array([r[x_key] for r in mine], dtype=float)
+            y = np.array([r[y_key] for r in mine], dtype=float)
+            label = f"{contact}, {name}" if name else contact
+            ax.plot(x, y, "-" if k == 0 else "--", color=colour, lw=1.2, label=label)
+            if odd_even:
+                odd = np.mod(x, 2) == 1
+                ax.plot(x[odd], y[odd], "o", color=colour, ms=6)
+                ax.plot(x[~odd], y[~odd], "o", mfc="white", mec=colour, ms=6)
+            else:
+                ax.plot(x, y, "o", color=colour, ms=5)
+
+
+def wavelength_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
+    """Fig. A.5: maximum displacement and maximum efficiency against the number of wavelengths.
+
+    ``rows`` hold ``contact``, ``wavelengths``, ``displacement`` (the max-displacement gait's
+    ``|g_xy|``, body lengths per cycle) and ``efficiency`` (the max-efficiency gait's
+    ``|g_xy|`` over its power-metric path length), and optionally ``series`` (one line style
+    each: solid for the first, dashed for the others). Filled markers: odd ``n``; open: even.
+    """
+    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
+    ax_d, ax_e = fig.subplots(1, 2)
+    _by_contact(ax_d, rows, "wavelengths", "displacement", True)
+    _by_contact(ax_e, rows, "wavelengths", "efficiency", True)
+    ax_d.set_yscale("log")
+    ax_d.set_ylabel("max displacement |g_xy| per cycle (body lengths)")
+    ax_e.set_ylabel("max efficiency |g_xy| / path length (m/√(J·s))")
+    for ax, letter in ((ax_d, "(a)"), (ax_e, "(b)")):
+        ax.set_xlabel("wavelengths along the body n")
+        ax.set_xticks(sorted({float(r["wavelengths"]) for r in rows}))
+        ax.grid(alpha=0.3)
+        ax.set_title(letter, loc="left", fontsize=10)
+    ax_d.legend(title="contact, curvature bound (filled: odd n)", fontsize=7, loc="lower left")
+    fig.suptitle("Contact-weighted snake: optimal gaits against the number of wavelengths")
+    return fig
+
+
+def sharpness_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
+    """Displacement and efficiency of the optimal gaits against the contact sharpness ``a``."""
+    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
+    ax_d, ax_e = fig.subplots(1, 2)
+    _by_contact(ax_d, rows, "sharpness", "displacement", False)
+    _by_contact(ax_e, rows, "sharpness", "efficiency", False)
+    ax_d.set_ylabel("max displacement |g_xy| per cycle (body lengths)")
+    ax_e.set_ylabel("max efficiency |g_xy| / path length (m/√(J·s))")
+    for ax, letter in ((ax_d, "(a)"), (ax_e, "(b)")):
+        ax.set_xscale("log", base=2)
+        ticks = sorted({float(r["sharpness"]) for r in rows})
+        ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+        ax.set_xlabel("contact sharpness a (eqs. A.12–A.13), log scale")
+        ax.grid(alpha=0.3)
+        ax.set_title(letter, loc="left", fontsize=10)
+    ax_e.legend(title="contact", fontsize=8)
+    fig.suptitle("Contact-weighted snake (n = 1): pointier contact against the gait optimum")
+    return fig
