@@ -1590,10 +1590,11 @@ def fit(
 @_locomotion_options
 @click.option(
     "--kind",
-    type=click.Choice(["connection", "ccf", "metric"]),
+    type=click.Choice(["connection", "ccf", "metric", "surface"]),
     default="ccf",
     show_default=True,
-    help="connection vector field (−A row), constraint curvature, or metric ellipses",
+    help="connection vector field (−A row), constraint curvature, metric ellipses, or the "
+    "metric as a surface in ℝ³ (fig. 4.12b)",
 )
 @click.option(
     "--component",
@@ -1627,6 +1628,9 @@ def field(
     if shape_range is not None:
         bounds = _required(shape_range, "--range")
         span = (float(bounds[0]), float(bounds[-1]))
+    if kind == "surface":
+        _metric_surface_field(locomotor, conn, span, grid, plot, as_json)
+        return
     axes, mesh = shape_grid([span] * conn.dim, grid)
     values = conn.values(mesh)
     index = {"x": 0, "y": 1, "theta": 2}[component]
@@ -1660,6 +1664,57 @@ def field(
         f"{conn.name} {kind}{'' if kind == 'metric' else ' ' + component} on a "
         f"{'×'.join([str(grid)] * conn.dim)} grid over [{span[0]:g}, {span[1]:g}]: "
         f"min {np.min(data):.4g}, max {np.max(data):.4g}"
+    )
+    if plot:
+        click.echo(f"figure written to {plot}")
+
+
+def _metric_surface_field(
+    locomotor: Any,
+    conn: Any,
+    span: tuple[float, float],
+    grid: int,
+    plot: str | None,
+    as_json: bool,
+) -> None:
+    """``geomotion field --kind surface``: the metric relaxed into ℝ³ (fig. 4.12b)."""
+    from geomotion.locomotion import shape_grid
+    from geomotion.locomotion.embedding import metric_surface
+
+    if conn.dim != 2:
+        raise InvalidParameterError(
+            f"--kind surface needs 2 shape variables, {conn.name} has {conn.dim}"
+        )
+    if grid < 3:
+        raise InvalidParameterError(f"--kind surface needs --grid ≥ 3, got {grid}")
+    axes, mesh = shape_grid([span] * 2, grid)
+    surface = metric_surface(axes, conn.metric(mesh))
+    if plot:
+        from geomotion.plots.embedding import metric_surface_figure
+        from geomotion.plots.locomotion import shape_unit
+
+        unit = shape_unit(locomotor)
+        title = f"{conn.name}: {locomotor.metric_name} metric as a surface in ℝ³ (fig. 4.12b)"
+        fig = metric_surface_figure(
+            surface, [], title, shape_labels=conn.shape_labels, shape_unit=unit
+        )
+        _save(fig, plot)
+    if as_json:
+        _emit(
+            {
+                "system": conn.name,
+                "kind": "surface",
+                "metric_name": locomotor.metric_name,
+                **surface.to_dict(),
+                "plot": plot,
+            }
+        )
+        return
+    extent = np.ptp(surface.positions.reshape(-1, 3), axis=0)
+    click.echo(
+        f"{conn.name} {locomotor.metric_name} metric as a surface on a {grid}×{grid} grid: "
+        f"extent {extent[0]:.4g} × {extent[1]:.4g} × {extent[2]:.4g}, spring distortion "
+        f"{surface.flat_distortion:.4f} flat → {surface.distortion:.4f}"
     )
     if plot:
         click.echo(f"figure written to {plot}")

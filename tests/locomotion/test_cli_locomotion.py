@@ -265,3 +265,31 @@ def test_pacing_json_and_plot(tmp_path):
     assert png.stat().st_size > 1000
     bad = run("pacing", "low-re-swimmer", "--gait", "polygon", "--points", "0,0;1,0;1,1")
     assert bad.exit_code == 2 and "corners" in bad.output
+
+
+def test_field_surface_json_plot_and_errors(tmp_path):
+    """geomotion field --kind surface: the metric relaxed into ℝ³ (fig. 4.12b)."""
+    png = tmp_path / "surface.png"
+    out = CliRunner().invoke(
+        main,
+        [
+            "field",
+            "low-re-swimmer",
+            "--kind",
+            "surface",
+            "--grid",
+            "9",
+            "--plot",
+            str(png),
+            "--json",
+        ],
+    )
+    assert out.exit_code == 0, out.output
+    data = json.loads(out.output)
+    assert data["kind"] == "surface" and data["metric_name"] == "power"
+    positions = np.array(data["positions"])
+    assert positions.shape == (9, 9, 3) and data["success"] is True
+    assert data["distortion"] < 0.2 * data["flat_distortion"]
+    assert png.stat().st_size > 10_000
+    bad = CliRunner().invoke(main, ["field", "floating-snake", "--kind", "surface", "--grid", "2"])
+    assert bad.exit_code == 2 and bad.output.startswith("error:")

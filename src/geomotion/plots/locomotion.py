@@ -43,6 +43,7 @@ __all__ = [
     "plot_connection_field",
     "plot_metric_ellipses",
     "plot_shapes",
+    "shape_unit",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -78,7 +79,7 @@ def _is_serpenoid(locomotor: Locomotor) -> bool:
     return any(cls.__name__ == "Serpenoid" for cls in type(locomotor).__mro__)
 
 
-def _shape_unit(locomotor: Locomotor) -> str:
+def shape_unit(locomotor: Locomotor) -> str:
     """Unit of the shape variables: joint angles (rad) or curvature amplitudes (rad/m)."""
     return "rad/m" if _is_serpenoid(locomotor) else "rad"
 
@@ -542,7 +543,7 @@ def locomotor_figure(
         raise InvalidParameterError(f"shapes must be between 3 and 7, got {shapes}")
     shape_range = (float(connection.shape_range[0]), float(connection.shape_range[1]))
     axes, curvature, _ = _curvature_grid(connection, shape_range, grid)
-    unit = _shape_unit(locomotor)
+    unit = shape_unit(locomotor)
     fig = Figure(figsize=(10.0, 8.5), layout="compressed")
     panels = fig.subplots(2, 2).ravel()
     titles = {
@@ -607,7 +608,7 @@ def field_figure(
     lo, hi = float(span[0]), float(span[1])
     if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
         raise InvalidParameterError(f"shape_range must have lo < hi, got {lo}, {hi}")
-    unit = _shape_unit(locomotor)
+    unit = shape_unit(locomotor)
     fig = Figure(figsize=(6.2, 5.4), layout="compressed")
     ax = fig.add_subplot()
     row = COMPONENTS[component]

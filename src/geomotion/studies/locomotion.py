@@ -576,6 +576,50 @@ GAIT_CASES: list[tuple[str, str, tuple[float, float], float, str]] = [
 ]
 
 
+def _high_re_serpenoid_surface(numbers: dict[str, Any]) -> FigureItem:
+    """Fig. 4.12b: the high-Re serpenoid's metric as a surface in ℝ³, with its optimal gaits."""
+    from geomotion.locomotion import PacedGait
+    from geomotion.locomotion.embedding import metric_surface
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+    from geomotion.plots.embedding import metric_surface_figure
+
+    conn = build_connection(get_locomotor("serpenoid-high-re"))
+    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0, clockwise=True), 16)
+    runs = {
+        "max displacement": optimize_gait(conn, start, objective="displacement"),
+        "max efficiency, inertial C_ii": optimize_gait(conn, start, cost="inertial"),
+        "max efficiency, path length": optimize_gait(conn, start),
+    }
+    axes, mesh = shape_grid([conn.shape_range] * 2, 25)
+    surface = metric_surface(axes, conn.metric(mesh))
+    phase = np.linspace(0.0, 1.0, 129)
+    gaits = [(label, res.gait.as_gait().point(phase)) for label, res in runs.items()]
+    numbers["serpenoid-high-re/surface"] = {
+        "distortion_flat": surface.flat_distortion,
+        "distortion_surface": surface.distortion,
+        "extent": np.ptp(surface.positions.reshape(-1, 3), axis=0).tolist(),
+        "max_displacement": float(np.hypot(*runs["max displacement"].displacement[:2])),
+    }
+    fig = metric_surface_figure(
+        surface,
+        gaits,
+        "serpenoid-high-re: kinetic-energy metric as a surface in ℝ³ with its optimal gaits",
+        shape_labels=conn.shape_labels,
+        shape_unit="rad/m",
+    )
+    moved = numbers["serpenoid-high-re/surface"]["max_displacement"]
+    return FigureItem(
+        "fig_4_12b_metric_surface",
+        fig,
+        "Fig. 4.12b: the high-Re serpenoid's reduced kinetic-energy metric relaxed into a "
+        "surface in ℝ³ whose distances are metric distances (spring distortion "
+        f"{surface.flat_distortion:.3f} for the flat shape grid, {surface.distortion:.4f} on the "
+        f"surface), with the maximum-displacement gait (|g| = {moved:.4f} body lengths per "
+        "cycle) and the maximum-efficiency gaits for the inertial and path-length costs; "
+        "markers are waypoints, evenly spaced in time.",
+    )
+
+
 def gait_optimizer_study(quick: bool = False) -> Section:
     """Figs. 4.8–4.10, 4.12: max-efficiency gaits for the inertial and the path-length cost."""
     from geomotion.locomotion import PacedGait
@@ -626,6 +670,8 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                 "the curvature (a) and the metric ellipses (b).",
             )
         )
+    if not quick:
+        figures.append(_high_re_serpenoid_surface(numbers))
     from geomotion.locomotion.gait_optimizer import soap_bubble_flow
 
     low_re = build_connection(get_locomotor("low-re-swimmer"))

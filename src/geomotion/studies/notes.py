@@ -234,6 +234,15 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "rotation by a penalty); an unsettled flow is reported as not converged.",
     ),
     (
+        "Metric as a surface in ℝ³ (fig. 4.12b)",
+        "Grid nodes relaxed in ℝ³ so that springs (edges and both diagonals) take their metric "
+        "lengths, plus a weak bending term (weight 0.05) that removes the free folds of a spring "
+        "sheet and picks the least-bent near-isometric surface (the embedding of an open patch "
+        "is not unique). Levenberg–Marquardt with exact derivatives and a banded Cholesky solve, "
+        "coarse to fine from a multidimensional-scaling start; pose: centred, mean normal +z, α1 "
+        "along +x, dome up.",
+    ),
+    (
         "Contact-weighted snake study (app. A.4–A.5)",
         "Each optimum starts from a clockwise circle of 3/8 of the shape box, 16 waypoints. Fig. "
         "A.5 is drawn for the fixed curvature bound ±8 rad/m and for ±8n rad/m (the same bending "
