@@ -1488,7 +1488,7 @@ def gait(
     if waypoints < 5:
         raise InvalidParameterError(f"--waypoints must be at least 5, got {waypoints}")
     # minimum-perturbation coordinates by default (the frame the dissertation optimises in)
-    _, conn = _connection(system, params, frame or "minimum-perturbation", shape_range)
+    locomotor, conn = _connection(system, params, frame or "minimum-perturbation", shape_range)
     start = _initial_gait(initial, conn.shape_range, waypoints)
     result = optimize_gait(
         conn,
@@ -1503,8 +1503,9 @@ def gait(
         raise SolverError(f"the gait optimiser did not converge: {result.status}")
     if plot:
         from geomotion.plots.gait import gait_figure
+        from geomotion.plots.locomotion import shape_unit
 
-        _save(gait_figure(conn, result, start), plot)
+        _save(gait_figure(conn, result, start, shape_unit=shape_unit(locomotor)), plot)
     if as_json:
         _emit(result.to_dict())
         return

@@ -35,10 +35,43 @@ from scipy.sparse import csc_matrix, csr_matrix
 
 from geomotion.errors import InvalidParameterError
 
-__all__ = ["CartographicMap", "cartographic_map", "spring_network"]
+__all__ = ["CartographicMap", "cartographic_map", "check_grid_metric", "spring_network"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
+
+
+def check_grid_metric(
+    axes: Sequence[ArrayLike], metric: ArrayLike, what: str
+) -> tuple[tuple[FloatArray, FloatArray], FloatArray]:
+    """Two increasing axes of ≥ 3 points and a finite, symmetric, positive-definite metric on them.
+
+    Returns the axes as arrays and the metric symmetrised (round-off asymmetry up to 1e-8 of the
+    largest entry is accepted); anything else raises :class:`InvalidParameterError` naming
+    ``what`` the metric is for.
+    """
+    grid_axes = tuple(np.asarray(a, dtype=float) for a in axes)
+    if len(grid_axes) != 2:
+        raise InvalidParameterError(f"{what} is for two shape variables, got {len(grid_axes)} axes")
+    for k, a in enumerate(grid_axes):
+        if a.ndim != 1 or len(a) < 3 or not np.all(np.isfinite(a)) or np.any(np.diff(a) <= 0):
+            raise InvalidParameterError(
+                f"grid axis {k + 1} must be ≥ 3 finite strictly increasing values, got shape "
+                f"{a.shape}"
+            )
+    shape = (len(grid_axes[0]), len(grid_axes[1]))
+    m = np.asarray(metric, dtype=float)
+    if m.shape != shape + (2, 2):
+        raise InvalidParameterError(f"metric must be of shape {shape + (2, 2)}, got {m.shape}")
+    if not np.all(np.isfinite(m)):
+        raise InvalidParameterError("metric must be finite at every node")
+    asymmetry = np.abs(m - np.swapaxes(m, -1, -2))
+    if np.any(asymmetry > 1e-8 * np.abs(m).max(axis=(-1, -2), keepdims=True)):
+        raise InvalidParameterError("metric must be symmetric at every node")
+    m = 0.5 * (m + np.swapaxes(m, -1, -2))
+    if np.any(np.linalg.eigvalsh(m)[..., 0] <= 0):
+        raise InvalidParameterError("metric must be positive definite at every node")
+    return (grid_axes[0], grid_axes[1]), m
 
 
 def spring_network(shape: tuple[int, int], *, diagonals: bool = True) -> IntArray:
@@ -159,25 +192,8 @@ def cartographic_map(
     -------
     CartographicMap
     """
-    grid_axes = tuple(np.asarray(a, dtype=float) for a in axes)
-    if len(grid_axes) != 2:
-        raise InvalidParameterError(
-            f"the cartographic map is for two shape variables, got {len(grid_axes)} axes"
-        )
-    for k, a in enumerate(grid_axes):
-        if a.ndim != 1 or len(a) < 3 or not np.all(np.isfinite(a)) or np.any(np.diff(a) <= 0):
-            raise InvalidParameterError(
-                f"grid axis {k + 1} must be ≥ 3 finite increasing values, got {a.shape}"
-            )
+    grid_axes, m = check_grid_metric(axes, metric, "the cartographic map")
     shape = (len(grid_axes[0]), len(grid_axes[1]))
-    m = np.asarray(metric, dtype=float)
-    if m.shape != shape + (2, 2):
-        raise InvalidParameterError(f"metric must be {shape + (2, 2)}, got {m.shape}")
-    if not np.all(np.isfinite(m)):
-        raise InvalidParameterError("metric must be finite")
-    m = 0.5 * (m + np.swapaxes(m, -1, -2))
-    if np.any(np.linalg.eigvalsh(m)[..., 0] <= 0):
-        raise InvalidParameterError("metric must be positive definite at every node")
     if not (math.isfinite(tolerance) and tolerance > 0):
         raise InvalidParameterError(f"tolerance must be > 0, got {tolerance}")
 

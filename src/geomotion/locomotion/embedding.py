@@ -65,7 +65,7 @@ from scipy.linalg import LinAlgError, solveh_banded
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import shortest_path
 
-from geomotion.empirical.cartographic import spring_network
+from geomotion.empirical.cartographic import check_grid_metric, spring_network
 from geomotion.errors import InvalidParameterError
 
 __all__ = ["MetricSurface", "metric_surface"]
@@ -426,34 +426,6 @@ def _standard_pose(
     return np.asarray(p)
 
 
-def _check_inputs(
-    axes: Sequence[ArrayLike], metric: ArrayLike
-) -> tuple[tuple[FloatArray, FloatArray], FloatArray]:
-    grid_axes = tuple(np.asarray(a, dtype=float) for a in axes)
-    if len(grid_axes) != 2:
-        raise InvalidParameterError(
-            f"a metric surface is for two shape variables, got {len(grid_axes)} axes"
-        )
-    for k, a in enumerate(grid_axes):
-        if a.ndim != 1 or len(a) < 3 or not np.all(np.isfinite(a)) or np.any(np.diff(a) <= 0):
-            raise InvalidParameterError(
-                f"axes[{k}] must be ≥ 3 finite strictly increasing values, got shape {a.shape}"
-            )
-    shape = (len(grid_axes[0]), len(grid_axes[1]))
-    m = np.asarray(metric, dtype=float)
-    if m.shape != shape + (2, 2):
-        raise InvalidParameterError(f"metric must have shape {shape + (2, 2)}, got {m.shape}")
-    if not np.all(np.isfinite(m)):
-        raise InvalidParameterError("metric must be finite at every node")
-    asymmetry = np.abs(m - np.swapaxes(m, -1, -2))
-    if np.any(asymmetry > 1e-8 * np.abs(m).max(axis=(-1, -2), keepdims=True)):
-        raise InvalidParameterError("metric must be symmetric at every node")
-    m = 0.5 * (m + np.swapaxes(m, -1, -2))
-    if np.any(np.linalg.eigvalsh(m)[..., 0] <= 0):
-        raise InvalidParameterError("metric must be positive definite at every node")
-    return (grid_axes[0], grid_axes[1]), m
-
-
 def metric_surface(
     axes: Sequence[ArrayLike],
     metric: ArrayLike,
@@ -489,7 +461,7 @@ def metric_surface(
         For axes or a metric of the wrong shape, non-finite, non-symmetric or not positive
         definite values, or a non-positive ``bending``, ``tolerance`` or ``max_iterations``.
     """
-    (a0, a1), m = _check_inputs(axes, metric)
+    (a0, a1), m = check_grid_metric(axes, metric, "a metric surface")
     if not (math.isfinite(bending) and bending > 0):
         raise InvalidParameterError(f"bending must be > 0, got {bending}")
     if not (math.isfinite(tolerance) and 0 < tolerance < 1):

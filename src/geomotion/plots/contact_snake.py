@@ -119,6 +119,27 @@ def _by_contact(
                 ax.plot(x, y, "o", color=colour, ms=5)
 
 
+def _optimum_panels(
+    rows: Sequence[Mapping[str, Any]], x_key: str, x_label: str, odd_even: bool
+) -> tuple[Figure, Any, Any]:
+    """(a) max displacement and (b) max efficiency against ``x_key``, one line per contact."""
+    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
+    ax_d, ax_e = fig.subplots(1, 2)
+    _by_contact(ax_d, rows, x_key, "displacement", odd_even)
+    _by_contact(ax_e, rows, x_key, "efficiency", odd_even)
+    ax_d.set_ylabel("max displacement |g_xy| per cycle (body lengths)")
+    ax_e.set_ylabel("max efficiency |g_xy| / path length (m/√(J·s))")
+    ticks = sorted({float(r[x_key]) for r in rows})
+    for ax, letter in ((ax_d, "(a)"), (ax_e, "(b)")):
+        ax.set_xlabel(x_label)
+        ax.grid(alpha=0.3)
+        ax.set_title(letter, loc="left", fontsize=10)
+        if x_key == "sharpness":
+            ax.set_xscale("log", base=2)
+        ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+    return fig, ax_d, ax_e
+
+
 def wavelength_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
     """Fig. A.5: maximum displacement and maximum efficiency against the number of wavelengths.
 
@@ -127,18 +148,8 @@ def wavelength_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
     ``|g_xy|`` over its power-metric path length), and optionally ``series`` (one line style
     each: solid for the first, dashed for the others). Filled markers: odd ``n``; open: even.
     """
-    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
-    ax_d, ax_e = fig.subplots(1, 2)
-    _by_contact(ax_d, rows, "wavelengths", "displacement", True)
-    _by_contact(ax_e, rows, "wavelengths", "efficiency", True)
+    fig, ax_d, _ = _optimum_panels(rows, "wavelengths", "wavelengths along the body n", True)
     ax_d.set_yscale("log")
-    ax_d.set_ylabel("max displacement |g_xy| per cycle (body lengths)")
-    ax_e.set_ylabel("max efficiency |g_xy| / path length (m/√(J·s))")
-    for ax, letter in ((ax_d, "(a)"), (ax_e, "(b)")):
-        ax.set_xlabel("wavelengths along the body n")
-        ax.set_xticks(sorted({float(r["wavelengths"]) for r in rows}))
-        ax.grid(alpha=0.3)
-        ax.set_title(letter, loc="left", fontsize=10)
     ax_d.legend(title="contact, curvature bound (filled: odd n)", fontsize=7, loc="lower left")
     fig.suptitle("Contact-weighted snake: optimal gaits against the number of wavelengths")
     return fig
@@ -146,19 +157,8 @@ def wavelength_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
 
 def sharpness_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
     """Displacement and efficiency of the optimal gaits against the contact sharpness ``a``."""
-    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
-    ax_d, ax_e = fig.subplots(1, 2)
-    _by_contact(ax_d, rows, "sharpness", "displacement", False)
-    _by_contact(ax_e, rows, "sharpness", "efficiency", False)
-    ax_d.set_ylabel("max displacement |g_xy| per cycle (body lengths)")
-    ax_e.set_ylabel("max efficiency |g_xy| / path length (m/√(J·s))")
-    for ax, letter in ((ax_d, "(a)"), (ax_e, "(b)")):
-        ax.set_xscale("log", base=2)
-        ticks = sorted({float(r["sharpness"]) for r in rows})
-        ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
-        ax.set_xlabel("contact sharpness a (eqs. A.12–A.13), log scale")
-        ax.grid(alpha=0.3)
-        ax.set_title(letter, loc="left", fontsize=10)
+    label = "contact sharpness a (eqs. A.12–A.13), log scale"
+    fig, _, ax_e = _optimum_panels(rows, "sharpness", label, False)
     ax_e.legend(title="contact", fontsize=8)
     fig.suptitle("Contact-weighted snake (n = 1): pointier contact against the gait optimum")
     return fig

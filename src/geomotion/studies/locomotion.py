@@ -576,29 +576,27 @@ GAIT_CASES: list[tuple[str, str, tuple[float, float], float, str]] = [
 ]
 
 
-def _high_re_serpenoid_surface(numbers: dict[str, Any]) -> FigureItem:
+def _high_re_serpenoid_surface(
+    conn: Any, results: dict[tuple[str, str], Any], numbers: dict[str, Any]
+) -> FigureItem:
     """Fig. 4.12b: the high-Re serpenoid's metric as a surface in ℝ³, with its optimal gaits."""
-    from geomotion.locomotion import PacedGait
     from geomotion.locomotion.embedding import metric_surface
-    from geomotion.locomotion.gait_optimizer import optimize_gait
     from geomotion.plots.embedding import metric_surface_figure
 
-    conn = build_connection(get_locomotor("serpenoid-high-re"))
-    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0, clockwise=True), 16)
     runs = {
-        "max displacement": optimize_gait(conn, start, objective="displacement"),
-        "max efficiency, inertial C_ii": optimize_gait(conn, start, cost="inertial"),
-        "max efficiency, path length": optimize_gait(conn, start),
+        "max displacement": results["displacement", "pathlength"],
+        "max efficiency, inertial C_ii": results["efficiency", "inertial"],
+        "max efficiency, path length": results["efficiency", "pathlength"],
     }
     axes, mesh = shape_grid([conn.shape_range] * 2, 25)
     surface = metric_surface(axes, conn.metric(mesh))
     phase = np.linspace(0.0, 1.0, 129)
     gaits = [(label, res.gait.as_gait().point(phase)) for label, res in runs.items()]
+    moved = float(np.hypot(*runs["max displacement"].displacement[:2]))
     numbers["serpenoid-high-re/surface"] = {
         "distortion_flat": surface.flat_distortion,
         "distortion_surface": surface.distortion,
         "extent": np.ptp(surface.positions.reshape(-1, 3), axis=0).tolist(),
-        "max_displacement": float(np.hypot(*runs["max displacement"].displacement[:2])),
     }
     fig = metric_surface_figure(
         surface,
@@ -607,7 +605,6 @@ def _high_re_serpenoid_surface(numbers: dict[str, Any]) -> FigureItem:
         shape_labels=conn.shape_labels,
         shape_unit="rad/m",
     )
-    moved = numbers["serpenoid-high-re/surface"]["max_displacement"]
     return FigureItem(
         "fig_4_12b_metric_surface",
         fig,
@@ -618,6 +615,28 @@ def _high_re_serpenoid_surface(numbers: dict[str, Any]) -> FigureItem:
         "cycle) and the maximum-efficiency gaits for the inertial and path-length costs; "
         "markers are waypoints, evenly spaced in time.",
     )
+
+
+SCALING_RADII = (0.05, 0.1, 0.2, 0.4)
+
+
+def _scaling_rows(numbers: dict[str, Any]) -> list[list[Any]]:
+    """§4.5.1: log–log slopes of the two costs of circles of radius r about the straight shape."""
+    from geomotion.locomotion import PacedGait, gait_costs
+
+    rows = []
+    for name in ("low-re-swimmer", "high-re-swimmer", "floating-snake"):
+        conn = build_connection(get_locomotor(name))
+        costs = [
+            gait_costs(conn, PacedGait.from_gait(CircleGait([0.0, 0.0], r), 64))
+            for r in SCALING_RADII
+        ]
+        logr = np.log(SCALING_RADII)
+        drag = float(np.polyfit(logr, np.log([c.path_length for c in costs]), 1)[0])
+        inertial = float(np.polyfit(logr, np.log([c.cost_mean_effort for c in costs]), 1)[0])
+        numbers[f"scaling/{name}"] = {"path_length_slope": drag, "mean_effort_slope": inertial}
+        rows.append([name, _r(drag, 3), _r(inertial, 3)])
+    return rows
 
 
 def gait_optimizer_study(quick: bool = False) -> Section:
@@ -633,15 +652,19 @@ def gait_optimizer_study(quick: bool = False) -> Section:
     for name, direction, centre, radius, figure in cases:
         conn = build_connection(get_locomotor(name))
         start = PacedGait.from_gait(CircleGait(list(centre), radius, clockwise=True), 16)
+        runs = [("efficiency", "pathlength"), ("efficiency", "inertial")]
+        if direction != "theta":
+            runs.append(("displacement", "pathlength"))
         results = {}
-        for cost in ("pathlength", "inertial"):
-            res = optimize_gait(conn, start, direction=direction, cost=cost)
-            results[cost] = res
+        for objective, cost in runs:
+            res = optimize_gait(conn, start, objective=objective, direction=direction, cost=cost)
+            results[objective, cost] = res
             moved = res.displacement[2] if direction == "theta" else np.hypot(*res.displacement[:2])
             area = abs(res.gait.as_gait().signed_area())
             rows.append(
                 [
                     name,
+                    objective,
                     cost,
                     _r(float(moved)),
                     _r(res.cost),
@@ -653,7 +676,8 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                     ", ".join(f"α{b['shape']} {b['side']}" for b in res.active_bounds) or "—",
                 ]
             )
-            numbers[f"{name}/{cost}"] = {
+            key = f"{name}/{cost}" if objective == "efficiency" else f"{name}/max-displacement"
+            numbers[key] = {
                 "displacement": res.displacement.tolist(),
                 "efficiency": res.efficiency,
                 "cost": res.cost,
@@ -661,17 +685,29 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                 "success": res.success,
                 "solve_time_s": res.solve_time_s,
             }
+        unit = "rad/m" if "serpenoid" in name else "rad"
+        others = []
+        if ("displacement", "pathlength") in results:
+            others.append(("max displacement", results["displacement", "pathlength"]))
         figures.append(
             FigureItem(
                 f"fig_4_gait_{name.replace('-', '_')}",
-                gait_figure(conn, results["inertial"], start),
+                gait_figure(
+                    conn,
+                    results["efficiency", "inertial"],
+                    start,
+                    others=others,
+                    shape_unit=unit,
+                ),
                 f"{name} ({figure}): maximum-efficiency {direction} gait for the inertial cost "
-                "C_ii (blue, dots evenly spaced in time) from a clockwise circle (dashed), over "
-                "the curvature (a) and the metric ellipses (b).",
+                "C_ii (blue, dots evenly spaced in time) from a clockwise circle (dashed)"
+                + (", and the maximum-displacement gait (orange)" if others else "")
+                + ", over the curvature (a) and the metric ellipses (b).",
             )
         )
-    if not quick:
-        figures.append(_high_re_serpenoid_surface(numbers))
+        if name == "serpenoid-high-re":
+            figures.append(_high_re_serpenoid_surface(conn, results, numbers))
+    scaling = _scaling_rows(numbers)
     from geomotion.locomotion.gait_optimizer import soap_bubble_flow
 
     low_re = build_connection(get_locomotor("low-re-swimmer"))
@@ -697,9 +733,13 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         "exact gradients, maximised by SLSQP with the gait kept simple and inside the shape "
         "range. Each is found in about a second; optimisation by forward simulation of the same "
         "gaits takes 90–230 s for equal or lower efficiency (benchmarks/gaits.py).",
-        "As §4.5.1 predicts, the inertial-cost gait encloses more area than the path-length one "
-        "(its cost grows like √r rather than r). The floating snake's turning gait presses on "
-        "the shape bounds (active bounds in the table): it has no interior optimum.",
+        "As §4.5.1 predicts, the inertial-cost gait encloses more area than the path-length one: "
+        "for small circles about the straight shape the drag cost grows like r and the inertial "
+        "cost like √r (the log–log slopes in the second table). The floating snake's turning "
+        "gait presses on the shape bounds (active bounds in the table): it has no interior "
+        "optimum. For the x-swimmers the maximum-displacement gait (figs. 4.9, 4.10 and 4.12, "
+        "orange) moves further than the maximum-efficiency gaits and is less efficient under "
+        "the path-length cost.",
         "The dissertation's own optimizer, the soap-bubble gradient flow ẇ = ∇η (eq. 4.16, the "
         "Lie-bracket 'pressure' ∇g against the cost's 'stiffness' (g/C)∇C), run to equilibrium "
         f"on the low-Re swimmer reaches η = {eta_flow:.6f} in {flow_iterations} steps "
@@ -712,9 +752,10 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         paragraphs=paragraphs,
         tables=[
             Table(
-                "Maximum-efficiency gaits (x: |translation| with zero net rotation; θ: rotation)",
+                "Optimal gaits (x: |translation| with zero net rotation; θ: rotation)",
                 [
                     "system",
+                    "objective",
                     "cost",
                     "displacement",
                     "cost value",
@@ -726,7 +767,14 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                     "active bounds",
                 ],
                 rows,
-            )
+            ),
+            Table(
+                "§4.5.1 scaling: slope of log cost against log r for circles of radius "
+                f"{', '.join(f'{r:g}' for r in SCALING_RADII)} rad about the straight shape "
+                "(r: 1, √r: 0.5)",
+                ["system", "path length (drag)", "mean-effort C_ii (inertial)"],
+                scaling,
+            ),
         ],
         figures=figures,
         numbers=numbers,
