@@ -92,3 +92,12 @@ def test_bad_inputs():
         cartographic_map(axes, -eye)
     with pytest.raises(InvalidParameterError, match="grid axis 1"):
         cartographic_map((axes[0][::-1], axes[1]), eye)
+
+
+def test_map_points_hits_the_relaxed_nodes():
+    axes = (np.linspace(-1, 1, 7), np.linspace(-2, 2, 9))
+    metric = np.broadcast_to(np.diag([4.0, 1.0]), (7, 9, 2, 2)).copy()
+    chart = cartographic_map(axes, metric)
+    nodes = np.array([[axes[0][1], axes[1][2]], [axes[0][5], axes[1][7]]])
+    expected = chart.normalized_positions[[1, 5], [2, 7]]
+    np.testing.assert_allclose(chart.map_points(nodes), expected, atol=1e-12)

@@ -140,6 +140,21 @@ class CartographicMap:
         """``positions / scale + centre``: the map in units of ``α``, to overlay on the grid."""
         return np.asarray(self.positions / self.scale + self.centre)
 
+    def map_points(self, points: ArrayLike) -> FloatArray:
+        """Shape points ``(..., 2)`` in normalised coordinates (bilinear between the nodes).
+
+        Points outside the grid are clamped to its edge.
+        """
+        from scipy.interpolate import RegularGridInterpolator
+
+        lo = [a[0] for a in self.axes]
+        hi = [a[-1] for a in self.axes]
+        pts = np.clip(np.asarray(points, dtype=float), lo, hi)
+        pos = self.normalized_positions
+        return np.stack(
+            [RegularGridInterpolator(self.axes, pos[..., k])(pts) for k in range(2)], axis=-1
+        )
+
     def jacobian(self) -> FloatArray:
         """``∂φ/∂α`` at the nodes ``grid + (2, 2)`` (second-order finite differences)."""
         d0 = np.gradient(self.positions, self.axes[0], axis=0)

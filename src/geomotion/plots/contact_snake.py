@@ -8,33 +8,17 @@ from typing import Any
 import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
-from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import RegularGridInterpolator
+from numpy.typing import NDArray
 
 from geomotion.empirical.cartographic import CartographicMap
 from geomotion.plots.locomotion import CCF_CMAP
 
-__all__ = ["chart_points", "height_function_figure", "sharpness_figure", "wavelength_figure"]
+__all__ = ["height_function_figure", "sharpness_figure", "wavelength_figure"]
 
 FloatArray = NDArray[np.float64]
 
 #: one colour per contact mode, in every figure of the study
 CONTACT_COLOURS = {"normal": "#4d4d4d", "elbow-up": "#1f5fbf", "elbow-down": "#d95f02"}
-
-
-def chart_points(chart: CartographicMap, points: ArrayLike) -> FloatArray:
-    """Shape points ``(k, 2)`` in the chart's normalised coordinates (bilinear in the nodes)."""
-    pos = chart.normalized_positions
-    lo = [a[0] for a in chart.axes]
-    hi = [a[-1] for a in chart.axes]
-    pts = np.clip(np.asarray(points, dtype=float), lo, hi)
-    return np.stack(
-        [
-            RegularGridInterpolator(chart.axes, pos[..., k])(pts)  # type: ignore[arg-type]
-            for k in range(2)
-        ],
-        axis=-1,
-    )
 
 
 def height_function_figure(panels: Sequence[Mapping[str, Any]]) -> Figure:
@@ -72,7 +56,7 @@ def height_function_figure(panels: Sequence[Mapping[str, Any]]) -> Figure:
         ax.contour(pos[..., 0], pos[..., 1], z, levels=[0.0], colors="0.45", linewidths=0.8)
         rim = np.concatenate([pos[0, :], pos[1:, -1], pos[-1, -2::-1], pos[-2:0:-1, 0]])
         ax.add_collection(LineCollection([np.vstack([rim, rim[:1]])], colors="0.3", linewidths=0.8))
-        gait = chart_points(chart, panel["gait"])
+        gait = chart.map_points(panel["gait"])
         closed = np.vstack([gait, gait[:1]])
         ax.plot(closed[:, 0], closed[:, 1], color="k", lw=1.6)
         ax.plot(gait[:, 0], gait[:, 1], "o", color="k", ms=2.5)

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
+from geomotion.empirical.cartographic import cartographic_map
 from geomotion.locomotion import constraint_curvature, shape_grid
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.gaits import Gait
@@ -21,7 +23,9 @@ def pacing_figure(
     """Fig. 4.11: a fixed gait paced for the path-length and the inertial cost.
 
     (a) the gait over the x-CCF with waypoints evenly spaced in time for both pacings; (b) the
-    metric speed along the gait; (c) the shape velocities over one period.
+    gait and its waypoints in coordinates normalised by the metric (the cartographic map, fig.
+    4.11c), where distance corresponds closely to metric arc length; (c) the metric speed along
+    the gait; (d) the shape velocities over one period.
     """
     other = pace_gait(
         connection,
@@ -31,10 +35,23 @@ def pacing_figure(
         waypoints=result.paced.count,
     )
     inertial, pathlength = (result, other) if result.cost_name == "inertial" else (other, result)
-    fig = Figure(figsize=(13.0, 4.0), layout="constrained")
-    ax_a, ax_b, ax_c = fig.subplots(1, 3)
+    fig = Figure(figsize=(17.0, 4.0), layout="constrained")
+    ax_a, ax_n, ax_b, ax_c = fig.subplots(1, 4)
     axes, mesh = shape_grid([connection.shape_range] * 2, grid)
-    ccf = constraint_curvature(connection.values(mesh))[..., 0, 0]
+    values = connection.values(mesh)
+    ccf = constraint_curvature(values)[..., 0, 0]
+    coarse = slice(None, None, max(1, (grid - 1) // 20))
+    chart = cartographic_map([a[coarse] for a in axes], values.metric[coarse, coarse])
+    pos = chart.normalized_positions
+    ax_n.add_collection(
+        LineCollection(
+            [pos[i] for i in range(pos.shape[0])] + [pos[:, j] for j in range(pos.shape[1])],
+            colors="0.85",
+            linewidths=0.5,
+        )
+    )
+    curve = chart.map_points(gait.point(np.linspace(0, 1, 400)))
+    ax_n.plot(*np.vstack([curve, curve[:1]]).T, color="0.2", lw=1.2)
     unit = "rad/m" if type(locomotor).__name__.endswith("Serpenoid") else "rad"
     plot_ccf(
         ax_a,
@@ -50,6 +67,8 @@ def pacing_figure(
     ):
         pts = pacing.paced.waypoints[:: max(1, pacing.paced.count // 24)]
         marks += ax_a.plot(pts[:, 0], pts[:, 1], marker, ms=4, color=colour, label=label, ls="none")
+        mapped = chart.map_points(pts)
+        ax_n.plot(mapped[:, 0], mapped[:, 1], marker, ms=4, color=colour, ls="none")
         ax_b.plot(pacing.phase, pacing.metric_speed, color=colour, label=label)
         t = np.linspace(0, pacing.period, 400, endpoint=False)
         _, rd, _ = pacing.paced.evaluate(t)
@@ -59,14 +78,24 @@ def pacing_figure(
     ax_a.set_ylabel(f"α2 ({unit})")
     ax_a.legend(handles=marks, fontsize=7, loc="lower left")
     ax_a.set_title("(a) gait on D_x, points evenly in time", loc="left", fontsize=9)
+    ax_n.set_aspect("equal")
+    ax_n.autoscale()
+    ax_n.set_xlabel(f"φ1 (normalised, {unit})")
+    ax_n.set_ylabel(f"φ2 (normalised, {unit})")
+    ax_n.set_title(
+        f"(b) in normalised coordinates (distortion {chart.distortion_before:.2f} → "
+        f"{chart.distortion_after:.2f})",
+        loc="left",
+        fontsize=9,
+    )
     ax_b.set_xlabel("gait phase φ")
     ax_b.set_ylabel("metric speed |ṙ|_M")
-    ax_b.set_title("(b) speed along the gait", loc="left", fontsize=9)
+    ax_b.set_title("(c) speed along the gait", loc="left", fontsize=9)
     ax_b.legend(fontsize=8)
     ax_b.grid(alpha=0.3)
     ax_c.set_xlabel("time (s)")
     ax_c.set_ylabel(f"shape velocity ({unit}/s)")
-    ax_c.set_title("(c) shape velocities over one period", loc="left", fontsize=9)
+    ax_c.set_title("(d) shape velocities over one period", loc="left", fontsize=9)
     ax_c.legend(fontsize=7, ncol=2)
     ax_c.grid(alpha=0.3)
     ratio = inertial.costs.torque_squared / pathlength.costs.torque_squared

@@ -469,8 +469,11 @@ def pacing_study(quick: bool = False) -> Section:
                 "fig_4_11_pacing",
                 fig,
                 "(a) The circular gait over the x constraint curvature with points evenly spaced "
-                "in time for the path-length (blue) and inertial (orange) pacings; (b) the metric "
-                "speed along the gait; (c) the shape velocities over one period.",
+                "in time for the path-length (blue) and inertial (orange) pacings; (b) the same "
+                "in coordinates normalised by the power metric (its cartographic map, fig. "
+                "4.11c): the circle is not a circle of the metric, so its curvature varies along "
+                "it; (c) the metric speed along the gait; (d) the shape velocities over one "
+                "period.",
             )
         ],
         numbers=numbers,
@@ -731,8 +734,8 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         "Maximum-efficiency gaits found from the geometry alone (§4.6): the discrete gait's "
         "exact displacement (Magnus integration of the reconstruction) and cost, both with "
         "exact gradients, maximised by SLSQP with the gait kept simple and inside the shape "
-        "range. Each is found in about a second; optimisation by forward simulation of the same "
-        "gaits takes 90–230 s for equal or lower efficiency (benchmarks/gaits.py).",
+        "range. Each is found in under a second; optimisation by forward simulation of the "
+        "same gaits takes 80–230 s for equal or lower efficiency (benchmarks/gaits.py).",
         "As §4.5.1 predicts, the inertial-cost gait encloses more area than the path-length one: "
         "for small circles about the straight shape the drag cost grows like r and the inertial "
         "cost like √r (the log–log slopes in the second table). The floating snake's turning "
