@@ -201,3 +201,29 @@ def test_elbow_down_smoothing_converges_to_the_sharp_weight_and_restores_fourth_
     assert order(0.0) < 3.0
     with pytest.raises(InvalidParameterError, match="smoothing"):
         Serpenoid("s", Medium("viscous-contact"), contact="elbow-down", smoothing=-0.1)
+
+
+@pytest.mark.parametrize("contact", ["normal", "elbow-up", "elbow-down"])
+def test_drag_forces_balance_when_the_body_moves_by_its_connection(contact):
+    """Eq. A.7: with ξ = −A ṙ the drag along the body has zero net force and moment."""
+    body = get_locomotor("contact-snake", {"contact": contact, "wavelengths": 2.0})
+    conn = build_connection(body)
+    r, rate = np.array([3.0, -2.0]), np.array([1.0, 0.5])
+    xi = -conn.values(r[None]).connection[0] @ rate
+    _, weights = spectral_integration(body.nodes, body.length)
+    poses = body.element_poses(r)
+
+    def net(velocity):
+        forces, contact_weight = body.drag_forces(r, velocity)
+        moment = poses[:, 0] * forces[:, 1] - poses[:, 1] * forces[:, 0]
+        return weights[-1] @ forces, weights[-1] @ moment, forces, contact_weight
+
+    force, moment, forces, contact_weight = net(np.concatenate([xi, rate]))
+    scale = np.abs(forces).max()
+    assert scale > 1e-3
+    assert np.abs(force).max() < 1e-12 * max(scale, 1.0) and abs(moment) < 1e-12
+    assert np.all((contact_weight > 0) & (contact_weight <= 1.0 + 1e-12))
+    held, _, _, _ = net(np.concatenate([np.zeros(3), rate]))  # body held still: it is pushed
+    assert np.abs(held).max() > 1e-3 * scale
+    with pytest.raises(InvalidParameterError, match="viscous"):
+        get_locomotor("serpenoid-high-re").drag_forces(r, np.zeros(5))

@@ -183,15 +183,17 @@ class Serpenoid(Locomotor):
             return ca.exp(-self.sharpness * (size - 1.0) ** 2)
         return ca.DM.ones(self.nodes)
 
-    @cached_property
-    def _functions(self) -> tuple[ca.Function, ca.Function]:
-        r = ca.SX.sym("r", 2)
+    def _element_tensors(self, r: Any) -> tuple[Any, Any, Any, Any, Any, FloatArray]:
+        """Tangential and normal rows of every element Jacobian, their tensors, θ, weights.
+
+        ``row1``, ``row2`` are ``(K, 3+n)``: the backbone point's velocity along and across the
+        body for ``(ξ, ṙ)``. A thin backbone has no rotational tensor, so the angular row is not
+        needed. ``c1``, ``c2`` are the tangential and normal drag (or mass) per unit length.
+        """
         qx, qy, th, weights = self._kinematics(r)
         dqx, dqy = ca.jacobian(qx, r), ca.jacobian(qy, r)
         c, s = ca.cos(th), ca.sin(th)
         ones = ca.DM.ones(self.nodes)
-        # first two rows of every element Jacobian J_e, (K, 3+n); a thin backbone has no
-        # rotational tensor, so the angular row is not needed
         row1 = ca.horzcat(
             c, s, c * (-qy) + s * qx, ca.repmat(c, 1, 2) * dqx + ca.repmat(s, 1, 2) * dqy
         )
@@ -209,6 +211,13 @@ class Serpenoid(Locomotor):
             )
             c1 = self.line_density * ones
             c2 = (self.line_density + added) * ones
+        return row1, row2, c1, c2, th, weights
+
+    @cached_property
+    def _functions(self) -> tuple[ca.Function, ca.Function]:
+        r = ca.SX.sym("r", 2)
+        qx, qy, th, _ = self._kinematics(r)
+        row1, row2, c1, c2, _, weights = self._element_tensors(r)
         w1 = ca.DM(weights) * c1
         w2 = ca.DM(weights) * c2
         pfaffian = ca.mtimes(row1.T, ca.repmat(w1, 1, 5) * row1)
@@ -388,6 +397,30 @@ class Serpenoid(Locomotor):
         """CasADi expression of 𝓜 for a symbolic shape ``r``."""
         model, _ = self._functions
         return ca.reshape(model(r)[0], 5, 5).T
+
+    @cached_property
+    def _force_function(self) -> ca.Function:
+        r, v = ca.SX.sym("r", 2), ca.SX.sym("v", 5)
+        row1, row2, c1, c2, th, _ = self._element_tensors(r)
+        along, across = -c1 * (row1 @ v), -c2 * (row2 @ v)
+        fx = ca.cos(th) * along - ca.sin(th) * across
+        fy = ca.sin(th) * along + ca.cos(th) * across
+        contact = c1 / self.medium.drag
+        return ca.Function("serpenoid_forces", [r, v], [ca.horzcat(fx, fy), contact])
+
+    def drag_forces(self, r: ArrayLike, velocity: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """Drag force per unit length on each backbone point, body frame, and its contact weight.
+
+        ``velocity`` is ``(ξ_x, ξ_y, ξ_θ, ṙ1, ṙ2)``; returns forces ``(K, 2)`` (N/m) at the
+        points of :meth:`element_poses` and the contact weights ``(K,)`` (eqs. A.3–A.4, A.12–A.13;
+        fig. A.6). With ``ξ = −A ṙ`` their integral and moment vanish (eq. A.7).
+        """
+        if self.medium.kind != "viscous":
+            raise InvalidParameterError(f"{self.name} is not in a viscous medium; no drag forces")
+        shape = np.asarray(r, dtype=float).reshape(2)
+        v = np.asarray(velocity, dtype=float).reshape(5)
+        forces, contact = self._force_function(shape, v)
+        return np.asarray(forces), np.asarray(contact).ravel()
 
     def element_poses(self, r: ArrayLike) -> FloatArray:
         """Backbone points and tangent angles ``(x, y, θ)`` in the body frame, ``(K, 3)``."""

@@ -7,13 +7,19 @@ from typing import Any
 
 import numpy as np
 from matplotlib.collections import LineCollection
+from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from numpy.typing import NDArray
 
 from geomotion.empirical.cartographic import CartographicMap
 from geomotion.plots.locomotion import CCF_CMAP
 
-__all__ = ["height_function_figure", "sharpness_figure", "wavelength_figure"]
+__all__ = [
+    "drag_force_figure",
+    "height_function_figure",
+    "sharpness_figure",
+    "wavelength_figure",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -145,4 +151,61 @@ def sharpness_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
     fig, _, ax_e = _optimum_panels(rows, "sharpness", label, False)
     ax_e.legend(title="contact", fontsize=8)
     fig.suptitle("Contact-weighted snake (n = 1): pointier contact against the gait optimum")
+    return fig
+
+
+def drag_force_figure(panels: Sequence[Mapping[str, Any]]) -> Figure:
+    """Fig. A.6: drag force per unit length along the body, odd against even wavelengths.
+
+    Each panel mapping holds ``title``, ``poses`` (backbone ``(K, 3)`` in the body frame),
+    ``forces`` (``(K, 2)``, N/m) and ``contact`` (``(K,)`` weights). The backbone is shaded by
+    the contact weight; the arrows are the forces, each panel scaled so that its longest arrow
+    is a fifth of the body length (its title gives that force). All panels share their axes.
+    """
+    count = len(panels)
+    columns = 2 if count > 1 else 1
+    rows = -(-count // columns)
+    fig = Figure(figsize=(5.6 * columns + 1.2, 2.9 * rows), layout="constrained")
+    grid = fig.subplots(rows, columns, squeeze=False, sharex=True, sharey=True)
+    span = max(float(np.max(np.abs(np.asarray(p["poses"])[:, :2]))) for p in panels)
+    arrow = 0.4 * span
+    norm = Normalize(0.0, 1.0)
+    lines = None
+    for ax, panel in zip(grid.ravel(), panels, strict=False):
+        xy = np.asarray(panel["poses"])[:, :2]
+        weight = np.asarray(panel["contact"])
+        segments = np.stack([xy[:-1], xy[1:]], axis=1)
+        lines = LineCollection(
+            list(segments), cmap="copper_r", norm=norm, linewidths=4.0, capstyle="round"
+        )
+        lines.set_array(0.5 * (weight[:-1] + weight[1:]))
+        ax.add_collection(lines)
+        f = np.asarray(panel["forces"])
+        largest = float(np.max(np.linalg.norm(f, axis=1))) or 1.0
+        ax.quiver(
+            xy[:, 0],
+            xy[:, 1],
+            f[:, 0],
+            f[:, 1],
+            angles="xy",
+            scale_units="xy",
+            scale=largest / arrow,
+            width=0.003,
+            color="#1f5fbf",
+            zorder=3,
+        )
+        ax.set_title(f"{panel['title']}; longest arrow {largest:.2g} N/m", fontsize=9)
+        ax.set_aspect("equal")
+    for ax in grid[-1]:
+        ax.set_xlabel("x (m, body frame)")
+    for ax in grid[:, 0]:
+        ax.set_ylabel("y (m)")
+    limit = 1.15 * span + arrow
+    grid[0, 0].set_xlim(-limit, limit)
+    grid[0, 0].set_ylim(-0.55 * limit, 0.55 * limit)
+    for ax in grid.ravel()[count:]:
+        ax.set_visible(False)
+    if lines is not None:
+        fig.colorbar(lines, ax=grid, shrink=0.7, label="contact weight (eq. A.13)")
+    fig.suptitle("Drag force per unit length along the body (arrows) and ground contact (shade)")
     return fig

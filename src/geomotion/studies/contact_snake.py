@@ -8,6 +8,7 @@ elbow-down; eqs. A.12–A.14) this reproduces
   app. A.3.2), with its zero contour and the maximum-displacement gait;
 * fig. A.5 — the maximum displacement and the maximum efficiency against the number of
   wavelengths ``n``, odd and even ``n`` marked apart;
+* fig. A.6 — the drag force along the body for odd and even ``n``;
 * the effect of contact sharpness ``a`` on both optima (end of app. A.4).
 
 Every optimum is found by :func:`~geomotion.locomotion.gait_optimizer.optimize_gait` from a
@@ -108,6 +109,36 @@ def _height_panel(contact: str, wavelengths: float, gait: list[list[float]]) -> 
     }
 
 
+def _force_panels(case: dict[str, Any], phases: tuple[float, ...]) -> list[dict[str, Any]]:
+    """Fig. A.6 panels: drag along the body at phases of the case's max-efficiency gait."""
+    from geomotion.locomotion import PacedGait, build_connection
+    from geomotion.systems.locomotors import get_locomotor
+
+    params: dict[str, float | str] = {
+        "contact": case["contact"],
+        "wavelengths": case["wavelengths"],
+        "sharpness": case["sharpness"],
+    }
+    body = get_locomotor("contact-snake", params)
+    conn = build_connection(body)
+    gait = PacedGait(np.asarray(case["efficiency"]["waypoints"]), 1.0)
+    shapes, rates, _ = gait.evaluate(np.asarray(phases))
+    xi = -np.einsum("tci,ti->tc", conn.values(shapes).connection, rates)
+    panels = []
+    for phase, shape, rate, twist in zip(phases, shapes, rates, xi, strict=True):
+        forces, contact = body.drag_forces(shape, np.concatenate([twist, rate]))  # type: ignore[attr-defined]
+        panels.append(
+            {
+                "title": f"{case['contact']}, n = {case['wavelengths']:g}, phase {phase:g} "
+                f"(α = {shape[0]:.1f}, {shape[1]:.1f} rad/m)",
+                "poses": body.element_poses(shape),  # type: ignore[attr-defined]
+                "forces": forces,
+                "contact": contact,
+            }
+        )
+    return panels
+
+
 def _r(x: float, digits: int = 4) -> float:
     return float(f"{x:.{digits}g}")
 
@@ -126,6 +157,7 @@ def _trend(xs: list[float], values: list[float]) -> str:
 def contact_snake_study(quick: bool = False) -> Section:
     """Figs. A.4–A.5 and the sharpness effect (module docstring)."""
     from geomotion.plots.contact_snake import (
+        drag_force_figure,
         height_function_figure,
         sharpness_figure,
         wavelength_figure,
@@ -202,6 +234,13 @@ def contact_snake_study(quick: bool = False) -> Section:
         for r in fixed
         if r["wavelengths"] in waves[:3]
     ]
+    force_contact = "elbow-down" if "elbow-down" in contacts else contacts[-1]
+    force_panels = [
+        panel
+        for r in sorted(fixed, key=lambda r: r["wavelengths"])
+        if r["contact"] == force_contact and r["wavelengths"] in (1.0, 2.0)
+        for panel in _force_panels(r, (0.0, 0.25))
+    ]
     series = [row(r, f"±{BOUND:g} rad/m") for r in fixed]
     series += [row(r, f"±{BOUND:g}·n rad/m") for r in angle]
     figures = [
@@ -223,6 +262,16 @@ def contact_snake_study(quick: bool = False) -> Section:
             "same bending angle per wave. Filled markers: odd n; open: even n.",
         ),
     ]
+    figures.append(
+        FigureItem(
+            "fig_A_6_contact_drag_forces",
+            drag_force_figure(force_panels),
+            f"Fig. A.6: drag force per unit length along the {force_contact} snake's body "
+            "(arrows, body frame) at two phases of the maximum-efficiency gait, for one "
+            "(odd) and two (even) wavelengths; the backbone is shaded by its contact weight. "
+            "The forces integrate to zero net force and moment (eq. A.7).",
+        )
+    )
     if by_sharpness:
         figures.append(
             FigureItem(
