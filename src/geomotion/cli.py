@@ -1077,6 +1077,14 @@ def _locomotor_params(items: Sequence[str]) -> dict[str, float | str]:
     return out
 
 
+def _shape_box(shape_range: str | None) -> tuple[float, float] | None:
+    """``--range LO,HI`` as a pair, or ``None`` when not given."""
+    span = _vector(shape_range, "--range")
+    if span is not None and span.size != 2:
+        raise InvalidParameterError(f"--range needs LO,HI, got {shape_range!r}")
+    return None if span is None else (float(span[0]), float(span[-1]))
+
+
 def _connection(
     system: str,
     params: Sequence[str],
@@ -1088,10 +1096,7 @@ def _connection(
     from geomotion.systems.locomotors import get_locomotor
 
     derived = frame == MINIMUM_PERTURBATION
-    span = _vector(shape_range, "--range")
-    if span is not None and span.size != 2:
-        raise InvalidParameterError(f"--range needs LO,HI, got {shape_range!r}")
-    bounds = None if span is None else (float(span[0]), float(span[-1]))
+    bounds = _shape_box(shape_range)
     if system.endswith((".npz", ".json")):
         return _fitted_connection(system, params, frame, bounds, grid)
     locomotor = get_locomotor(system, _locomotor_params(params), None if derived else frame)
@@ -1564,8 +1569,7 @@ def fit(
     if connection_data is None:
         connection_data = str(shipped_dataset("connection"))
         metric_data = metric_data or str(shipped_dataset("power"))
-    span = _vector(shape_range, "--range")
-    bounds = None if span is None else (float(span[0]), float(span[-1]))
+    bounds = _shape_box(shape_range)
     result = fit_from_csv(connection_data, metric_data, grid=grid, shape_range=bounds)
     saved = str(result.save(out)) if out else None
     if plot:
@@ -1625,10 +1629,7 @@ def field(
     if grid < 2:
         raise InvalidParameterError(f"--grid must be at least 2, got {grid}")
     locomotor, conn = _connection(system, params, frame, shape_range)
-    span = conn.shape_range
-    if shape_range is not None:
-        bounds = _required(shape_range, "--range")
-        span = (float(bounds[0]), float(bounds[-1]))
+    span = _shape_box(shape_range) or conn.shape_range
     if kind == "surface":
         _metric_surface_field(locomotor, conn, span, grid, plot, as_json)
         return

@@ -195,7 +195,7 @@ def drag_force_figure(panels: Sequence[Mapping[str, Any]]) -> Figure:
             zorder=3,
         )
         ax.set_title(f"{panel['title']}; longest arrow {largest:.2g} N/m", fontsize=9)
-        ax.set_aspect("equal")
+        ax.set_aspect("equal", adjustable="box")
     for ax in grid[-1]:
         ax.set_xlabel("x (m, body frame)")
     for ax in grid[:, 0]:
