@@ -1501,7 +1501,7 @@ def gait(
         objective=objective,
         direction=direction,
         cost=cost,
-        max_iterations=max_iterations or (500 if method == "nlp" else 3000),
+        max_iterations=max_iterations,
         method=method,
     )
     if not result.success:

@@ -187,9 +187,11 @@ def test_soap_bubble_displacement_flow_grows_the_gait_and_reports_an_unsettled_f
     assert not cut.self_intersecting
 
 
-def test_unknown_method_is_refused(low_re):
+def test_unknown_method_and_no_iterations_are_refused(low_re):
     with pytest.raises(InvalidParameterError, match="method"):
         optimize_gait(low_re, initial(), method="newton")
+    with pytest.raises(InvalidParameterError, match="max_iterations"):
+        optimize_gait(low_re, initial(), max_iterations=0)
 
 
 def test_cli_gait_soap_bubble(tmp_path):

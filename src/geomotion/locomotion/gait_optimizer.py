@@ -366,7 +366,7 @@ def optimize_gait(
     direction: str = "x",
     cost: str = "pathlength",
     shape_range: tuple[float, float] | None = None,
-    max_iterations: int = 500,
+    max_iterations: int | None = None,
     method: str = "nlp",
 ) -> GaitResult:
     """Optimise the waypoints of ``initial`` (module docstring).
@@ -375,6 +375,7 @@ def optimize_gait(
     dissertation's gradient flow (eq. 4.16, :func:`soap_bubble_flow`) on the same discrete
     objective, with the shape bounds enforced by projection and zero net rotation by a penalty;
     its ``success`` is false when the flow did not settle or the gait crossed itself.
+    ``max_iterations`` defaults to 500 SLSQP iterations or 3000 flow steps.
     """
     if objective not in OBJECTIVES:
         raise InvalidParameterError(f"objective must be one of {', '.join(OBJECTIVES)}")
@@ -408,6 +409,10 @@ def optimize_gait(
         )
     cost_fn = problem.path_length if cost == "pathlength" else problem.mean_effort
     cost0, _ = cost_fn(w0)
+    if max_iterations is None:
+        max_iterations = 500 if method == "nlp" else 3000
+    if max_iterations < 1:
+        raise InvalidParameterError(f"max_iterations must be at least 1, got {max_iterations}")
     t0 = time.perf_counter()
     if method == "nlp":
         waypoints, iterations, success, status = _solve_nlp(

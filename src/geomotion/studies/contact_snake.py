@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from geomotion.studies.section import FigureItem, Section, Table
+from geomotion.studies.section import FigureItem, Section, Table, rounded
 
 __all__ = ["contact_snake_study", "optimise_contact_case"]
 
@@ -139,10 +139,6 @@ def _force_panels(case: dict[str, Any], phases: tuple[float, ...]) -> list[dict[
     return panels
 
 
-def _r(x: float, digits: int = 4) -> float:
-    return float(f"{x:.{digits}g}")
-
-
 def _trend(xs: list[float], values: list[float]) -> str:
     """``falls``, ``rises`` or ``peaks at n = …`` for a short series."""
     steps = np.sign(np.diff(values))
@@ -207,10 +203,10 @@ def contact_snake_study(quick: bool = False) -> Section:
             r["contact"],
             int(r["wavelengths"]),
             f"±{r['bound']:g}",
-            _r(r["displacement"]["moved"]),
-            _r(r["displacement"]["efficiency"]),
-            _r(r["efficiency"]["efficiency"]),
-            _r(r["efficiency"]["moved"]),
+            rounded(r["displacement"]["moved"]),
+            rounded(r["displacement"]["efficiency"]),
+            rounded(r["efficiency"]["efficiency"]),
+            rounded(r["efficiency"]["moved"]),
             "yes" if r["displacement"]["bounds"] or r["efficiency"]["bounds"] else "no",
             f"{mark(r, 'displacement')} / {mark(r, 'efficiency')}",
         ]
@@ -222,9 +218,9 @@ def contact_snake_study(quick: bool = False) -> Section:
     sharp_rows = [
         [
             r["contact"],
-            _r(r["sharpness"]),
-            _r(r["displacement"]["moved"]),
-            _r(r["efficiency"]["efficiency"]),
+            rounded(r["sharpness"]),
+            rounded(r["displacement"]["moved"]),
+            rounded(r["efficiency"]["efficiency"]),
             f"{mark(r, 'displacement')} / {mark(r, 'efficiency')}",
         ]
         for r in sorted(by_sharpness, key=lambda r: (r["contact"], r["sharpness"]))

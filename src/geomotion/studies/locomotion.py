@@ -34,7 +34,7 @@ from geomotion.locomotion import (
 from geomotion.mechanics.media import ellipse_added_mass_diagonal
 from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
 from geomotion.plots.locomotion import locomotor_figure, plot_ccf
-from geomotion.studies.section import FigureItem, Section, Table
+from geomotion.studies.section import FigureItem, Section, Table, rounded
 from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
 
 __all__ = [
@@ -52,10 +52,6 @@ REFERENCE_RADIUS = {"chain": 1.0, "serpenoid": 4.0}
 
 def _radius(name: str) -> float:
     return REFERENCE_RADIUS["serpenoid" if "serpenoid" in name or "contact" in name else "chain"]
-
-
-def _r(x: float, digits: int = 4) -> float:
-    return float(f"{x:.{digits}g}")
 
 
 def locomotion_fields_study(quick: bool = False) -> Section:
@@ -97,10 +93,10 @@ def locomotion_fields_study(quick: bool = False) -> Section:
                 name,
                 conn.frame,
                 locomotor.metric_name,
-                *(_r(v, 3) for v in peaks),
-                *(_r(v) for v in result.exact),
-                *(_r(v) for v in result.stokes),
-                _r(result.path_length),
+                *(rounded(v, 3) for v in peaks),
+                *(rounded(v) for v in result.exact),
+                *(rounded(v) for v in result.stokes),
+                rounded(result.path_length),
             ]
         )
         numbers["systems"][name] = {
@@ -215,7 +211,7 @@ def body_frames_study(quick: bool = False) -> Section:
         ax.xaxis.set_minor_formatter(NullFormatter())
         ax.legend(fontsize=8)
         for k, radius in enumerate(radii):
-            rows.append([name, _r(radius), *(_r(float(errors[f][k]), 3) for f in FRAMES)])
+            rows.append([name, rounded(radius), *(rounded(float(errors[f][k]), 3) for f in FRAMES)])
         numbers[name] = {"radii": radii.tolist(), **{f: errors[f].tolist() for f in FRAMES}}
     # the error of the Stokes approximation is cubic in the amplitude for small gaits
     conn = build_connection(get_locomotor("low-re-swimmer"))
@@ -300,9 +296,9 @@ def coupled_flow_study(quick: bool = False) -> Section:
         validation.append(
             [
                 panels,
-                *(_r(v, 4) for v in bem),
-                _r(float(error.max()), 3),
-                "" if previous is None else _r(previous / float(error.max()), 3),
+                *(rounded(v, 4) for v in bem),
+                rounded(float(error.max()), 3),
+                "" if previous is None else rounded(previous / float(error.max()), 3),
             ]
         )
         previous = float(error.max())
@@ -341,7 +337,7 @@ def coupled_flow_study(quick: bool = False) -> Section:
     numbers: dict[str, Any] = {"validation": validation, "gaits": {}}
     for label, gait in gaits:
         g_c, g_d = exact_displacement(coupled, gait), exact_displacement(decoupled, gait)
-        rows.append([label, *(_r(v) for v in g_d), *(_r(v) for v in g_c)])
+        rows.append([label, *(rounded(v) for v in g_d), *(rounded(v) for v in g_c)])
         numbers["gaits"][label] = {"decoupled": g_d.tolist(), "coupled": g_c.tolist()}
     numbers["ccf_peak_decoupled"] = np.max(np.abs(dd), axis=(0, 1)).tolist()
     numbers["ccf_peak_coupled"] = np.max(np.abs(dc), axis=(0, 1)).tolist()
@@ -408,11 +404,11 @@ def pacing_study(quick: bool = False) -> Section:
         rows.append(
             [
                 cost,
-                _r(c.torque_squared),
-                _r(c.cost_pointwise),
-                _r(c.cost_mean_effort),
-                _r(float(result.metric_speed.min())),
-                _r(float(result.metric_speed.max())),
+                rounded(c.torque_squared),
+                rounded(c.cost_pointwise),
+                rounded(c.cost_mean_effort),
+                rounded(float(result.metric_speed.min())),
+                rounded(float(result.metric_speed.max())),
             ]
         )
         numbers[cost] = {
@@ -428,9 +424,9 @@ def pacing_study(quick: bool = False) -> Section:
     rows.append(
         [
             "constant phase rate",
-            _r(uniform.torque_squared),
-            _r(uniform.cost_pointwise),
-            _r(uniform.cost_mean_effort),
+            rounded(uniform.torque_squared),
+            rounded(uniform.cost_pointwise),
+            rounded(uniform.cost_mean_effort),
             "",
             "",
         ]
@@ -502,7 +498,12 @@ def empirical_study(quick: bool = False) -> Section:
         )
         err_m = float(np.linalg.norm(result.metric - true.metric) / np.linalg.norm(true.metric))
         rows.append(
-            [per_shape, conn_samples.shape.shape[0], _r(100 * err_a, 3), _r(100 * err_m, 3)]
+            [
+                per_shape,
+                conn_samples.shape.shape[0],
+                rounded(100 * err_a, 3),
+                rounded(100 * err_m, 3),
+            ]
         )
         numbers["recovery"].append(
             {"per_shape": per_shape, "connection_error": err_a, "metric_error": err_m}
@@ -638,7 +639,7 @@ def _scaling_rows(numbers: dict[str, Any]) -> list[list[Any]]:
         drag = float(np.polyfit(logr, np.log([c.path_length for c in costs]), 1)[0])
         inertial = float(np.polyfit(logr, np.log([c.cost_mean_effort for c in costs]), 1)[0])
         numbers[f"scaling/{name}"] = {"path_length_slope": drag, "mean_effort_slope": inertial}
-        rows.append([name, _r(drag, 3), _r(inertial, 3)])
+        rows.append([name, rounded(drag, 3), rounded(inertial, 3)])
     return rows
 
 
@@ -669,13 +670,13 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                     name,
                     objective,
                     cost,
-                    _r(float(moved)),
-                    _r(res.cost),
-                    _r(res.efficiency),
-                    _r(res.initial_efficiency),
-                    _r(area),
+                    rounded(float(moved)),
+                    rounded(res.cost),
+                    rounded(res.efficiency),
+                    rounded(res.initial_efficiency),
+                    rounded(area),
                     res.iterations,
-                    _r(res.solve_time_s, 3),
+                    rounded(res.solve_time_s, 3),
                     ", ".join(f"α{b['shape']} {b['side']}" for b in res.active_bounds) or "—",
                 ]
             )

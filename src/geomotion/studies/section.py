@@ -8,7 +8,7 @@ from typing import Any
 
 from matplotlib.figure import Figure
 
-__all__ = ["FigureItem", "Table", "Section"]
+__all__ = ["FigureItem", "Table", "Section", "rounded"]
 
 
 @dataclass(frozen=True)
@@ -42,3 +42,8 @@ class Section:
     tables: list[Table] = field(default_factory=list)
     figures: list[FigureItem] = field(default_factory=list)
     numbers: dict[str, Any] = field(default_factory=dict)
+
+
+def rounded(x: float, digits: int = 4) -> float:
+    """``x`` to ``digits`` significant figures, for tables."""
+    return float(f"{x:.{digits}g}")
