@@ -94,6 +94,16 @@ def _table(values: ArrayLike, name: str, columns: int | None = None) -> FloatArr
     return array
 
 
+def _set_shapes(samples: Any) -> tuple[int, int]:
+    """Check and store ``samples.shape`` (``(m, n)``, finite); return ``(m, n)``."""
+    shape = np.asarray(samples.shape, dtype=float)
+    if shape.ndim != 2 or shape.shape[1] < 1:
+        raise InvalidParameterError(f"sample shapes must be (samples, n), got {shape.shape}")
+    m, n = shape.shape
+    object.__setattr__(samples, "shape", _table(shape, "sample shapes", n))
+    return m, n
+
+
 @dataclass(frozen=True, eq=False)
 class ConnectionSamples:
     """Test motions for fitting the local connection: ``ξ ≈ −A(α) α̇``.
@@ -116,11 +126,7 @@ class ConnectionSamples:
     comments: tuple[str, ...] = field(default=())
 
     def __post_init__(self) -> None:
-        shape = np.asarray(self.shape, dtype=float)
-        if shape.ndim != 2 or shape.shape[1] < 1:
-            raise InvalidParameterError(f"sample shapes must be (samples, n), got {shape.shape}")
-        m, n = shape.shape
-        object.__setattr__(self, "shape", _table(shape, "sample shapes", n))
+        m, n = _set_shapes(self)
         object.__setattr__(self, "velocity", _table(self.velocity, "shape velocities", n))
         object.__setattr__(self, "body_velocity", _table(self.body_velocity, "body velocities", 3))
         if len(self.velocity) != m or len(self.body_velocity) != m:
@@ -172,11 +178,7 @@ class PowerSamples:
     comments: tuple[str, ...] = field(default=())
 
     def __post_init__(self) -> None:
-        shape = np.asarray(self.shape, dtype=float)
-        if shape.ndim != 2 or shape.shape[1] < 1:
-            raise InvalidParameterError(f"sample shapes must be (samples, n), got {shape.shape}")
-        m, n = shape.shape
-        object.__setattr__(self, "shape", _table(shape, "sample shapes", n))
+        m, n = _set_shapes(self)
         object.__setattr__(self, "change", _table(self.change, "shape changes", n))
         object.__setattr__(self, "dt", _table(self.dt, "dt"))
         object.__setattr__(self, "power", _table(self.power, "power"))
