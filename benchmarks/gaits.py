@@ -71,7 +71,7 @@ def baseline(conn: Any, case: dict[str, Any], evaluations: int) -> tuple[float, 
             return 0.0
         g = simulate(conn, gait)
         costs = gait_costs(conn, PacedGait.from_fourier(gait, 32))
-        cost = costs.path_length if case["cost"] == "pathlength" else costs.cost_mean_effort
+        cost = costs.optimised(case["cost"])
         if case["direction"] == "theta":
             return abs(g[2]) / cost
         return np.hypot(g[0], g[1]) / cost - 10.0 * g[2] ** 2
@@ -87,7 +87,7 @@ def baseline(conn: Any, case: dict[str, Any], evaluations: int) -> tuple[float, 
     best = unpack(result.x)
     g = exact_displacement(conn, best)
     costs = gait_costs(conn, PacedGait.from_fourier(best, 32))
-    cost = costs.path_length if case["cost"] == "pathlength" else costs.cost_mean_effort
+    cost = costs.optimised(case["cost"])
     moved = abs(g[2]) if case["direction"] == "theta" else float(np.hypot(g[0], g[1]))
     return wall, moved / cost, int(result.nfev)
 

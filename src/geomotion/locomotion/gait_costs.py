@@ -43,6 +43,10 @@ class GaitCosts:
     cost_pointwise: float
     cost_mean_effort: float
 
+    def optimised(self, cost: str) -> float:
+        """The cost the gait optimizer uses for ``cost``: path length, or C_ii for ``inertial``."""
+        return self.path_length if cost == "pathlength" else self.cost_mean_effort
+
     def to_dict(self) -> dict[str, Any]:
         """Plain numbers."""
         return {

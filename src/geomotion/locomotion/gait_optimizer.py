@@ -262,6 +262,10 @@ class GaitProblem:
         grad = (self._q1.T @ d_rd + self._q0.T @ d_r) * weight
         return float(np.sum(speed) * weight), grad
 
+    def cost(self, name: str, w: FloatArray) -> tuple[float, FloatArray]:
+        """The cost ``name`` (``pathlength`` or ``inertial``) and its gradient ``(N, n)``."""
+        return self.path_length(w) if name == "pathlength" else self.mean_effort(w)
+
     def mean_effort(self, w: FloatArray) -> tuple[float, FloatArray]:
         """``C_ii = (∫₀¹‖τ‖²dt)^¼`` (unit period) and its gradient ``(N, n)``."""
         if self._torque is None:
@@ -407,8 +411,7 @@ def optimize_gait(
             f"the initial gait produces no net {direction} motion; efficiency is undefined "
             "(move or enlarge it)"
         )
-    cost_fn = problem.path_length if cost == "pathlength" else problem.mean_effort
-    cost0, _ = cost_fn(w0)
+    cost0, _ = problem.cost(cost, w0)
     if max_iterations is None:
         max_iterations = 500 if method == "nlp" else 3000
     if max_iterations < 1:
@@ -416,7 +419,7 @@ def optimize_gait(
     t0 = time.perf_counter()
     if method == "nlp":
         waypoints, iterations, success, status = _solve_nlp(
-            problem, w0, initial_g, objective, direction, cost, max_iterations
+            problem, w0, initial_g, cost0, objective, direction, cost, max_iterations
         )
     else:
         flowed = soap_bubble_flow(
@@ -441,7 +444,7 @@ def optimize_gait(
     final = PacedGait(waypoints, 1.0)
     exact = exact_displacement(connection, final.as_gait(), rtol=REPORT_RTOL)
     costs = gait_costs(connection, final)
-    value = costs.path_length if cost == "pathlength" else costs.cost_mean_effort
+    value = costs.optimised(cost)
     curve = problem.curve(final.waypoints)
     crossing = self_intersects(curve)
     if crossing and success:
@@ -480,18 +483,20 @@ def _solve_nlp(
     problem: GaitProblem,
     w0: FloatArray,
     initial_g: FloatArray,
+    cost0: float,
     objective: str,
     direction: str,
     cost: str,
     max_iterations: int,
 ) -> tuple[FloatArray, int, bool, str]:
-    """SLSQP on the discrete problem: simple, inside the bounds, no net rotation for x/y."""
+    """SLSQP on the discrete problem: simple, inside the bounds, no net rotation for x/y.
+
+    ``initial_g`` and ``cost0`` are the start's displacement and cost (they scale the objective).
+    """
     lo, hi = problem.bounds
     scale = _magnitude(initial_g, direction)
     sign = float(np.sign(initial_g[2])) if direction == "theta" else 1.0
     orientation = float(np.sign(PacedGait(w0, 1.0).as_gait().signed_area()) or 1.0)
-    cost_fn = problem.path_length if cost == "pathlength" else problem.mean_effort
-    cost0, _ = cost_fn(w0)
     shape = w0.shape
 
     def moved(w: FloatArray) -> tuple[float, FloatArray]:
@@ -506,7 +511,7 @@ def _solve_nlp(
         d, dd = moved(w)
         if objective == "displacement":
             return -d / scale, -dd.ravel() / scale
-        c, dc = cost_fn(w)
+        c, dc = problem.cost(cost, w)
         eta = d / c
         deta = dd / c - d / c**2 * dc
         norm = scale / cost0
@@ -583,7 +588,7 @@ def soap_bubble_terms(
     else:
         moved = float(np.hypot(g[0], g[1]))
         grad = (g[0] * dg[0] + g[1] * dg[1]) / max(moved, 1e-300)
-    value, dcost = (problem.path_length if cost == "pathlength" else problem.mean_effort)(w)
+    value, dcost = problem.cost(cost, w)
     return SoapBubbleTerms(moved, value, grad, moved / value * dcost)
 
 

@@ -12,7 +12,7 @@ from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.gaits import Gait
 from geomotion.locomotion.pacing import GaitPacing, pace_gait
 from geomotion.mechanics.locomotor import Locomotor
-from geomotion.plots.locomotion import plot_ccf
+from geomotion.plots.locomotion import plot_ccf, shape_unit
 
 __all__ = ["pacing_figure"]
 
@@ -52,7 +52,7 @@ def pacing_figure(
     )
     curve = chart.map_points(gait.point(np.linspace(0, 1, 400)))
     ax_n.plot(*np.vstack([curve, curve[:1]]).T, color="0.2", lw=1.2)
-    unit = "rad/m" if type(locomotor).__name__.endswith("Serpenoid") else "rad"
+    unit = shape_unit(locomotor)
     plot_ccf(
         ax_a,
         axes,

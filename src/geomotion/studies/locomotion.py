@@ -33,7 +33,7 @@ from geomotion.locomotion import (
 )
 from geomotion.mechanics.media import ellipse_added_mass_diagonal
 from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
-from geomotion.plots.locomotion import locomotor_figure, plot_ccf
+from geomotion.plots.locomotion import locomotor_figure, plot_ccf, shape_unit
 from geomotion.studies.section import FigureItem, Section, Table, rounded
 from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
 
@@ -654,7 +654,8 @@ def gait_optimizer_study(quick: bool = False) -> Section:
     numbers: dict[str, Any] = {}
     cases = GAIT_CASES[:2] if quick else GAIT_CASES
     for name, direction, centre, radius, figure in cases:
-        conn = build_connection(get_locomotor(name))
+        locomotor = get_locomotor(name)
+        conn = build_connection(locomotor)
         start = PacedGait.from_gait(CircleGait(list(centre), radius, clockwise=True), 16)
         runs = [("efficiency", "pathlength"), ("efficiency", "inertial")]
         if direction != "theta":
@@ -689,7 +690,6 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                 "success": res.success,
                 "solve_time_s": res.solve_time_s,
             }
-        unit = "rad/m" if "serpenoid" in name else "rad"
         others = []
         if ("displacement", "pathlength") in results:
             others.append(("max displacement", results["displacement", "pathlength"]))
@@ -701,7 +701,7 @@ def gait_optimizer_study(quick: bool = False) -> Section:
                     results["efficiency", "inertial"],
                     start,
                     others=others,
-                    shape_unit=unit,
+                    shape_unit=shape_unit(locomotor),
                 ),
                 f"{name} ({figure}): maximum-efficiency {direction} gait for the inertial cost "
                 "C_ii (blue, dots evenly spaced in time) from a clockwise circle (dashed)"
