@@ -10,8 +10,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.geometry import decompose_trajectory, metric_speed
 from geomotion.mechanics import Mechanism
 from geomotion.trajectory import AnyTrajectory as Trajectory
@@ -26,7 +26,6 @@ __all__ = [
     "ic_tau",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 def _nodes(

@@ -1,21 +1,19 @@
 """The HTML report: runs the dissertation's studies and writes one self-contained page.
 
-Each study is a function ``study(quick: bool) -> Section`` registered in :data:`STUDIES`; later
-capabilities add their own entries. Figures are embedded in ``index.html`` (base64 PNG) and also
-written beside it under ``figures/``; every study's key numbers go to ``report.json``.
+Each chapter's studies module lists its studies (``STUDIES``, each a
+:class:`~geomotion.studies.section.Study`); :func:`geomotion.studies.all_studies` gathers them
+in chapter order. Figures are embedded in ``index.html`` (base64 PNG) and also written beside it
+under ``figures/``; every study's key numbers go to ``report.json``.
 """
 
 from __future__ import annotations
 
 import base64
 import html
-import importlib
 import io
 import json
 import logging
 import time
-from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -23,68 +21,13 @@ import matplotlib
 import numpy as np
 from tqdm import tqdm
 
+from geomotion.studies import all_studies
 from geomotion.studies.notes import ERRATA, MODELLING_CHOICES
-from geomotion.studies.section import Section
+from geomotion.studies.section import Section, Study
 
-__all__ = ["STUDIES", "StudyEntry", "build_report", "render_html"]
+__all__ = ["build_report", "render_html"]
 
 log = logging.getLogger(__name__)
-
-
-@dataclass(frozen=True)
-class StudyEntry:
-    """A registered study: the chapter it belongs to and ``module:function`` to call."""
-
-    chapter: str
-    target: str
-
-    def load(self) -> Callable[[bool], Section]:
-        """Import the study function."""
-        module, name = self.target.split(":")
-        func = getattr(importlib.import_module(module), name)
-        return lambda quick: func(quick=quick)
-
-
-STUDIES: list[StudyEntry] = [
-    StudyEntry("Chapter 2 — geometry of inertia", "geomotion.studies.fixed_base:racetrack_study"),
-    StudyEntry(
-        "Chapter 2 — geometry of inertia", "geomotion.studies.fixed_base:sphere_geodesic_study"
-    ),
-    StudyEntry(
-        "Chapter 3 — fixed-base planning", "geomotion.studies.fixed_base:sphere_gimbal_study"
-    ),
-    StudyEntry("Chapter 3 — fixed-base planning", "geomotion.studies.fixed_base:minitaur_study"),
-    StudyEntry(
-        "Chapter 3 — fixed-base planning", "geomotion.studies.fixed_base:prismatic_leg_study"
-    ),
-    StudyEntry("Chapter 3 — fixed-base planning", "geomotion.studies.tracking:tracking_study"),
-    StudyEntry(
-        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:locomotion_fields_study"
-    ),
-    StudyEntry(
-        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:body_frames_study"
-    ),
-    StudyEntry(
-        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:coupled_flow_study"
-    ),
-    StudyEntry("Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:pacing_study"),
-    StudyEntry(
-        "Chapter 4 — moving-base locomotion", "geomotion.studies.locomotion:gait_optimizer_study"
-    ),
-    StudyEntry(
-        "Chapter 4 — moving-base locomotion", "geomotion.studies.contact_snake:contact_snake_study"
-    ),
-    StudyEntry("Chapter 7 — empirical models", "geomotion.studies.locomotion:empirical_study"),
-    StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:impulse_bounce_study"),
-    StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:energy_ellipse_study"),
-    StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:spring_tether_study"),
-    StudyEntry("Chapter 5 — impact", "geomotion.studies.impact:experiment_comparison_study"),
-    StudyEntry("Chapter 6 — fast energy release", "geomotion.studies.jumping:jump_regimes_study"),
-    StudyEntry(
-        "Chapter 6 — fast energy release", "geomotion.studies.jumping:vaulting_region_study"
-    ),
-    StudyEntry("Chapter 6 — fast energy release", "geomotion.studies.jumping:flatness_claim_study"),
-]
 
 
 def _format(value: Any) -> str:
@@ -174,7 +117,7 @@ def build_report(
     out_dir: Path,
     quick: bool = False,
     progress: bool = True,
-    studies: list[StudyEntry] | None = None,
+    studies: list[Study] | None = None,
 ) -> tuple[Path, dict[str, Any]]:
     """Run the studies and write ``index.html``, ``figures/*.png`` and ``report.json``.
 
@@ -185,8 +128,8 @@ def build_report(
         Lower resolutions (a smoke test of the whole pipeline).
     progress : bool
         Show a tqdm progress bar on stderr.
-    studies : list of StudyEntry, optional
-        Defaults to :data:`STUDIES`.
+    studies : list of Study, optional
+        Defaults to :func:`geomotion.studies.all_studies`.
 
     Returns
     -------
@@ -196,7 +139,7 @@ def build_report(
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    entries = STUDIES if studies is None else studies
+    entries = all_studies() if studies is None else studies
     out_dir.mkdir(parents=True, exist_ok=True)
     fig_dir = out_dir / "figures"
     fig_dir.mkdir(exist_ok=True)
@@ -205,9 +148,9 @@ def build_report(
     numbers: dict[str, Any] = {}
     bar = tqdm(entries, desc="geomotion report", unit="study", disable=not progress)
     for entry in bar:
-        bar.set_postfix_str(entry.target.split(":")[1])
+        bar.set_postfix_str(entry.name)
         start = time.perf_counter()
-        section = entry.load()(quick)
+        section = entry.run(quick=quick)
         seconds = time.perf_counter() - start
         for item in section.figures:
             data = _png(item.figure)

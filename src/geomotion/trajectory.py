@@ -6,8 +6,9 @@ from dataclasses import dataclass
 from functools import cache
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 
 __all__ = [
@@ -19,7 +20,6 @@ __all__ = [
     "trajectory_from_samples",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 @cache

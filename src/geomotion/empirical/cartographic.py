@@ -33,11 +33,11 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 from scipy.sparse import csc_matrix, csr_matrix
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 
 __all__ = ["CartographicMap", "cartographic_map", "check_grid_metric", "spring_network"]
 
-FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 
 

@@ -40,6 +40,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.empirical.synthetic import (
     ConnectionSamples,
     PowerSamples,
@@ -58,7 +59,6 @@ __all__ = [
     "fit_samples",
 ]
 
-FloatArray = NDArray[np.float64]
 
 #: the ``format`` tag of a saved fit
 FIT_FORMAT = "geomotion-empirical-fit"

@@ -49,8 +49,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 
 __all__ = [
@@ -69,7 +70,6 @@ __all__ = [
     "write_power_csv",
 ]
 
-FloatArray = NDArray[np.float64]
 
 #: columns of a connection CSV with two shape variables
 CONNECTION_COLUMNS = ("alpha1", "alpha2", "dalpha1", "dalpha2", "xi_x", "xi_y", "xi_theta")

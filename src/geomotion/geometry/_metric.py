@@ -6,13 +6,13 @@ from collections.abc import Callable
 from typing import Protocol, runtime_checkable
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, NotPositiveDefiniteError
 
 __all__ = ["MetricField", "FunctionMetric", "as_points", "check_spd"]
 
-FloatArray = NDArray[np.float64]
 
 
 @runtime_checkable

@@ -12,8 +12,9 @@ is ``τ = M q̈ + C(q, q̇) q̇ = M (q̈ + Γ(q̇, q̇))``.
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry._metric import MetricField, as_points
 
@@ -26,7 +27,6 @@ __all__ = [
     "inverse_dynamics",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 def _cubic(dmetric: ArrayLike) -> FloatArray:

@@ -5,14 +5,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry._metric import check_spd
 
 __all__ = ["EllipseField", "ellipse_field"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

@@ -26,15 +26,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry._metric import MetricField, as_points, check_spd
 from geomotion.geometry.christoffel import christoffel
 
 __all__ = ["CurveDecomposition", "tangent_normal_frame", "decompose_trajectory", "everted_metric"]
 
-FloatArray = NDArray[np.float64]
 
 _TINY = 1e-12
 

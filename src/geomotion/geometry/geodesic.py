@@ -6,16 +6,16 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.integrate import solve_bvp, solve_ivp
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry._metric import MetricField, as_points, check_spd
 from geomotion.geometry.christoffel import christoffel
 
 __all__ = ["GeodesicPath", "geodesic_ivp", "geodesic_bvp", "kinetic_energy", "metric_speed"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

@@ -1,72 +1,20 @@
-"""Boundary checks shared by the impact modules (messages name the argument and its range)."""
+"""Boundary checks of the impact physics (generic ones live in :mod:`geomotion.validation`)."""
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-
-FloatArray = NDArray[np.float64]
-
-
-def as_float_array(value: ArrayLike, name: str) -> FloatArray:
-    """``value`` as a float array; every entry must be finite."""
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise InvalidParameterError(f"`{name}` must be a real number or array of them") from exc
-    if not np.all(np.isfinite(arr)):
-        raise InvalidParameterError(f"all entries of `{name}` must be finite")
-    return arr
-
-
-def positive(value: ArrayLike, name: str) -> FloatArray:
-    """``value`` as a float array whose entries are all ``> 0``."""
-    arr = as_float_array(value, name)
-    if np.any(arr <= 0.0):
-        bad = float(np.min(arr))
-        raise InvalidParameterError(f"`{name}` must be > 0 (got {bad:g})")
-    return arr
-
-
-def non_negative(value: ArrayLike, name: str) -> FloatArray:
-    """``value`` as a float array whose entries are all ``>= 0``."""
-    arr = as_float_array(value, name)
-    if np.any(arr < 0.0):
-        raise InvalidParameterError(f"`{name}` must be >= 0 (got {float(np.min(arr)):g})")
-    return arr
+from geomotion.validation import unit_interval
 
 
 def restitution(
     value: ArrayLike, name: str = "restitution", *, allow_zero: bool = True
 ) -> FloatArray:
     """A coefficient of restitution in ``[0, 1]`` (or ``(0, 1]`` when ``allow_zero`` is false)."""
-    arr = as_float_array(value, name)
-    low_bad = arr < 0.0 if allow_zero else arr <= 0.0
-    if np.any(low_bad) or np.any(arr > 1.0):
-        interval = "[0, 1]" if allow_zero else "(0, 1]"
-        bad = arr[np.logical_or(low_bad, arr > 1.0)].ravel()[0]
-        raise InvalidParameterError(f"`{name}` must be in {interval} (got {float(bad):g})")
-    return arr
-
-
-def positive_scalar(value: Any, name: str) -> float:
-    """A finite scalar ``> 0``."""
-    arr = positive(value, name)
-    if arr.ndim != 0:
-        raise InvalidParameterError(f"`{name}` must be a scalar")
-    return float(arr)
-
-
-def finite_scalar(value: Any, name: str) -> float:
-    """A finite scalar."""
-    arr = as_float_array(value, name)
-    if arr.ndim != 0:
-        raise InvalidParameterError(f"`{name}` must be a scalar")
-    return float(arr)
+    return unit_interval(value, name, allow_zero=allow_zero)
 
 
 def require_stretching(u: FloatArray, scale: ArrayLike = 0.0) -> None:
@@ -84,8 +32,3 @@ def require_stretching(u: FloatArray, scale: ArrayLike = 0.0) -> None:
             f"velocity along the tether, v_r + ω ℓ sin α, must be > 0, got {float(u[index]):.6g} "
             f"m/s{where}"
         )
-
-
-def fields_as_lists(obj: Any) -> dict[str, Any]:
-    """Every dataclass field of ``obj`` as (nested) lists: the array results' ``to_dict``."""
-    return {name: np.asarray(getattr(obj, name)).tolist() for name in obj.__dataclass_fields__}

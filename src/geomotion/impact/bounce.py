@@ -14,10 +14,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.impact._validation import as_float_array, positive, restitution
+from geomotion.impact._validation import restitution
 from geomotion.impact.impulse import tether_impulse
 from geomotion.impact.puck import Puck
+from geomotion.validation import as_float_array, positive
 
 __all__ = [
     "BounceResult",
@@ -27,7 +29,6 @@ __all__ = [
     "pre_impact_velocity",
 ]
 
-FloatArray = NDArray[np.float64]
 
 #: Post-impact translational speed below this fraction of the pre-impact speed is a deadspin.
 DEADSPIN_TOLERANCE = 1e-9

@@ -14,17 +14,17 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.impact._validation import positive, positive_scalar
 from geomotion.impact.bounce import bounce
 from geomotion.impact.hybrid import simulate_bounce
 from geomotion.impact.puck import Puck, Tether
+from geomotion.validation import positive, positive_scalar
 
 __all__ = ["ConvergenceStudy", "characteristic_ratio", "convergence_study"]
 
-FloatArray = NDArray[np.float64]
 
 
 def characteristic_ratio(

@@ -28,14 +28,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import minimize_scalar
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.impact._validation import (
-    fields_as_lists,
-    finite_scalar,
-    non_negative,
-    positive,
-    restitution,
-)
+from geomotion.impact._validation import restitution
 from geomotion.impact.bounce import BounceResult, bounce, bounce_sweep, pre_impact_velocity
 from geomotion.impact.ellipse import (
     ellipse_prediction,
@@ -44,6 +39,8 @@ from geomotion.impact.ellipse import (
     to_normalized,
 )
 from geomotion.impact.puck import Puck
+from geomotion.serialization import dataclass_dict
+from geomotion.validation import finite_scalar, non_negative, positive
 
 __all__ = [
     "CriticalPoint",
@@ -60,7 +57,6 @@ __all__ = [
     "spin_prediction",
 ]
 
-FloatArray = NDArray[np.float64]
 Extremum = Literal["max_deflection", "min_deflection", "max_deceleration"]
 
 
@@ -504,7 +500,7 @@ class OffsetLocus:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe document."""
-        return fields_as_lists(self)
+        return dataclass_dict(self)
 
 
 def _locus(

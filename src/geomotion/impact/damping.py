@@ -27,7 +27,7 @@ from typing import Literal
 from scipy.optimize import brentq
 
 from geomotion.errors import InvalidParameterError
-from geomotion.impact._validation import finite_scalar, positive_scalar
+from geomotion.validation import finite_scalar, positive_scalar
 
 __all__ = [
     "Termination",

@@ -23,17 +23,14 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.geometry.ellipses import ellipse_field
-from geomotion.impact._validation import (
-    as_float_array,
-    fields_as_lists,
-    non_negative,
-    positive,
-    restitution,
-)
+from geomotion.impact._validation import restitution
 from geomotion.impact.impulse import attachment_velocity
+from geomotion.serialization import dataclass_dict
+from geomotion.validation import as_float_array, non_negative, positive
 
 __all__ = [
     "EllipsePrediction",
@@ -48,7 +45,6 @@ __all__ = [
     "to_normalized",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -78,7 +74,7 @@ class EnergyEllipse:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe document."""
-        return fields_as_lists(self)
+        return dataclass_dict(self)
 
 
 def energy_ellipse(
@@ -275,7 +271,7 @@ class RestitutionFrame:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe document."""
-        return fields_as_lists(self)
+        return dataclass_dict(self)
 
 
 def restitution_frame(

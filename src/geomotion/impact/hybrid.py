@@ -31,15 +31,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
-from geomotion.impact._validation import (
-    as_float_array,
-    finite_scalar,
-    positive_scalar,
-    require_stretching,
-)
+from geomotion.impact._validation import require_stretching
 from geomotion.impact.damping import damping_coefficient
 from geomotion.impact.puck import Puck, Tether
+from geomotion.validation import as_float_array, finite_scalar, positive_scalar
 
 __all__ = [
     "BounceRecord",
@@ -49,7 +46,6 @@ __all__ = [
     "simulate_hybrid",
 ]
 
-FloatArray = NDArray[np.float64]
 
 SLACK = 0
 TAUT = 1

@@ -25,16 +25,12 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
-from geomotion.impact._validation import (
-    as_float_array,
-    fields_as_lists,
-    non_negative,
-    positive,
-    require_stretching,
-    restitution,
-)
+from geomotion._typing import FloatArray
+from geomotion.impact._validation import require_stretching, restitution
+from geomotion.serialization import dataclass_dict
+from geomotion.validation import as_float_array, non_negative, positive
 
 __all__ = [
     "ImpulseResponse",
@@ -44,7 +40,6 @@ __all__ = [
     "tether_impulse",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -76,7 +71,7 @@ class ImpulseResponse:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe document: every field as (nested) lists of floats."""
-        return fields_as_lists(self)
+        return dataclass_dict(self)
 
 
 def effective_mass(

@@ -33,7 +33,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from geomotion.errors import InvalidParameterError
-from geomotion.impact._validation import finite_scalar, positive_scalar
+from geomotion.validation import finite_scalar, positive_scalar
 
 __all__ = [
     "DEFAULT_PUCK_MASS",

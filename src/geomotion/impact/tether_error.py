@@ -32,12 +32,13 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.impact._validation import as_float_array, non_negative, positive, positive_scalar
 from geomotion.impact.hybrid import simulate_bounce
 from geomotion.impact.puck import Puck, Tether
+from geomotion.validation import as_float_array, non_negative, positive, positive_scalar
 
 __all__ = [
     "TetherErrorStudy",
@@ -46,7 +47,6 @@ __all__ = [
     "tether_error_study",
 ]
 
-FloatArray = NDArray[np.float64]
 TangentialField = Literal["angular_momentum", "constant"]
 
 

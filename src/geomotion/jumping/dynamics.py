@@ -44,8 +44,9 @@ foot lifts off, where the spring is at rest).
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.jumping.model import Jumper
 
@@ -64,7 +65,6 @@ __all__ = [
     "vaulting_dynamics",
 ]
 
-FloatArray = NDArray[np.float64]
 
 #: Floor of ``1 + cos α₂`` (the knee folded flat, where the force (J1) diverges).
 _FOLD_FLOOR = 1e-30

@@ -43,10 +43,11 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.jumping._validation import open_angle, positive_scalar
+from geomotion.validation import open_angle, positive_scalar
 
 __all__ = [
     "DEFAULT_FRONT_LEG_ANGLE",
@@ -61,7 +62,6 @@ __all__ = [
     "stiffness_ratio",
 ]
 
-FloatArray = NDArray[np.float64]
 
 DEFAULT_MASS = 0.1
 """Assumed body mass, kg (the dissertation gives none)."""

@@ -38,13 +38,14 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.jumping._validation import finite_scalar, positive_scalar
 from geomotion.jumping.dynamics import vaulting_dynamics
 from geomotion.jumping.model import Jumper
+from geomotion.validation import finite_scalar, positive_scalar
 
 __all__ = [
     "DEFAULT_AIMING_TOLERANCE",
@@ -59,7 +60,6 @@ __all__ = [
     "vaulting_boundary",
 ]
 
-FloatArray = NDArray[np.float64]
 
 JUMP_TYPES = ("vaulting", "unsupported", "aiming", "fall", "no_takeoff")
 """The jump types :func:`classify_jump` returns."""

@@ -34,8 +34,8 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.integrate import solve_ivp
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
-from geomotion.jumping._validation import finite_scalar, positive_scalar
 from geomotion.jumping.dynamics import (
     front_reaction,
     knee_angle_from_length,
@@ -54,6 +54,7 @@ from geomotion.jumping.regimes import (
     classify_jump,
     initial_front_reaction,
 )
+from geomotion.validation import finite_scalar, positive_scalar
 
 __all__ = [
     "PHASE_NAMES",
@@ -63,7 +64,6 @@ __all__ = [
     "simulate_jump",
 ]
 
-FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 PHASE_NAMES = ("vaulting", "unsupported", "pivoting", "flight")

@@ -7,10 +7,10 @@ from collections.abc import Mapping
 from typing import Any
 
 from geomotion.errors import InvalidParameterError
-from geomotion.jumping._validation import finite_scalar
 from geomotion.jumping.model import Jumper
 from geomotion.jumping.regimes import DEFAULT_AIMING_TOLERANCE
 from geomotion.jumping.simulate import PHASE_NAMES, JumpResult, simulate_jump
+from geomotion.validation import finite_scalar
 
 __all__ = ["jump_sweep_point"]
 

@@ -16,8 +16,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.connection import (
     Connection,
@@ -36,7 +36,6 @@ __all__ = [
     "tabulate",
 ]
 
-FloatArray = NDArray[np.float64]
 
 MINIMUM_PERTURBATION = "minimum-perturbation"
 

@@ -21,9 +21,10 @@ from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.interpolate import NdBSpline, make_interp_spline
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.mechanics.locomotor import Locomotor
 
@@ -36,7 +37,6 @@ __all__ = [
     "shape_grid",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

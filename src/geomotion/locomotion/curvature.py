@@ -16,13 +16,12 @@ from __future__ import annotations
 from itertools import combinations
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.locomotion.connection import ConnectionValues
 
 __all__ = ["constraint_curvature", "lie_bracket", "shape_pairs"]
 
-FloatArray = NDArray[np.float64]
 
 
 def shape_pairs(n: int) -> list[tuple[int, int]]:

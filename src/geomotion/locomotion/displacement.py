@@ -20,8 +20,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import SolverError
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
@@ -37,7 +37,6 @@ __all__ = [
     "stokes_displacement",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:

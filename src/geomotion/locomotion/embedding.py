@@ -65,12 +65,12 @@ from scipy.linalg import LinAlgError, solveh_banded
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import shortest_path
 
+from geomotion._typing import FloatArray
 from geomotion.empirical.cartographic import check_grid_metric, spring_network
 from geomotion.errors import InvalidParameterError
 
 __all__ = ["MetricSurface", "metric_surface"]
 
-FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 
 log = logging.getLogger(__name__)

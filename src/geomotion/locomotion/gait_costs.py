@@ -22,14 +22,13 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.geometry import MetricField, inverse_dynamics
 from geomotion.locomotion.paced_gait import PacedGait
 
 __all__ = ["GaitCosts", "gait_costs", "trajectory_costs"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

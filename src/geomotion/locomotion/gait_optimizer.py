@@ -28,9 +28,10 @@ from weakref import WeakKeyDictionary
 
 import casadi as ca
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.optimize import minimize
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.locomotion.connection import Connection, LocalConnection, TabulatedConnection
 from geomotion.locomotion.displacement import (
@@ -55,7 +56,6 @@ __all__ = [
     "soap_bubble_terms",
 ]
 
-FloatArray = NDArray[np.float64]
 
 OBJECTIVES = ("displacement", "efficiency")
 DIRECTIONS = ("x", "y", "theta")

@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import CubicSpline
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 
 __all__ = [
@@ -28,7 +29,6 @@ __all__ = [
     "gait_from_csv",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 class Gait(ABC):

@@ -51,14 +51,14 @@ from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.sparse.linalg import splu
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 
 __all__ = ["FrameShift", "transform_connection", "minimum_perturbation_frame"]
 
-FloatArray = NDArray[np.float64]
 
 _UNIFORM_RTOL = 1e-8
 _ANCHOR = 1e-9  # relative weight of the tie-break ‖p(r_c)‖² of the translation problem

@@ -14,14 +14,14 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.gaits import FourierGait, Gait
 
 __all__ = ["PacedGait", "trig_matrices"]
 
-FloatArray = NDArray[np.float64]
 
 
 def trig_matrices(count: int, t: ArrayLike, period: float = 1.0) -> tuple[FloatArray, ...]:

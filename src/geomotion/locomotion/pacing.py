@@ -24,8 +24,8 @@ from typing import Any
 
 import casadi as ca
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry import MetricField
 from geomotion.geometry.christoffel import quadratic_christoffel
@@ -35,7 +35,6 @@ from geomotion.locomotion.paced_gait import PacedGait
 
 __all__ = ["GaitPacing", "pace_gait"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

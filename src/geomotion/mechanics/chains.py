@@ -7,14 +7,13 @@ from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError, UnreachableError
 from geomotion.mechanics.mechanism import Body, Mechanism, PathConstraint, mass_matrix_of_bodies
 
 __all__ = ["Link", "planar_serial_chain", "two_link_inverse_kinematics"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

@@ -24,8 +24,9 @@ from typing import Any
 
 import numpy as np
 import sympy as sp
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
 from geomotion.mechanics.locomotor import Locomotor, check_range, undefined_shape
 from geomotion.mechanics.media import Medium, ellipse_added_mass_diagonal, link_tensor
@@ -33,7 +34,6 @@ from geomotion.mechanics.symbolic import CompiledArray
 
 __all__ = ["ChainLink", "LinkChain", "chain_frame_names", "element_jacobian"]
 
-FloatArray = NDArray[np.float64]
 
 _FRAME = re.compile(r"^link:(\d+)(?::(start|end))?$")
 

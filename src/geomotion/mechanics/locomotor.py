@@ -25,14 +25,14 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.mechanics.media import Medium
 
 __all__ = ["Locomotor", "pfaffian_blocks", "undefined_shape"]
 
-FloatArray = NDArray[np.float64]
 
 
 class Locomotor(ABC):

@@ -15,8 +15,9 @@ from typing import Any
 import casadi as ca
 import numpy as np
 import sympy as sp
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.geometry import as_points, check_spd
 from geomotion.geometry.christoffel import inverse_dynamics
@@ -24,7 +25,6 @@ from geomotion.mechanics.symbolic import CompiledArray
 
 __all__ = ["Body", "Mechanism", "PathConstraint", "mass_matrix_of_bodies"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

@@ -12,8 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 
 __all__ = [
@@ -24,7 +24,6 @@ __all__ = [
     "strip_tensor",
 ]
 
-FloatArray = NDArray[np.float64]
 
 #: medium name → "inertial" or "viscous"
 MEDIA: dict[str, str] = {

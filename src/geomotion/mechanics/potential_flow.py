@@ -47,6 +47,7 @@ import numpy as np
 import scipy.linalg as sla
 from numpy.typing import ArrayLike, NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SolverError
 
 __all__ = [
@@ -59,7 +60,6 @@ __all__ = [
     "rigid_vertex_velocity",
 ]
 
-FloatArray = NDArray[np.float64]
 
 _MIN_COUNT = 8
 _FLUX_TOLERANCE = 1e-3

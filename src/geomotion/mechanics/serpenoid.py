@@ -28,15 +28,15 @@ from typing import Any
 import casadi as ca
 import numpy as np
 from numpy.polynomial import chebyshev as cheb
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
 from geomotion.mechanics.locomotor import Locomotor, check_range, undefined_shape
 from geomotion.mechanics.media import Medium
 
 __all__ = ["CONTACT_MODES", "SERPENOID_FRAMES", "Serpenoid", "spectral_integration"]
 
-FloatArray = NDArray[np.float64]
 
 SERPENOID_FRAMES = ("com", "middle", "head", "tail")
 CONTACT_MODES = ("normal", "elbow-up", "elbow-down")

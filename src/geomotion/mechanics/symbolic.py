@@ -16,11 +16,11 @@ from typing import Any
 import casadi as ca
 import numpy as np
 import sympy as sp
-from numpy.typing import NDArray
+
+from geomotion._typing import FloatArray
 
 __all__ = ["CompiledArray"]
 
-FloatArray = NDArray[np.float64]
 
 _CASADI_MODULE: dict[str, Any] = {
     "sin": ca.sin,

@@ -15,15 +15,15 @@ from typing import Any
 
 import casadi as ca
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.mechanics import Mechanism
 from geomotion.planning.optimal import resolve_waypoints
 
 __all__ = ["BaselineResult", "plan_full_dynamics"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

@@ -51,6 +51,7 @@ import casadi as ca
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.costs import TrajectoryCosts, trajectory_costs
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry import christoffel, geodesic_bvp
@@ -65,7 +66,6 @@ from geomotion.trajectory import (
 
 __all__ = ["COSTS", "PlanResult", "plan", "resolve_waypoints"]
 
-FloatArray = NDArray[np.float64]
 
 COSTS = ("torque", "geodesic", "joint-spline", "pathlength")
 _OK = ("Solve_Succeeded", "Solved_To_Acceptable_Level")

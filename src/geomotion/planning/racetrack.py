@@ -50,8 +50,9 @@ from typing import Any, Literal
 
 import casadi
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 
 __all__ = [
@@ -72,7 +73,6 @@ COSTS: tuple[str, ...] = ("pathlength", "linear", "squared")
 MIN_NODES = 12
 """The fewest grid nodes :func:`pace_racetrack` accepts."""
 
-FloatArray = NDArray[np.float64]
 
 
 def _check_positive(name: str, value: float, *, allow_zero: bool = False) -> float:

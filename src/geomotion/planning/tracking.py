@@ -54,9 +54,10 @@ from typing import Any, Literal
 
 import numpy as np
 import scipy.linalg
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 from scipy.integrate import solve_ivp
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, NotPositiveDefiniteError, SolverError
 from geomotion.geometry.christoffel import quadratic_christoffel
 from geomotion.mechanics import Mechanism
@@ -72,7 +73,6 @@ __all__ = [
     "simulate_tracking",
 ]
 
-FloatArray = NDArray[np.float64]
 
 DEFAULT_COMMANDS = 384
 """Number of joint-angle commands per trajectory in §3.4.3."""

@@ -9,7 +9,6 @@ import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
-from numpy.typing import NDArray
 
 from geomotion.empirical.cartographic import CartographicMap
 from geomotion.plots.locomotion import CCF_CMAP
@@ -21,7 +20,6 @@ __all__ = [
     "wavelength_figure",
 ]
 
-FloatArray = NDArray[np.float64]
 
 #: one colour per contact mode, in every figure of the study
 CONTACT_COLOURS = {"normal": "#4d4d4d", "elbow-up": "#1f5fbf", "elbow-down": "#d95f02"}

@@ -7,15 +7,15 @@ from typing import Any
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError
 from geomotion.geometry import EllipseField, ellipse_field
 from geomotion.mechanics import Mechanism
 
 __all__ = ["ellipse_forms", "ellipse_grid", "ellipse_scale", "plot_ellipse_field"]
 
-FloatArray = NDArray[np.float64]
 
 _ELLIPSE_STYLE: dict[str, Any] = {"color": "0.62", "linewidth": 0.7, "zorder": 1}
 

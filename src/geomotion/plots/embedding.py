@@ -30,12 +30,12 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import RectBivariateSpline
 from scipy.ndimage import minimum_filter
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.embedding import MetricSurface
 
 __all__ = ["metric_surface_figure"]
 
-FloatArray = NDArray[np.float64]
 
 _CMAP = "viridis"
 _GAIT_COLOURS = ("#e4572e", "#ffffff", "#ff9f1c", "#e84393", "#17becf")

@@ -26,8 +26,9 @@ from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError
 from geomotion.geometry import EllipseField, ellipse_field
 from geomotion.mechanics import Mechanism
@@ -56,7 +57,6 @@ __all__ = [
     "prismatic_leg_figure",
 ]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

@@ -23,8 +23,8 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.impact import (
     BounceResult,
@@ -56,7 +56,6 @@ __all__ = [
     "experiment_comparison_figure",
 ]
 
-FloatArray = NDArray[np.float64]
 
 _DEG_TICKS = np.arange(-180.0, 181.0, 45.0)
 

@@ -21,7 +21,7 @@ from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm, TwoSlopeNor
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from geomotion.errors import InvalidParameterError
 from geomotion.jumping import JUMP_TYPES, PHASE_NAMES, JumpResult, knee_position
@@ -37,7 +37,6 @@ __all__ = [
     "flatness_figure",
 ]
 
-FloatArray = NDArray[np.float64]
 
 JUMP_TYPE_COLORS: dict[str, str] = {
     "vaulting": "tab:blue",

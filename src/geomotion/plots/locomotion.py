@@ -26,6 +26,7 @@ from matplotlib.ticker import ScalarFormatter
 from numpy.typing import ArrayLike, NDArray
 from scipy.interpolate import RectBivariateSpline
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import ellipse_field
 from geomotion.locomotion.connection import Connection, shape_grid
@@ -46,7 +47,6 @@ __all__ = [
     "shape_unit",
 ]
 
-FloatArray = NDArray[np.float64]
 
 CCF_CMAP = LinearSegmentedColormap.from_list(
     "geomotion_ccf", [(0.0, 0.0, 0.0), (1.0, 1.0, 1.0), (0.84, 0.0, 0.0)], N=255

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
-from numpy.typing import NDArray
 
 from geomotion.errors import GeomotionError
 from geomotion.geometry import EllipseField
@@ -14,7 +13,6 @@ from geomotion.plots.ellipses import ellipse_grid, ellipse_scale, plot_ellipse_f
 
 __all__ = ["plot_ellipse_grid", "plot_plan"]
 
-FloatArray = NDArray[np.float64]
 
 
 def _axis_labels(system: Mechanism, space: str) -> tuple[str, str]:

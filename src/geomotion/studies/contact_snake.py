@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from geomotion.studies.section import FigureItem, Section, Table, rounded
+from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table, rounded
 
 __all__ = ["contact_snake_study", "optimise_contact_case"]
 
@@ -422,3 +422,9 @@ def contact_snake_study(quick: bool = False) -> Section:
         figures=figures,
         numbers=numbers,
     )
+
+
+STUDIES: list[Study] = [
+    Study(CHAPTERS[2], contact_snake_study),  # chapter 4
+]
+"""This module's report studies, in report order."""

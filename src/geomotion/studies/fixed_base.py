@@ -12,8 +12,9 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.costs import trajectory_costs
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import geodesic_bvp, metric_speed
@@ -31,7 +32,7 @@ from geomotion.plots.fixed_base import (
     sphere_geodesic_figure,
     sphere_gimbal_figure,
 )
-from geomotion.studies.section import FigureItem, Section, Table
+from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table
 from geomotion.systems import get_system
 
 __all__ = [
@@ -41,8 +42,6 @@ __all__ = [
     "minitaur_study",
     "prismatic_leg_study",
 ]
-
-FloatArray = NDArray[np.float64]
 
 
 def _trapezoid(y: FloatArray, x: FloatArray) -> float:
@@ -1052,3 +1051,13 @@ def prismatic_leg_study(
         figures=[FigureItem("fig_3_3_prismatic_leg", fig, caption)],
         numbers=numbers,
     )
+
+
+STUDIES: list[Study] = [
+    Study(CHAPTERS[0], racetrack_study),  # chapter 2
+    Study(CHAPTERS[0], sphere_geodesic_study),  # chapter 2
+    Study(CHAPTERS[1], sphere_gimbal_study),  # chapter 3
+    Study(CHAPTERS[1], minitaur_study),  # chapter 3
+    Study(CHAPTERS[1], prismatic_leg_study),  # chapter 3
+]
+"""This module's report studies, in report order."""

@@ -17,8 +17,8 @@ import time
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.impact import (
     PRINTED_WORKED_EXAMPLE,
     BounceSweep,
@@ -68,7 +68,7 @@ from geomotion.plots.impact import (
     restitution_figure,
     tether_error_figure,
 )
-from geomotion.studies.section import FigureItem, Section, Table
+from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table
 
 __all__ = [
     "impulse_bounce_study",
@@ -77,7 +77,6 @@ __all__ = [
     "experiment_comparison_study",
 ]
 
-FloatArray = NDArray[np.float64]
 
 TETHER_45 = math.pi / 4
 """The dissertation's 45° tether, ``ψ = π/4``."""
@@ -1426,3 +1425,12 @@ def experiment_comparison_study(
 
 def _e(e: float) -> dict[str, float]:
     return {"restitution_coefficient": float(e)}
+
+
+STUDIES: list[Study] = [
+    Study(CHAPTERS[3], impulse_bounce_study),  # chapter 5
+    Study(CHAPTERS[3], energy_ellipse_study),  # chapter 5
+    Study(CHAPTERS[3], spring_tether_study),  # chapter 5
+    Study(CHAPTERS[3], experiment_comparison_study),  # chapter 5
+]
+"""This module's report studies, in report order."""

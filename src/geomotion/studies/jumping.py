@@ -20,8 +20,8 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError
 from geomotion.jumping import (
     STIFF_LIMIT_BOUNDARY,
@@ -38,7 +38,7 @@ from geomotion.plots.jumping import (
     region_map_figure,
     sample_jump_figure,
 )
-from geomotion.studies.section import FigureItem, Section, Table
+from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table
 from geomotion.sweeps import run_sweep
 
 __all__ = [
@@ -47,7 +47,6 @@ __all__ = [
     "flatness_claim_study",
 ]
 
-FloatArray = NDArray[np.float64]
 
 LEG = 2 * 0.0825
 """Default ``L₁ + L₂ = L₃``, m."""
@@ -761,3 +760,11 @@ def _hi_launch_text(samples: Sequence[dict[str, Any]], rhos: Sequence[float]) ->
     if not vals:
         return "a constant"
     return f"{min(vals):.0f}°–{max(vals):.0f}°"
+
+
+STUDIES: list[Study] = [
+    Study(CHAPTERS[4], jump_regimes_study),  # chapter 6
+    Study(CHAPTERS[4], vaulting_region_study),  # chapter 6
+    Study(CHAPTERS[4], flatness_claim_study),  # chapter 6
+]
+"""This module's report studies, in report order."""

@@ -34,7 +34,7 @@ from geomotion.locomotion import (
 from geomotion.mechanics.media import ellipse_added_mass_diagonal
 from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
 from geomotion.plots.locomotion import locomotor_figure, plot_ccf, shape_unit
-from geomotion.studies.section import FigureItem, Section, Table, rounded
+from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table, rounded
 from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
 
 __all__ = [
@@ -783,3 +783,14 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         figures=figures,
         numbers=numbers,
     )
+
+
+STUDIES: list[Study] = [
+    Study(CHAPTERS[2], locomotion_fields_study),  # chapter 4
+    Study(CHAPTERS[2], body_frames_study),  # chapter 4
+    Study(CHAPTERS[2], coupled_flow_study),  # chapter 4
+    Study(CHAPTERS[2], pacing_study),  # chapter 4
+    Study(CHAPTERS[2], gait_optimizer_study),  # chapter 4
+    Study(CHAPTERS[5], empirical_study),  # chapter 7
+]
+"""This module's report studies, in report order."""

@@ -7,7 +7,7 @@ from typing import Any
 import geomotion as gm
 from geomotion.planning.tracking import TrackingResult, simulate_tracking
 from geomotion.plots.tracking import plot_tracking
-from geomotion.studies.section import FigureItem, Section, Table
+from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table
 
 __all__ = ["tracking_study"]
 
@@ -143,3 +143,9 @@ def tracking_study(
         figures=figures,
         numbers=numbers,
     )
+
+
+STUDIES: list[Study] = [
+    Study(CHAPTERS[1], tracking_study),  # chapter 3
+]
+"""This module's report studies, in report order."""

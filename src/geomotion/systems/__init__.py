@@ -8,6 +8,7 @@ from pathlib import Path
 from geomotion.errors import InvalidParameterError, UnknownSystemError
 from geomotion.mechanics import Mechanism
 from geomotion.systems.catalogue import CATALOGUE, CatalogueEntry, build_system
+from geomotion.systems.listing import SystemInfo, SystemListing, list_systems
 from geomotion.systems.spec import chain_from_spec, load_system_file
 
 __all__ = [
@@ -15,7 +16,10 @@ __all__ = [
     "CatalogueEntry",
     "build_system",
     "chain_from_spec",
+    "SystemInfo",
+    "SystemListing",
     "get_system",
+    "list_systems",
     "load_system_file",
 ]
 

@@ -8,14 +8,13 @@ from functools import lru_cache
 
 import numpy as np
 import sympy as sp
-from numpy.typing import NDArray
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, UnknownSystemError, UnreachableError
 from geomotion.mechanics import Body, Link, Mechanism, PathConstraint, planar_serial_chain
 
 __all__ = ["CatalogueEntry", "CATALOGUE", "build_system", "minitaur_inverse_kinematics"]
 
-FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)

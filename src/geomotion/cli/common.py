@@ -1,0 +1,136 @@
+"""Shared pieces of the ``geomotion`` commands: option parsers, output, error handling."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from functools import wraps
+from pathlib import Path
+from typing import Any, TypeVar
+
+import click
+import numpy as np
+
+from geomotion.errors import GeomotionError, InvalidParameterError
+
+__all__ = [
+    "parse_vector",
+    "parse_required",
+    "parse_params",
+    "emit",
+    "save_figure",
+    "friendly",
+    "load_system",
+    "apply_options",
+    "parse_shape_box",
+    "parse_locomotor_params",
+]
+
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def parse_vector(text: str | None, what: str) -> np.ndarray | None:
+    """``--opt X,Y,…`` as a float vector (None when absent); refuses non-finite numbers."""
+    if text is None:
+        return None
+    try:
+        values = [float(part) for part in text.replace(" ", "").split(",") if part != ""]
+    except ValueError as exc:
+        raise InvalidParameterError(
+            f"{what} must be comma-separated numbers, got {text!r}"
+        ) from exc
+    if not values or not all(math.isfinite(v) for v in values):
+        raise InvalidParameterError(f"{what} must be finite numbers, got {text!r}")
+    return np.array(values)
+
+
+def parse_required(text: str | None, what: str) -> np.ndarray:
+    """Like :func:`parse_vector`, but the option must be given."""
+    value = parse_vector(text, what)
+    if value is None:
+        raise InvalidParameterError(f"{what} is required")
+    return value
+
+
+def parse_params(items: Sequence[str]) -> dict[str, float]:
+    """``--param NAME=VALUE`` items as a dict of floats."""
+    out: dict[str, float] = {}
+    for item in items:
+        if "=" not in item:
+            raise InvalidParameterError(f"--param needs NAME=VALUE, got {item!r}")
+        key, value = item.split("=", 1)
+        try:
+            out[key.strip()] = float(value)
+        except ValueError as exc:
+            raise InvalidParameterError(f"--param {key}: {value!r} is not a number") from exc
+    return out
+
+
+def emit(data: dict[str, Any]) -> None:
+    """Print ``data`` as JSON; a non-finite number is an error, never printed."""
+    try:
+        text = json.dumps(data, allow_nan=False)
+    except ValueError as exc:  # a NaN must never leave silently
+        raise GeomotionError(f"result contains non-finite numbers: {exc}") from exc
+    click.echo(text)
+
+
+def save_figure(fig: Any, path: str) -> None:
+    """Write ``fig`` to ``path`` (parent folders created)."""
+    target = Path(path)
+    if target.parent and not target.parent.exists():
+        target.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(target, dpi=150, bbox_inches="tight")
+
+
+def friendly(func: F) -> F:
+    """Turn a :class:`GeomotionError` into one ``error: …`` line and exit status 2."""
+    @wraps(func)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return func(*args, **kwargs)
+        except GeomotionError as exc:
+            message = " ".join(str(exc).split())
+            click.echo(f"error: {message}", err=True)
+            sys.exit(2)
+
+    return wrapper  # type: ignore[return-value]
+
+
+def load_system(name: str, params: Sequence[str]) -> Any:
+    """A fixed-base system by catalogue name or TOML path, with ``--param`` overrides."""
+    from geomotion.systems import get_system
+
+    return get_system(name, parse_params(params))
+
+
+def apply_options(options: Sequence[Callable[[F], F]], func: F) -> F:
+    """Apply click option decorators in the order they are listed."""
+    for option in reversed(options):
+        func = option(func)
+    return func
+
+
+def parse_locomotor_params(items: Sequence[str]) -> dict[str, float | str]:
+    """``--param NAME=VALUE`` items of a locomotor (numbers, or words such as a contact mode)."""
+    out: dict[str, float | str] = {}
+    for item in items:
+        if "=" not in item:
+            raise InvalidParameterError(f"--param needs NAME=VALUE, got {item!r}")
+        key, value = (part.strip() for part in item.split("=", 1))
+        try:
+            out[key] = float(value)
+        except ValueError:
+            out[key] = value
+    return out
+
+
+def parse_shape_box(shape_range: str | None) -> tuple[float, float] | None:
+    """``--range LO,HI`` as a pair, or ``None`` when not given."""
+    span = parse_vector(shape_range, "--range")
+    if span is not None and span.size != 2:
+        raise InvalidParameterError(f"--range needs LO,HI, got {shape_range!r}")
+    return None if span is None else (float(span[0]), float(span[-1]))
