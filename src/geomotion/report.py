@@ -14,6 +14,8 @@ import io
 import json
 import logging
 import time
+from collections import Counter
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -23,7 +25,7 @@ from tqdm import tqdm
 
 from geomotion.studies import all_studies
 from geomotion.studies.notes import ERRATA, MODELLING_CHOICES
-from geomotion.studies.section import Section, Study
+from geomotion.studies.section import Claim, Section, Study
 
 __all__ = ["build_report", "render_html"]
 
@@ -64,11 +66,27 @@ figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #eee
 figcaption { font-size: 0.9em; color: #444; margin-top: .4em; }
 .toc li { margin: .15em 0; } .meta { color: #666; font-size: 0.9em; }
 .note { background: #f7f7f2; border-left: 4px solid #bb9; padding: .5em 1em; }
+.reproduced { color: #1a7f37; } .reproduced-with-correction { color: #9a6700; }
+.not-reproduced { color: #cf222e; font-weight: bold; }
 """
 
 
 def render_html(sections: list[tuple[str, Section, float]], figures: dict[str, bytes]) -> str:
-    """The report page for ``(chapter, section, seconds)`` triples and encoded figures."""
+    """The report page.
+
+    Parameters
+    ----------
+    sections : list of (str, Section, float)
+        ``(chapter, section, seconds)`` in report order.
+    figures : dict of str to bytes
+        PNG data of every figure, keyed by its file stem.
+
+    Returns
+    -------
+    str
+        A self-contained HTML page: contents, the scorecard of every checked dissertation claim,
+        the sections by chapter, the modelling choices and the errata.
+    """
     out = [
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
         "<title>geomotion report</title>",
@@ -77,40 +95,91 @@ def render_html(sections: list[tuple[str, Section, float]], figures: dict[str, b
         f"<p class='meta'>Generated {time.strftime('%Y-%m-%d %H:%M')} by geomotion. All numbers "
         "are SI (angles in rad unless marked).</p>",
         "<h2>Contents</h2><ol class='toc'>",
+        "<li><a href='#scorecard'>Scorecard</a></li>",
     ]
     for i, (_chapter, section, _sec) in enumerate(sections):
         out.append(f"<li><a href='#s{i}'>{html.escape(section.title)}</a></li>")
     out.append("<li><a href='#choices'>Modelling choices</a></li>")
     out.append("<li><a href='#errata'>Errata</a></li></ol>")
+    out.extend(_scorecard(sections))
     chapter_shown = None
     for i, (chapter, section, seconds) in enumerate(sections):
         if chapter != chapter_shown:
             out.append(f"<h2>{html.escape(chapter)}</h2>")
             chapter_shown = chapter
-        out.append(f"<h3 id='s{i}'>{html.escape(section.title)}</h3>")
-        out.append(f"<p class='meta'>computed in {seconds:.1f} s</p>")
-        for paragraph in section.paragraphs:
-            out.append(f"<p>{paragraph}</p>")
-        for table in section.tables:
-            out.append(f"<table><caption>{html.escape(table.title)}</caption><tr>")
-            out.extend(f"<th>{html.escape(str(h))}</th>" for h in table.header)
-            out.append("</tr>")
-            for row in table.rows:
-                out.append("<tr>" + "".join(f"<td>{_format(c)}</td>" for c in row) + "</tr>")
-            out.append("</table>")
-        for item in section.figures:
-            data = base64.b64encode(figures[item.name]).decode("ascii")
-            out.append(
-                f"<figure><img alt='{html.escape(item.name)}' src='data:image/png;base64,{data}'>"
-                f"<figcaption><b>{html.escape(item.name)}.</b> {html.escape(item.caption)}"
-                "</figcaption></figure>"
-            )
+        out.extend(_section(i, section, seconds, figures))
     out.append("<h2 id='choices'>Modelling choices</h2><ul>")
     out.extend(f"<li><b>{html.escape(k)}.</b> {html.escape(v)}</li>" for k, v in MODELLING_CHOICES)
     out.append("</ul><h2 id='errata'>Errata</h2><ul>")
     out.extend(f"<li><b>{html.escape(k)}.</b> {html.escape(v)}</li>" for k, v in ERRATA)
     out.append("</ul></body></html>")
     return "\n".join(out)
+
+
+def _table(title: str, header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
+    """An HTML table whose cells are already HTML."""
+    out = [f"<table><caption>{html.escape(title)}</caption><tr>"]
+    out.extend(f"<th>{html.escape(str(h))}</th>" for h in header)
+    out.append("</tr>")
+    out.extend("<tr>" + "".join(f"<td>{c}</td>" for c in row) + "</tr>" for row in rows)
+    out.append("</table>")
+    return out
+
+
+def _claim_row(claim: Claim, link: str | None = None) -> list[str]:
+    verdict = f"<span class='{claim.verdict.replace(' ', '-')}'>{html.escape(claim.verdict)}</span>"
+    row = [
+        html.escape(claim.statement),
+        link or html.escape(claim.source),
+        _format(claim.dissertation),
+        _format(claim.ours),
+        verdict,
+    ]
+    return [*row, html.escape(claim.note)]
+
+
+_CLAIM_HEADER = ("claim", "where", "dissertation", "geomotion", "verdict", "note")
+
+
+def _scorecard(sections: list[tuple[str, Section, float]]) -> list[str]:
+    """Every section's claims in one table, each linking to its section."""
+    rows = []
+    for i, (_chapter, section, _sec) in enumerate(sections):
+        for claim in section.claims:
+            link = f"<a href='#s{i}'>{html.escape(claim.source)}</a>"
+            rows.append(_claim_row(claim, link))
+    counts = Counter(c.verdict for _ch, s, _t in sections for c in s.claims)
+    tally = ", ".join(f"{n} {verdict}" for verdict, n in sorted(counts.items())) or "none yet"
+    return [
+        "<h2 id='scorecard'>Scorecard</h2>",
+        f"<p>Every dissertation claim the report checks, with the verdict its section computes "
+        f"({tally}).</p>",
+        *_table("Dissertation claims and their verdicts", _CLAIM_HEADER, rows),
+    ]
+
+
+def _section(index: int, section: Section, seconds: float, figures: dict[str, bytes]) -> list[str]:
+    """One section: title, timing, paragraphs, claims, tables, figures."""
+    out = [
+        f"<h3 id='s{index}'>{html.escape(section.title)}</h3>",
+        f"<p class='meta'>computed in {seconds:.1f} s</p>",
+    ]
+    out.extend(f"<p>{paragraph}</p>" for paragraph in section.paragraphs)
+    if section.claims:
+        rows = [_claim_row(c) for c in section.claims]
+        out.extend(_table("Claims checked in this section", _CLAIM_HEADER, rows))
+    for table in section.tables:
+        cells = [[_format(c) for c in row] for row in table.rows]
+        out.extend(_table(table.title, table.header, cells))
+    for item in section.figures:
+        data = base64.b64encode(figures[item.name]).decode("ascii")
+        out.append(
+            f"<figure><img alt='{html.escape(item.name)}' src='data:image/png;base64,{data}'>"
+            f"<figcaption><b>{html.escape(item.name)}.</b> {html.escape(item.caption)}"
+            "</figcaption></figure>"
+        )
+    out.append("<p class='meta'><a href='#'>back to the contents</a></p>")
+    return out
 
 
 def build_report(
@@ -158,7 +227,11 @@ def build_report(
             (fig_dir / f"{item.name}.png").write_bytes(data)
             plt.close(item.figure)
         done.append((entry.chapter, section, seconds))
-        numbers[section.title] = {**section.numbers, "seconds": seconds}
+        numbers[section.title] = {
+            **section.numbers,
+            "claims": [c.to_dict() for c in section.claims],
+            "seconds": seconds,
+        }
         log.info("%s done in %.1f s", section.title, seconds)
     index = out_dir / "index.html"
     index.write_text(render_html(done, figures), encoding="utf-8")

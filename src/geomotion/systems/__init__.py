@@ -25,12 +25,48 @@ __all__ = [
 
 
 def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanism:
-    """A catalogue system by name, or a user system from a ``.toml`` file path."""
+    """A fixed-base mechanism by catalogue name, or a user chain from a ``.toml`` file path.
+
+    Parameters
+    ----------
+    name : str
+        A name of :data:`CATALOGUE` (``geomotion systems`` lists them) or the path of a TOML
+        file describing a planar serial chain.
+    params : mapping of str to float, optional
+        Overrides of the catalogue defaults (SI units); not allowed with a TOML file, whose
+        parameters are set in the file.
+
+    Returns
+    -------
+    Mechanism
+
+    Raises
+    ------
+    UnknownSystemError
+        ``name`` is neither a catalogue mechanism nor a readable file; a locomotor's name is
+        refused with a pointer to :func:`~geomotion.systems.locomotors.get_locomotor`.
+    InvalidParameterError
+        ``params`` with a TOML file, or an unknown or out-of-range parameter.
+    """
+    if not isinstance(name, str):
+        raise UnknownSystemError(
+            f"`name` must be a system name or a .toml path (str), got {type(name).__name__}"
+        )
     if name in CATALOGUE:
         return build_system(name, params)
+    from geomotion.systems.locomotors import LOCOMOTORS
+
+    if name in LOCOMOTORS:
+        raise UnknownSystemError(
+            f"{name!r} is a locomotor, not a fixed-base mechanism: load it with "
+            f"get_locomotor({name!r}) (CLI: connection, displacement, field, gait, pacing)"
+        )
     if name.endswith(".toml") or Path(name).is_file():
         if params:
             raise InvalidParameterError("parameters of a TOML system are set in its file")
         return load_system_file(name)
     known = ", ".join(sorted(CATALOGUE))
-    raise UnknownSystemError(f"unknown system {name!r}; known systems: {known} (or a .toml file)")
+    raise UnknownSystemError(
+        f"unknown system {name!r}; known mechanisms: {known} (or a .toml file); the "
+        f"locomotors ({', '.join(sorted(LOCOMOTORS))}) are loaded with get_locomotor"
+    )
