@@ -27,9 +27,11 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError
 
 __all__ = [
+    "DEFAULT_CONNECT_TIMEOUT",
     "SweepPoint",
     "grid",
     "parse_range",
@@ -42,10 +44,30 @@ __all__ = [
 log = logging.getLogger(__name__)
 
 SweepPoint = Callable[[dict[str, Any], int], dict[str, Any]]
+"""A sweep point: ``point(config, seed) -> row``, a module-level (picklable) pure function."""
+
+DEFAULT_CONNECT_TIMEOUT = 10.0
+"""Seconds :func:`run_sweep` waits for a Dask scheduler."""
 
 
 def grid(**axes: Iterable[Any]) -> list[dict[str, Any]]:
-    """The Cartesian product of named axes as a list of configurations (last axis fastest)."""
+    """The Cartesian product of named axes as a list of configurations (last axis fastest).
+
+    Parameters
+    ----------
+    **axes : iterable
+        One keyword per axis, its values in order (at least one each).
+
+    Returns
+    -------
+    list of dict
+        ``prod(len(axis))`` configurations, each mapping every axis name to one value.
+
+    Raises
+    ------
+    InvalidParameterError
+        If an axis is empty.
+    """
     names = list(axes)
     values = [list(v) for v in axes.values()]
     if any(len(v) == 0 for v in values):
@@ -58,13 +80,37 @@ def grid(**axes: Iterable[Any]) -> list[dict[str, Any]]:
 
 
 def point_key(config: Mapping[str, Any]) -> str:
-    """A stable identity of a configuration (for resuming)."""
+    """A stable identity of a configuration (for resuming).
+
+    Parameters
+    ----------
+    config : mapping
+        A sweep configuration (JSON-serialisable values).
+
+    Returns
+    -------
+    str
+        16 hexadecimal digits of the SHA-1 of its key-sorted JSON.
+    """
     text = json.dumps({k: config[k] for k in sorted(config)}, sort_keys=True, default=float)
     return hashlib.sha1(text.encode()).hexdigest()[:16]
 
 
 def point_seeds(count: int, seed: int) -> list[int]:
-    """Independent per-point seeds derived from one root ``seed``."""
+    """Independent per-point seeds derived from one root ``seed``.
+
+    Parameters
+    ----------
+    count : int
+        Number of points.
+    seed : int
+        Root seed of :class:`numpy.random.SeedSequence`.
+
+    Returns
+    -------
+    list of int, length count
+        The first 32-bit word of each spawned child's state.
+    """
     children = np.random.SeedSequence(seed).spawn(count)
     return [int(c.generate_state(1)[0]) for c in children]
 
@@ -95,7 +141,18 @@ def _parse(text: str) -> Any:
 
 
 def read_table(path: str | Path) -> list[dict[str, Any]]:
-    """Rows of a sweep CSV, numbers and booleans parsed back from text."""
+    """Rows of a sweep CSV, numbers and booleans parsed back from text.
+
+    Parameters
+    ----------
+    path : str or Path
+        A table written by :func:`run_sweep`.
+
+    Returns
+    -------
+    list of dict
+        One row per line; ``int``, ``float``, ``bool`` and ``None`` (empty cell) restored.
+    """
     with Path(path).open(newline="", encoding="utf-8") as handle:
         return [{k: _parse(v) for k, v in row.items()} for row in csv.DictReader(handle)]
 
@@ -147,7 +204,7 @@ def run_sweep(
     out: str | Path | None = None,
     progress: bool = True,
     desc: str = "sweep",
-    connect_timeout: float = 10.0,
+    connect_timeout: float = DEFAULT_CONNECT_TIMEOUT,
 ) -> list[dict[str, Any]]:
     """Evaluate ``point`` at every configuration; return the rows in configuration order.
 
@@ -220,8 +277,37 @@ def run_sweep(
     return rows
 
 
-def parse_range(text: str, what: str) -> np.ndarray:
-    """``START:STOP:N`` (inclusive, N points) or a single number as an array."""
+def parse_range(text: str, what: str, *, log: bool = False) -> FloatArray:
+    """``START:STOP:N`` (inclusive, N points) or a single number as an array.
+
+    Parameters
+    ----------
+    text : str
+        ``START:STOP:N`` or one number.
+    what : str
+        The option's name, for error messages (``"--stiffness"``).
+    log : bool
+        Space the ``N`` points geometrically (needs ``START > 0`` when ``N > 1``).
+
+    Returns
+    -------
+    ndarray, shape=(N,)
+        The values, in the units of ``text``.
+
+    Raises
+    ------
+    InvalidParameterError
+        On malformed text, or a log-spaced range with ``START <= 0``.
+    """
+    values = _linear_range(text, what)
+    if log and values.size > 1:
+        if values[0] <= 0:
+            raise InvalidParameterError(f"a log-spaced {what} needs START > 0")
+        values = np.geomspace(values[0], values[-1], values.size)
+    return values
+
+
+def _linear_range(text: str, what: str) -> FloatArray:
     parts = text.split(":")
     try:
         if len(parts) == 1:

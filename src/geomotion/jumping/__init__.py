@@ -18,90 +18,21 @@ segments, ``L₃`` front leg, ``φ`` direction of the front foot→body line, ``
 ``C`` front-leg compression, ``ρ = k / (m g (L₁ + L₂))``.
 """
 
-from geomotion.jumping.dynamics import (
-    front_reaction,
-    knee_angle_from_length,
-    mechanical_energy,
-    pivot_position,
-    pivot_velocity,
-    pivoting_dynamics,
-    rear_leg_force,
-    rear_leg_length,
-    rear_reaction,
-    spring_energy,
-    unsupported_acceleration,
-    vaulting_dynamics,
-)
-from geomotion.jumping.model import (
-    DEFAULT_FRONT_LEG_ANGLE,
-    DEFAULT_GRAVITY,
-    DEFAULT_KNEE_ANGLE,
-    DEFAULT_KNEE_STIFFNESS,
-    DEFAULT_MASS,
-    DEFAULT_SEGMENT_LENGTH,
-    Jumper,
-    knee_position,
-    knee_stiffness_for_ratio,
-    stiffness_ratio,
-)
-from geomotion.jumping.regimes import (
-    DEFAULT_AIMING_TOLERANCE,
-    JUMP_TYPES,
-    STIFF_LIMIT_BOUNDARY,
-    classify_jump,
-    front_reaction_as_printed,
-    front_reaction_eq_6_2,
-    initial_front_reaction,
-    pinned_acceleration,
-    starts_with_vault,
-    vaulting_boundary,
-)
-from geomotion.jumping.simulate import (
-    PHASE_NAMES,
-    JumpResult,
-    JumpTrajectory,
-    Phase,
-    simulate_jump,
-)
-from geomotion.jumping.sweep import jump_sweep_point
+from geomotion.jumping import dynamics, model, regimes, results, simulate, sweep
+from geomotion.jumping.dynamics import *  # noqa: F403
+from geomotion.jumping.model import *  # noqa: F403
+from geomotion.jumping.regimes import *  # noqa: F403
+from geomotion.jumping.results import *  # noqa: F403
+from geomotion.jumping.simulate import *  # noqa: F403
+from geomotion.jumping.sweep import *  # noqa: F403
 
-__all__ = [
-    "DEFAULT_AIMING_TOLERANCE",
-    "DEFAULT_FRONT_LEG_ANGLE",
-    "DEFAULT_GRAVITY",
-    "DEFAULT_KNEE_ANGLE",
-    "DEFAULT_KNEE_STIFFNESS",
-    "DEFAULT_MASS",
-    "DEFAULT_SEGMENT_LENGTH",
-    "JUMP_TYPES",
-    "PHASE_NAMES",
-    "STIFF_LIMIT_BOUNDARY",
-    "JumpResult",
-    "JumpTrajectory",
-    "Jumper",
-    "Phase",
-    "classify_jump",
-    "front_reaction",
-    "front_reaction_as_printed",
-    "front_reaction_eq_6_2",
-    "initial_front_reaction",
-    "jump_sweep_point",
-    "knee_angle_from_length",
-    "knee_position",
-    "knee_stiffness_for_ratio",
-    "mechanical_energy",
-    "pinned_acceleration",
-    "pivot_position",
-    "pivot_velocity",
-    "pivoting_dynamics",
-    "rear_leg_force",
-    "rear_leg_length",
-    "rear_reaction",
-    "simulate_jump",
-    "spring_energy",
-    "starts_with_vault",
-    "stiffness_ratio",
-    "unsupported_acceleration",
-    "vaulting_boundary",
-    "vaulting_dynamics",
-]
+__all__ = sorted(
+    {
+        *dynamics.__all__,
+        *model.__all__,
+        *regimes.__all__,
+        *results.__all__,
+        *simulate.__all__,
+        *sweep.__all__,
+    }
+)

@@ -56,6 +56,8 @@ __all__ = [
     "DEFAULT_KNEE_STIFFNESS",
     "DEFAULT_MASS",
     "DEFAULT_SEGMENT_LENGTH",
+    "DEFAULT_STIFFNESS_RATIO",
+    "OPTION_FRONT_LEG_ANGLE_DEG",
     "Jumper",
     "knee_position",
     "knee_stiffness_for_ratio",
@@ -80,6 +82,12 @@ DEFAULT_KNEE_ANGLE = 2.2
 
 DEFAULT_FRONT_LEG_ANGLE = math.pi / 3
 """Default front-leg angle ``α₁`` (60°, a vaulting start), rad."""
+
+OPTION_FRONT_LEG_ANGLE_DEG = 60.0
+"""Default ``α₁`` of :meth:`Jumper.from_options` (and ``geomotion jump``), deg."""
+
+DEFAULT_STIFFNESS_RATIO = 10.0
+"""Default ``ρ`` of :meth:`Jumper.from_options` (and ``geomotion jump``), dimensionless."""
 
 
 def stiffness_ratio(knee_stiffness: float, mass: float, gravity: float, leg_length: float) -> float:
@@ -225,6 +233,49 @@ class Jumper:
         return base.with_stiffness_ratio(rho)
 
     @classmethod
+    def from_options(
+        cls,
+        *,
+        front_leg_angle_deg: float = OPTION_FRONT_LEG_ANGLE_DEG,
+        stiffness_ratio: float = DEFAULT_STIFFNESS_RATIO,
+        front_leg_length: float | None = None,
+        knee_angle: float = DEFAULT_KNEE_ANGLE,
+        mass: float = DEFAULT_MASS,
+        segment_length: float = DEFAULT_SEGMENT_LENGTH,
+    ) -> Jumper:
+        """A jumper from the physical options of ``geomotion jump`` (``α₁`` in degrees, ``ρ``).
+
+        Parameters
+        ----------
+        front_leg_angle_deg : float
+            ``α₁``, deg, in ``(0, 180)``.
+        stiffness_ratio : float
+            ``ρ = k / (m g (L₁ + L₂))`` (eq. 6.1), dimensionless (> 0).
+        front_leg_length : float or None
+            ``L₃``, m (> 0); ``None`` means ``L₁ + L₂``.
+        knee_angle : float
+            Initial knee bend ``α₂₀``, rad, in ``(0, π)``.
+        mass : float
+            ``m``, kg (> 0).
+        segment_length : float
+            Rear-leg segments ``L₁ = L₂``, m (> 0).
+
+        Returns
+        -------
+        Jumper
+            With ``g`` = :data:`DEFAULT_GRAVITY` and the knee stiffness that gives ``ρ``.
+        """
+        return cls.from_stiffness_ratio(
+            stiffness_ratio,
+            front_leg_angle=math.radians(front_leg_angle_deg),
+            front_leg_length=front_leg_length,
+            knee_angle=knee_angle,
+            mass=mass,
+            rear_lower_length=segment_length,
+            rear_upper_length=segment_length,
+        )
+
+    @classmethod
     def from_aim_angle(cls, aim_angle: float, **fields: Any) -> Jumper:
         """A jumper whose spring initially points along ``aim_angle``, front foot ahead.
 
@@ -242,6 +293,7 @@ class Jumper:
         Returns
         -------
         Jumper
+            Standing with the rear leg along ``β`` and the front foot on the ground ahead.
 
         Raises
         ------
@@ -288,6 +340,7 @@ class Jumper:
         Returns
         -------
         Jumper
+            Whose :attr:`foot_spacing` is ``foot_spacing``.
 
         Raises
         ------
@@ -310,12 +363,33 @@ class Jumper:
         return replace(base, front_leg_angle=math.pi - math.acos(cos_hip))
 
     def with_stiffness_ratio(self, rho: float) -> Jumper:
-        """The same jumper with the knee stiffness that gives ``ρ`` (eq. 6.1)."""
+        """The same jumper with the knee stiffness that gives ``ρ`` (eq. 6.1).
+
+        Parameters
+        ----------
+        rho : float
+            Non-dimensional stiffness ``ρ`` (> 0).
+
+        Returns
+        -------
+        Jumper
+            With ``knee_stiffness = ρ m g (L₁ + L₂)``, N·m/rad.
+        """
         k = knee_stiffness_for_ratio(rho, self.mass, self.gravity, self.max_leg_length)
         return replace(self, knee_stiffness=k)
 
     def with_front_leg_angle(self, front_leg_angle: float) -> Jumper:
-        """The same jumper started at another ``α₁`` (rad)."""
+        """The same jumper started at another front-leg angle.
+
+        Parameters
+        ----------
+        front_leg_angle : float
+            ``α₁``, rad, in ``(0, π)``.
+
+        Returns
+        -------
+        Jumper
+        """
         return replace(self, front_leg_angle=front_leg_angle)
 
     # ------------------------------------------------------------------ derived geometry
@@ -391,7 +465,14 @@ class Jumper:
         return math.sqrt(self.max_leg_length / self.gravity)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe description: the parameters (SI, rad, and degrees) and derived geometry."""
+        """JSON-safe description: the parameters (SI, rad, and degrees) and derived geometry.
+
+        Returns
+        -------
+        dict
+            The fields (``front_leg_length`` resolved), ``stiffness_ratio`` after
+            ``knee_stiffness``, the angles also in degrees, then the derived geometry (m, J).
+        """
         l1, l2, l3 = self.lengths
         return {
             "mass": float(self.mass),

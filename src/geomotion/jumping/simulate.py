@@ -27,49 +27,35 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 from scipy.integrate import solve_ivp
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
-from geomotion.jumping.dynamics import (
-    front_reaction,
-    knee_angle_from_length,
-    mechanical_energy,
-    pivot_position,
-    pivot_velocity,
-    pivoting_dynamics,
-    rear_reaction,
-    spring_energy,
-    unsupported_acceleration,
-    vaulting_dynamics,
-)
+from geomotion.jumping import dynamics as dyn
 from geomotion.jumping.model import Jumper
 from geomotion.jumping.regimes import (
     DEFAULT_AIMING_TOLERANCE,
     classify_jump,
     initial_front_reaction,
 )
-from geomotion.validation import finite_scalar, positive_scalar
+from geomotion.jumping.results import (
+    PHASE_NAMES,
+    IntArray,
+    JumpReport,
+    JumpResult,
+    JumpTrajectory,
+    Phase,
+)
+from geomotion.validation import non_negative_scalar, positive_scalar
 
-__all__ = [
-    "PHASE_NAMES",
-    "JumpResult",
-    "JumpTrajectory",
-    "Phase",
-    "simulate_jump",
-]
-
-IntArray = NDArray[np.int64]
-
-PHASE_NAMES = ("vaulting", "unsupported", "pivoting", "flight")
-"""Phase names; :attr:`JumpTrajectory.phase` holds their indices."""
+__all__ = ["jump_report", "simulate_jump"]
 
 VAULTING, UNSUPPORTED, PIVOTING, FLIGHT = range(4)
+"""Indices of :data:`~geomotion.jumping.results.PHASE_NAMES`."""
 
 #: A phase may last at most this many falling time scales ``√((L₁ + L₂)/g)``.
 _HORIZON = 200.0
@@ -79,250 +65,71 @@ _HORIZON = 200.0
 _FOLDED = 1e-6
 
 
-@dataclass(frozen=True)
-class Phase:
-    """One stance phase of a jump.
-
-    Attributes
-    ----------
-    name : str
-        One of ``"vaulting"``, ``"unsupported"``, ``"pivoting"``.
-    start, end, duration : float
-        s.
-    exit_event : str
-        ``"front_liftoff"`` (``C = 0``), ``"rear_extension"`` (``ℓ = L₁ + L₂``),
-        ``"ground_contact"`` (body at ``y = 0``), ``"knee_folded"`` (``1 + cos α₂ = 10⁻⁶``) or
-        ``"turning_point"`` (``φ̇ = 0``).
-    exit_residual : float
-        The exit condition evaluated at the recorded transition state: ``C`` in N, ``ℓ − (L₁ +
-        L₂)`` in m, ``y`` in m, ``1 + cos α₂ − 10⁻⁶``, or ``φ̇`` in rad/s (zero up to the event
-        locator's tolerance).
-    """
-
-    name: str
-    start: float
-    end: float
-    duration: float
-    exit_event: str
-    exit_residual: float
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return {
-            "name": self.name,
-            "start": float(self.start),
-            "end": float(self.end),
-            "duration": float(self.duration),
-            "exit_event": self.exit_event,
-            "exit_residual": float(self.exit_residual),
-        }
-
-
-@dataclass(frozen=True)
-class JumpTrajectory:
-    """Sampled body motion and ground reactions through every phase, flight included.
-
-    Transition instants appear twice (end of one phase, start of the next).
-
-    Attributes
-    ----------
-    t : ndarray, shape=(n,)
-        Time from release, s.
-    position, velocity : ndarray, shape=(n, 2)
-        Body position (rear foot's start at the origin) and velocity, m and m/s.
-    phase : ndarray of int, shape=(n,)
-        Index into :data:`PHASE_NAMES`.
-    front_reaction, rear_reaction : ndarray, shape=(n, 2)
-        Ground force on each foot, ``(friction, normal)``, N (zero once the foot has lifted).
-    knee_angle : ndarray, shape=(n,)
-        ``α₂``, rad (0 once the rear leg is straight).
-    spring_energy, energy : ndarray, shape=(n,)
-        Energy in the spring and the total ``½ m |v|² + m g y + V``, J.
-    """
-
-    t: FloatArray
-    position: FloatArray
-    velocity: FloatArray
-    phase: IntArray
-    front_reaction: FloatArray
-    rear_reaction: FloatArray
-    knee_angle: FloatArray
-    spring_energy: FloatArray
-    energy: FloatArray
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document (arrays as nested lists, phases by name)."""
-        out: dict[str, Any] = {
-            name: np.asarray(getattr(self, name), dtype=float).tolist()
-            for name in self.__dataclass_fields__
-            if name != "phase"
-        }
-        out["phase"] = [PHASE_NAMES[int(i)] for i in self.phase]
-        return out
-
-
-@dataclass(frozen=True)
-class JumpResult:
-    """A simulated jump and its outcomes (§6.4–6.5).
-
-    Attributes
-    ----------
-    jumper : Jumper
-        Parameters and starting configuration used.
-    front_leg : bool
-        ``False`` for the hypothetical unsupported jump (front leg removed).
-    success : bool
-        ``False`` when the jumper did not take off (``jump_type`` ``"fall"`` or
-        ``"no_takeoff"``); the take-off fields then describe the state where the simulation
-        stopped (no flight: ``flight_time = 0``, landing there).
-    message : str
-    jump_type : str
-        ``"vaulting"``, ``"unsupported"``, ``"aiming"``, ``"fall"`` or ``"no_takeoff"`` (see
-        :mod:`geomotion.jumping.regimes`).
-    initial_front_reaction : float
-        The initial-reaction test, corrected eq. (6.2), N (> 0 predicts a vault; reported for the
-        hypothetical jump too).
-    aim_angle : float
-        ``β``, direction of the spring's initial line of action (the aiming jump's launch), rad.
-    launch_angle : float
-        Direction of the take-off velocity above the horizontal, rad.
-    takeoff_time : float
-        Release to take-off (sum of the phase durations), s.
-    takeoff_speed : float
-        m/s.
-    takeoff_velocity, takeoff_body_position : ndarray, shape=(2,)
-        m/s and m.
-    initial_body_position, front_foot_position : ndarray, shape=(2,)
-        m (the rear foot is the origin).
-    apex_height : float
-        Highest body height above the ground over the jump, m (the flight's closed-form apex, or
-        the highest trajectory sample if the body was higher before take-off).
-    apex_position : ndarray, shape=(2,)
-        Where it is reached, m.
-    distance : float
-        Horizontal distance from the body's start to where it lands (reaches ``y = 0``), m.
-    landing_position : ndarray, shape=(2,)
-        m.
-    flight_time : float
-        Take-off to landing, s.
-    spring_energy : float
-        Energy stored in the spring at release, ``½ k α₂₀²``, J.
-    takeoff_kinetic_energy : float
-        J.
-    phases : tuple of Phase
-        Stance phases in order (flight excluded); durations sum to ``takeoff_time``.
-    trajectory : JumpTrajectory
-    """
-
-    jumper: Jumper
-    front_leg: bool
-    success: bool
-    message: str
-    jump_type: str
-    initial_front_reaction: float
-    aim_angle: float
-    launch_angle: float
-    takeoff_time: float
-    takeoff_speed: float
-    takeoff_velocity: FloatArray
-    takeoff_body_position: FloatArray
-    initial_body_position: FloatArray
-    front_foot_position: FloatArray
-    apex_height: float
-    apex_position: FloatArray
-    distance: float
-    landing_position: FloatArray
-    flight_time: float
-    spring_energy: float
-    takeoff_kinetic_energy: float
-    phases: tuple[Phase, ...]
-    trajectory: JumpTrajectory
-
-    @property
-    def launch_angle_deg(self) -> float:
-        """Launch angle in degrees."""
-        return math.degrees(self.launch_angle)
-
-    @property
-    def aim_angle_deg(self) -> float:
-        """Aim angle in degrees."""
-        return math.degrees(self.aim_angle)
-
-    @property
-    def phase_sequence(self) -> tuple[str, ...]:
-        """Names of the stance phases in order."""
-        return tuple(p.name for p in self.phases)
-
-    def to_dict(self, *, include_trajectory: bool = True) -> dict[str, Any]:
-        """JSON-safe document: scalars as floats, vectors as lists, the jumper nested.
-
-        Parameters
-        ----------
-        include_trajectory : bool
-            Include the sampled :class:`JumpTrajectory` (default) or leave it out.
-
-        Returns
-        -------
-        dict
-        """
-        out: dict[str, Any] = {"jumper": self.jumper.to_dict()}
-        for name in self.__dataclass_fields__:
-            value = getattr(self, name)
-            if name in ("jumper", "trajectory", "phases"):
-                continue
-            if isinstance(value, bool | str):
-                out[name] = value
-            elif isinstance(value, np.ndarray):
-                out[name] = value.astype(float).tolist()
-            else:
-                out[name] = float(value)
-        out["launch_angle_deg"] = self.launch_angle_deg
-        out["aim_angle_deg"] = self.aim_angle_deg
-        out["phases"] = [p.to_dict() for p in self.phases]
-        if include_trajectory:
-            out["trajectory"] = self.trajectory.to_dict()
-        return out
-
-
 # ---------------------------------------------------------------------- phase integration
 
 
 @dataclass
 class _Samples:
-    t: list[FloatArray]
-    position: list[FloatArray]
-    velocity: list[FloatArray]
-    phase: list[IntArray]
-    front: list[FloatArray]
-    rear: list[FloatArray]
-    knee: list[FloatArray]
-    spring: list[FloatArray]
+    """Trajectory pieces, one per phase, concatenated at the end."""
 
-    def add(
-        self,
-        phase: int,
-        t: FloatArray,
-        position: FloatArray,
-        velocity: FloatArray,
-        front: FloatArray,
-        rear: FloatArray,
-        knee: FloatArray,
-        spring: FloatArray,
-    ) -> None:
+    t: list[FloatArray] = field(default_factory=list)
+    position: list[FloatArray] = field(default_factory=list)
+    velocity: list[FloatArray] = field(default_factory=list)
+    phase: list[IntArray] = field(default_factory=list)
+    front: list[FloatArray] = field(default_factory=list)
+    rear: list[FloatArray] = field(default_factory=list)
+    knee: list[FloatArray] = field(default_factory=list)
+    spring: list[FloatArray] = field(default_factory=list)
+
+    def add(self, phase: int, t: FloatArray, piece: _Piece) -> None:
         self.t.append(t)
-        self.position.append(position)
-        self.velocity.append(velocity)
+        self.position.append(piece.position)
+        self.velocity.append(piece.velocity)
         self.phase.append(np.full(t.shape, phase, dtype=np.int64))
-        self.front.append(front)
-        self.rear.append(rear)
-        self.knee.append(knee)
-        self.spring.append(spring)
+        self.front.append(piece.front)
+        self.rear.append(piece.rear)
+        self.knee.append(piece.knee)
+        self.spring.append(piece.spring)
+
+    def trajectory(self, jumper: Jumper) -> JumpTrajectory:
+        position = np.concatenate(self.position)
+        velocity = np.concatenate(self.velocity)
+        phase = np.concatenate(self.phase)
+        down = np.isin(phase, (VAULTING, UNSUPPORTED))
+        return JumpTrajectory(
+            t=np.concatenate(self.t),
+            position=position,
+            velocity=velocity,
+            phase=phase,
+            front_reaction=np.concatenate(self.front),
+            rear_reaction=np.concatenate(self.rear),
+            knee_angle=np.concatenate(self.knee),
+            spring_energy=np.concatenate(self.spring),
+            energy=dyn.mechanical_energy(position, velocity, jumper, down),
+        )
+
+
+@dataclass(frozen=True)
+class _Piece:
+    """One phase's samples: body motion, foot reactions, knee angle and spring energy."""
+
+    position: FloatArray
+    velocity: FloatArray
+    front: FloatArray
+    rear: FloatArray
+    knee: FloatArray
+    spring: FloatArray
 
 
 def _event(fun: Callable[[float, FloatArray], float], direction: float) -> Any:
-    fun.terminal = True  # type: ignore[attr-defined]
-    fun.direction = direction  # type: ignore[attr-defined]
-    return fun
+    """``fun`` as a terminal :func:`~scipy.integrate.solve_ivp` event crossing in ``direction``."""
+
+    def event(t: float, z: FloatArray) -> float:
+        return fun(t, z)
+
+    event.terminal = True  # type: ignore[attr-defined]
+    event.direction = direction  # type: ignore[attr-defined]
+    return event
 
 
 @dataclass(frozen=True)
@@ -386,6 +193,206 @@ def _run_phase(
     return _PhaseRun(t_end, y_end, name_, float(fun(t_end, y_end)), grid, ys)
 
 
+class _Equations:
+    """Right-hand sides and terminal events of the three stance phases of one jumper."""
+
+    def __init__(self, jumper: Jumper) -> None:
+        self.jumper = jumper
+        l1, l2, l3 = jumper.lengths
+        self.l1l2, self.l3 = 2.0 * l1 * l2, l3
+        self.lmax, self.lmin_sq = jumper.max_leg_length, (l1 - l2) ** 2
+        self.spacing = jumper.foot_spacing
+        # The vault starts at rest; a turning point (φ̇ back to zero, against the initial
+        # acceleration) before any other event means periodic rocking on both feet.
+        self.start_accel = float(dyn.vaulting_dynamics(jumper.initial_pivot_angle, 0.0, jumper)[0])
+        turn = 1.0 if self.start_accel < 0.0 else -1.0
+        self.events: dict[int, list[tuple[str, Any]]] = {
+            VAULTING: [
+                ("front_liftoff", _event(self.vault_compression, -1.0)),
+                ("rear_extension", _event(self.vault_extension, 1.0)),
+                ("ground_contact", _event(self.pivot_ground, -1.0)),
+                ("knee_folded", _event(self.vault_folded, -1.0)),
+                ("turning_point", _event(self.vault_turning, turn)),
+            ],
+            PIVOTING: [
+                ("front_liftoff", _event(self.pivot_compression, -1.0)),
+                ("ground_contact", _event(self.pivot_ground, -1.0)),
+            ],
+            UNSUPPORTED: [
+                ("rear_extension", _event(self.free_extension, 1.0)),
+                ("ground_contact", _event(self.free_ground, -1.0)),
+                ("knee_folded", _event(self.free_folded, -1.0)),
+            ],
+        }
+        self.rhs = {VAULTING: self.vault_rhs, PIVOTING: self.pivot_rhs, UNSUPPORTED: self.free_rhs}
+
+    # right-hand sides: (φ, φ̇) on the front leg's circle, (x, y, ẋ, ẏ) on the rear foot
+    def vault_rhs(self, t: float, z: FloatArray) -> list[float]:
+        accel, _ = dyn.vaulting_dynamics(z[0], z[1], self.jumper)
+        return [z[1], float(accel)]
+
+    def pivot_rhs(self, t: float, z: FloatArray) -> list[float]:
+        return [z[1], -self.jumper.gravity * math.cos(z[0]) / self.l3]
+
+    def free_rhs(self, t: float, z: FloatArray) -> list[float]:
+        a = dyn.unsupported_acceleration(z[:2], self.jumper)
+        return [z[2], z[3], float(a[0]), float(a[1])]
+
+    # events: C (J3), ℓ − (L₁ + L₂), y, 1 + cos α₂ − 10⁻⁶ and φ̇
+    def vault_compression(self, t: float, z: FloatArray) -> float:
+        return float(dyn.vaulting_dynamics(z[0], z[1], self.jumper)[1])
+
+    def pivot_compression(self, t: float, z: FloatArray) -> float:
+        return float(dyn.pivoting_dynamics(z[0], z[1], self.jumper)[1])
+
+    def _vault_leg_sq(self, z: FloatArray) -> float:
+        return (self.spacing + self.l3 * math.cos(z[0])) ** 2 + (self.l3 * math.sin(z[0])) ** 2
+
+    def _folding(self, leg_sq: float) -> float:
+        return (leg_sq - self.lmin_sq) / self.l1l2 - _FOLDED
+
+    def vault_extension(self, t: float, z: FloatArray) -> float:
+        return math.sqrt(self._vault_leg_sq(z)) - self.lmax
+
+    def vault_folded(self, t: float, z: FloatArray) -> float:
+        return self._folding(self._vault_leg_sq(z))
+
+    def pivot_ground(self, t: float, z: FloatArray) -> float:
+        return self.l3 * math.sin(z[0])
+
+    def vault_turning(self, t: float, z: FloatArray) -> float:
+        return float(z[1])
+
+    def free_extension(self, t: float, z: FloatArray) -> float:
+        return math.hypot(z[0], z[1]) - self.lmax
+
+    def free_folded(self, t: float, z: FloatArray) -> float:
+        return self._folding(z[0] * z[0] + z[1] * z[1])
+
+    def free_ground(self, t: float, z: FloatArray) -> float:
+        return float(z[1])
+
+
+def _pivot_piece(phase: int, y: FloatArray, jumper: Jumper) -> _Piece:
+    """Samples of a vaulting or pivoting phase from its ``(φ, φ̇)`` states, shape=(n, 2)."""
+    phi, rate = y[:, 0], y[:, 1]
+    pos = dyn.pivot_position(phi, jumper)
+    vel = dyn.pivot_velocity(phi, rate, jumper)
+    equations = dyn.vaulting_dynamics if phase == VAULTING else dyn.pivoting_dynamics
+    front = dyn.front_reaction(phi, equations(phi, rate, jumper)[1])
+    if phase == PIVOTING:
+        return _Piece(pos, vel, front, np.zeros_like(pos), np.zeros(len(phi)), np.zeros(len(phi)))
+    return _rear_foot_piece(pos, vel, front, jumper)
+
+
+def _rear_foot_piece(pos: FloatArray, vel: FloatArray, front: FloatArray, jumper: Jumper) -> _Piece:
+    """Samples of a phase with the rear foot down: its reaction, the knee and the spring."""
+    ell = np.hypot(pos[:, 0], pos[:, 1])
+    rear = dyn.rear_reaction(pos, jumper)
+    knee, spring = dyn.knee_angle_from_length(ell, jumper), dyn.spring_energy(ell, jumper)
+    return _Piece(pos, vel, front, rear, knee, spring)
+
+
+@dataclass
+class _Stance:
+    """The stance phases of one jump, from release to take-off or failure."""
+
+    samples: _Samples
+    phases: list[Phase]
+    t: float
+    position: FloatArray
+    velocity: FloatArray
+    failure: str | None
+
+
+def _stance(
+    jumper: Jumper, phase: int, settings: _Settings, atol: dict[int, FloatArray]
+) -> _Stance:
+    """Integrate the stance phases from release until take-off, a fall or a turning point."""
+    eqs = _Equations(jumper)
+    if phase == VAULTING and eqs.start_accel == 0.0:
+        raise SolverError(
+            "the jumper starts in equilibrium on both feet (the spring exactly balances the "
+            "weight about the front foot): it never moves"
+        )
+    out = _Stance(_Samples(), [], 0.0, jumper.initial_body_position, np.zeros(2), None)
+    pivot = np.array([jumper.initial_pivot_angle, 0.0])
+    while phase != FLIGHT:
+        y0 = pivot if phase != UNSUPPORTED else np.concatenate([out.position, out.velocity])
+        run = _run_phase(
+            eqs.rhs[phase], eqs.events[phase], out.t, y0, atol[phase], settings, PHASE_NAMES[phase]
+        )
+        if phase == UNSUPPORTED:
+            pos, vel = run.sample_y[:, :2], run.sample_y[:, 2:]
+            piece = _rear_foot_piece(pos, vel, np.zeros_like(pos), jumper)
+        else:
+            piece = _pivot_piece(phase, run.sample_y, jumper)
+        out.samples.add(phase, run.sample_t, piece)
+        name = PHASE_NAMES[phase]
+        out.phases.append(
+            Phase(name, out.t, run.t_end, run.t_end - out.t, run.exit_event, run.exit_residual)
+        )
+        out.t, out.position = run.t_end, piece.position[-1].copy()
+        out.velocity = piece.velocity[-1].copy()
+        out.failure = _FAILURES.get(run.exit_event)
+        if out.failure is not None:
+            return out
+        if phase == VAULTING and run.exit_event == "rear_extension":
+            pivot = run.y_end.copy()
+            holds = float(dyn.pivoting_dynamics(pivot[0], pivot[1], jumper)[1]) > 0.0
+            phase = PIVOTING if holds else FLIGHT
+        else:
+            phase = UNSUPPORTED if phase == VAULTING else FLIGHT
+    return out
+
+
+#: How a stance phase's exit event ends the jump without take-off.
+_FAILURES = {"ground_contact": "fall", "knee_folded": "fall", "turning_point": "no_takeoff"}
+
+_FAILURE_WORDS = {
+    "ground_contact": "the body touched the ground",
+    "knee_folded": "the rear knee folded flat",
+    "turning_point": "the vault stopped and turned back (the jumper rocks on its feet)",
+}
+
+
+def _flight(stance: _Stance, jumper: Jumper, samples: int) -> tuple[float, FloatArray, str]:
+    """Add the ballistic arc to ``stance``'s samples; flight time (s), landing (m), message."""
+    if stance.failure is not None:
+        what = _FAILURE_WORDS[stance.phases[-1].exit_event]
+        message = (
+            f"no take-off: {what} {stance.t:.4g} s after release (the spring is too soft for "
+            f"this start: ρ = {jumper.stiffness_ratio:.4g})"
+        )
+        return 0.0, stance.position.copy(), message
+    g, position, velocity = jumper.gravity, stance.position, stance.velocity
+    vy = float(velocity[1])
+    flight_time = (vy + math.sqrt(vy * vy + 2.0 * g * float(position[1]))) / g
+    tf = np.linspace(0.0, flight_time, samples)
+    arc = position + np.outer(tf, velocity) - np.outer(0.5 * g * tf * tf, [0.0, 1.0])
+    arc[-1, 1] = 0.0
+    arc_v = velocity + np.outer(tf, [0.0, -g])
+    zeros, flat = np.zeros_like(arc), np.zeros(samples)
+    stance.samples.add(FLIGHT, stance.t + tf, _Piece(arc, arc_v, zeros, zeros, flat, flat))
+    return (
+        flight_time,
+        arc[-1].copy(),
+        f"took off after {' → '.join(p.name for p in stance.phases)}",
+    )
+
+
+def _apex(stance: _Stance, positions: FloatArray, g: float) -> FloatArray:
+    """The highest sample, or the flight's closed-form apex where that is higher, m."""
+    apex = positions[int(np.argmax(positions[:, 1]))].copy()
+    position, velocity = stance.position, stance.velocity
+    if stance.failure is None and velocity[1] > 0.0:
+        rise = float(velocity[1]) / g
+        flight_apex = position + velocity * rise - np.array([0.0, 0.5 * g * rise * rise])
+        if flight_apex[1] >= apex[1]:
+            apex = flight_apex
+    return apex
+
+
 # ---------------------------------------------------------------------- the jump
 
 
@@ -399,6 +406,9 @@ def simulate_jump(
     aiming_tolerance: float = DEFAULT_AIMING_TOLERANCE,
 ) -> JumpResult:
     """Simulate one jump from release to landing (figs. 6.4–6.7).
+
+    Each stance phase integrates (J2)–(J4) of :mod:`geomotion.jumping.dynamics`; the start is a
+    vault exactly when the initial-reaction test (corrected eq. 6.2) is positive.
 
     Parameters
     ----------
@@ -419,6 +429,7 @@ def simulate_jump(
     Returns
     -------
     JumpResult
+        Outcomes (angles in rad, SI units), the stance phases and the sampled trajectory.
 
     Raises
     ------
@@ -435,217 +446,41 @@ def simulate_jump(
         raise InvalidParameterError(f"`rtol` must be in (0, 1e-6] (got {rtol_:g})")
     n_stance = _count(samples_per_phase, "samples_per_phase")
     n_flight = _count(flight_samples, "flight_samples")
-    tol = finite_scalar(aiming_tolerance, "aiming_tolerance")
-    if tol < 0.0:
-        raise InvalidParameterError(f"`aiming_tolerance` must be >= 0 rad (got {tol:g})")
+    tol = non_negative_scalar(aiming_tolerance, "aiming_tolerance", "rad")
 
-    m, g = jumper.mass, jumper.gravity
-    l3 = jumper.lengths[2]
-    lmax = jumper.max_leg_length
-    spacing = jumper.foot_spacing
-    t_ref = jumper.time_scale
-    v_ref = math.sqrt(2.0 * jumper.spring_energy / m)
+    t_ref, lmax = jumper.time_scale, jumper.max_leg_length
+    v_ref = math.sqrt(2.0 * jumper.spring_energy / jumper.mass)
     settings = _Settings(_HORIZON * t_ref, 0.25 * t_ref, rtol_, n_stance)
-    pivot_atol = rtol_ * 1e-2 * np.array([1.0, v_ref / l3])
+    pivot_atol = rtol_ * 1e-2 * np.array([1.0, v_ref / jumper.lengths[2]])
     free_atol = rtol_ * 1e-2 * np.array([lmax, lmax, v_ref, v_ref])
-
-    def vault_rhs(t: float, z: FloatArray) -> list[float]:
-        accel, _ = vaulting_dynamics(z[0], z[1], jumper)
-        return [z[1], float(accel)]
-
-    def pivot_rhs(t: float, z: FloatArray) -> list[float]:
-        return [z[1], -g * math.cos(z[0]) / l3]
-
-    def free_rhs(t: float, z: FloatArray) -> list[float]:
-        a = unsupported_acceleration(z[:2], jumper)
-        return [z[2], z[3], float(a[0]), float(a[1])]
-
-    l1, l2, _ = jumper.lengths
-    lmin_sq = (l1 - l2) ** 2
-
-    def vault_compression(t: float, z: FloatArray) -> float:
-        return float(vaulting_dynamics(z[0], z[1], jumper)[1])
-
-    def pivot_compression(t: float, z: FloatArray) -> float:
-        return float(pivoting_dynamics(z[0], z[1], jumper)[1])
-
-    def vault_leg_sq(z: FloatArray) -> float:
-        return (spacing + l3 * math.cos(z[0])) ** 2 + (l3 * math.sin(z[0])) ** 2
-
-    def vault_extension(t: float, z: FloatArray) -> float:
-        return math.sqrt(vault_leg_sq(z)) - lmax
-
-    def vault_folded(t: float, z: FloatArray) -> float:
-        return (vault_leg_sq(z) - lmin_sq) / (2.0 * l1 * l2) - _FOLDED
-
-    def pivot_ground(t: float, z: FloatArray) -> float:
-        return l3 * math.sin(z[0])
-
-    def vault_turning(t: float, z: FloatArray) -> float:
-        return float(z[1])
-
-    def free_extension(t: float, z: FloatArray) -> float:
-        return math.hypot(z[0], z[1]) - lmax
-
-    def free_folded(t: float, z: FloatArray) -> float:
-        return (z[0] * z[0] + z[1] * z[1] - lmin_sq) / (2.0 * l1 * l2) - _FOLDED
-
-    def free_ground(t: float, z: FloatArray) -> float:
-        return float(z[1])
-
-    # The vault starts at rest; a turning point (φ̇ back to zero, against the initial
-    # acceleration) before any other event means periodic rocking on both feet.
-    start_accel = float(vaulting_dynamics(jumper.initial_pivot_angle, 0.0, jumper)[0])
-    vault_events = [
-        ("front_liftoff", _event(vault_compression, -1.0)),
-        ("rear_extension", _event(vault_extension, 1.0)),
-        ("ground_contact", _event(pivot_ground, -1.0)),
-        ("knee_folded", _event(vault_folded, -1.0)),
-        ("turning_point", _event(vault_turning, 1.0 if start_accel < 0.0 else -1.0)),
-    ]
-    pivot_events = [
-        ("front_liftoff", _event(pivot_compression, -1.0)),
-        ("ground_contact", _event(pivot_ground, -1.0)),
-    ]
-    free_events = [
-        ("rear_extension", _event(free_extension, 1.0)),
-        ("ground_contact", _event(free_ground, -1.0)),
-        ("knee_folded", _event(free_folded, -1.0)),
-    ]
+    atol = {VAULTING: pivot_atol, PIVOTING: pivot_atol, UNSUPPORTED: free_atol}
 
     reaction0 = initial_front_reaction(jumper)
-    samples = _Samples([], [], [], [], [], [], [], [])
-    phases: list[Phase] = []
-    t = 0.0
-    position = jumper.initial_body_position
-    velocity = np.zeros(2)
-    phase = VAULTING if front_leg and reaction0 > 0.0 else UNSUPPORTED
-    pivot = np.array([jumper.initial_pivot_angle, 0.0])
-    failure: str | None = None
-    if phase == VAULTING and start_accel == 0.0:
-        raise SolverError(
-            "the jumper starts in equilibrium on both feet (the spring exactly balances the "
-            "weight about the front foot): it never moves"
-        )
-    while phase != FLIGHT:
-        if phase in (VAULTING, PIVOTING):
-            run = _run_phase(
-                vault_rhs if phase == VAULTING else pivot_rhs,
-                vault_events if phase == VAULTING else pivot_events,
-                t,
-                pivot,
-                pivot_atol,
-                settings,
-                PHASE_NAMES[phase],
-            )
-            phi, rate = run.sample_y[:, 0], run.sample_y[:, 1]
-            pos = pivot_position(phi, jumper)
-            vel = pivot_velocity(phi, rate, jumper)
-            dynamics = vaulting_dynamics if phase == VAULTING else pivoting_dynamics
-            compression = dynamics(phi, rate, jumper)[1]
-            front = front_reaction(phi, compression)
-            if phase == VAULTING:
-                rear = rear_reaction(pos, jumper)
-                ell = np.hypot(pos[:, 0], pos[:, 1])
-                knee, spring = knee_angle_from_length(ell, jumper), spring_energy(ell, jumper)
-            else:
-                rear, knee, spring = np.zeros_like(pos), np.zeros(len(phi)), np.zeros(len(phi))
-        else:
-            y0 = np.concatenate([position, velocity])
-            run = _run_phase(free_rhs, free_events, t, y0, free_atol, settings, "unsupported")
-            pos, vel = run.sample_y[:, :2], run.sample_y[:, 2:]
-            ell = np.hypot(pos[:, 0], pos[:, 1])
-            front = np.zeros_like(pos)
-            rear = rear_reaction(pos, jumper)
-            knee, spring = knee_angle_from_length(ell, jumper), spring_energy(ell, jumper)
-        samples.add(phase, run.sample_t, pos, vel, front, rear, knee, spring)
-        phases.append(
-            Phase(
-                PHASE_NAMES[phase], t, run.t_end, run.t_end - t, run.exit_event, run.exit_residual
-            )
-        )
-        t, position, velocity = run.t_end, pos[-1].copy(), vel[-1].copy()
-        if run.exit_event in ("ground_contact", "knee_folded"):
-            failure = "fall"
-            break
-        if run.exit_event == "turning_point":
-            failure = "no_takeoff"
-            break
-        if phase == VAULTING and run.exit_event == "rear_extension":
-            pivot = run.y_end.copy()
-            holds = float(pivoting_dynamics(pivot[0], pivot[1], jumper)[1]) > 0.0
-            phase = PIVOTING if holds else FLIGHT
-        elif phase == VAULTING:
-            phase = UNSUPPORTED
-        else:
-            phase = FLIGHT
-
+    first = VAULTING if front_leg and reaction0 > 0.0 else UNSUPPORTED
+    stance = _stance(jumper, first, settings, atol)
+    flight_time, landing, message = _flight(stance, jumper, n_flight)
+    trajectory = stance.samples.trajectory(jumper)
+    apex = _apex(stance, trajectory.position, jumper.gravity)
+    velocity = stance.velocity
     launch = math.atan2(float(velocity[1]), float(velocity[0]))
     speed = math.hypot(float(velocity[0]), float(velocity[1]))
-    if failure is not None:
-        flight_time = 0.0
-        landing = position.copy()
-        what = {
-            "ground_contact": "the body touched the ground",
-            "knee_folded": "the rear knee folded flat",
-            "turning_point": "the vault stopped and turned back (the jumper rocks on its feet)",
-        }[phases[-1].exit_event]
-        message = (
-            f"no take-off: {what} {t:.4g} s after release (the spring is too soft for this "
-            f"start: ρ = {jumper.stiffness_ratio:.4g})"
-        )
-    else:
-        vy = float(velocity[1])
-        flight_time = (vy + math.sqrt(vy * vy + 2.0 * g * float(position[1]))) / g
-        tf = np.linspace(0.0, flight_time, n_flight)
-        arc = position + np.outer(tf, velocity) - np.outer(0.5 * g * tf * tf, [0.0, 1.0])
-        arc[-1, 1] = 0.0
-        arc_v = velocity + np.outer(tf, [0.0, -g])
-        zeros = np.zeros_like(arc)
-        flat = np.zeros(n_flight)
-        samples.add(FLIGHT, t + tf, arc, arc_v, zeros, zeros, flat, flat)
-        landing = arc[-1].copy()
-        message = f"took off after {' → '.join(p.name for p in phases)}"
-
-    traj_pos = np.concatenate(samples.position)
-    traj_vel = np.concatenate(samples.velocity)
-    traj_phase = np.concatenate(samples.phase)
-    down = np.isin(traj_phase, (VAULTING, UNSUPPORTED))
-    trajectory = JumpTrajectory(
-        t=np.concatenate(samples.t),
-        position=traj_pos,
-        velocity=traj_vel,
-        phase=traj_phase,
-        front_reaction=np.concatenate(samples.front),
-        rear_reaction=np.concatenate(samples.rear),
-        knee_angle=np.concatenate(samples.knee),
-        spring_energy=np.concatenate(samples.spring),
-        energy=mechanical_energy(traj_pos, traj_vel, jumper, down),
-    )
-    # highest sample, or the flight's closed-form apex where that is higher
-    apex = traj_pos[int(np.argmax(traj_pos[:, 1]))].copy()
-    if failure is None and velocity[1] > 0.0:
-        rise = float(velocity[1]) / g
-        flight_apex = position + velocity * rise - np.array([0.0, 0.5 * g * rise * rise])
-        if flight_apex[1] >= apex[1]:
-            apex = flight_apex
     start = jumper.initial_body_position
-    names = tuple(p.name for p in phases)
+    names = tuple(p.name for p in stance.phases)
     return JumpResult(
         jumper=jumper,
         front_leg=bool(front_leg),
-        success=failure is None,
+        success=stance.failure is None,
         message=message,
         jump_type=classify_jump(
-            names, launch, jumper.aim_angle, failure=failure, aiming_tolerance=tol
+            names, launch, jumper.aim_angle, failure=stance.failure, aiming_tolerance=tol
         ),
         initial_front_reaction=reaction0,
         aim_angle=jumper.aim_angle,
         launch_angle=launch,
-        takeoff_time=t,
+        takeoff_time=stance.t,
         takeoff_speed=speed,
         takeoff_velocity=velocity,
-        takeoff_body_position=position,
+        takeoff_body_position=stance.position,
         initial_body_position=start,
         front_foot_position=jumper.front_foot_position,
         apex_height=float(apex[1]),
@@ -654,10 +489,29 @@ def simulate_jump(
         landing_position=landing,
         flight_time=flight_time,
         spring_energy=jumper.spring_energy,
-        takeoff_kinetic_energy=0.5 * m * speed * speed,
-        phases=tuple(phases),
+        takeoff_kinetic_energy=0.5 * jumper.mass * speed * speed,
+        phases=tuple(stance.phases),
         trajectory=trajectory,
     )
+
+
+def jump_report(jumper: Jumper | None = None, *, front_leg: bool = True) -> JumpReport:
+    """One jump as ``geomotion jump`` reports it: :func:`simulate_jump` with default settings.
+
+    Parameters
+    ----------
+    jumper : Jumper, optional
+        Parameters and start (e.g. from :meth:`Jumper.from_options`); defaults to ``Jumper()``.
+    front_leg : bool
+        ``False`` for the hypothetical unsupported jump (front leg removed).
+
+    Returns
+    -------
+    JumpReport
+        The result with the jumper's mass, ``g`` and leg lengths (its ``to_dict()`` is the
+        ``jump --json`` document, its ``summary()`` the command's text).
+    """
+    return JumpReport(simulate_jump(jumper, front_leg=front_leg))
 
 
 def _count(value: Any, name: str) -> int:

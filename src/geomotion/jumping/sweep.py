@@ -1,18 +1,49 @@
-"""A sweep point for jump studies (figs. 6.5–6.8): a pure function of (configuration, seed)."""
+"""Jump sweeps (figs. 6.5–6.8): one sweep point and the ``α₁ × ρ`` sweep with its result.
+
+:func:`jump_sweep_point` is a pure function of (configuration, seed) for
+:func:`geomotion.sweeps.run_sweep`; :func:`run_jump_sweep` is the sweep of
+``geomotion jump-sweep``.
+"""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
+import numpy as np
+from numpy.typing import ArrayLike
+
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.jumping.model import Jumper
+from geomotion.jumping.model import (
+    DEFAULT_KNEE_ANGLE,
+    DEFAULT_MASS,
+    DEFAULT_SEGMENT_LENGTH,
+    Jumper,
+)
 from geomotion.jumping.regimes import DEFAULT_AIMING_TOLERANCE
-from geomotion.jumping.simulate import PHASE_NAMES, JumpResult, simulate_jump
+from geomotion.jumping.results import PHASE_NAMES, JumpResult
+from geomotion.jumping.simulate import simulate_jump
+from geomotion.serialization import dataclass_dict
+from geomotion.sweeps import DEFAULT_CONNECT_TIMEOUT, grid, run_sweep
 from geomotion.validation import finite_scalar
 
-__all__ = ["jump_sweep_point"]
+__all__ = [
+    "DEFAULT_ANGLE_RANGE",
+    "DEFAULT_STIFFNESS_RANGE",
+    "JumpSweepResult",
+    "jump_sweep_point",
+    "run_jump_sweep",
+]
+
+DEFAULT_ANGLE_RANGE = "30:120:19"
+"""Default ``α₁`` axis of ``geomotion jump-sweep``, ``START:STOP:N`` in deg."""
+
+DEFAULT_STIFFNESS_RANGE = "0.5:50:12"
+"""Default ``ρ`` axis of ``geomotion jump-sweep``, ``START:STOP:N`` (log-spaced by default)."""
 
 _FIELDS = (
     "mass",
@@ -150,3 +181,163 @@ def jump_sweep_point(config: dict[str, Any], seed: int) -> dict[str, Any]:
         alone = simulate_jump(jumper, front_leg=False, rtol=rtol, aiming_tolerance=tol)
         row.update(_outputs(alone, "hypothetical_"))
     return row
+
+
+@dataclass(frozen=True)
+class JumpSweepResult:
+    """An ``α₁ × ρ`` jump sweep (fig. 6.8-like): the axes and one row per grid point.
+
+    Attributes
+    ----------
+    front_leg_angle_deg : ndarray, shape=(n,)
+        ``α₁`` axis, deg (the fast axis of ``rows``).
+    stiffness_ratio : ndarray, shape=(m,)
+        ``ρ`` axis (the slow axis of ``rows``).
+    rows : list of dict, length m n
+        :func:`jump_sweep_point` rows with the sweep's ``key`` and ``seed``, ``ρ``-major.
+    out : str or None
+        The CSV table written, if any.
+    """
+
+    front_leg_angle_deg: FloatArray
+    stiffness_ratio: FloatArray
+    rows: list[dict[str, Any]]
+    out: str | None = None
+
+    @property
+    def success(self) -> bool:
+        """Whether every grid point was simulated (a fall is a result, not a failure)."""
+        return len(self.rows) == self.front_leg_angle_deg.size * self.stiffness_ratio.size
+
+    @property
+    def message(self) -> str:
+        """How many jumps of each type, in words."""
+        counts = self.type_counts()
+        return f"{len(self.rows)} jumps: " + ", ".join(f"{k} {v}" for k, v in counts.items())
+
+    def type_counts(self) -> dict[str, int]:
+        """How many jumps of each type, by type name in alphabetical order.
+
+        Returns
+        -------
+        dict of str to int
+        """
+        types: dict[str, int] = {}
+        for row in self.rows:
+            types[str(row["jump_type"])] = types.get(str(row["jump_type"]), 0) + 1
+        return dict(sorted(types.items()))
+
+    def _grid(self, values: list[Any]) -> list[list[Any]]:
+        n = self.front_leg_angle_deg.size
+        return [values[i : i + n] for i in range(0, len(values), n)]
+
+    def jump_types(self) -> list[list[str]]:
+        """The jump type of every grid point.
+
+        Returns
+        -------
+        list of lists of str, shape=(m, n)
+            Row ``i`` is ``ρ_i``, column ``j`` is ``α₁_j``.
+        """
+        return self._grid([str(row["jump_type"]) for row in self.rows])
+
+    def launch_minus_aim_deg(self) -> FloatArray:
+        """Launch angle minus aim angle of the jumps with the front leg.
+
+        Returns
+        -------
+        ndarray, shape=(m, n)
+            deg; NaN where the jumper did not take off.
+        """
+        gap = [
+            float(r["launch_angle_deg"]) - float(r["aim_angle_deg"]) if r["success"] else np.nan
+            for r in self.rows
+        ]
+        return np.array(self._grid(gap), dtype=float)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``jump-sweep --json`` document.
+
+        Returns
+        -------
+        dict
+            ``front_leg_angle_deg`` (deg), ``stiffness_ratio`` and ``rows``.
+        """
+        return dataclass_dict(self, exclude=("out",))
+
+    def summary(self) -> str:
+        """The ``geomotion jump-sweep`` text: the type counts and where the table went.
+
+        Returns
+        -------
+        str
+        """
+        lines = [self.message]
+        if self.out:
+            lines.append(f"table written to {self.out}")
+        return "\n".join(lines)
+
+
+def run_jump_sweep(
+    front_leg_angles_deg: ArrayLike,
+    stiffness_ratios: ArrayLike,
+    *,
+    front_leg_length: float | None = None,
+    knee_angle: float = DEFAULT_KNEE_ANGLE,
+    mass: float = DEFAULT_MASS,
+    segment_length: float = DEFAULT_SEGMENT_LENGTH,
+    executor: Any = "process",
+    workers: int | None = None,
+    out: str | Path | None = None,
+    progress: bool = True,
+    connect_timeout: float = DEFAULT_CONNECT_TIMEOUT,
+) -> JumpSweepResult:
+    """Simulate every ``(ρ, α₁)`` of a grid, with and without the front leg (figs. 6.5–6.8).
+
+    Parameters
+    ----------
+    front_leg_angles_deg : array_like, shape=(n,)
+        ``α₁`` axis, deg.
+    stiffness_ratios : array_like, shape=(m,)
+        ``ρ`` axis (eq. 6.1).
+    front_leg_length : float or None
+        ``L₃``, m; ``None`` means ``L₁ + L₂``.
+    knee_angle : float
+        Initial knee bend ``α₂₀``, rad.
+    mass : float
+        ``m``, kg.
+    segment_length : float
+        Rear-leg segments ``L₁ = L₂``, m.
+    executor, workers, out, progress, connect_timeout
+        As in :func:`geomotion.sweeps.run_sweep`.
+
+    Returns
+    -------
+    JumpSweepResult
+        ``m n`` rows, ``ρ``-major (``α₁`` fastest).
+    """
+    alpha = np.asarray(front_leg_angles_deg, dtype=float)
+    rho = np.asarray(stiffness_ratios, dtype=float)
+    base: dict[str, Any] = {
+        "knee_angle": knee_angle,
+        "mass": mass,
+        "rear_lower_length": segment_length,
+        "rear_upper_length": segment_length,
+    }
+    if front_leg_length is not None:
+        base["front_leg_length"] = front_leg_length
+    configs = [
+        {**base, **c}
+        for c in grid(stiffness_ratio=rho.tolist(), front_leg_angle_deg=alpha.tolist())
+    ]
+    rows = run_sweep(
+        jump_sweep_point,
+        configs,
+        executor=executor,
+        workers=workers,
+        out=out,
+        progress=progress,
+        desc="jump sweep",
+        connect_timeout=connect_timeout,
+    )
+    return JumpSweepResult(alpha, rho, rows, None if out is None else str(out))
