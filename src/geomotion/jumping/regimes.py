@@ -45,7 +45,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.jumping.dynamics import vaulting_dynamics
 from geomotion.jumping.model import Jumper
-from geomotion.validation import finite_scalar, positive_scalar
+from geomotion.validation import finite_scalar, non_negative_scalar, positive_scalar
 
 __all__ = [
     "DEFAULT_AIMING_TOLERANCE",
@@ -182,11 +182,12 @@ def initial_front_reaction(jumper: Jumper) -> float:
     Parameters
     ----------
     jumper : Jumper
+        The jumper at release (both feet down, at rest).
 
     Returns
     -------
     float
-        ``F_R``, N.
+        ``F_R``, N (positive: the front foot is loaded).
     """
     reaction = front_reaction_eq_6_2(
         jumper.initial_body_position,
@@ -199,7 +200,18 @@ def initial_front_reaction(jumper: Jumper) -> float:
 
 
 def starts_with_vault(jumper: Jumper) -> bool:
-    """Whether the initial-reaction test (corrected eq. 6.2) predicts a vaulting start."""
+    """Whether the initial-reaction test (corrected eq. 6.2) predicts a vaulting start.
+
+    Parameters
+    ----------
+    jumper : Jumper
+        The jumper at release.
+
+    Returns
+    -------
+    bool
+        ``initial_front_reaction(jumper) > 0``.
+    """
     return initial_front_reaction(jumper) > 0.0
 
 
@@ -213,11 +225,12 @@ def vaulting_boundary(jumper: Jumper) -> float:
     Parameters
     ----------
     jumper : Jumper
+        Supplies every parameter but ``α₁`` (its own front-leg angle is ignored).
 
     Returns
     -------
     float
-        ``α₁*``, rad.
+        ``α₁*``, rad, in ``(π/2, π)``.
     """
 
     def reaction(alpha1: float) -> float:
@@ -253,9 +266,7 @@ def classify_jump(
     str
         One of :data:`JUMP_TYPES`.
     """
-    tol = finite_scalar(aiming_tolerance, "aiming_tolerance")
-    if tol < 0.0:
-        raise InvalidParameterError(f"`aiming_tolerance` must be >= 0 rad (got {tol:g})")
+    tol = non_negative_scalar(aiming_tolerance, "aiming_tolerance", "rad")
     if failure is not None:
         if failure not in ("fall", "no_takeoff"):
             raise InvalidParameterError(
