@@ -101,6 +101,12 @@ def _bend(leg_length: FloatArray, l1: float, l2: float) -> tuple[FloatArray, Flo
     return sign * angle * angle, ratio
 
 
+def _signed_bend_sq(leg_length: ArrayLike, jumper: Jumper) -> FloatArray:
+    """``α₂(ℓ)²``, or ``−θ²`` past full extension."""
+    l1, l2, _ = jumper.lengths
+    return _bend(np.asarray(leg_length, dtype=float), l1, l2)[0]
+
+
 def rear_leg_length(knee_angle: ArrayLike, jumper: Jumper) -> FloatArray:
     """Foot–hip distance ``ℓ(α₂) = √(L₁² + L₂² + 2 L₁ L₂ cos α₂)`` of the rear leg.
 
@@ -130,15 +136,14 @@ def knee_angle_from_length(leg_length: ArrayLike, jumper: Jumper) -> FloatArray:
     leg_length : array_like, shape=(...)
         Foot–hip distance ``ℓ``, m.
     jumper : Jumper
+        Supplies the segments ``L₁``, ``L₂``.
 
     Returns
     -------
     ndarray, shape=(...)
         ``α₂ ∈ [0, π]``, rad.
     """
-    l1, l2, _ = jumper.lengths
-    signed_sq, _ = _bend(np.asarray(leg_length, dtype=float), l1, l2)
-    return np.asarray(np.sqrt(np.maximum(signed_sq, 0.0)), dtype=float)
+    return np.asarray(np.sqrt(np.maximum(_signed_bend_sq(leg_length, jumper), 0.0)), dtype=float)
 
 
 def rear_leg_force(leg_length: ArrayLike, jumper: Jumper) -> FloatArray:
@@ -170,24 +175,17 @@ def spring_energy(leg_length: ArrayLike, jumper: Jumper) -> FloatArray:
     Parameters
     ----------
     leg_length : array_like, shape=(...)
-        Foot–hip distance ``ℓ``, m.
+        Rear foot–hip distance ``ℓ``, m.
     jumper : Jumper
+        Supplies ``k``, ``L₁`` and ``L₂``.
 
     Returns
     -------
     ndarray, shape=(...)
         ``V``, J.
     """
-    l1, l2, _ = jumper.lengths
-    signed_sq, _ = _bend(np.asarray(leg_length, dtype=float), l1, l2)
+    signed_sq = _signed_bend_sq(leg_length, jumper)
     return np.asarray(0.5 * jumper.knee_stiffness * np.maximum(signed_sq, 0.0), dtype=float)
-
-
-def _signed_spring_energy(leg_length: float, jumper: Jumper) -> float:
-    """``V`` continued analytically past full extension (``−½ k θ²``), for event residuals."""
-    l1, l2, _ = jumper.lengths
-    signed_sq, _ = _bend(np.asarray(leg_length, dtype=float), l1, l2)
-    return float(0.5 * jumper.knee_stiffness * signed_sq)
 
 
 def pivot_position(pivot_angle: ArrayLike, jumper: Jumper) -> FloatArray:
@@ -229,8 +227,11 @@ def pivot_velocity(pivot_angle: ArrayLike, pivot_rate: ArrayLike, jumper: Jumper
 
 
 def _pivot_dynamics(
-    phi: FloatArray, rate: FloatArray, jumper: Jumper, spring: bool
+    pivot_angle: ArrayLike, pivot_rate: ArrayLike, jumper: Jumper, spring: bool
 ) -> tuple[FloatArray, FloatArray]:
+    """(J2)–(J3) on the front leg's circle, with the rear leg's push ``P`` or without it."""
+    phi = np.asarray(pivot_angle, dtype=float)
+    rate = np.asarray(pivot_rate, dtype=float)
     m, g, l3 = jumper.mass, jumper.gravity, jumper.lengths[2]
     cos_p, sin_p = np.cos(phi), np.sin(phi)
     if spring:
@@ -254,8 +255,9 @@ def vaulting_dynamics(
     Parameters
     ----------
     pivot_angle, pivot_rate : array_like, shape=(...)
-        ``φ`` (rad) and ``φ̇`` (rad/s).
+        ``φ`` (rad) and ``φ̇`` (rad/s) of the body on the front leg's circle, both feet down.
     jumper : Jumper
+        Its knee spring pushes along the rear leg with ``P(ℓ)`` (J1).
 
     Returns
     -------
@@ -264,9 +266,7 @@ def vaulting_dynamics(
     front_leg_force : ndarray, shape=(...)
         ``C``, N (> 0 compression; the front foot's normal reaction is ``C sin φ``).
     """
-    phi = np.asarray(pivot_angle, dtype=float)
-    rate = np.asarray(pivot_rate, dtype=float)
-    return _pivot_dynamics(phi, rate, jumper, spring=True)
+    return _pivot_dynamics(pivot_angle, pivot_rate, jumper, spring=True)
 
 
 def pivoting_dynamics(
@@ -277,8 +277,9 @@ def pivoting_dynamics(
     Parameters
     ----------
     pivot_angle, pivot_rate : array_like, shape=(...)
-        ``φ`` (rad) and ``φ̇`` (rad/s).
+        Direction ``φ`` (rad) of the front foot→body line and its rate ``φ̇`` (rad/s).
     jumper : Jumper
+        Only ``m``, ``g`` and ``L₃`` enter (the lifted rear leg carries no force).
 
     Returns
     -------
@@ -287,9 +288,7 @@ def pivoting_dynamics(
     front_leg_force : ndarray, shape=(...)
         ``C = m g sin φ − m L₃ φ̇²``, N.
     """
-    phi = np.asarray(pivot_angle, dtype=float)
-    rate = np.asarray(pivot_rate, dtype=float)
-    return _pivot_dynamics(phi, rate, jumper, spring=False)
+    return _pivot_dynamics(pivot_angle, pivot_rate, jumper, spring=False)
 
 
 def unsupported_acceleration(position: ArrayLike, jumper: Jumper) -> FloatArray:

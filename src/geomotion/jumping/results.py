@@ -89,6 +89,7 @@ class Phase:
         Returns
         -------
         str
+            For example ``"vaulting 10.80 ms (front_liftoff)"``.
         """
         return f"{self.name} {self.duration * 1e3:.2f} ms ({self.exit_event})"
 
@@ -155,6 +156,7 @@ class JumpTrajectory:
         Returns
         -------
         str
+            ``"trajectory: <n> samples over <T> s (<phases>)"``.
         """
         present = [PHASE_NAMES[int(i)] for i in sorted(set(self.phase.tolist()))]
         return f"trajectory: {self.message} ({', '.join(present)})"

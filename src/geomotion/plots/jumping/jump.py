@@ -82,9 +82,9 @@ def ground_reaction_axes(result: JumpResult, ax: Axes, *, letter: str = "b") -> 
     Parameters
     ----------
     result : JumpResult
-        A simulated jump.
+        A simulated jump; its trajectory's ``front_reaction`` and ``rear_reaction`` are drawn.
     ax : Axes
-        Where to draw.
+        The panel to draw the forces on.
     letter : str
         Panel letter of the title.
 
@@ -160,9 +160,9 @@ def phase_path_axes(result: JumpResult, ax: Axes, *, stance_only: bool = False) 
     Parameters
     ----------
     result : JumpResult
-        A simulated jump.
+        A simulated jump; its trajectory's ``position`` and ``phase`` are drawn.
     ax : Axes
-        Where to draw.
+        The panel to draw the path on.
     stance_only : bool
         Only the samples from release to take-off.
 

@@ -89,6 +89,7 @@ def regime_figure(
     Returns
     -------
     Figure
+        One panel per curve, sharing the launch-angle axis (deg).
     """
     if not curves:
         raise InvalidParameterError("`curves` must not be empty")
@@ -198,6 +199,7 @@ def flatness_figure(
     Returns
     -------
     Figure
+        Two panels, three with the map.
     """
     if not curves:
         raise InvalidParameterError("`curves` must not be empty")
