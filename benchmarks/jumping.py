@@ -37,14 +37,14 @@ def sweep_time(workers: int, size: int) -> float:
     """Wall time of a size × size α1 × ρ sweep (with the hypothetical jumps) on a local pool."""
     import numpy as np
 
-    from geomotion.sweeps import grid, run_sweep
-
-    configs = grid(
-        stiffness_ratio=np.geomspace(0.5, 100.0, size).tolist(),
-        front_leg_angle_deg=np.linspace(30.0, 120.0, size).tolist(),
-    )
     start = time.perf_counter()
-    run_sweep(gj.jump_sweep_point, configs, executor="process", workers=workers, progress=False)
+    gj.run_jump_sweep(
+        np.linspace(30.0, 120.0, size),
+        np.geomspace(0.5, 100.0, size),
+        executor="process",
+        workers=workers,
+        progress=False,
+    )
     return time.perf_counter() - start
 
 
