@@ -156,3 +156,17 @@ def test_log_spaced_ranges() -> None:
     assert parse_range("0:1:1", "x", log=True).tolist() == [0.0]
     with pytest.raises(InvalidParameterError, match="a log-spaced --stiffness needs START > 0"):
         parse_range("0:1:3", "--stiffness", log=True)
+
+
+@pytest.mark.parametrize(("alpha1_deg", "vaults"), [(60.0, True), (120.0, False)])
+def test_start_regime_bundles_the_initial_reaction_test(alpha1_deg, vaults) -> None:
+    jumper = gj.Jumper.from_stiffness_ratio(10.0, front_leg_angle=math.radians(alpha1_deg))
+    regime = gj.start_regime(jumper)
+    assert isinstance(regime, Result) and regime.success
+    assert regime.starts_with_vault is vaults is gj.starts_with_vault(jumper)
+    assert regime.initial_front_reaction == gj.initial_front_reaction(jumper)
+    assert regime.vaulting_boundary == gj.vaulting_boundary(jumper)
+    doc = regime.to_dict()
+    json.dumps(doc, allow_nan=False)
+    assert doc["front_leg_angle_deg"] == pytest.approx(alpha1_deg)
+    assert regime.summary().startswith("vaulting start" if vaults else "unsupported start")

@@ -11,6 +11,22 @@ the front foot before launching off the rear leg, or lifts off the front foot at
 :func:`stiffness_ratio`. Frame and angle conventions are fixed once in
 :mod:`geomotion.jumping.model`.
 
+Front doors (each returns a result with ``success``, ``message``, ``to_dict()`` and
+``summary()``):
+
+* :class:`Jumper` (``Jumper.from_options`` builds one from ``geomotion jump``'s options);
+* :func:`simulate_jump` → :class:`JumpResult` (with :class:`Phase` and :class:`JumpTrajectory`);
+  :func:`jump_report` → :class:`JumpReport`, the ``jump --json`` document;
+* :func:`start_regime` → :class:`StartRegime`, the initial-reaction test and the vaulting
+  boundary; :func:`classify_jump` names the jump type of a simulated jump;
+* :func:`run_jump_sweep` → :class:`JumpSweepResult`, an ``α₁ × ρ`` sweep through
+  :func:`geomotion.sweeps.run_sweep` (one row per point from :func:`jump_sweep_point`).
+
+Modules: :mod:`~geomotion.jumping.model` (parameters, start), :mod:`~geomotion.jumping.dynamics`
+(phase equations J1–J4), :mod:`~geomotion.jumping.regimes` (eq. 6.2, jump types),
+:mod:`~geomotion.jumping.simulate` (the hybrid simulation), :mod:`~geomotion.jumping.results`
+and :mod:`~geomotion.jumping.sweep`.
+
 Glossary: ``α₁`` front-leg angle (from the spring's line of action to the front leg, at the hip),
 ``α₂`` knee bend (0 straight; ``α₂₀`` its initial value), ``β`` aim angle (the line of action's
 elevation at release), ``ℓ`` rear foot–hip distance, ``L`` foot spacing, ``L₁, L₂`` rear-leg

@@ -36,6 +36,8 @@ Jump types
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -45,17 +47,20 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.jumping.dynamics import vaulting_dynamics
 from geomotion.jumping.model import Jumper
+from geomotion.serialization import dataclass_dict
 from geomotion.validation import finite_scalar, non_negative_scalar, positive_scalar
 
 __all__ = [
     "DEFAULT_AIMING_TOLERANCE",
     "JUMP_TYPES",
     "STIFF_LIMIT_BOUNDARY",
+    "StartRegime",
     "classify_jump",
     "front_reaction_as_printed",
     "front_reaction_eq_6_2",
     "initial_front_reaction",
     "pinned_acceleration",
+    "start_regime",
     "starts_with_vault",
     "vaulting_boundary",
 ]
@@ -277,3 +282,94 @@ def classify_jump(
         return "vaulting"
     gap = abs(math.remainder(finite_scalar(launch_angle, "launch_angle") - aim_angle, 2 * math.pi))
     return "aiming" if gap <= tol else "unsupported"
+
+
+@dataclass(frozen=True)
+class StartRegime:
+    """The initial-reaction test of one start (§6.5.4, fig. 6.8): vault or not, and the division.
+
+    Attributes
+    ----------
+    front_leg_angle : float
+        ``α₁`` of the start, rad.
+    stiffness_ratio : float
+        ``ρ`` (eq. 6.1).
+    aim_angle : float
+        ``β``, rad.
+    initial_front_reaction : float
+        ``F_R`` of the corrected eq. (6.2), N.
+    starts_with_vault : bool
+        ``F_R > 0``.
+    vaulting_boundary : float
+        ``α₁*`` at this ``ρ`` (the root of ``F_R`` in ``α₁``), rad.
+    """
+
+    front_leg_angle: float
+    stiffness_ratio: float
+    aim_angle: float
+    initial_front_reaction: float
+    starts_with_vault: bool
+    vaulting_boundary: float
+
+    @property
+    def success(self) -> bool:
+        """Always true: the test is in closed form and the boundary is bracketed."""
+        return True
+
+    @property
+    def message(self) -> str:
+        """How it was obtained."""
+        return "closed-form initial front reaction (corrected eq. 6.2); boundary by Brent's method"
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-safe document.
+
+        Returns
+        -------
+        dict
+            The fields (rad, N), then ``front_leg_angle_deg`` and ``vaulting_boundary_deg``.
+        """
+        degrees = {
+            "front_leg_angle_deg": math.degrees(self.front_leg_angle),
+            "vaulting_boundary_deg": math.degrees(self.vaulting_boundary),
+        }
+        return dataclass_dict(self, extra=degrees)
+
+    def summary(self) -> str:
+        """One line: the predicted start and the boundary, angles in degrees.
+
+        Returns
+        -------
+        str
+        """
+        kind = "vaulting" if self.starts_with_vault else "unsupported"
+        return (
+            f"{kind} start at α1 = {math.degrees(self.front_leg_angle):.2f}° (ρ = "
+            f"{self.stiffness_ratio:.4g}): F_R = {self.initial_front_reaction:.4g} N, boundary "
+            f"α1* = {math.degrees(self.vaulting_boundary):.3f}°"
+        )
+
+
+def start_regime(jumper: Jumper) -> StartRegime:
+    """Which jump a start begins with, by the initial-reaction test, and the vaulting boundary.
+
+    Parameters
+    ----------
+    jumper : Jumper
+        The start to classify (its ``α₁``) and the parameters of the boundary (all but ``α₁``).
+
+    Returns
+    -------
+    StartRegime
+        :func:`initial_front_reaction`, :func:`starts_with_vault` and :func:`vaulting_boundary`
+        of ``jumper`` together.
+    """
+    reaction = initial_front_reaction(jumper)
+    return StartRegime(
+        front_leg_angle=float(jumper.front_leg_angle),
+        stiffness_ratio=jumper.stiffness_ratio,
+        aim_angle=jumper.aim_angle,
+        initial_front_reaction=reaction,
+        starts_with_vault=reaction > 0.0,
+        vaulting_boundary=vaulting_boundary(jumper),
+    )
