@@ -176,7 +176,7 @@ def _alpha_claims(sum_a: dict[str, Any]) -> list[Claim]:
             "At low stiffness the hypothetical unsupported jump is very close to the vault",
             src,
             condition=close is not None and abs(close) <= _CLOSE_DEG,
-            ours=f"median vault − unsupported {close:.1f}° at {lo_k}",
+            ours=f"median vault − unsupported {_deg(close)} at {lo_k}",
             note=f"'very close' taken as within {_CLOSE_DEG:g}°",
         ),
         Claim.holds(
@@ -190,7 +190,8 @@ def _alpha_claims(sum_a: dict[str, Any]) -> list[Claim]:
             "jump",
             src,
             condition=med_hi is not None and med_hi < 0.0,
-            ours=f"median vault − unsupported {med_hi:+.1f}° at {hi_k} (> 0: the vault is steeper)",
+            ours=f"median vault − unsupported {_deg(med_hi, '+.1f')} at {hi_k} (> 0: the vault "
+            f"is steeper; vault launch {_deg_range(hi['vault_launch_range_deg'])})",
         ),
         Claim.holds(
             "Small front-leg angles vault, large ones give unsupported jumps",
@@ -200,6 +201,15 @@ def _alpha_claims(sum_a: dict[str, Any]) -> list[Claim]:
             "the reverse",
         ),
     ]
+
+
+def _deg(x: float | None, fmt: str = ".1f") -> str:
+    """An angle in degrees for prose, ``"—"`` when there is none."""
+    return "—" if x is None or not math.isfinite(x) else f"{x:{fmt}}°"
+
+
+def _deg_range(v: list[float] | None) -> str:
+    return "—" if v is None else f"{_deg(v[0])}–{_deg(v[1])}"
 
 
 def _value(key: str) -> float:
@@ -216,7 +226,7 @@ def _rho_claims(sum_b: dict[str, Any]) -> list[Claim]:
     steeper, steeper_text = _rises(sum_b, "forward_launch_first_last_deg")
     keys = sorted(sum_b, key=_value)
     gaps = [abs(sum_b[k]["median_vault_minus_hypothetical_deg"] or math.nan) for k in keys]
-    gap_text = ", ".join(f"{g:.1f}° at {k}" for k, g in zip(keys, gaps, strict=True))
+    gap_text = ", ".join(f"{_deg(g)} at {k}" for k, g in zip(keys, gaps, strict=True))
     return [
         Claim.holds(
             "Increasing the stiffness increases the launch angle to some extent",
