@@ -45,11 +45,9 @@ from geomotion.planning.optimal import (
     _allocate_intervals,
     _min_jerk_guess,
     _validate_path,
-    gauss_legendre,
-    hermite_basis,
     resolve_waypoints,
 )
-from geomotion.trajectory import Trajectory
+from geomotion.trajectory import Trajectory, gauss_legendre, hermite_basis
 
 FloatArray = NDArray[np.float64]
 

@@ -10,7 +10,7 @@ import pytest
 
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.planning import racetrack as rt
-from geomotion.planning.racetrack import COSTS, PacingResult, Racetrack, pace_racetrack
+from geomotion.planning.racetrack import RACETRACK_COSTS, PacingResult, Racetrack, pace_racetrack
 
 T = 10.0
 DEFAULT = Racetrack()  # R = 1 m, L = 2 m
@@ -35,12 +35,12 @@ def node_index(res: PacingResult, s_value: float) -> int:
 
 @pytest.fixture(scope="module")
 def default_results() -> dict[str, PacingResult]:
-    return {c: pace_racetrack(DEFAULT, T, c) for c in COSTS}
+    return {c: pace_racetrack(DEFAULT, T, c) for c in RACETRACK_COSTS}
 
 
 @pytest.fixture(scope="module")
 def long_results() -> dict[str, PacingResult]:
-    return {c: pace_racetrack(LONG, T, c) for c in COSTS}
+    return {c: pace_racetrack(LONG, T, c) for c in RACETRACK_COSTS}
 
 
 @pytest.fixture(scope="module")
@@ -118,7 +118,7 @@ def test_pathlength_matches_the_energy_nlp() -> None:
     assert v == pytest.approx(np.full(401, DEFAULT.length / T), rel=1e-6)
 
 
-@pytest.mark.parametrize("cost", COSTS)
+@pytest.mark.parametrize("cost", RACETRACK_COSTS)
 @pytest.mark.parametrize("track", [DEFAULT, LONG], ids=["default", "long"])
 def test_lap_time_constraint(cost: str, track: Racetrack) -> None:
     res = pace_racetrack(track, T, cost, nodes=300)
@@ -196,7 +196,7 @@ def test_linear_beats_the_other_profiles_on_its_own_cost(
 
 @pytest.mark.parametrize("track", [DEFAULT, LONG], ids=["default", "long"])
 def test_squared_is_smooth_and_optimal(track: Racetrack) -> None:
-    results = {c: pace_racetrack(track, T, c) for c in COSTS}
+    results = {c: pace_racetrack(track, T, c) for c in RACETRACK_COSTS}
     sq = results["squared"]
     assert sq.squared_cost < results["linear"].squared_cost
     assert sq.squared_cost < results["pathlength"].squared_cost
@@ -399,7 +399,7 @@ def test_plot_racetrack(tmp_path, long_results: dict[str, PacingResult]) -> None
 
     from geomotion.plots.racetrack import plot_racetrack
 
-    results = [long_results[c] for c in COSTS]
+    results = [long_results[c] for c in RACETRACK_COSTS]
     fig = plot_racetrack(results, LONG)
     assert isinstance(fig, Figure)
     titles = [ax.get_title() for ax in fig.axes]

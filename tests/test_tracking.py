@@ -329,7 +329,7 @@ def test_to_dict_is_json(minitaur_default: dict[str, TrackingResult]) -> None:
     assert doc["torque_squared"] == res.torque_squared
     assert len(doc["t"]) == res.t.size and len(doc["u"][0]) == 2
     assert doc["parameters"]["velocity_command"] == "difference"
-    summary = json.loads(json.dumps(res.summary()))
+    summary = json.loads(json.dumps(res.scalars()))
     assert "u" not in summary and summary["joint_error_max"] == res.joint_error_max
     assert summary["joint_error_max_per_joint"] == res.joint_error_max_per_joint.tolist()
     assert res.joint_error_max == max(res.joint_error_max_per_joint)

@@ -10,15 +10,21 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
+from geomotion.errors import InvalidParameterError
 from geomotion.geometry import decompose_trajectory, metric_speed
 from geomotion.mechanics import Mechanism
+from geomotion.serialization import dataclass_dict
 from geomotion.trajectory import AnyTrajectory as Trajectory
+from geomotion.trajectory import trajectory_from_samples
 
 __all__ = [
     "TrajectoryCosts",
+    "SampledCosts",
     "trajectory_costs",
+    "sampled_trajectory_costs",
     "path_length",
     "joint_spline_energy",
     "inertial_cost",
@@ -37,31 +43,104 @@ def _nodes(
 
 
 def path_length(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
-    """Metric path length ``∫ √(q̇ᵀ M q̇) dt`` (eq. 3.9), in √(kg)·m."""
+    """Metric path length ``∫ √(q̇ᵀ M q̇) dt`` (eq. 3.9).
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism (metric ``M(q)``).
+    traj : Trajectory or PiecewiseTrajectory
+        The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
+    points : int
+        Gauss–Legendre nodes per knot interval.
+
+    Returns
+    -------
+    float
+        √kg·m for a point mass (SI units of √(q̇ᵀMq̇)·s).
+    """
     _t, w, q, qd, _qdd = _nodes(traj, points)
     return float(w @ metric_speed(system, q, qd))
 
 
 def joint_spline_energy(traj: Trajectory, points: int = 6) -> float:
-    """Joint-space spline energy ``∫ ‖q̈‖² dt`` (eq. 3.10)."""
+    """Joint-space spline energy ``∫ ‖q̈‖² dt`` (eq. 3.10).
+
+    Parameters
+    ----------
+    traj : Trajectory or PiecewiseTrajectory
+        The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
+    points : int
+        Gauss–Legendre nodes per knot interval.
+
+    Returns
+    -------
+    float
+        Joint units² / s³ (rad²/s³ for revolute joints).
+    """
     _t, w, _q, _qd, qdd = _nodes(traj, points)
     return float(w @ np.sum(qdd**2, axis=-1))
 
 
 def inertial_cost(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
-    """IC_F ``= ∫ (a_t² + (κ_g v²)²) dt`` (eqs. 2.18, 3.11) through the tangential–normal frame."""
+    """IC_F ``= ∫ (a_t² + (κ_g v²)²) dt`` (eqs. 2.18, 3.11) through the tangential–normal frame.
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism (metric ``M(q)``).
+    traj : Trajectory or PiecewiseTrajectory
+        The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
+    points : int
+        Gauss–Legendre nodes per knot interval.
+
+    Returns
+    -------
+    float
+        Generalised force² · s in the metric's units (N²·s for a point mass).
+    """
     _t, w, q, qd, qdd = _nodes(traj, points)
     return float(w @ decompose_trajectory(system, q, qd, qdd).inertial_cost_rate)
 
 
 def torque_squared(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
-    """``∫ ‖u‖² dt`` with ``u`` from inverse dynamics ``τ = M q̈ + C q̇ = Bᵀ u`` (eq. 3.12)."""
+    """``∫ ‖u‖² dt`` with ``u`` from inverse dynamics ``τ = M q̈ + C q̇ = Bᵀ u`` (eq. 3.12).
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism (metric ``M(q)``, actuator map ``B(q)``).
+    traj : Trajectory or PiecewiseTrajectory
+        The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
+    points : int
+        Gauss–Legendre nodes per knot interval.
+
+    Returns
+    -------
+    float
+        Actuator effort² · s (N²·m²·s for motors).
+    """
     _t, w, q, qd, qdd = _nodes(traj, points)
     return float(w @ np.sum(system.actuator_effort(q, qd, qdd) ** 2, axis=-1))
 
 
 def ic_tau(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
-    """IC_τ ``= ∫ [a_t, κ_g v²] J W Jᵀ [a_t, κ_g v²]ᵀ dt`` through the everted metric (eq. 3.6)."""
+    """IC_τ ``= ∫ [a_t, κ_g v²] J W Jᵀ [a_t, κ_g v²]ᵀ dt`` through the everted metric (eq. 3.6).
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism (metric ``M(q)``, effort weight ``W(q)``).
+    traj : Trajectory or PiecewiseTrajectory
+        The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
+    points : int
+        Gauss–Legendre nodes per knot interval.
+
+    Returns
+    -------
+    float
+        Actuator effort² · s; equals :func:`torque_squared` (the everted-metric route).
+    """
     _t, w, q, qd, qdd = _nodes(traj, points)
     parts = decompose_trajectory(system, q, qd, qdd, system.effort_weight(q))
     return float(w @ parts.torque_cost_rate)
@@ -69,7 +148,21 @@ def ic_tau(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
 
 @dataclass(frozen=True)
 class TrajectoryCosts:
-    """All costs of one trajectory (SI units)."""
+    """All costs of one trajectory (SI units).
+
+    Attributes
+    ----------
+    torque_squared : float
+        ``∫‖u‖² dt`` by inverse dynamics (eq. 3.12).
+    ic_tau : float
+        IC_τ through the everted metric (eq. 3.6).
+    inertial_cost : float
+        IC_F (eqs. 2.18, 3.11).
+    path_length : float
+        Metric path length (eq. 3.9).
+    joint_spline_energy : float
+        ``∫‖q̈‖² dt`` (eq. 3.10).
+    """
 
     torque_squared: float
     ic_tau: float
@@ -77,13 +170,100 @@ class TrajectoryCosts:
     path_length: float
     joint_spline_energy: float
 
+    @property
+    def success(self) -> bool:
+        """Always True: the costs are quadratures of a given trajectory."""
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the costs were obtained."""
+        return "Gauss–Legendre quadrature on every knot interval"
+
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe dictionary."""
-        return {k: float(v) for k, v in self.__dict__.items()}
+        """The five costs as plain floats, in field order.
+
+        Returns
+        -------
+        dict
+        """
+        return {k: float(v) for k, v in dataclass_dict(self).items()}
+
+    def summary(self) -> str:
+        """One ``name value`` line per cost.
+
+        Returns
+        -------
+        str
+        """
+        return "\n".join(f"{k:<20} {v}" for k, v in self.to_dict().items())
+
+
+@dataclass(frozen=True)
+class SampledCosts:
+    """The costs of a sampled trajectory (the ``costs`` command).
+
+    Attributes
+    ----------
+    system : str
+        Name of the mechanism.
+    duration : float
+        Time spanned by the samples, s.
+    costs : TrajectoryCosts
+        The five costs of the interpolating trajectory.
+    """
+
+    system: str
+    duration: float
+    costs: TrajectoryCosts
+
+    @property
+    def success(self) -> bool:
+        """Always True: quadratures of the interpolated samples."""
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the costs were obtained."""
+        return "quintic spline through the samples, then Gauss–Legendre quadrature"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document of ``geomotion costs --json``.
+
+        Returns
+        -------
+        dict
+            ``system``, ``duration`` (s), then the five costs.
+        """
+        return {"system": self.system, "duration": self.duration, **self.costs.to_dict()}
+
+    def summary(self) -> str:
+        """One ``name value`` line per entry of :meth:`to_dict`.
+
+        Returns
+        -------
+        str
+        """
+        return "\n".join(f"{k:<20} {v}" for k, v in self.to_dict().items())
 
 
 def trajectory_costs(system: Mechanism, traj: Trajectory, points: int = 6) -> TrajectoryCosts:
-    """Evaluate every cost of ``traj`` on ``system``."""
+    """Evaluate every cost of ``traj`` on ``system``.
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism (metric ``M(q)``).
+    traj : Trajectory or PiecewiseTrajectory
+        The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
+    points : int
+        Gauss–Legendre nodes per knot interval.
+
+    Returns
+    -------
+    TrajectoryCosts
+        ∫‖u‖² dt, IC_τ, IC_F, metric path length and ∫‖q̈‖² dt (SI units).
+    """
     return TrajectoryCosts(
         torque_squared=torque_squared(system, traj, points),
         ic_tau=ic_tau(system, traj, points),
@@ -91,3 +271,44 @@ def trajectory_costs(system: Mechanism, traj: Trajectory, points: int = 6) -> Tr
         path_length=path_length(system, traj, points),
         joint_spline_energy=joint_spline_energy(traj, points),
     )
+
+
+def sampled_trajectory_costs(
+    system: Mechanism, samples: ArrayLike, *, at_rest_ends: bool = False, source: str = "samples"
+) -> SampledCosts:
+    """Costs of a trajectory given as samples ``(t, q_1, …, q_n)`` (rows).
+
+    A quintic spline through the samples (:func:`~geomotion.trajectory.trajectory_from_samples`)
+    gives exact ``q̇, q̈``; rows that are all NaN (blank lines of a CSV file) are dropped and the
+    path is checked against the mechanism's constraints.
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism.
+    samples : array_like, shape=(m, n + 1)
+        Time (s) then the ``n`` coordinates, one row per sample.
+    at_rest_ends : bool
+        Impose zero velocity and acceleration at both ends.
+    source : str
+        Name of the samples in error messages (e.g. the CSV file).
+
+    Returns
+    -------
+    SampledCosts
+
+    Raises
+    ------
+    InvalidParameterError
+        Wrong number of columns, too few or unordered samples, or a path outside the
+        mechanism's constraints.
+    """
+    raw = np.asarray(samples, dtype=float)
+    if raw.ndim != 2 or raw.shape[1] != system.dim + 1:
+        raise InvalidParameterError(
+            f"{source} must have {system.dim + 1} columns (t and {system.dim} coordinates)"
+        )
+    raw = raw[~np.all(np.isnan(raw), axis=1)]
+    traj = trajectory_from_samples(raw[:, 0], raw[:, 1:], at_rest_ends=at_rest_ends)
+    system.validate(traj.evaluate(traj.sample(401))[0], what="the sampled trajectory", tol=1e-3)
+    return SampledCosts(system.name, traj.duration, trajectory_costs(system, traj))

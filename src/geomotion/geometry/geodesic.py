@@ -13,6 +13,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry._metric import MetricField, as_points, check_spd
 from geomotion.geometry.christoffel import christoffel
+from geomotion.serialization import dataclass_dict
 
 __all__ = ["GeodesicPath", "geodesic_ivp", "geodesic_bvp", "kinetic_energy", "metric_speed"]
 
@@ -45,16 +46,23 @@ class GeodesicPath:
     message: str
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe dictionary of the path."""
-        return {
-            "t": self.t.tolist(),
-            "q": self.q.tolist(),
-            "qdot": self.qdot.tolist(),
-            "energy": self.energy.tolist(),
-            "length": float(self.length),
-            "success": bool(self.success),
-            "message": self.message,
-        }
+        """Every field as JSON-safe data, in field order.
+
+        Returns
+        -------
+        dict
+            ``t``, ``q``, ``qdot``, ``energy`` as lists, ``length``, ``success``, ``message``.
+        """
+        return dataclass_dict(self)
+
+    def summary(self) -> str:
+        """One line: the metric length and the samples.
+
+        Returns
+        -------
+        str
+        """
+        return f"geodesic of metric length {self.length:.8g} ({self.t.size} samples)"
 
 
 def kinetic_energy(field: MetricField, q: ArrayLike, qdot: ArrayLike) -> FloatArray:

@@ -20,10 +20,11 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.mechanics import Mechanism
-from geomotion.planning.optimal import resolve_waypoints
+from geomotion.planning.optimal import plan, resolve_waypoints
+from geomotion.planning.result import DEFAULT_DURATION, DEFAULT_KNOTS, PlanResult
+from geomotion.serialization import dataclass_dict
 
-__all__ = ["BaselineResult", "plan_full_dynamics"]
-
+__all__ = ["BaselineResult", "PlanComparison", "plan_full_dynamics", "plan_with_baseline"]
 
 
 @dataclass(frozen=True)
@@ -54,18 +55,25 @@ class BaselineResult:
     message: str
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe dictionary."""
-        return {
-            "t": self.t.tolist(),
-            "q": self.q.tolist(),
-            "qdot": self.qdot.tolist(),
-            "u": self.u.tolist(),
-            "torque_squared": float(self.torque_squared),
-            "solve_time_s": float(self.solve_time_s),
-            "iterations": int(self.iterations),
-            "success": bool(self.success),
-            "message": self.message,
-        }
+        """Every field as JSON-safe data, in field order.
+
+        Returns
+        -------
+        dict
+        """
+        return dataclass_dict(self)
+
+    def summary(self) -> str:
+        """One line: the baseline's ``∫‖u‖² dt`` and solve time.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"full-dynamics baseline: ∫‖u‖² dt = {self.torque_squared:.6g} "
+            f"({self.iterations} iterations, {self.solve_time_s:.3f} s)"
+        )
 
 
 def plan_full_dynamics(
@@ -75,13 +83,38 @@ def plan_full_dynamics(
     goal: ArrayLike | None = None,
     start_q: ArrayLike | None = None,
     goal_q: ArrayLike | None = None,
-    duration: float = 1.0,
-    knots: int = 100,
+    duration: float = DEFAULT_DURATION,
+    knots: int = DEFAULT_KNOTS,
     tol: float = 1e-10,
 ) -> BaselineResult:
     """Minimum ``∫‖u‖² dt`` start–stop trajectory by forward-dynamics collocation.
 
-    Parameters are as for :func:`geomotion.planning.plan` (no via points).
+    The same problem as the torque-optimal :func:`geomotion.planning.plan` (the biased geodesic,
+    eqs. 3.6, 3.12), by an independent route (Hermite–Simpson on ``M q̈ + C q̇ = Bᵀu``).
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism.
+    start, goal : array_like, shape=(d,), optional
+        Task-space endpoints, m; or give ``start_q``/``goal_q``.
+    start_q, goal_q : array_like, shape=(n,), optional
+        Joint-space endpoints (rad or m per coordinate).
+    duration : float
+        Total time T, s.
+    knots : int
+        Collocation knots, ≥ 3.
+    tol : float
+        IPOPT tolerance.
+
+    Returns
+    -------
+    BaselineResult
+        Knot states and efforts (``shape=(K, n)``) and ``∫‖u‖² dt``.
+
+    Raises
+    ------
+    InvalidParameterError, SolverError
     """
     waypoints = resolve_waypoints(system, start, goal, start_q, goal_q)
     if not (np.isfinite(duration) and duration > 0):
@@ -180,3 +213,97 @@ def plan_full_dynamics(
         success=True,
         message=status,
     )
+
+
+@dataclass(frozen=True)
+class PlanComparison:
+    """A plan and the full-dynamics baseline of the same start–stop problem (``plan --baseline``).
+
+    Attributes
+    ----------
+    plan : PlanResult
+        The geometric planner's result.
+    baseline : BaselineResult
+        The independent optimum of ``∫‖u‖² dt``.
+    """
+
+    plan: PlanResult
+    baseline: BaselineResult
+
+    @property
+    def ratio(self) -> float:
+        """IC_τ of the plan over the baseline's ``∫‖u‖² dt`` (1 when both find the optimum)."""
+        return self.plan.costs.ic_tau / self.baseline.torque_squared
+
+    @property
+    def success(self) -> bool:
+        """Whether both solves succeeded."""
+        return bool(self.plan.success and self.baseline.success)
+
+    @property
+    def message(self) -> str:
+        """Both solvers' status."""
+        return f"plan: {self.plan.message}; baseline: {self.baseline.message}"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The plan's JSON document with a ``baseline`` block appended.
+
+        Returns
+        -------
+        dict
+            :meth:`PlanResult.to_dict` then ``baseline``: ``torque_squared`` (SI effort² · s),
+            ``solve_time_s`` (s) and ``ratio`` (IC_τ / baseline).
+        """
+        data = self.plan.to_dict()
+        data["baseline"] = {
+            "torque_squared": self.baseline.torque_squared,
+            "solve_time_s": self.baseline.solve_time_s,
+            "ratio": self.ratio,
+        }
+        return data
+
+    def summary(self) -> str:
+        """The plan's summary and a line comparing it with the baseline.
+
+        Returns
+        -------
+        str
+        """
+        b = self.baseline
+        return (
+            f"{self.plan.summary()}\n"
+            f"  baseline ∫‖τ‖²   {b.torque_squared:.6g} (IC_τ/baseline {self.ratio:.6f})"
+        )
+
+
+def plan_with_baseline(system: Mechanism, **options: Any) -> PlanComparison:
+    """Plan a start–stop trajectory and solve the full-dynamics baseline of the same problem.
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism.
+    **options
+        Keywords of :func:`geomotion.planning.plan` (no via points). The baseline uses the
+        plan's endpoints, ``duration`` and ``knots`` (torque cost whatever ``cost`` is).
+
+    Returns
+    -------
+    PlanComparison
+
+    Raises
+    ------
+    InvalidParameterError
+        Via points were given.
+    """
+    if options.get("via") or options.get("via_q"):
+        raise InvalidParameterError("--baseline handles start–stop plans without via points")
+    result = plan(system, **options)
+    base = plan_full_dynamics(
+        result.system,
+        start_q=result.waypoints[0],
+        goal_q=result.waypoints[-1],
+        duration=options.get("duration", DEFAULT_DURATION),
+        knots=options.get("knots", DEFAULT_KNOTS),
+    )
+    return PlanComparison(result, base)

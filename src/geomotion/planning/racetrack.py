@@ -50,234 +50,39 @@ from typing import Any, Literal
 
 import casadi
 import numpy as np
-from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.planning.track import FIGURE_TRACK, Racetrack, _check_positive
 
 __all__ = [
-    "COSTS",
+    "RACETRACK_COSTS",
     "MIN_NODES",
+    "DEFAULT_LAP_TIME",
+    "DEFAULT_PACING_NODES",
+    "FIGURE_TRACK",
     "Cost",
     "PacingResult",
+    "RacetrackComparison",
     "Racetrack",
     "pace_racetrack",
+    "compare_racetrack_costs",
 ]
 
 Cost = Literal["pathlength", "linear", "squared"]
 """The name of a pacing cost."""
 
-COSTS: tuple[str, ...] = ("pathlength", "linear", "squared")
+RACETRACK_COSTS: tuple[str, ...] = ("pathlength", "linear", "squared")
 """The pacing costs :func:`pace_racetrack` accepts, in the order of fig. 2.1 (b)–(d)."""
+
+DEFAULT_LAP_TIME = 10.0
+"""Lap time T of fig. 2.1, s."""
+
+DEFAULT_PACING_NODES = 400
+"""Grid nodes around the lap."""
 
 MIN_NODES = 12
 """The fewest grid nodes :func:`pace_racetrack` accepts."""
-
-
-
-def _check_positive(name: str, value: float, *, allow_zero: bool = False) -> float:
-    """Return ``value`` as a float, or raise if it is not finite and positive (or zero)."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InvalidParameterError(f"{name} must be a real number, got {value!r}") from exc
-    if not math.isfinite(x) or x < 0.0 or (x == 0.0 and not allow_zero):
-        bound = "≥ 0" if allow_zero else "> 0"
-        raise InvalidParameterError(f"{name} must be finite and {bound}, got {value!r}")
-    return x
-
-
-@dataclass(frozen=True)
-class Racetrack:
-    """A closed racetrack: two straights joined by two semicircles.
-
-    The lap starts at the beginning of the lower straight, at ``(-L/2, -R)``, heading in ``+x``;
-    the track is run counter-clockwise: straight, left semicircle around ``(L/2, 0)``, straight
-    back along ``y = R``, semicircle around ``(-L/2, 0)``.
-
-    Parameters
-    ----------
-    radius : float
-        Radius ``R`` of the two semicircles, m; must be > 0.
-    straight_length : float
-        Length ``L`` of each of the two straights, m; must be ≥ 0 (0 gives a circle).
-
-    Raises
-    ------
-    InvalidParameterError
-        If ``radius`` is not > 0 or ``straight_length`` is not ≥ 0 (or either is not finite).
-    """
-
-    radius: float = 1.0
-    straight_length: float = 2.0
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "radius", _check_positive("radius", self.radius))
-        object.__setattr__(
-            self,
-            "straight_length",
-            _check_positive("straight_length", self.straight_length, allow_zero=True),
-        )
-
-    @property
-    def length(self) -> float:
-        """Total length of one lap, ``2 L + 2 π R``, m."""
-        return 2.0 * self.straight_length + 2.0 * math.pi * self.radius
-
-    @property
-    def segment_lengths(self) -> tuple[float, float, float, float]:
-        """Lengths of the four pieces (straight, curve, straight, curve) in lap order, m."""
-        arc = math.pi * self.radius
-        return (self.straight_length, arc, self.straight_length, arc)
-
-    @property
-    def transitions(self) -> tuple[float, float, float, float]:
-        """Arc lengths of the four straight/curve transitions, ``(0, L, L + πR, 2L + πR)``, m.
-
-        Entries 0 and 2 are where a straight begins (a curve ends), 1 and 3 where a curve
-        begins. The lap starts at transition 0; ``s = length`` is the same point again.
-        """
-        lengths = self.segment_lengths
-        return (0.0, lengths[0], lengths[0] + lengths[1], lengths[0] + lengths[1] + lengths[2])
-
-    def _wrap(self, s: ArrayLike) -> FloatArray:
-        wrapped: FloatArray = np.mod(np.asarray(s, dtype=float), self.length)
-        return wrapped
-
-    def curvature(self, s: ArrayLike) -> FloatArray:
-        """Signed curvature of the track at arc length ``s``.
-
-        The track turns left, so the curvature is ``1/R`` on the curves and 0 on the straights.
-        Each piece is taken half-open, ``[start, end)``, so a transition point gets the curvature
-        of the piece that begins there. ``s`` is taken modulo :attr:`length`.
-
-        Parameters
-        ----------
-        s : array_like, shape (...)
-            Arc length along the lap, m.
-
-        Returns
-        -------
-        numpy.ndarray, shape (...)
-            Curvature, 1/m.
-        """
-        sw = self._wrap(s)
-        _, s1, s2, s3 = self.transitions
-        in_curve = ((sw >= s1) & (sw < s2)) | (sw >= s3)
-        return np.where(in_curve, 1.0 / self.radius, 0.0)
-
-    def heading(self, s: ArrayLike) -> FloatArray:
-        """Direction of travel at arc length ``s``, as the angle of the tangent to the ``x`` axis.
-
-        Parameters
-        ----------
-        s : array_like, shape (...)
-            Arc length along the lap, m (taken modulo :attr:`length`).
-
-        Returns
-        -------
-        numpy.ndarray, shape (...)
-            Heading angle, rad, in ``[0, 2π)``: 0 on the lower straight, π on the upper one.
-        """
-        sw = self._wrap(s)
-        _, s1, s2, s3 = self.transitions
-        r = self.radius
-        return np.select(
-            [sw < s1, sw < s2, sw < s3],
-            [np.zeros_like(sw), (sw - s1) / r, np.full_like(sw, math.pi)],
-            default=math.pi + (sw - s3) / r,
-        )
-
-    def position(self, s: ArrayLike) -> FloatArray:
-        """Position of the point at arc length ``s`` in the plane.
-
-        Parameters
-        ----------
-        s : array_like, shape (...)
-            Arc length along the lap, m (taken modulo :attr:`length`).
-
-        Returns
-        -------
-        numpy.ndarray, shape (..., 2)
-            ``(x, y)`` coordinates, m; the track is centred on the origin with its straights
-            parallel to the ``x`` axis.
-        """
-        sw = self._wrap(s)
-        r, half = self.radius, 0.5 * self.straight_length
-        _, s1, s2, s3 = self.transitions
-        x = np.empty_like(sw)
-        y = np.empty_like(sw)
-        # Lower straight, heading +x.
-        m = sw < s1
-        x[m], y[m] = -half + sw[m], -r
-        # Right semicircle around (half, 0), angle from -π/2 to π/2.
-        m = (sw >= s1) & (sw < s2)
-        phi = -0.5 * math.pi + (sw[m] - s1) / r
-        x[m], y[m] = half + r * np.cos(phi), r * np.sin(phi)
-        # Upper straight, heading -x.
-        m = (sw >= s2) & (sw < s3)
-        x[m], y[m] = half - (sw[m] - s2), r
-        # Left semicircle around (-half, 0), angle from π/2 to 3π/2.
-        m = sw >= s3
-        phi = 0.5 * math.pi + (sw[m] - s3) / r
-        x[m], y[m] = -half + r * np.cos(phi), r * np.sin(phi)
-        return np.stack([x, y], axis=-1)
-
-    def grid(self, nodes: int) -> tuple[FloatArray, FloatArray]:
-        """Periodic grid of ``nodes`` nodes with nodes on all four transitions.
-
-        Each piece gets a whole number of equal intervals, in proportion to its length (largest
-        remainder rounding, at least one interval per piece of positive length); the two
-        straights, and the two curves, get the same number whenever ``nodes`` allows it.
-
-        Parameters
-        ----------
-        nodes : int
-            Number of nodes ``N`` (= number of intervals) around the closed lap; ≥ 4.
-
-        Returns
-        -------
-        s : numpy.ndarray, shape (N,)
-            Node arc lengths, m, from 0 up to (not including) :attr:`length`.
-        ds : numpy.ndarray, shape (N,)
-            Interval lengths ``s_{k+1} - s_k``, m (the last interval closes the lap).
-        """
-        n = int(nodes)
-        if n < 4:
-            raise InvalidParameterError(f"nodes must be ≥ 4, got {nodes!r}")
-        lengths = np.asarray(self.segment_lengths)
-        counts = _allocate(lengths, n)
-        starts = np.asarray(self.transitions)
-        s_parts = [
-            starts[j] + lengths[j] * np.arange(counts[j]) / counts[j]
-            for j in range(4)
-            if counts[j] > 0
-        ]
-        ds_parts = [np.full(counts[j], lengths[j] / counts[j]) for j in range(4) if counts[j] > 0]
-        return np.concatenate(s_parts), np.concatenate(ds_parts)
-
-
-def _allocate(lengths: FloatArray, total: int) -> list[int]:
-    """Whole numbers of intervals per piece, proportional to ``lengths``, summing to ``total``.
-
-    The pieces come in equal pairs (0, 2) and (1, 3); allocating per pair keeps the grid
-    symmetric under the half-lap shift whenever ``total`` is even.
-    """
-    pair_len = np.array([lengths[0], lengths[1]])
-    positive = pair_len > 0.0
-    half, odd = divmod(total, 2)
-    ideal = half * pair_len / pair_len.sum()
-    counts = np.where(positive, np.maximum(np.floor(ideal), 1.0), 0.0).astype(int)
-    while counts.sum() < half:  # hand out the rest by largest remainder
-        j = int(np.argmax(np.where(positive, ideal - counts, -np.inf)))
-        counts[j] += 1
-    while counts.sum() > half:  # only if the minimum of one interval overshot
-        j = int(np.argmax(np.where(counts > 1, counts - ideal, -np.inf)))
-        counts[j] -= 1
-    out = [int(counts[0]), int(counts[1]), int(counts[0]), int(counts[1])]
-    if odd:  # one interval left over: give it to the first curve
-        out[1] += 1
-    return out
 
 
 def _as_list(a: FloatArray) -> list[float]:
@@ -394,6 +199,18 @@ class PacingResult:
             "solve_time_s": float(self.solve_time_s),
             "iterations": int(self.iterations),
         }
+
+    def summary(self) -> str:
+        """One line: the cost, its lap total and the speed range.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"{self.cost:<11} total {self.total_cost:.6g}  speed {self.speed.min():.4g}–"
+            f"{self.speed.max():.4g} m/s"
+        )
 
 
 def _interval_curvature(track: Racetrack, s: FloatArray, ds: FloatArray) -> FloatArray:
@@ -542,9 +359,9 @@ def _solve_speed_nlp(
 
 def pace_racetrack(
     track: Racetrack | None = None,
-    lap_time: float = 10.0,
+    lap_time: float = DEFAULT_LAP_TIME,
     cost: str = "squared",
-    nodes: int = 400,
+    nodes: int = DEFAULT_PACING_NODES,
     mass: float = 1.0,
 ) -> PacingResult:
     """Optimal speed profile of a point mass running one lap of a racetrack in a fixed time.
@@ -593,8 +410,9 @@ def pace_racetrack(
         raise InvalidParameterError(f"track must be a Racetrack, got {type(track).__name__}")
     lap_time = _check_positive("lap_time", lap_time)
     mass = _check_positive("mass", mass)
-    if not isinstance(cost, str) or cost not in COSTS:
-        raise InvalidParameterError(f"cost must be one of {', '.join(COSTS)}; got {cost!r}")
+    if not isinstance(cost, str) or cost not in RACETRACK_COSTS:
+        choices = ", ".join(RACETRACK_COSTS)
+        raise InvalidParameterError(f"cost must be one of {choices}; got {cost!r}")
     if isinstance(nodes, bool) or not isinstance(nodes, int | np.integer):
         raise InvalidParameterError(f"nodes must be an integer, got {nodes!r}")
     if nodes < MIN_NODES:
@@ -636,3 +454,102 @@ def pace_racetrack(
         solve_time_s=elapsed,
         iterations=iterations,
     )
+
+
+@dataclass(frozen=True, eq=False)
+class RacetrackComparison:
+    """Optimal speed profiles of one track and lap time under several costs (fig. 2.1).
+
+    Attributes
+    ----------
+    track : Racetrack
+        The track.
+    lap_time : float
+        Lap time T, s.
+    results : tuple of PacingResult
+        One profile per cost, in the order asked for.
+    """
+
+    track: Racetrack
+    lap_time: float
+    results: tuple[PacingResult, ...]
+
+    @property
+    def success(self) -> bool:
+        """Whether every profile was solved."""
+        return all(r.success for r in self.results)
+
+    @property
+    def message(self) -> str:
+        """Each cost's solver status."""
+        return "; ".join(f"{r.cost}: {r.message}" for r in self.results)
+
+    def result(self, cost: str) -> PacingResult:
+        """The profile of one cost.
+
+        Parameters
+        ----------
+        cost : str
+            One of the costs compared.
+
+        Returns
+        -------
+        PacingResult
+        """
+        for r in self.results:
+            if r.cost == cost:
+                return r
+        raise InvalidParameterError(f"cost {cost!r} was not compared")
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document of ``geomotion racetrack --json``.
+
+        Returns
+        -------
+        dict
+            ``radius`` (m), ``straight_length`` (m), ``lap_time`` (s), then ``results``, one
+            :meth:`PacingResult.to_dict` per cost.
+        """
+        return {
+            "radius": self.track.radius,
+            "straight_length": self.track.straight_length,
+            "lap_time": self.lap_time,
+            "results": [r.to_dict() for r in self.results],
+        }
+
+    def summary(self) -> str:
+        """One line per cost (:meth:`PacingResult.summary`).
+
+        Returns
+        -------
+        str
+        """
+        return "\n".join(r.summary() for r in self.results)
+
+
+def compare_racetrack_costs(
+    track: Racetrack = FIGURE_TRACK,
+    lap_time: float = DEFAULT_LAP_TIME,
+    costs: tuple[str, ...] | list[str] = RACETRACK_COSTS,
+    nodes: int = DEFAULT_PACING_NODES,
+) -> RacetrackComparison:
+    """Pace one lap of ``track`` under each of ``costs`` (fig. 2.1 b–d).
+
+    Parameters
+    ----------
+    track : Racetrack
+        The track; default the long track of fig. 2.1 (R = 1 m, L = 10 m).
+    lap_time : float
+        Lap time T, s.
+    costs : sequence of str
+        Costs of :data:`RACETRACK_COSTS`, in the order wanted; empty means all three.
+    nodes : int
+        Grid nodes around the lap.
+
+    Returns
+    -------
+    RacetrackComparison
+    """
+    chosen = tuple(costs) or RACETRACK_COSTS
+    results = tuple(pace_racetrack(track, lap_time, c, nodes=nodes) for c in chosen)
+    return RacetrackComparison(track, float(lap_time), results)

@@ -48,7 +48,6 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from numbers import Integral, Real
 from typing import Any, Literal
 
@@ -61,7 +60,8 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, NotPositiveDefiniteError, SolverError
 from geomotion.geometry.christoffel import quadratic_christoffel
 from geomotion.mechanics import Mechanism
-from geomotion.planning.optimal import PlanResult
+from geomotion.planning.optimal import PlanResult, plan
+from geomotion.planning.tracking_result import TrackedPlan, TrackingResult
 from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
 
 __all__ = [
@@ -70,7 +70,9 @@ __all__ = [
     "DEFAULT_KP",
     "VELOCITY_COMMANDS",
     "TrackingResult",
+    "TrackedPlan",
     "simulate_tracking",
+    "plan_and_track",
 ]
 
 
@@ -86,155 +88,6 @@ VELOCITY_COMMANDS = ("difference", "planned", "zero")
 _RTOL = 1e-9
 _ATOL = 1e-11
 _METHODS = ("DOP853", "Radau")
-
-
-@dataclass(frozen=True)
-class TrackingResult:
-    """A simulated PD tracking run.
-
-    Samples are taken ``samples_per_command`` times per hold interval, starting at each command
-    instant (where the new command is already in force), plus the final instant. Errors compare
-    the achieved motion with the plan itself (not with the held commands) over ``[t_0, t_0 + T]``.
-
-    Attributes
-    ----------
-    system : str
-        Name of the mechanism.
-    label : str
-        Name of the tracked trajectory (the plan's cost for a :class:`PlanResult`).
-    duration : float
-        Duration T of the tracked trajectory, s.
-    t : ndarray, shape=(m,)
-        Sample times, s (``t_0 … t_0 + T + settle_time``).
-    q, qdot : ndarray, shape=(m, n)
-        Achieved joint coordinates and velocities.
-    q_command, qdot_command : ndarray, shape=(m, n)
-        Angle and velocity commands held at each sample.
-    q_planned : ndarray, shape=(m, n)
-        The plan at the sample times (its final configuration after T).
-    u : ndarray, shape=(m, n)
-        Actuator effort of the PD law (e.g. motor torque, N·m).
-    u_planned : ndarray, shape=(m, n)
-        The plan's inverse-dynamics effort at the sample times; zero after T.
-    torque_squared : float
-        Achieved ``∫‖u‖² dt`` over ``[t_0, t_0 + T]`` (integrated with the dynamics), e.g. N²·m²·s.
-    torque_squared_total : float
-        Achieved ``∫‖u‖² dt`` including the settle time.
-    planned_torque_squared : float
-        The plan's ``∫‖u_planned‖² dt`` (Gauss–Legendre quadrature on its knot intervals).
-    joint_error_rms : float
-        ``√(∫‖q_planned − q‖² dt / T)`` over ``[t_0, t_0 + T]`` (trapezoid on the samples), rad
-        for revolute joints.
-    joint_error_max : float
-        Largest ``|q_planned,i − q_i|`` over the joints and ``[t_0, t_0 + T]``, rad.
-    joint_error_rms_per_joint, joint_error_max_per_joint : ndarray, shape=(n,)
-        The same for each joint separately (each in its joint's unit).
-    task_error_max : float or None
-        Largest end-effector distance from the plan's over ``[t_0, t_0 + T]``, m; None without a
-        task space.
-    final_error : ndarray, shape=(n,)
-        ``q_goal − q`` at the end of the simulation.
-    constraint_violation : float
-        Largest amount by which a sample exceeds one of the mechanism's path constraints (e.g.
-        the convex kite ``ψ ≤ π/2`` of the Minitaur), in that constraint's units; 0 if none.
-        A plan that rides a bound (the Minitaur's torque-optimal arc) gives a small positive value
-        as soon as the tracking error pushes it over.
-    parameters : dict
-        The settings used (gains per joint, friction, commands, command interval, method, ...).
-    elapsed_s : float
-        Wall time of the simulation, s.
-    coordinate_names : tuple of str
-        The mechanism's joint names (for plots).
-    coordinate_units : tuple of str
-        The joints' units (e.g. "rad").
-    effort_label : str
-        What ``u`` is (e.g. "motor torque").
-    effort_units : tuple of str
-        Unit of each component of ``u`` (e.g. "N·m"); empty when the mechanism gives none.
-    """
-
-    system: str
-    label: str
-    duration: float
-    t: FloatArray
-    q: FloatArray
-    qdot: FloatArray
-    q_command: FloatArray
-    qdot_command: FloatArray
-    q_planned: FloatArray
-    u: FloatArray
-    u_planned: FloatArray
-    torque_squared: float
-    torque_squared_total: float
-    planned_torque_squared: float
-    joint_error_rms: float
-    joint_error_max: float
-    joint_error_rms_per_joint: FloatArray
-    joint_error_max_per_joint: FloatArray
-    task_error_max: float | None
-    final_error: FloatArray
-    constraint_violation: float
-    parameters: dict[str, Any] = field(default_factory=dict)
-    elapsed_s: float = 0.0
-    coordinate_names: tuple[str, ...] = ()
-    coordinate_units: tuple[str, ...] = ()
-    effort_label: str = "effort"
-    effort_units: tuple[str, ...] = ()
-
-    @property
-    def torque_ratio(self) -> float:
-        """Achieved over planned ``∫‖u‖² dt`` on ``[t_0, t_0 + T]`` (nan if the plan costs 0)."""
-        if self.planned_torque_squared == 0.0:
-            return math.nan
-        return self.torque_squared / self.planned_torque_squared
-
-    def summary(self) -> dict[str, Any]:
-        """The scalar results only (JSON-safe): costs, errors, parameters."""
-        return {
-            "system": self.system,
-            "label": self.label,
-            "duration": float(self.duration),
-            "torque_squared": float(self.torque_squared),
-            "torque_squared_total": float(self.torque_squared_total),
-            "planned_torque_squared": float(self.planned_torque_squared),
-            "joint_error_rms": float(self.joint_error_rms),
-            "joint_error_max": float(self.joint_error_max),
-            "joint_error_rms_per_joint": self.joint_error_rms_per_joint.tolist(),
-            "joint_error_max_per_joint": self.joint_error_max_per_joint.tolist(),
-            "task_error_max": None if self.task_error_max is None else float(self.task_error_max),
-            "final_error": self.final_error.tolist(),
-            "constraint_violation": float(self.constraint_violation),
-            "parameters": _json_safe(self.parameters),
-            "elapsed_s": float(self.elapsed_s),
-            "coordinate_names": list(self.coordinate_names),
-            "coordinate_units": list(self.coordinate_units),
-            "effort_label": self.effort_label,
-            "effort_units": list(self.effort_units),
-        }
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document: :meth:`summary` plus every sampled array as nested lists."""
-        out = self.summary()
-        for name in ("t", "q", "qdot", "q_command", "qdot_command", "q_planned", "u", "u_planned"):
-            out[name] = np.asarray(getattr(self, name), dtype=float).tolist()
-        return out
-
-
-def _json_safe(value: Any) -> Any:
-    """Plain Python floats, ints, strings and lists from numpy values."""
-    if isinstance(value, dict):
-        return {str(k): _json_safe(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_json_safe(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, bool | np.bool_):
-        return bool(value)
-    if isinstance(value, Integral):
-        return int(value)
-    if isinstance(value, Real):
-        return float(value)
-    return value
 
 
 # --- validation ----------------------------------------------------------------------------
@@ -468,26 +321,8 @@ def simulate_tracking(
         The integration failed or diverged.
     """
     started = time.perf_counter()
-    if not isinstance(system, Mechanism):
-        raise InvalidParameterError(f"system must be a Mechanism, got {type(system).__name__}")
-    if isinstance(trajectory, PlanResult):
-        traj: AnyTrajectory = trajectory.trajectory
-        name = trajectory.cost if label is None else label
-    elif isinstance(trajectory, Trajectory | PiecewiseTrajectory):
-        traj = trajectory
-        name = "trajectory" if label is None else label
-    else:
-        raise InvalidParameterError(
-            "trajectory must be a PlanResult, Trajectory or PiecewiseTrajectory, got "
-            f"{type(trajectory).__name__}"
-        )
-    if not isinstance(name, str):
-        raise InvalidParameterError(f"label must be a string, got {name!r}")
+    traj, name = _tracked(system, trajectory, label)
     n = system.dim
-    if traj.dim != n:
-        raise InvalidParameterError(
-            f"trajectory has {traj.dim} coordinates but system {system.name!r} has {n}"
-        )
     count = _count(commands, "commands", 2)
     per = _count(samples_per_command, "samples_per_command", 1)
     gain_p = _nonnegative(kp, "kp", n, "(effort per joint unit)")
@@ -504,104 +339,17 @@ def simulate_tracking(
     if method not in _METHODS:
         raise InvalidParameterError(f"method must be one of {', '.join(_METHODS)}; got {method!r}")
 
-    t0 = float(traj.t[0])
-    duration = float(traj.duration)
-    h = duration / (count - 1)
-    t_cmd: FloatArray = np.asarray(t0 + h * np.arange(count), dtype=np.float64)
-    t_cmd[-1] = t0 + duration
-    q_cmd, qd_plan, _ = traj.evaluate(t_cmd)
-    if velocity_command == "difference":
-        v_cmd = np.zeros_like(q_cmd)
-        v_cmd[1:] = np.diff(q_cmd, axis=0) / h
-    elif velocity_command == "planned":
-        v_cmd = np.array(qd_plan, dtype=float)
-    else:
-        v_cmd = np.zeros_like(q_cmd)
-
+    t_cmd, q_cmd, v_cmd = _command_stream(traj, count, velocity_command)
     rhs = _plant(system, gain_p, gain_d, viscous, coulomb, smoothing)
-    q_start, qd_start, _ = traj.evaluate(np.array([t0]))
-    system.validate(q_start[0], what="the start of the tracked trajectory")
-    y: FloatArray = np.concatenate([q_start[0], qd_start[0], [0.0]]).astype(float)
-
-    frac = np.arange(per + 1) / per
-    t_parts: list[FloatArray] = []
-    y_parts: list[FloatArray] = []
-    qc_parts: list[FloatArray] = []
-    vc_parts: list[FloatArray] = []
-    for k in range(count - 1):
-        times = t_cmd[k] + (t_cmd[k + 1] - t_cmd[k]) * frac
-        states = _integrate(
-            system,
-            rhs,
-            y,
-            times,
-            q_cmd[k],
-            v_cmd[k],
-            method,
-            h,
-            f"on command interval {k} (t = {times[0]:.6g} … {times[-1]:.6g} s)",
-        )
-        t_parts.append(times[:-1])
-        y_parts.append(states[:-1])
-        qc_parts.append(np.broadcast_to(q_cmd[k], (per, n)))
-        vc_parts.append(np.broadcast_to(v_cmd[k], (per, n)))
-        y = states[-1]
-    energy_at_t = float(y[2 * n])
-    if settle > 0:
-        steps = max(1, math.ceil(settle / h - 1e-9)) * per
-        times = t_cmd[-1] + settle * np.arange(steps + 1) / steps
-        zero = np.zeros(n)
-        states = _integrate(
-            system,
-            rhs,
-            y,
-            times,
-            q_cmd[-1],
-            zero,
-            method,
-            h,
-            f"in the settle time (t = {times[0]:.6g} … {times[-1]:.6g} s)",
-        )
-        t_parts.append(times)
-        y_parts.append(states)
-        qc_parts.append(np.broadcast_to(q_cmd[-1], (times.size, n)))
-        vc_parts.append(np.zeros((times.size, n)))
-    else:
-        t_parts.append(t_cmd[-1:])
-        y_parts.append(np.asarray(y[None, :], dtype=float))
-        qc_parts.append(q_cmd[-1:])
-        # The final command is a set point; a repeated command has zero difference.
-        vc_parts.append(np.zeros((1, n)))
-
-    t = np.concatenate(t_parts)
-    states = np.concatenate(y_parts)
+    t, states, qc, vc, energy_at_t = _run(
+        system, rhs, traj, t_cmd, q_cmd, v_cmd, per, settle, method
+    )
     q = states[:, :n]
     qd = states[:, n : 2 * n]
-    qc = np.concatenate(qc_parts)
-    vc = np.concatenate(vc_parts)
     u = gain_p * (qc - q) + gain_d * (vc - qd)
-
-    tracking = t <= t0 + duration + 1e-12 * max(1.0, abs(t0 + duration))
-    q_plan, _, _ = traj.evaluate(t)
-    u_plan = np.zeros_like(u)
-    u_plan[tracking] = _plan_effort(system, traj, t[tracking])
-
-    error = q_plan[tracking] - q[tracking]
-    tt = t[tracking]
-    mean_square = np.trapezoid(error**2, tt, axis=0) / duration
-    per_joint_max = np.max(np.abs(error), axis=0)
-    task_error: float | None = None
-    if system.has_task_space:
-        dx = system.forward_kinematics(q[tracking]) - system.forward_kinematics(q_plan[tracking])
-        task_error = float(np.max(np.linalg.norm(dx, axis=-1)))
-    violation = 0.0
-    for constraint, value in system.constraint_values(q):
-        excess = np.maximum(constraint.lower - value, value - constraint.upper)
-        violation = max(violation, float(np.max(excess, initial=0.0)))
-
     parameters: dict[str, Any] = {
         "commands": count,
-        "command_interval": h,
+        "command_interval": float(traj.duration) / (count - 1),
         "kp": gain_p.tolist(),
         "kd": gain_d.tolist(),
         "viscous_friction": viscous.tolist(),
@@ -617,29 +365,206 @@ def simulate_tracking(
     return TrackingResult(
         system=system.name,
         label=name,
-        duration=duration,
+        duration=float(traj.duration),
         t=t,
         q=q,
         qdot=qd,
         q_command=qc,
         qdot_command=vc,
-        q_planned=q_plan,
         u=u,
-        u_planned=u_plan,
         torque_squared=energy_at_t,
         torque_squared_total=float(states[-1, 2 * n]),
-        planned_torque_squared=_planned_torque_squared(system, traj),
-        joint_error_rms=float(np.sqrt(np.sum(mean_square))),
-        joint_error_max=float(np.max(per_joint_max)),
-        joint_error_rms_per_joint=np.sqrt(mean_square),
-        joint_error_max_per_joint=per_joint_max,
-        task_error_max=task_error,
         final_error=q_cmd[-1] - q[-1],
-        constraint_violation=violation,
         parameters=parameters,
         elapsed_s=time.perf_counter() - started,
         coordinate_names=tuple(system.coordinate_names),
         coordinate_units=tuple(system.coordinate_units),
         effort_label=system.effort_label,
         effort_units=tuple(system.effort_units or ()),
+        **_errors(system, traj, t, q, u),
     )
+
+
+def _tracked(
+    system: Mechanism, trajectory: PlanResult | Trajectory | PiecewiseTrajectory, label: str | None
+) -> tuple[AnyTrajectory, str]:
+    """The trajectory to track and the run's name, checked against ``system``."""
+    if not isinstance(system, Mechanism):
+        raise InvalidParameterError(f"system must be a Mechanism, got {type(system).__name__}")
+    if isinstance(trajectory, PlanResult):
+        traj: AnyTrajectory = trajectory.trajectory
+        name = trajectory.cost if label is None else label
+    elif isinstance(trajectory, Trajectory | PiecewiseTrajectory):
+        traj = trajectory
+        name = "trajectory" if label is None else label
+    else:
+        raise InvalidParameterError(
+            "trajectory must be a PlanResult, Trajectory or PiecewiseTrajectory, got "
+            f"{type(trajectory).__name__}"
+        )
+    if not isinstance(name, str):
+        raise InvalidParameterError(f"label must be a string, got {name!r}")
+    if traj.dim != system.dim:
+        raise InvalidParameterError(
+            f"trajectory has {traj.dim} coordinates but system {system.name!r} has {system.dim}"
+        )
+    return traj, name
+
+
+def _command_stream(
+    traj: AnyTrajectory, count: int, velocity_command: str
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Command times ``shape=(N,)``, held angle and velocity commands ``shape=(N, n)``."""
+    t0 = float(traj.t[0])
+    duration = float(traj.duration)
+    h = duration / (count - 1)
+    t_cmd: FloatArray = np.asarray(t0 + h * np.arange(count), dtype=np.float64)
+    t_cmd[-1] = t0 + duration
+    q_cmd, qd_plan, _ = traj.evaluate(t_cmd)
+    if velocity_command == "difference":
+        v_cmd = np.zeros_like(q_cmd)
+        v_cmd[1:] = np.diff(q_cmd, axis=0) / h
+    elif velocity_command == "planned":
+        v_cmd = np.array(qd_plan, dtype=float)
+    else:
+        v_cmd = np.zeros_like(q_cmd)
+    return t_cmd, q_cmd, v_cmd
+
+
+def _run(
+    system: Mechanism,
+    rhs: Callable[[float, FloatArray, FloatArray, FloatArray], FloatArray],
+    traj: AnyTrajectory,
+    t_cmd: FloatArray,
+    q_cmd: FloatArray,
+    v_cmd: FloatArray,
+    per: int,
+    settle: float,
+    method: str,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, float]:
+    """Integrate every hold interval and the settle time.
+
+    Returns the sample times, states ``(q, q̇, ∫‖u‖²)``, held commands and ``∫‖u‖² dt`` at T.
+    """
+    n = system.dim
+    count = t_cmd.size
+    h = float(traj.duration) / (count - 1)
+    q_start, qd_start, _ = traj.evaluate(np.array([float(traj.t[0])]))
+    system.validate(q_start[0], what="the start of the tracked trajectory")
+    y: FloatArray = np.concatenate([q_start[0], qd_start[0], [0.0]]).astype(float)
+    frac = np.arange(per + 1) / per
+    t_parts: list[FloatArray] = []
+    y_parts: list[FloatArray] = []
+    qc_parts: list[FloatArray] = []
+    vc_parts: list[FloatArray] = []
+    for k in range(count - 1):
+        times = t_cmd[k] + (t_cmd[k + 1] - t_cmd[k]) * frac
+        where = f"on command interval {k} (t = {times[0]:.6g} … {times[-1]:.6g} s)"
+        states = _integrate(system, rhs, y, times, q_cmd[k], v_cmd[k], method, h, where)
+        t_parts.append(times[:-1])
+        y_parts.append(states[:-1])
+        qc_parts.append(np.broadcast_to(q_cmd[k], (per, n)))
+        vc_parts.append(np.broadcast_to(v_cmd[k], (per, n)))
+        y = states[-1]
+    energy_at_t = float(y[2 * n])
+    if settle > 0:
+        steps = max(1, math.ceil(settle / h - 1e-9)) * per
+        times = t_cmd[-1] + settle * np.arange(steps + 1) / steps
+        where = f"in the settle time (t = {times[0]:.6g} … {times[-1]:.6g} s)"
+        states = _integrate(system, rhs, y, times, q_cmd[-1], np.zeros(n), method, h, where)
+        t_parts.append(times)
+        y_parts.append(states)
+        qc_parts.append(np.broadcast_to(q_cmd[-1], (times.size, n)))
+        vc_parts.append(np.zeros((times.size, n)))
+    else:
+        t_parts.append(t_cmd[-1:])
+        y_parts.append(np.asarray(y[None, :], dtype=float))
+        qc_parts.append(q_cmd[-1:])
+        # The final command is a set point; a repeated command has zero difference.
+        vc_parts.append(np.zeros((1, n)))
+    return (
+        np.concatenate(t_parts),
+        np.concatenate(y_parts),
+        np.concatenate(qc_parts),
+        np.concatenate(vc_parts),
+        energy_at_t,
+    )
+
+
+def _errors(
+    system: Mechanism, traj: AnyTrajectory, t: FloatArray, q: FloatArray, u: FloatArray
+) -> dict[str, Any]:
+    """The plan at the samples and the tracking errors (fields of :class:`TrackingResult`)."""
+    t0, duration = float(traj.t[0]), float(traj.duration)
+    tracking = t <= t0 + duration + 1e-12 * max(1.0, abs(t0 + duration))
+    q_plan, _, _ = traj.evaluate(t)
+    u_plan = np.zeros_like(u)
+    u_plan[tracking] = _plan_effort(system, traj, t[tracking])
+    error = q_plan[tracking] - q[tracking]
+    mean_square = np.trapezoid(error**2, t[tracking], axis=0) / duration
+    per_joint_max = np.max(np.abs(error), axis=0)
+    task_error: float | None = None
+    if system.has_task_space:
+        dx = system.forward_kinematics(q[tracking]) - system.forward_kinematics(q_plan[tracking])
+        task_error = float(np.max(np.linalg.norm(dx, axis=-1)))
+    violation = 0.0
+    for constraint, value in system.constraint_values(q):
+        excess = np.maximum(constraint.lower - value, value - constraint.upper)
+        violation = max(violation, float(np.max(excess, initial=0.0)))
+    return {
+        "q_planned": q_plan,
+        "u_planned": u_plan,
+        "planned_torque_squared": _planned_torque_squared(system, traj),
+        "joint_error_rms": float(np.sqrt(np.sum(mean_square))),
+        "joint_error_max": float(np.max(per_joint_max)),
+        "joint_error_rms_per_joint": np.sqrt(mean_square),
+        "joint_error_max_per_joint": per_joint_max,
+        "task_error_max": task_error,
+        "constraint_violation": violation,
+    }
+
+
+def plan_and_track(
+    system: Mechanism,
+    *,
+    commands: int = DEFAULT_COMMANDS,
+    kp: ArrayLike = DEFAULT_KP,
+    kd: ArrayLike = DEFAULT_KD,
+    viscous_friction: ArrayLike = 0.0,
+    coulomb_friction: ArrayLike = 0.0,
+    **plan_options: Any,
+) -> TrackedPlan:
+    """Plan a trajectory, then simulate PD tracking of it without feed-forward (§3.4.3).
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism (planned and simulated).
+    commands : int
+        Joint-angle commands over the duration (zero-order hold).
+    kp : float or array_like, shape=(n,)
+        P gain(s), N·m/rad.
+    kd : float or array_like, shape=(n,)
+        D gain(s), N·m·s/rad.
+    viscous_friction : float or array_like, shape=(n,)
+        Viscous joint friction, N·m·s/rad.
+    coulomb_friction : float or array_like, shape=(n,)
+        Coulomb joint friction, N·m.
+    **plan_options
+        Keywords of :func:`geomotion.planning.plan`.
+
+    Returns
+    -------
+    TrackedPlan
+    """
+    result = plan(system, **plan_options)
+    run = simulate_tracking(
+        result.system,
+        result,
+        commands=commands,
+        kp=kp,
+        kd=kd,
+        viscous_friction=viscous_friction,
+        coulomb_friction=coulomb_friction,
+    )
+    return TrackedPlan(result, run)

@@ -32,9 +32,10 @@ from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError
 from geomotion.geometry import EllipseField, ellipse_field
 from geomotion.mechanics import Mechanism
+from geomotion.planning.ellipses import ellipse_forms
 from geomotion.planning.optimal import PlanResult
 from geomotion.planning.racetrack import PacingResult, Racetrack
-from geomotion.plots.ellipses import ellipse_forms, ellipse_scale, plot_ellipse_field
+from geomotion.plots.ellipses import ellipse_scale, plot_ellipse_field
 from geomotion.plots.racetrack import plot_racetrack
 
 __all__ = [
@@ -56,7 +57,6 @@ __all__ = [
     "minitaur_paths_figure",
     "prismatic_leg_figure",
 ]
-
 
 
 @dataclass(frozen=True)

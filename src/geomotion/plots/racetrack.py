@@ -18,7 +18,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
 from geomotion.errors import InvalidParameterError
-from geomotion.planning.racetrack import PacingResult, Racetrack
+from geomotion.planning.racetrack import PacingResult, Racetrack, RacetrackComparison
 
 __all__ = ["plot_racetrack"]
 
@@ -169,16 +169,24 @@ def _plot_profile(
     ).set_zorder(5)
 
 
+def _wide_layout(count: int) -> list[Axes]:
+    """Fig. 2.1 laid out for a long track: the track across the top, one profile per column."""
+    fig = Figure(figsize=(4.6 * count, 8.0), layout="constrained")
+    grid = fig.add_gridspec(2, count, height_ratios=[1.0, 1.25])
+    return [fig.add_subplot(grid[0, :])] + [fig.add_subplot(grid[1, k]) for k in range(count)]
+
+
 def plot_racetrack(
-    results: Sequence[PacingResult],
+    results: RacetrackComparison | Sequence[PacingResult],
     track: Racetrack | None = None,
     axes: Sequence[Axes] | np.ndarray | None = None,
+    layout: str = "grid",
 ) -> Figure:
     """Reproduce fig. 2.1: the track coloured by speed and each cost's speed and cost rate.
 
     Parameters
     ----------
-    results : sequence of PacingResult
+    results : RacetrackComparison or sequence of PacingResult
         The speed profiles to show, usually one per cost (``'pathlength'``, ``'linear'``,
         ``'squared'``), all on the same track; at least one.
     track : Racetrack, optional
@@ -186,7 +194,10 @@ def plot_racetrack(
     axes : sequence of matplotlib.axes.Axes, optional
         At least ``1 + len(results)`` axes of one figure (a 2-D array is flattened): the track
         goes into the first, the profiles into the next ones, in order. By default a new
-        figure with a 2-column grid (2 × 2 for three results) is made.
+        figure is made in ``layout``.
+    layout : {"grid", "wide"}
+        Layout of a new figure: ``"grid"``, a 2-column grid (2 × 2 for three results);
+        ``"wide"``, the track across the top and one profile per column (for long tracks).
 
     Returns
     -------
@@ -198,12 +209,19 @@ def plot_racetrack(
     InvalidParameterError
         If ``results`` is empty or ``axes`` has too few axes.
     """
+    if isinstance(results, RacetrackComparison):
+        track = results.track if track is None else track
+        results = results.results
     results = list(results)
     if not results:
         raise InvalidParameterError("results must hold at least one PacingResult")
     if track is None:
         track = results[0].track
     n_panels = 1 + len(results)
+    if layout not in ("grid", "wide"):
+        raise InvalidParameterError(f"layout must be 'grid' or 'wide', got {layout!r}")
+    if axes is None and layout == "wide":
+        axes = _wide_layout(len(results))
     if axes is None:
         n_rows = math.ceil(n_panels / 2)
         fig = Figure(figsize=(11.0, 4.1 * n_rows), layout="constrained")

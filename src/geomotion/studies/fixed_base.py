@@ -21,7 +21,7 @@ from geomotion.geometry import geodesic_bvp, metric_speed
 from geomotion.mechanics import Mechanism
 from geomotion.planning.baseline import BaselineResult, plan_full_dynamics
 from geomotion.planning.optimal import PlanResult, plan
-from geomotion.planning.racetrack import COSTS as PACING_COSTS
+from geomotion.planning.racetrack import RACETRACK_COSTS as PACING_COSTS
 from geomotion.planning.racetrack import PacingResult, Racetrack, pace_racetrack
 from geomotion.plots.fixed_base import (
     Curve,

@@ -1,0 +1,514 @@
+"""The NLP of a fixed-base plan: per-node models, exact Hessians and the two transcriptions.
+
+See :mod:`geomotion.planning.optimal` for the method. Everything here is private to the
+planner; :func:`~geomotion.planning.optimal.plan` is the front door.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import tempfile
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from geomotion._typing import FloatArray
+from geomotion.mechanics import Mechanism
+from geomotion.trajectory import gauss_legendre, hermite_basis
+
+__all__ = ["NodeModel", "Variables", "Transcription", "fixed_transcription", "free_transcription"]
+
+
+def _integrand(system: Mechanism, cost: str) -> ca.Function:
+    """The cost integrand ``L(y)`` at one instant, ``y = (q, q̇, q̈)``.
+
+    Common subexpressions (the trigonometry shared by ``J`` and ``J̇ q̇``, …) are merged with
+    ``ca.cse`` before anything is differentiated, which roughly halves the expression and every
+    derivative of it.
+    """
+    n = system.dim
+    y = ca.SX.sym("y", 3 * n)
+    q, qd, qdd = y[:n], y[n : 2 * n], y[2 * n :]
+    if cost == "joint-spline":
+        value = ca.sumsqr(qdd)
+    else:
+        tau = system.casadi_generalized_force(q, qd, qdd)
+        if cost == "torque":
+            b = system.casadi_actuator(q)
+            u = tau if isinstance(b, ca.DM) else ca.solve(b.T, tau)
+            value = ca.sumsqr(u)
+        else:  # geodesic: Aᵀ M A = τᵀ M⁻¹ τ
+            value = ca.dot(tau, ca.solve(system.casadi_metric(q), tau))
+    return ca.Function("integrand", [y], [ca.cse(value)])
+
+
+def _upper(matrix: Any, size: int) -> Any:
+    """The upper triangle of a symmetric ``size × size`` matrix, in ``np.triu_indices`` order."""
+    rows, cols = np.triu_indices(size)
+    return ca.vertcat(*[matrix[int(r), int(c)] for r, c in zip(rows, cols, strict=True)])
+
+
+def _symmetric(upper: Any, size: int) -> Any:
+    """The symmetric matrix whose upper triangle is ``upper`` (``np.triu_indices`` order)."""
+    rows, cols = np.triu_indices(size)
+    entries: list[list[Any]] = [[0] * size for _ in range(size)]
+    for index, (r, c) in enumerate(zip(rows, cols, strict=True)):
+        entries[r][c] = entries[c][r] = upper[index]
+    return ca.vertcat(*[ca.horzcat(*row) for row in entries])
+
+
+class NodeModel:
+    """The integrand, path constraints and their exact derivatives at one quadrature node.
+
+    Every NLP function is assembled from these small functions of ``y = (q, q̇, q̈)`` (3n
+    variables) mapped over all quadrature nodes: the integrand's Hessian costs CasADi 3n
+    directional sweeps of one node instead of ``6n + 1`` sweeps of a whole interval (four
+    nodes), an order of magnitude fewer operations. All are SX functions (CasADi's
+    interpreter); :func:`_compiled` turns one into machine code.
+
+    Attributes
+    ----------
+    size : int
+        ``3n``.
+    value : Function
+        ``y ↦ L(y)``.
+    hessian : Function
+        ``y ↦ triu ∇²L(y)`` (``np.triu_indices(3n)`` order).
+    derivatives : Function
+        ``y ↦ (∇L(y), triu ∇²L(y))``.
+    constraints : Function or None
+        ``q ↦ g(q)``, the mechanism's path constraints; ``lower, upper`` are their bounds.
+    constraint_hessian : Function or None
+        ``(q, μ) ↦ triu ∇²(μᵀ g)(q)``; None when every constraint is linear in ``q``.
+    """
+
+    def __init__(self, system: Mechanism, cost: str) -> None:
+        n = system.dim
+        self.size = 3 * n
+        self.value = _integrand(system, cost)
+        y = ca.SX.sym("y", self.size)
+        value = self.value(y)
+        hess, grad = ca.hessian(value, y)
+        upper = _upper(hess, self.size)
+        self.hessian = ca.Function("node_hessian", [y], ca.cse([upper]))
+        self.derivatives = ca.Function("node_derivatives", [y], ca.cse([grad, upper]))
+        qc = ca.SX.sym("q", n)
+        triples = system.casadi_constraints(qc)
+        self.constraints: ca.Function | None = None
+        self.constraint_hessian: ca.Function | None = None
+        self.lower: list[float] = [t[1] for t in triples]
+        self.upper: list[float] = [t[2] for t in triples]
+        if triples:
+            g = ca.vertcat(*[t[0] for t in triples])
+            self.constraints = ca.Function("node_g", [qc], [g])
+            mu = ca.SX.sym("mu", g.shape[0])
+            g_hess = ca.hessian(ca.dot(mu, g), qc)[0]
+            if g_hess.nnz():
+                self.constraint_hessian = ca.Function(
+                    "node_g_hessian", [qc, mu], ca.cse([_upper(g_hess, n)])
+                )
+
+
+def _jit_folder() -> Path:
+    """Where compiled functions are cached: ``$GEOMOTION_JIT_CACHE`` or the user cache."""
+    folder = os.environ.get("GEOMOTION_JIT_CACHE")
+    if folder:
+        return Path(folder)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "geomotion" / "jit"
+
+
+def _compiled(fn: ca.Function, jit: bool, differentiable: bool = False) -> ca.Function:
+    """``fn`` itself, or with ``jit`` the same function compiled to machine code.
+
+    The C source CasADi generates for ``fn`` is compiled once (``$CC``, default ``gcc``,
+    ``-O2``: 0.3–1 s for a node Hessian) into a shared library named after the SHA-256 of the
+    source and flags, cached under :func:`_jit_folder`; later plans of the same system and cost
+    load it at once. The compiled function evaluates bit-for-bit like the interpreted one, some
+    10–20× faster. CasADi cannot differentiate compiled code: ``differentiable`` compiles the
+    first-order forward and reverse derivatives along (CasADi finds them by name), otherwise the
+    function must not be differentiated. If compiling fails the interpreted function is used,
+    with a warning.
+    """
+    if not jit:
+        return fn
+    generator = ca.CodeGenerator(f"{fn.name()}.c")
+    generator.add(fn)
+    if differentiable:
+        generator.add(fn.forward(1))
+        generator.add(fn.reverse(1))
+    source = generator.dump()
+    compiler = os.environ.get("CC", "gcc")
+    flags = ["-O2", "-shared", "-fPIC"]
+    key = hashlib.sha256("\0".join([source, compiler, *flags]).encode()).hexdigest()[:24]
+    folder = _jit_folder()
+    library = folder / f"{fn.name()}_{key}.so"
+    if not library.exists():
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            with tempfile.TemporaryDirectory(dir=folder) as tmp:
+                c_file = Path(tmp) / f"{fn.name()}.c"
+                c_file.write_text(source)
+                built = Path(tmp) / "library.so"
+                subprocess.run(
+                    [compiler, *flags, str(c_file), "-o", str(built), "-lm"],
+                    check=True,
+                    capture_output=True,
+                    timeout=600,
+                )
+                os.replace(built, library)  # atomic: concurrent plans never see a partial file
+        except (OSError, subprocess.SubprocessError) as error:
+            warnings.warn(
+                f"could not compile {fn.name()} ({error}); interpreting it instead",
+                RuntimeWarning,
+                stacklevel=2,
+            )
+            return fn
+    return ca.external(fn.name(), str(library))
+
+
+def _node_coefficients(quad: int, h: Any) -> list[list[list[Any]]]:
+    """Hermite coefficients of the node values on an interval of length ``h``.
+
+    ``c[j][d][k]``: the ``d``-th derivative at quadrature node ``j`` is ``Σ_k c[j][d][k] e_k``
+    over the end values ``e = (q0, q̇0, q̈0, q1, q̇1, q̈1)``. The quintic Hermite curve is
+    ``Σ_k b_k(s) h^(k mod 3) e_k`` in ``s = t/h``; ``h`` may be a number or a CasADi symbol.
+    """
+    x_nodes, _w = gauss_legendre(quad)
+    basis = [hermite_basis(x_nodes, d) for d in range(3)]
+    return [
+        [[float(basis[d][j, k]) * h ** (k % 3 - d) for k in range(6)] for d in range(3)]
+        for j in range(quad)
+    ]
+
+
+class _IntervalModel:
+    """Cost, path constraints and the exact Hessian on one knot interval of free length.
+
+    Used when the via passage times (hence the interval lengths ``h``) are decision variables.
+    Every function takes the interval's local variables ``z = (q0, v0, a0, q1, v1, a1, h)`` and
+    is mapped over all intervals. The node values ``y_j(z)`` depend nonlinearly on ``h``, so the
+    Hessian of the interval cost ``Σ_j w_j h L(y_j(z))`` is formed by the chain rule from the
+    node derivatives ``∇L(y_j)``, ``∇²L(y_j)`` (inputs, from :class:`NodeModel`)::
+
+        ∇²_z = Σ_j w_j [∇²_z(h ∇L(y_j)ᵀ y_j(z)) + h J_jᵀ ∇²L(y_j) J_j],   J_j = ∂y_j/∂z,
+
+    where ``∇L(y_j)`` is held fixed in the first term: it carries the curvature of ``h y_j(z)``
+    (exact, since ``y_j`` is polynomial in ``z``). The path constraints are cheap and
+    differentiated directly.
+    """
+
+    def __init__(self, node: NodeModel, quad: int) -> None:
+        n = node.size // 3
+        self.size = 6 * n + 1
+        zs = ca.SX.sym("z", self.size)
+        ends = [zs[k * n : (k + 1) * n] for k in range(6)]
+        h = zs[6 * n]
+        coeffs = _node_coefficients(quad, h)
+        points = [
+            ca.vertcat(*[sum(coeffs[j][d][k] * ends[k] for k in range(6)) for d in range(3)])
+            for j in range(quad)
+        ]
+        _x, w_nodes = gauss_legendre(quad)
+        self.points = ca.Function("interval_nodes", [zs], [ca.horzcat(*points)])
+        total = sum(float(w_nodes[j]) * h * node.value(points[j]) for j in range(quad))
+        self.cost = ca.Function("interval_cost", [zs], [total])
+        m3 = node.size
+        grads = ca.SX.sym("grad", m3, quad)
+        uppers = ca.SX.sym("hess", m3 * (m3 + 1) // 2, quad)
+        sigma = ca.SX.sym("sigma")
+        linear = sum(float(w_nodes[j]) * h * ca.dot(grads[:, j], points[j]) for j in range(quad))
+        hess = ca.hessian(linear, zs)[0]
+        for j in range(quad):
+            jac = ca.jacobian(points[j], zs)
+            hess += float(w_nodes[j]) * h * (jac.T @ _symmetric(uppers[:, j], m3) @ jac)
+        hess = sigma * hess
+        if node.constraints is not None:
+            nodes_q = [p[:n] for p in points] + [ends[3]]  # quadrature nodes and the right knot
+            g_local = ca.vertcat(*[node.constraints(qn) for qn in nodes_q])
+            self.constraints: ca.Function | None = ca.Function("interval_g", [zs], [g_local])
+            lam = ca.SX.sym("lam", g_local.shape[0])
+            hess += ca.hessian(ca.dot(lam, g_local), zs)[0]
+        else:
+            self.constraints = None
+            lam = ca.SX.sym("lam", 0)
+        self.constraint_count = int(lam.shape[0])
+        self.hessian = ca.Function(
+            "interval_hessian", [zs, sigma, lam, grads, uppers], ca.cse([_upper(hess, self.size)])
+        )
+
+
+def _local_hessian_map(lmat: FloatArray, weight: FloatArray) -> ca.DM:
+    """Constant matrix summing block Hessians into the Hessian of one unit's variables.
+
+    The unit (an interval) has ``r`` local variables ``z`` and ``B`` blocks: block ``b`` has a
+    symmetric ``m × m`` Hessian ``H_b`` (its upper triangle, ``np.triu_indices(m)`` order) of
+    the variables ``L_b z`` (``lmat.shape=(B, m, r)``). Returns ``C`` with
+    ``triu(Σ_b weight_b L_bᵀ H_b L_b) = C @ vertcat(triu H_1, …, triu H_B)`` (the result in
+    ``np.triu_indices(r)`` order), structural zeros dropped.
+    """
+    iu, ju = np.triu_indices(lmat.shape[1])
+    ru, cu = np.triu_indices(lmat.shape[2])
+    rows_i, rows_j = lmat[:, iu], lmat[:, ju]  # (B, tri_m, r)
+    coef = rows_i[:, :, ru] * rows_j[:, :, cu]
+    coef += (iu != ju)[None, :, None] * (rows_j[:, :, ru] * rows_i[:, :, cu])
+    coef *= weight[:, None, None]
+    return ca.sparsify(ca.DM(coef.reshape(-1, ru.size).T))
+
+
+def _hessian_scatter(cols: NDArray[np.int64], variables: Variables) -> tuple[ca.Sparsity, ca.DM]:
+    """Pattern of the NLP Hessian and the 0/1 matrix adding the units' Hessians into it.
+
+    Unit ``i`` (``cols.shape=(N, r)``) has the upper triangle of its local Hessian with respect
+    to ``X[cols[i]]`` (``np.triu_indices(r)`` order) in column ``i`` of an ``r(r+1)/2 × N``
+    matrix ``U``; the NLP Hessian's upper-triangle nonzeros are ``S @ vec(U)``. Entries of
+    fixed elements of ``X`` drop out.
+    """
+    nx = variables.size
+    ru, cu = np.triu_indices(cols.shape[1])
+    first, second = variables.index[cols[:, ru]], variables.index[cols[:, cu]]
+    row, col = np.minimum(first, second), np.maximum(first, second)
+    keep = row >= 0
+    unique, position = np.unique((col * nx + row)[keep], return_inverse=True)
+    sparsity = ca.Sparsity.triplet(nx, nx, (unique % nx).tolist(), (unique // nx).tolist())
+    inputs = (np.arange(cols.shape[0])[:, None] * ru.size + np.arange(ru.size))[keep]
+    scatter = ca.DM.triplet(
+        position.tolist(), inputs.tolist(), ca.DM.ones(inputs.size), unique.size, keep.size
+    )
+    return sparsity, scatter
+
+
+def _segment_columns(values: Any, intervals: Sequence[int], per_interval: int) -> list[Any]:
+    """Split ``values`` (``rows × per_interval·N``, interval-major) by segment.
+
+    Returns one ``rows·per_interval × N_s`` matrix per segment, a column per interval.
+    """
+    out, start = [], 0
+    for count in intervals:
+        block = values[:, start * per_interval : (start + count) * per_interval]
+        out.append(ca.reshape(block, values.shape[0] * per_interval, count))
+        start += count
+    return out
+
+
+class Variables:
+    """The NLP variables ``x``: the entries of the full vector ``X`` not fixed by their bounds.
+
+    ``X = (q_0 … q_{K−1}, v_0 …, a_0 …[, d_1 … d_S])``. Knot values pinned by equal bounds
+    (waypoints, start–stop velocities) are constants: IPOPT would remove them anyway, but its
+    interface then re-evaluates the whole gradient and constraint Jacobian at every iteration
+    to report their multipliers (10–20 % of the solve time).
+
+    Attributes
+    ----------
+    x : MX
+        The NLP variables.
+    size : int
+    index : ndarray of int, shape=(len(X),)
+        Position of ``X[i]`` in ``x``, −1 where fixed.
+    values : ndarray, shape=(len(X),)
+        The fixed values (0 where free).
+    free : ndarray of bool, shape=(len(X),)
+        Which entries of ``X`` are NLP variables.
+    """
+
+    def __init__(self, lower: FloatArray, upper: FloatArray) -> None:
+        fixed = lower == upper
+        self.size = int(np.count_nonzero(~fixed))
+        self.index = np.full(lower.size, -1, dtype=np.int64)
+        self.index[~fixed] = np.arange(self.size)
+        self.values = np.where(fixed, lower, 0.0)
+        self.free = ~fixed
+        self.x = ca.MX.sym("x", self.size)
+
+    def full(self, x: FloatArray) -> FloatArray:
+        """``X`` from values of ``x``."""
+        out = self.values.copy()
+        out[self.free] = x
+        return out
+
+    def linear(self, lmat: FloatArray, cols: NDArray[np.int64]) -> Any:
+        """The column ``vertcat(L_1 X[cols_1], …)`` (``lmat.shape=(B, m, r)``) in terms of ``x``.
+
+        A constant sparse matrix times ``x`` plus the fixed entries' constant contribution.
+        """
+        count, m, _r = lmat.shape
+        rows = np.broadcast_to(np.arange(count * m).reshape(count, m, 1), lmat.shape)
+        var = np.broadcast_to(self.index[cols][:, None, :], lmat.shape)
+        fixed_part = lmat * self.values[cols][:, None, :]
+        nonzero = lmat != 0
+        free = nonzero & (var >= 0)
+        offset = np.zeros(count * m)
+        np.add.at(offset, rows[nonzero & (var < 0)], fixed_part[nonzero & (var < 0)])
+        matrix = ca.DM.triplet(
+            rows[free].tolist(), var[free].tolist(), ca.DM(lmat[free]), count * m, self.size
+        )
+        return ca.mtimes(matrix, self.x) + ca.DM(offset)
+
+
+@dataclass
+class Transcription:
+    """The NLP's objective, constraints and exact derivatives, in terms of the variables ``x``.
+
+    ``hessian(σ, λ_g)`` returns the upper triangle of ``σ ∇²f + Σ λ_g ∇²g`` (``f`` unscaled;
+    CasADi differentiates ``objective`` for the gradient); ``linear_constraints`` says ``g`` is
+    linear in ``x`` and ``constant_hessian`` that the Hessian does not depend on ``x``.
+    """
+
+    objective: Any
+    constraints: list[Any]
+    lbg: list[float]
+    ubg: list[float]
+    hessian: Any
+    linear_constraints: bool
+    constant_hessian: bool
+
+
+def _node_matrices(quad: int, h: float, n: int) -> FloatArray:
+    """The node maps ``L_j`` (``shape=(quad, 3n, 6n)``) of an interval of length ``h``.
+
+    Node ``j``'s ``y_j = (q, q̇, q̈) = L_j e`` from the end values ``e = (q0, v0, a0, q1, v1, a1)``.
+    """
+    coeffs = np.array(_node_coefficients(quad, h))  # (quad, 3, 6)
+    return np.einsum("jdk,ce->jdcke", coeffs, np.eye(n)).reshape(quad, 3 * n, 6 * n)
+
+
+def fixed_transcription(
+    node: NodeModel,
+    variables: Variables,
+    knot_cols: NDArray[np.int64],
+    intervals: list[int],
+    lengths: FloatArray,
+    quad: int,
+    cost: str,
+    jit: bool,
+) -> Transcription:
+    """Transcription with fixed interval lengths (``lengths[s]`` on segment ``s``).
+
+    ``knot_cols[i]`` are the positions in ``X`` of interval ``i``'s end values ``e_i = P_i X``.
+    Every node value is linear in them, ``y_ij = L_j(h) e_i``: one constant sparse matrix gives
+    all node values from ``x``. The objective is ``f = Σ_ij w_j h L(y_ij)`` and its Hessian
+    ``Σ_ij w_j h P_iᵀ L_jᵀ ∇²L(y_ij) L_j P_i``: the node Hessians (one mapped function of 3n
+    variables) are summed into interval Hessians by one constant matrix per segment
+    (:func:`_local_hessian_map`), and those into the NLP Hessian by a 0/1 matrix
+    (:func:`_hessian_scatter`). Likewise for the path constraints ``g(q)`` at the quadrature
+    nodes and the right knot of every interval.
+    """
+    count, width = knot_cols.shape
+    n3 = node.size
+    n = n3 // 3
+    _x_nodes, w_nodes = gauss_legendre(quad)
+    per_segment = [_node_matrices(quad, float(h), n) for h in lengths]
+    seg_of = np.repeat(np.arange(len(intervals)), intervals)
+    lnode = np.concatenate([per_segment[s] for s in seg_of])  # (N·quad, 3n, 6n)
+    nodes = count * quad
+    y = ca.reshape(variables.linear(lnode, np.repeat(knot_cols, quad, axis=0)), n3, nodes)
+    weights = ca.DM((lengths[seg_of][:, None] * w_nodes[None, :]).ravel())
+    objective = ca.mtimes(_compiled(node.value, jit, differentiable=True).map(nodes)(y), weights)
+    f_maps = [
+        _local_hessian_map(lm, w_nodes * h) for lm, h in zip(per_segment, lengths, strict=True)
+    ]
+
+    constraints, lbg, ubg = [], [], []
+    qn: Any = None
+    g_maps: list[ca.DM] = []
+    c_nodes = count * (quad + 1)
+    if node.constraints is not None:
+        # q at the quadrature nodes and at the right knot (end value 3)
+        right = np.zeros((1, n, width))
+        right[0, :, 3 * n : 4 * n] = np.eye(n)
+        per_segment_q = [np.concatenate([lm[:, :n], right]) for lm in per_segment]
+        lq = np.concatenate([per_segment_q[s] for s in seg_of])
+        qn = ca.reshape(variables.linear(lq, np.repeat(knot_cols, quad + 1, axis=0)), n, c_nodes)
+        constraints.append(ca.vec(node.constraints.map(c_nodes)(qn)))
+        lbg += node.lower * c_nodes
+        ubg += node.upper * c_nodes
+        if node.constraint_hessian is not None:
+            g_maps = [_local_hessian_map(lm, np.ones(quad + 1)) for lm in per_segment_q]
+    sparsity, scatter = _hessian_scatter(knot_cols, variables)
+    node_hessian = _compiled(node.hessian, jit).map(nodes)
+    g_hessian = (
+        None
+        if node.constraint_hessian is None
+        else _compiled(node.constraint_hessian, jit).map(c_nodes)
+    )
+
+    def hessian(sigma: Any, lam_g: Any) -> Any:
+        pieces = _segment_columns(node_hessian(y), intervals, quad)
+        local = sigma * ca.horzcat(*[ca.mtimes(c, p) for c, p in zip(f_maps, pieces, strict=True)])
+        if g_hessian is not None:
+            mu = ca.reshape(lam_g[: len(node.lower) * c_nodes], len(node.lower), c_nodes)
+            pieces = _segment_columns(g_hessian(qn, mu), intervals, quad + 1)
+            local += ca.horzcat(*[ca.mtimes(c, p) for c, p in zip(g_maps, pieces, strict=True)])
+        return ca.MX(sparsity, ca.mtimes(scatter, ca.vec(local)))
+
+    linear = node.constraint_hessian is None
+    return Transcription(
+        objective, constraints, lbg, ubg, hessian, linear, linear and cost == "joint-spline"
+    )
+
+
+def free_transcription(
+    node: NodeModel,
+    variables: Variables,
+    knot_cols: NDArray[np.int64],
+    intervals: list[int],
+    quad: int,
+    duration: float,
+    jit: bool,
+) -> Transcription:
+    """Transcription with free segment durations ``d_s`` (``h = d_s / intervals_s``).
+
+    The functions of :class:`_IntervalModel` act on ``z_i = P_i x`` (end values and ``h``);
+    their Hessian blocks ``P_iᵀ ∇²_z P_i`` are summed into the NLP Hessian as in the fixed case.
+    CasADi differentiates the objective.
+    """
+    count, width = knot_cols.shape
+    segments = len(intervals)
+    model = _IntervalModel(node, quad)
+    seg_of = np.repeat(np.arange(segments), intervals)
+    lz = np.zeros((count, width + 1, width + 1))
+    lz[:, np.arange(width), np.arange(width)] = 1.0
+    lz[:, width, width] = 1.0 / np.asarray(intervals, dtype=float)[seg_of]
+    durations = variables.index.size - segments + np.arange(segments)  # last in X
+    z_cols = np.hstack([knot_cols, durations[seg_of][:, None]])
+    z = ca.reshape(variables.linear(lz, z_cols), width + 1, count)
+    objective = ca.sum2(model.cost.map(count)(z))
+    constraints, lbg, ubg = [], [], []
+    if model.constraints is not None:
+        constraints.append(ca.vec(model.constraints.map(count)(z)))
+        lbg += node.lower * (count * (quad + 1))
+        ubg += node.upper * (count * (quad + 1))
+    constraints.append(variables.linear(np.ones((1, 1, segments)), durations[None, :]))
+    lbg.append(duration)
+    ubg.append(duration)
+    # ∂z/∂(e, d_s) = diag(1, …, 1, 1/intervals_s)
+    z_maps = [
+        _local_hessian_map(np.diag(np.append(np.ones(width), 1.0 / c))[None], np.ones(1))
+        for c in intervals
+    ]
+    sparsity, scatter = _hessian_scatter(z_cols, variables)
+    points = model.points.map(count)
+    derivatives = _compiled(node.derivatives, jit).map(count * quad)
+    blocks = _compiled(model.hessian, jit).map(count)
+    m_local = model.constraint_count
+
+    def hessian(sigma: Any, lam_g: Any) -> Any:
+        grads, uppers = derivatives(points(z))
+        lam_local = (
+            ca.reshape(lam_g[: m_local * count], m_local, count) if m_local else ca.MX(0, count)
+        )
+        local = blocks(z, ca.repmat(sigma, 1, count), lam_local, grads, uppers)
+        pieces = _segment_columns(local, intervals, 1)
+        local = ca.horzcat(*[ca.mtimes(c, p) for c, p in zip(z_maps, pieces, strict=True)])
+        return ca.MX(sparsity, ca.mtimes(scatter, ca.vec(local)))
+
+    return Transcription(objective, constraints, lbg, ubg, hessian, False, False)

@@ -1,0 +1,125 @@
+"""Geodesics of a mechanism's mass matrix, the ``geodesic`` command's front door (§2.1).
+
+The geometry (:func:`~geomotion.geometry.geodesic_bvp`, :func:`~geomotion.geometry.geodesic_ivp`)
+knows metric fields only; this names the mechanism and checks energy conservation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from geomotion.errors import InvalidParameterError
+from geomotion.geometry import GeodesicPath, geodesic_bvp, geodesic_ivp
+from geomotion.mechanics import Mechanism
+
+__all__ = ["DEFAULT_GEODESIC_DURATION", "GeodesicResult", "geodesic"]
+
+DEFAULT_GEODESIC_DURATION = 1.0
+"""Integration time of the initial-value problem, s."""
+
+
+@dataclass(frozen=True)
+class GeodesicResult:
+    """A geodesic of a mechanism's metric.
+
+    Attributes
+    ----------
+    system : str
+        Name of the mechanism.
+    path : GeodesicPath
+        The sampled curve (``q`` ``shape=(m, n)``), its energy and length.
+    """
+
+    system: str
+    path: GeodesicPath
+
+    @property
+    def energy_drift(self) -> float:
+        """Relative spread of the kinetic energy along the curve (0 for an exact geodesic)."""
+        energy = self.path.energy
+        return float(np.ptp(energy) / max(abs(energy[0]), 1e-300))
+
+    @property
+    def success(self) -> bool:
+        """The solver's success."""
+        return self.path.success
+
+    @property
+    def message(self) -> str:
+        """The solver's message."""
+        return self.path.message
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document of ``geomotion geodesic --json``.
+
+        Returns
+        -------
+        dict
+            ``system``, the path's fields (:meth:`GeodesicPath.to_dict`), then ``energy_drift``.
+        """
+        return {"system": self.system, **self.path.to_dict(), "energy_drift": self.energy_drift}
+
+    def summary(self) -> str:
+        """One line: the metric length (√kg·m for a point mass, eq. 3.9) and the energy drift.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"{self.system}: geodesic length {self.path.length:.8g}, "
+            f"relative energy drift {self.energy_drift:.2e}"
+        )
+
+
+def geodesic(
+    system: Mechanism,
+    start_q: ArrayLike,
+    *,
+    goal_q: ArrayLike | None = None,
+    velocity: ArrayLike | None = None,
+    duration: float = DEFAULT_GEODESIC_DURATION,
+) -> GeodesicResult:
+    """Geodesic of ``system``'s mass matrix: between two configurations, or from a velocity.
+
+    Give exactly one of ``goal_q`` (the two-point problem, eq. 2.4) and ``velocity`` (the exp
+    map, eq. 2.6).
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism whose mass matrix is the metric.
+    start_q : array_like, shape=(n,)
+        Start configuration.
+    goal_q : array_like, shape=(n,), optional
+        End configuration.
+    velocity : array_like, shape=(n,), optional
+        Initial velocity, coordinate units per s.
+    duration : float
+        Integration time of the initial-value problem, s.
+
+    Returns
+    -------
+    GeodesicResult
+
+    Raises
+    ------
+    InvalidParameterError
+        Neither or both of ``goal_q`` and ``velocity`` given.
+    SolverError
+        The integration or collocation failed.
+    """
+    if (goal_q is None) == (velocity is None):
+        raise InvalidParameterError(
+            "give either --goal-q (two-point) or --velocity (initial value)"
+        )
+    if goal_q is not None:
+        path = geodesic_bvp(system, start_q, goal_q)
+    else:
+        assert velocity is not None
+        path = geodesic_ivp(system, start_q, velocity, duration=duration)
+    return GeodesicResult(system.name, path)

@@ -1,0 +1,208 @@
+"""The result of a fixed-base plan (:func:`geomotion.planning.plan`) and the plan costs."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from geomotion._typing import FloatArray
+from geomotion.costs import TrajectoryCosts
+from geomotion.mechanics import Mechanism
+from geomotion.trajectory import AnyTrajectory
+
+__all__ = [
+    "PLAN_COSTS",
+    "DEFAULT_PLAN_COST",
+    "DEFAULT_DURATION",
+    "DEFAULT_KNOTS",
+    "PlanResult",
+]
+
+PLAN_COSTS = ("torque", "geodesic", "joint-spline", "pathlength")
+"""Costs :func:`~geomotion.planning.plan` minimises (see :mod:`geomotion.planning.optimal`)."""
+DEFAULT_PLAN_COST = "torque"
+"""The biased geodesic, ∫‖u‖² dt (eqs. 3.6, 3.12)."""
+DEFAULT_DURATION = 1.0
+"""Total time T of a plan, s."""
+DEFAULT_KNOTS = 100
+"""Time knots of the transcription."""
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """An optimised trajectory and its costs.
+
+    Attributes
+    ----------
+    system : Mechanism
+        The planned mechanism.
+    cost : str
+        The minimised cost, one of :data:`PLAN_COSTS`.
+    duration : float
+        Total time T, s.
+    knots : int
+        Number of time knots of the transcription.
+    trajectory : Trajectory or PiecewiseTrajectory
+    waypoints : ndarray, shape=(S+1, n)
+        Start, via points and goal in joint coordinates.
+    passage_times : ndarray, shape=(S+1,)
+        Times at which the waypoints are passed, s.
+    costs : TrajectoryCosts
+        ∫‖u‖² dt (inverse dynamics), IC_τ (everted-metric route), IC_F, path length, ∫‖q̈‖² dt.
+    objective : float
+        The optimiser's own value of the cost it minimised.
+    solve_time_s, build_time_s : float
+    iterations : int
+    success : bool
+    message : str
+    """
+
+    system: Mechanism
+    cost: str
+    duration: float
+    knots: int
+    trajectory: AnyTrajectory
+    waypoints: FloatArray
+    passage_times: FloatArray
+    costs: TrajectoryCosts
+    objective: float
+    solve_time_s: float
+    build_time_s: float
+    iterations: int
+    success: bool
+    message: str
+
+    @property
+    def t(self) -> FloatArray:
+        """Knot times, s."""
+        return self.trajectory.t
+
+    @property
+    def q(self) -> FloatArray:
+        """Joint coordinates at the knots, ``shape=(K, n)``."""
+        return self.trajectory.q
+
+    @property
+    def tau(self) -> FloatArray:
+        """Actuator efforts at the knots, ``shape=(K, n)``."""
+        return self.system.actuator_effort(self.q, self.trajectory.qdot, self.trajectory.qddot)
+
+    @property
+    def task(self) -> FloatArray | None:
+        """End-effector positions at the knots, ``shape=(K, d)``, or None."""
+        return self.system.forward_kinematics(self.q) if self.system.has_task_space else None
+
+    def dense(self, count: int = 401) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """``t, q, q̇, q̈`` at ``count`` equally spaced times.
+
+        Parameters
+        ----------
+        count : int
+            Number of samples, start and end included.
+
+        Returns
+        -------
+        t : ndarray, shape=(count,)
+            Times, s.
+        q, qdot, qddot : ndarray, shape=(count, n)
+            Configuration and its first two time derivatives.
+        """
+        t = self.trajectory.sample(count)
+        q, qd, qdd = self.trajectory.evaluate(t)
+        return t, q, qd, qdd
+
+    @property
+    def max_elevation(self) -> float | None:
+        """Largest height of the end effector or mass along the path, m (None if undefined)."""
+        _t, q, _qd, _qdd = self.dense()
+        z = self.system.elevation_of(q)
+        return None if z is None else float(np.max(z))
+
+    def task_extent(self) -> dict[str, float] | None:
+        """Bounding box of the end-effector path, m.
+
+        Returns
+        -------
+        dict or None
+            ``x_min``, ``x_max``, ``y_min``, … of 401 samples; None without a task space.
+        """
+        if not self.system.has_task_space:
+            return None
+        _t, q, _qd, _qdd = self.dense()
+        x = self.system.forward_kinematics(q)
+        names = ("x", "y", "z")[: x.shape[1]]
+        out: dict[str, float] = {}
+        for i, name in enumerate(names):
+            out[f"{name}_min"] = float(x[:, i].min())
+            out[f"{name}_max"] = float(x[:, i].max())
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document of ``geomotion plan --json``.
+
+        Returns
+        -------
+        dict
+            Scalars and costs first, then knot arrays (``t`` ``shape=(K,)``; ``q``, ``qdot``,
+            ``tau`` ``shape=(K, n)``), timings, status and the system's parameters. An explicit
+            order (the CLI's contract), not the field order.
+        """
+        task = self.task
+        elev = self.max_elevation
+        return {
+            "system": self.system.name,
+            "cost": self.cost,
+            "duration": float(self.duration),
+            "knots": int(self.knots),
+            "torque_squared": self.costs.torque_squared,
+            "ic_tau": self.costs.ic_tau,
+            "inertial_cost": self.costs.inertial_cost,
+            "path_length": self.costs.path_length,
+            "joint_spline_energy": self.costs.joint_spline_energy,
+            "objective": float(self.objective),
+            "max_elevation": None if elev is None else float(elev),
+            "task_extent": self.task_extent(),
+            "passage_times": self.passage_times.tolist(),
+            "waypoints_q": self.waypoints.tolist(),
+            "t": self.t.tolist(),
+            "q": self.q.tolist(),
+            "qdot": self.trajectory.qdot.tolist(),
+            "task": None if task is None else task.tolist(),
+            "tau": self.tau.tolist(),
+            "solve_time_s": float(self.solve_time_s),
+            "build_time_s": float(self.build_time_s),
+            "iterations": int(self.iterations),
+            "success": bool(self.success),
+            "message": self.message,
+            "parameters": {k: float(v) for k, v in self.system.params.items()},
+        }
+
+    def summary(self) -> str:
+        """The text of ``geomotion plan``: a header, the costs and the passage times.
+
+        Returns
+        -------
+        str
+        """
+        data = self.to_dict()
+        lines = [
+            f"{self.system.name}: {self.cost} plan, T = {self.duration:g} s, {self.knots} knots "
+            f"({self.iterations} iterations, {self.solve_time_s:.3f} s)"
+        ]
+        for key in ("torque_squared", "ic_tau", "inertial_cost", "path_length", "max_elevation"):
+            if data[key] is not None:
+                lines.append(f"  {key:<16} {data[key]:.6g}")
+        if len(self.passage_times) > 2:
+            lines.append("  passage times    " + ", ".join(f"{t:.4g}" for t in self.passage_times))
+        return "\n".join(lines)
+
+    def scalars(self) -> dict[str, Any]:
+        """:meth:`to_dict` without its lists (the ``plan`` block of ``geomotion track``).
+
+        Returns
+        -------
+        dict
+        """
+        return {k: v for k, v in self.to_dict().items() if not isinstance(v, list)}
