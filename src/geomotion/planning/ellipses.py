@@ -37,6 +37,7 @@ __all__ = [
     "chart_metric_ellipses",
     "task_everted_ellipses",
     "surface_everted_forms",
+    "embedded_points",
     "task_lattice_configurations",
     "plan_ellipses",
     "plan_space",
@@ -133,6 +134,32 @@ def task_everted_ellipses(system: Mechanism, q: ArrayLike) -> EllipseField:
     )
 
 
+def embedded_points(system: Mechanism, q: ArrayLike) -> FloatArray:
+    """3-D positions of chart points of a system with an embedding (sphere, gimbal).
+
+    Parameters
+    ----------
+    system : Mechanism
+        A system whose ``embed`` is defined.
+    q : array_like, shape=(..., n)
+        Configurations.
+
+    Returns
+    -------
+    ndarray, shape=(..., 3)
+        Positions, m.
+
+    Raises
+    ------
+    InvalidParameterError
+        The system has no embedding.
+    """
+    xyz = system.embed(q)
+    if xyz is None:
+        raise InvalidParameterError(f"system {system.name!r} has no embedding in 3-D")
+    return xyz
+
+
 def surface_everted_forms(system: Mechanism, q: ArrayLike) -> FloatArray:
     """Everted forms ``S⁻ᵀ M W M S⁻¹`` of a sphere-like system in (east, north) coordinates.
 
@@ -153,10 +180,7 @@ def surface_everted_forms(system: Mechanism, q: ArrayLike) -> FloatArray:
         Forms in (east, north) surface coordinates, m.
     """
     pts = np.asarray(q, dtype=float)
-    xyz = system.embed(pts)
-    if xyz is None:
-        raise InvalidParameterError(f"system {system.name!r} has no embedding in 3-D")
-    radius = np.linalg.norm(xyz, axis=-1)
+    radius = np.linalg.norm(embedded_points(system, pts), axis=-1)
     s_inv = np.zeros(pts.shape[:-1] + (2, 2))
     s_inv[..., 0, 0] = 1.0 / (radius * np.cos(pts[..., 1]))
     s_inv[..., 1, 1] = 1.0 / radius

@@ -97,11 +97,112 @@ def _title(results: Sequence[TrackingResult]) -> str:
     return f"{head}\n{line}"
 
 
+def _efforts_panel(
+    ax: Axes, run: TrackingResult, name: str, first: bool, effort: str, unit: str
+) -> None:
+    """Each motor's effort, achieved solid and planned dashed."""
+    joints = run.coordinate_names or tuple(f"q{i + 1}" for i in range(run.u.shape[1]))
+    for i, joint in enumerate(joints):
+        colour = _JOINT_COLOURS[i % len(_JOINT_COLOURS)]
+        ax.plot(run.t, run.u[:, i], color=colour, lw=1.3, label=f"{_pretty(joint)} achieved")
+        ax.plot(
+            run.t,
+            _planned(run, run.u_planned[:, i]),
+            color=colour,
+            lw=1.1,
+            ls="--",
+            label=f"{_pretty(joint)} planned",
+        )
+    ax.axhline(0.0, color="0.75", lw=0.6, zorder=0)
+    _mark_end(ax, run)
+    ax.set_title(name)
+    if run.constraint_violation > 1e-6:
+        ax.text(
+            0.99,
+            0.03,
+            f"leaves the path constraints by {run.constraint_violation:.2g}",
+            transform=ax.transAxes,
+            ha="right",
+            va="bottom",
+            fontsize="small",
+            style="italic",
+            color="0.3",
+        )
+    if first:
+        ax.set_ylabel(f"{effort}{_bracket(unit)}")
+    ax.legend(loc="best", fontsize="small", ncols=2)
+
+
+def _squared_panel(
+    ax: Axes, run: TrackingResult, first: bool, squared_unit: str, integral_unit: str
+) -> None:
+    """``‖u‖²`` achieved and planned of one run."""
+    achieved = np.sum(run.u**2, axis=1)
+    planned = _planned(run, np.sum(run.u_planned**2, axis=1))
+    ax.plot(
+        run.t,
+        achieved,
+        color="k",
+        lw=1.3,
+        label=f"achieved, ∫ = {run.torque_squared:.4g} {integral_unit}".rstrip(),
+    )
+    ax.plot(
+        run.t,
+        planned,
+        color="0.45",
+        lw=1.1,
+        ls="--",
+        label=f"planned, ∫ = {run.planned_torque_squared:.4g} {integral_unit}".rstrip(),
+    )
+    _mark_end(ax, run)
+    if first:
+        ax.set_ylabel(f"‖u‖²{_bracket(squared_unit)}")
+    ax.set_ylim(bottom=0.0)
+    ax.legend(loc="best", fontsize="small")
+
+
+def _all_runs_panel(
+    bottom: Axes,
+    runs: Sequence[TrackingResult],
+    names: Sequence[str],
+    unit: str,
+    squared_unit: str,
+    integral_unit: str,
+) -> None:
+    """The achieved and planned ``‖u‖²`` of every run on one panel."""
+    for j, (run, name) in enumerate(zip(runs, names, strict=True)):
+        colour = _RUN_COLOURS[j % len(_RUN_COLOURS)]
+        bottom.plot(
+            run.t,
+            np.sum(run.u**2, axis=1),
+            color=colour,
+            lw=1.4,
+            label=f"{name} achieved, ∫ = {run.torque_squared:.4g} {integral_unit}".rstrip(),
+        )
+        bottom.plot(
+            run.t,
+            _planned(run, np.sum(run.u_planned**2, axis=1)),
+            color=colour,
+            lw=1.0,
+            ls="--",
+            alpha=0.7,
+            label=f"{name} planned, ∫ = {run.planned_torque_squared:.4g} {integral_unit}".rstrip(),
+        )
+    _mark_end(bottom, runs[0])
+    bottom.set_ylim(bottom=0.0)
+    bottom.set_ylabel(f"‖u‖²{_bracket(squared_unit)}")
+    bottom.set_xlabel("time [s]")
+    quantity = "torque" if unit == "N·m" else "effort"
+    bottom.set_title(f"squared {quantity} of all runs")
+    bottom.legend(loc="best", fontsize="small", ncols=min(len(runs), 3))
+
+
 def plot_tracking(
     results: Sequence[TrackingResult],
     labels: Sequence[str] | None = None,
     *,
     figsize: tuple[float, float] | None = None,
+    fig: Figure | None = None,
 ) -> Figure:
     """Draw fig. 3.5: achieved vs planned torques and squared torques of tracking runs.
 
@@ -113,6 +214,8 @@ def plot_tracking(
         Column titles and legend names; default each run's ``label``.
     figsize : (float, float), optional
         Figure size in inches; default ``(4.6 k + 0.6, 8.6)`` for ``k`` runs.
+    fig : Figure, optional
+        Figure to draw into; default a new one of ``figsize``.
 
     Returns
     -------
@@ -140,7 +243,8 @@ def plot_tracking(
                 f"labels must give one name per result ({len(runs)}), got {len(names)}"
             )
     k = len(runs)
-    fig = Figure(figsize=figsize or (4.6 * k + 0.6, 8.6), layout="constrained")
+    if fig is None:
+        fig = Figure(figsize=figsize or (4.6 * k + 0.6, 8.6), layout="constrained")
     grid = fig.add_gridspec(3, k, height_ratios=(1.0, 1.0, 1.1))
     top: list[Axes] = []
     mid: list[Axes] = []
@@ -152,94 +256,13 @@ def plot_tracking(
 
     unit, squared_unit, integral_unit = _units(runs[0])
     effort = runs[0].effort_label or "effort"
-    letter = 0
     for j, (run, name) in enumerate(zip(runs, names, strict=True)):
-        ax = top[j]
-        joints = run.coordinate_names or tuple(f"q{i + 1}" for i in range(run.u.shape[1]))
-        for i, joint in enumerate(joints):
-            colour = _JOINT_COLOURS[i % len(_JOINT_COLOURS)]
-            ax.plot(run.t, run.u[:, i], color=colour, lw=1.3, label=f"{_pretty(joint)} achieved")
-            ax.plot(
-                run.t,
-                _planned(run, run.u_planned[:, i]),
-                color=colour,
-                lw=1.1,
-                ls="--",
-                label=f"{_pretty(joint)} planned",
-            )
-        ax.axhline(0.0, color="0.75", lw=0.6, zorder=0)
-        _mark_end(ax, run)
-        ax.set_title(name)
-        if run.constraint_violation > 1e-6:
-            ax.text(
-                0.99,
-                0.03,
-                f"leaves the path constraints by {run.constraint_violation:.2g}",
-                transform=ax.transAxes,
-                ha="right",
-                va="bottom",
-                fontsize="small",
-                style="italic",
-                color="0.3",
-            )
-        if j == 0:
-            ax.set_ylabel(f"{effort}{_bracket(unit)}")
-        ax.legend(loc="best", fontsize="small", ncols=2)
-        _letter(ax, letter)
-        letter += 1
-
-        ax = mid[j]
-        achieved = np.sum(run.u**2, axis=1)
-        planned = _planned(run, np.sum(run.u_planned**2, axis=1))
-        ax.plot(
-            run.t,
-            achieved,
-            color="k",
-            lw=1.3,
-            label=f"achieved, ∫ = {run.torque_squared:.4g} {integral_unit}".rstrip(),
-        )
-        ax.plot(
-            run.t,
-            planned,
-            color="0.45",
-            lw=1.1,
-            ls="--",
-            label=f"planned, ∫ = {run.planned_torque_squared:.4g} {integral_unit}".rstrip(),
-        )
-        _mark_end(ax, run)
-        if j == 0:
-            ax.set_ylabel(f"‖u‖²{_bracket(squared_unit)}")
-        ax.set_ylim(bottom=0.0)
-        ax.legend(loc="best", fontsize="small")
-        _letter(ax, letter)
-        letter += 1
-
-    for j, (run, name) in enumerate(zip(runs, names, strict=True)):
-        colour = _RUN_COLOURS[j % len(_RUN_COLOURS)]
-        bottom.plot(
-            run.t,
-            np.sum(run.u**2, axis=1),
-            color=colour,
-            lw=1.4,
-            label=f"{name} achieved, ∫ = {run.torque_squared:.4g} {integral_unit}".rstrip(),
-        )
-        bottom.plot(
-            run.t,
-            _planned(run, np.sum(run.u_planned**2, axis=1)),
-            color=colour,
-            lw=1.0,
-            ls="--",
-            alpha=0.7,
-            label=f"{name} planned, ∫ = {run.planned_torque_squared:.4g} {integral_unit}".rstrip(),
-        )
-    _mark_end(bottom, runs[0])
-    bottom.set_ylim(bottom=0.0)
-    bottom.set_ylabel(f"‖u‖²{_bracket(squared_unit)}")
-    bottom.set_xlabel("time [s]")
-    quantity = "torque" if unit == "N·m" else "effort"
-    bottom.set_title(f"squared {quantity} of all runs")
-    bottom.legend(loc="best", fontsize="small", ncols=min(k, 3))
-    _letter(bottom, letter)
+        _efforts_panel(top[j], run, name, j == 0, effort, unit)
+        _letter(top[j], 2 * j)
+        _squared_panel(mid[j], run, j == 0, squared_unit, integral_unit)
+        _letter(mid[j], 2 * j + 1)
+    _all_runs_panel(bottom, runs, names, unit, squared_unit, integral_unit)
+    _letter(bottom, 2 * k)
     for ax in top + mid:
         ax.tick_params(labelbottom=False)
     for ax in top[1:] + mid[1:]:

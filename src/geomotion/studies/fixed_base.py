@@ -12,14 +12,12 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.costs import trajectory_costs
-from geomotion.errors import InvalidParameterError
 from geomotion.geometry import geodesic_bvp, metric_speed
-from geomotion.mechanics import Mechanism
 from geomotion.planning.baseline import BaselineResult, plan_full_dynamics
+from geomotion.planning.ellipses import embedded_points
 from geomotion.planning.optimal import PlanResult, plan
 from geomotion.planning.racetrack import RACETRACK_COSTS as PACING_COSTS
 from geomotion.planning.racetrack import PacingResult, Racetrack, pace_racetrack
@@ -28,10 +26,10 @@ from geomotion.plots.fixed_base import (
     minitaur_paths_figure,
     plot_efforts,
     prismatic_leg_figure,
-    racetrack_figure,
     sphere_geodesic_figure,
     sphere_gimbal_figure,
 )
+from geomotion.plots.racetrack import plot_racetrack
 from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table
 from geomotion.systems import get_system
 
@@ -46,13 +44,6 @@ __all__ = [
 
 def _trapezoid(y: FloatArray, x: FloatArray) -> float:
     return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
-
-
-def _embedded(system: Mechanism, q: ArrayLike) -> FloatArray:
-    xyz = system.embed(q)
-    if xyz is None:
-        raise InvalidParameterError(f"system {system.name!r} has no embedding in 3-D")
-    return xyz
 
 
 def _polyline_length(x: FloatArray) -> float:
@@ -184,7 +175,9 @@ def racetrack_study(
             "squared cost.",
         ],
         tables=[table],
-        figures=[FigureItem("fig_2_1_racetrack", racetrack_figure(results, track), caption)],
+        figures=[
+            FigureItem("fig_2_1_racetrack", plot_racetrack(results, track, layout="wide"), caption)
+        ],
         numbers=numbers,
     )
 
@@ -220,7 +213,7 @@ def sphere_geodesic_study(
     t_geo = time.perf_counter()
     geo = geodesic_bvp(sphere, a, b, at=np.linspace(0.0, 1.0, 401))
     geo_time = time.perf_counter() - t_geo
-    pa, pb = _embedded(sphere, a), _embedded(sphere, b)
+    pa, pb = embedded_points(sphere, a), embedded_points(sphere, b)
     radius = float(np.linalg.norm(pa))
     mass = float(sphere.params["m"])
     angle = float(np.arccos(np.clip(pa @ pb / radius**2, -1.0, 1.0)))
@@ -499,7 +492,7 @@ def sphere_gimbal_study(
         chart_curves.append(
             Curve(names[key], q, styles[key], q_ticks if key != "gimbal_geodesic" else None)
         )
-        globe_curves.append(Curve(names[key], _embedded(gimbal, q), styles[key]))
+        globe_curves.append(Curve(names[key], embedded_points(gimbal, q), styles[key]))
         tau = gimbal.actuator_effort(q, qd, qdd)
         series.append((names[key], t, np.sum(tau**2, axis=1), styles[key]))
     lon_lo, lon_hi = min(a[0], b[0]), max(a[0], b[0])
