@@ -7,9 +7,9 @@ from typing import Any
 import geomotion as gm
 from geomotion.planning.tracking import TrackingResult, simulate_tracking
 from geomotion.plots.tracking import plot_tracking
-from geomotion.studies.section import CHAPTERS, FigureItem, Section, Study, Table
+from geomotion.studies.section import CHAPTERS, Claim, FigureItem, Section, Study, Table
 
-__all__ = ["tracking_study"]
+__all__ = ["tracking_study", "tracking_claims"]
 
 _START, _GOAL, _DURATION = (0.14, -0.24), (-0.14, -0.24), 0.42
 
@@ -26,6 +26,49 @@ def _row(label: str, gains: str, run: TrackingResult) -> list[Any]:
         float("nan") if task is None else task,
         run.constraint_violation,
     ]
+
+
+def tracking_claims(
+    default: dict[str, TrackingResult], stiff: dict[str, TrackingResult], stiff_gains: str
+) -> list[Claim]:
+    """Fig. 3.5's statement, checked at the published and at stiffer gains.
+
+    Parameters
+    ----------
+    default, stiff : dict of str to TrackingResult
+        The ``"geodesic"`` and ``"biased geodesic"`` runs at the dissertation's gains and at
+        stiffer ones.
+    stiff_gains : str
+        How the stiffer gains are named in the claim.
+
+    Returns
+    -------
+    list of Claim
+        Whether the tracked biased geodesic needs less ∫‖u‖² than the tracked geodesic, and
+        whether the published gains track the plans closely (max joint error below 0.05 rad).
+    """
+    claims = []
+    for runs, gains in ((default, "Kp = 0.9, Kd = 0.025"), (stiff, stiff_gains)):
+        geo, biased = runs["geodesic"].torque_squared, runs["biased geodesic"].torque_squared
+        claims.append(
+            Claim.holds(
+                f"tracked with {gains}, the biased geodesic needs less squared torque",
+                "§3.4.3, fig. 3.5e",
+                condition=biased < geo,
+                ours=f"∫‖u‖² {biased:.4f} against {geo:.4f} (N·m)²·s",
+            )
+        )
+    worst = max(r.joint_error_max for r in default.values())
+    claims.append(
+        Claim.holds(
+            "PD control at the published gains follows the plans",
+            "§3.4.3, fig. 3.5",
+            condition=worst < 0.05,
+            ours=f"max joint error {worst:.2f} rad (threshold 0.05 rad)",
+            note="the published gains may be in motor-driver units",
+        )
+    )
+    return claims
 
 
 def tracking_study(
@@ -105,6 +148,7 @@ def tracking_study(
         )
     default = runs[settings[0]]
     stiff = runs[settings[len(gains) - 1]]
+    claims = tracking_claims(default, stiff, f"Kp = {gains[-1][0]:g}, Kd = {gains[-1][1]:g}")
     paragraphs = [
         "Each plan is sampled into joint-angle commands held between instants and tracked by "
         "joint PD control around the command (velocity reference: the backward difference of "
@@ -117,9 +161,10 @@ def tracking_study(
         "the lag rather than the plan. The published gains may be in motor-driver units; with "
         f"stiffer gains (Kp = {gains[-1][0]:g}, Kd = {gains[-1][1]:g}) tracking is close "
         f"(max joint error {stiff['biased geodesic'].joint_error_max:.3f} rad) and the "
-        "biased geodesic needs less squared torque than the geodesic, as in fig. 3.5 "
-        f"({stiff['biased geodesic'].torque_squared:.4f} against "
-        f"{stiff['geodesic'].torque_squared:.4f} (N·m)²·s), also with joint friction.",
+        f"biased geodesic {'needs' if claims[1].verdict == 'reproduced' else 'does not need'} "
+        f"less squared torque than the geodesic, as in fig. 3.5 ({claims[1].ours}; "
+        f"{claims[1].verdict}), also with joint friction. At the published gains the "
+        f"comparison is {claims[0].verdict} ({claims[0].ours}).",
     ]
     return Section(
         title="PD tracking of the Minitaur trajectories (fig. 3.5)",
@@ -142,6 +187,7 @@ def tracking_study(
         ],
         figures=figures,
         numbers=numbers,
+        claims=claims,
     )
 
 
