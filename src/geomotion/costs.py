@@ -33,7 +33,6 @@ __all__ = [
 ]
 
 
-
 def _nodes(
     traj: Trajectory, points: int
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:

@@ -21,7 +21,6 @@ __all__ = [
 ]
 
 
-
 @cache
 def _basis_coefficients() -> FloatArray:
     """Monomial coefficients (6×6) of the quintic Hermite basis on [0, 1].
@@ -39,7 +38,20 @@ def _basis_coefficients() -> FloatArray:
 
 
 def hermite_basis(tau: ArrayLike, derivative: int = 0) -> FloatArray:
-    """Quintic Hermite basis (or its 1st/2nd derivative) at ``tau ∈ [0, 1]``, shape ``(..., 6)``."""
+    """Quintic Hermite basis (or its 1st/2nd derivative) at ``tau ∈ [0, 1]``, shape ``(..., 6)``.
+
+    Parameters
+    ----------
+    tau : array_like, shape=(...)
+        Normalised time in ``[0, 1]``.
+    derivative : int
+        0, 1 or 2: the basis or its derivative in ``tau``.
+
+    Returns
+    -------
+    ndarray, shape=(..., 6)
+        The six basis functions of ``(q0, q̇0, q̈0, q1, q̇1, q̈1)``.
+    """
     t = np.asarray(tau, dtype=float)[..., None]
     coef = _basis_coefficients()
     k = np.arange(6)
@@ -97,7 +109,18 @@ class Trajectory:
         return int(self.q.shape[1])
 
     def evaluate(self, times: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """``q, q̇, q̈`` at ``times`` (``shape=(m,)``), each ``shape=(m, n)``."""
+        """``q, q̇, q̈`` at ``times`` (``shape=(m,)``), each ``shape=(m, n)``.
+
+        Parameters
+        ----------
+        times : array_like, shape=(m,)
+            Times inside the trajectory's span, s.
+
+        Returns
+        -------
+        (q, qdot, qddot) : tuple of ndarray, shape=(m, n)
+            Configuration and its first two time derivatives.
+        """
         tt = np.clip(np.asarray(times, dtype=float), self.t[0], self.t[-1])
         idx = np.clip(np.searchsorted(self.t, tt, side="right") - 1, 0, self.t.size - 2)
         h = (self.t[idx + 1] - self.t[idx])[:, None]
@@ -118,7 +141,18 @@ class Trajectory:
         return out[0], out[1], out[2]
 
     def quadrature(self, points: int = 5) -> tuple[FloatArray, FloatArray]:
-        """Gauss–Legendre nodes and weights over every interval (``shape=(m,)`` each)."""
+        """Gauss–Legendre nodes and weights over every interval (``shape=(m,)`` each).
+
+        Parameters
+        ----------
+        points : int
+            Gauss–Legendre nodes per knot interval.
+
+        Returns
+        -------
+        (t, w) : tuple of ndarray, shape=(K−1)·points
+            Nodes, s, and weights, s (``Σ w f(t) ≈ ∫ f dt``).
+        """
         x, w = gauss_legendre(points)
         h = np.diff(self.t)
         nodes = (self.t[:-1, None] + h[:, None] * x[None, :]).ravel()
@@ -126,7 +160,18 @@ class Trajectory:
         return nodes, weights
 
     def sample(self, count: int) -> FloatArray:
-        """``count`` equally spaced times over the trajectory."""
+        """``count`` equally spaced times over the trajectory.
+
+        Parameters
+        ----------
+        count : int
+            Number of times, both ends included.
+
+        Returns
+        -------
+        ndarray, shape=(count,)
+            Equally spaced times, s.
+        """
         return np.linspace(self.t[0], self.t[-1], count)
 
 
@@ -183,7 +228,18 @@ class PiecewiseTrajectory:
         return self.pieces[0].dim
 
     def evaluate(self, times: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """``q, q̇, q̈`` at ``times``, each ``shape=(m, n)``."""
+        """``q, q̇, q̈`` at ``times``, each ``shape=(m, n)``.
+
+        Parameters
+        ----------
+        times : array_like, shape=(m,)
+            Times inside the trajectory's span, s.
+
+        Returns
+        -------
+        (q, qdot, qddot) : tuple of ndarray, shape=(m, n)
+            Configuration and its first two time derivatives.
+        """
         tt = np.asarray(times, dtype=float)
         starts = np.array([p.t[0] for p in self.pieces])
         which = np.clip(np.searchsorted(starts, tt, side="right") - 1, 0, len(self.pieces) - 1)
@@ -197,12 +253,34 @@ class PiecewiseTrajectory:
         return out[0], out[1], out[2]
 
     def quadrature(self, points: int = 5) -> tuple[FloatArray, FloatArray]:
-        """Gauss–Legendre nodes and weights of every piece."""
+        """Gauss–Legendre nodes and weights of every piece.
+
+        Parameters
+        ----------
+        points : int
+            Gauss–Legendre nodes per knot interval.
+
+        Returns
+        -------
+        (t, w) : tuple of ndarray
+            Nodes and weights of every piece, s.
+        """
         nodes, weights = zip(*(p.quadrature(points) for p in self.pieces), strict=True)
         return np.concatenate(nodes), np.concatenate(weights)
 
     def sample(self, count: int) -> FloatArray:
-        """``count`` equally spaced times."""
+        """``count`` equally spaced times.
+
+        Parameters
+        ----------
+        count : int
+            Number of times, both ends included.
+
+        Returns
+        -------
+        ndarray, shape=(count,)
+            Equally spaced times, s.
+        """
         return np.linspace(self.pieces[0].t[0], self.pieces[-1].t[-1], count)
 
 
@@ -222,6 +300,11 @@ def trajectory_from_samples(t: ArrayLike, q: ArrayLike, at_rest_ends: bool = Fal
     q : array_like, shape=(m, n)
     at_rest_ends : bool
         Impose zero velocity and acceleration at both ends (start–stop data).
+
+    Returns
+    -------
+    Trajectory
+        Knots at the sample times with the spline's exact ``q̇, q̈``.
     """
     from scipy.interpolate import make_interp_spline
 

@@ -14,7 +14,6 @@ from geomotion.errors import InvalidParameterError, NotPositiveDefiniteError
 __all__ = ["MetricField", "FunctionMetric", "as_points", "check_spd"]
 
 
-
 @runtime_checkable
 class MetricField(Protocol):
     """A smooth field of SPD matrices M(q) over an ``n``-dimensional chart.
@@ -30,11 +29,33 @@ class MetricField(Protocol):
         ...
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Metric tensor M(q), ``shape=(..., n, n)``."""
+        """Metric tensor M(q), ``shape=(..., n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            SPD metric tensor.
+        """
         ...
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """Exact derivative ∂M_ij/∂q_k, ``shape=(..., n, n, n)``."""
+        """Exact derivative ∂M_ij/∂q_k, ``shape=(..., n, n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``dM[..., i, j, k] = ∂M_ij/∂q_k``.
+        """
         ...
 
 
@@ -69,16 +90,53 @@ class FunctionMetric:
         return self._dim
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Metric tensor M(q), ``shape=(..., n, n)``."""
+        """Metric tensor M(q), ``shape=(..., n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            SPD metric tensor.
+        """
         return np.asarray(self._metric(as_points(q, self._dim)), dtype=float)
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """Exact derivative ∂M_ij/∂q_k, ``shape=(..., n, n, n)``."""
+        """Exact derivative ∂M_ij/∂q_k, ``shape=(..., n, n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``dM[..., i, j, k] = ∂M_ij/∂q_k``.
+        """
         return np.asarray(self._derivative(as_points(q, self._dim)), dtype=float)
 
 
 def as_points(q: ArrayLike, dim: int, name: str = "q") -> FloatArray:
-    """Return ``q`` as a float array of shape ``(..., dim)``, rejecting bad shapes and NaN."""
+    """Return ``q`` as a float array of shape ``(..., dim)``, rejecting bad shapes and NaN.
+
+    Parameters
+    ----------
+    q : array_like, shape=(..., dim)
+        Points.
+    dim : int
+        Length of the last axis.
+    name : str
+        Name of ``q`` in error messages.
+
+    Returns
+    -------
+    ndarray, shape=(..., dim)
+        Finite float points.
+    """
     arr = np.asarray(q, dtype=float)
     if arr.ndim == 0 or arr.shape[-1] != dim:
         raise InvalidParameterError(

@@ -28,7 +28,6 @@ __all__ = [
 ]
 
 
-
 def _cubic(dmetric: ArrayLike) -> FloatArray:
     d = np.asarray(dmetric, dtype=float)
     if d.ndim < 3 or not (d.shape[-1] == d.shape[-2] == d.shape[-3]):
@@ -82,7 +81,20 @@ def christoffel(metric: ArrayLike, dmetric: ArrayLike) -> FloatArray:
 
 
 def christoffel_from_field(field: MetricField, q: ArrayLike) -> FloatArray:
-    """Christoffel symbols Γⁱ_jk of a metric field at ``q`` (``shape=(..., n)``)."""
+    """Christoffel symbols Γⁱ_jk of a metric field at ``q`` (``shape=(..., n)``).
+
+    Parameters
+    ----------
+    field : MetricField
+        The metric ``M(q)`` with its exact derivative.
+    q : array_like, shape=(..., n)
+        Configurations.
+
+    Returns
+    -------
+    ndarray, shape=(..., n, n, n)
+        ``Γ[..., i, j, k] = Γⁱ_jk`` (contravariant index first).
+    """
     pts = as_points(q, field.dim)
     return christoffel(field.metric(pts), field.metric_derivative(pts))
 
@@ -133,9 +145,17 @@ def inverse_dynamics(
     Computed directly from ``M`` and ``∂M/∂q`` (Christoffel symbols of the first kind), without
     inverting ``M``.
 
+    Parameters
+    ----------
+    field : MetricField
+        The metric (mass matrix) ``M(q)``.
+    q, qdot, qddot : array_like, shape=(..., n)
+        Configuration, velocity and acceleration.
+
     Returns
     -------
     ndarray, shape=(..., n)
+        Generalised forces, SI units of the coordinates (N·m or N).
     """
     pts = as_points(q, field.dim)
     v = as_points(qdot, field.dim, "qdot")

@@ -14,7 +14,6 @@ from geomotion.geometry._metric import check_spd
 __all__ = ["EllipseField", "ellipse_field"]
 
 
-
 @dataclass(frozen=True)
 class EllipseField:
     """Unit ellipses ``{x : xᵀ G x = 1}`` of a field of SPD 2×2 forms ``G``.
@@ -34,7 +33,20 @@ class EllipseField:
     angle: FloatArray
 
     def outline(self, points: int = 60, scale: float = 1.0) -> FloatArray:
-        """Closed outlines of the ellipses, ``shape=(..., points, 2)``."""
+        """Closed outlines of the ellipses, ``shape=(..., points, 2)``.
+
+        Parameters
+        ----------
+        points : int
+            Vertices per outline.
+        scale : float
+            Factor applied to both semi-axes (plot units per unit of the field).
+
+        Returns
+        -------
+        ndarray, shape=(..., points, 2)
+            Closed outlines around the centres, in the chart's units.
+        """
         phi = np.linspace(0.0, 2.0 * np.pi, points)
         c, s = np.cos(self.angle)[..., None], np.sin(self.angle)[..., None]
         a = scale * self.semi_major[..., None] * np.cos(phi)

@@ -142,6 +142,18 @@ def everted_metric(jacobian: ArrayLike, effort_weight: ArrayLike | None = None) 
 
     ``W`` is the quadratic form of actuator effort on generalised forces, ``‖u‖² = τᵀ W τ``
     (identity for joint torques). With ``W = I`` this is the dissertation's ``J Jᵀ``.
+
+    Parameters
+    ----------
+    jacobian : array_like, shape=(..., n, n)
+        ``J`` into tangential–normal coordinates (``JᵀJ = M``).
+    effort_weight : array_like, shape=(..., n, n), optional
+        ``W``; the identity when omitted.
+
+    Returns
+    -------
+    ndarray, shape=(..., n, n)
+        ``J W Jᵀ``.
     """
     j = np.asarray(jacobian, dtype=float)
     if effort_weight is None:

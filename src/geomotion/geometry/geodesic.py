@@ -18,7 +18,6 @@ from geomotion.serialization import dataclass_dict
 __all__ = ["GeodesicPath", "geodesic_ivp", "geodesic_bvp", "kinetic_energy", "metric_speed"]
 
 
-
 @dataclass(frozen=True)
 class GeodesicPath:
     """A geodesic sampled at parameter values ``t``.
@@ -66,14 +65,44 @@ class GeodesicPath:
 
 
 def kinetic_energy(field: MetricField, q: ArrayLike, qdot: ArrayLike) -> FloatArray:
-    """Kinetic energy ``½ q̇ᵀ M(q) q̇``, ``shape=(...)``."""
+    """Kinetic energy ``½ q̇ᵀ M(q) q̇``, ``shape=(...)``.
+
+    Parameters
+    ----------
+    field : MetricField
+        The metric ``M(q)``.
+    q : array_like, shape=(..., n)
+        Configurations.
+    qdot : array_like, shape=(..., n)
+        Velocities.
+
+    Returns
+    -------
+    ndarray, shape=(...)
+        ``½ q̇ᵀ M q̇``, J for SI coordinates.
+    """
     pts = as_points(q, field.dim)
     v = as_points(qdot, field.dim, "qdot")
     return 0.5 * np.einsum("...i,...ij,...j->...", v, field.metric(pts), v)
 
 
 def metric_speed(field: MetricField, q: ArrayLike, qdot: ArrayLike) -> FloatArray:
-    """Metric speed ``v = √(q̇ᵀ M q̇)`` (the integrand of eq. 2.5), ``shape=(...)``."""
+    """Metric speed ``v = √(q̇ᵀ M q̇)`` (the integrand of eq. 2.5), ``shape=(...)``.
+
+    Parameters
+    ----------
+    field : MetricField
+        The metric ``M(q)``.
+    q : array_like, shape=(..., n)
+        Configurations.
+    qdot : array_like, shape=(..., n)
+        Velocities.
+
+    Returns
+    -------
+    ndarray, shape=(...)
+        ``√(q̇ᵀ M q̇)``, √kg·m/s for a point mass.
+    """
     return np.sqrt(np.maximum(2.0 * kinetic_energy(field, q, qdot), 0.0))
 
 
@@ -171,12 +200,23 @@ def geodesic_bvp(
 
     Parameters
     ----------
+    field : MetricField
+        The metric ``M(q)``.
+    q_start, q_end : array_like, shape=(n,)
+        End configurations.
+    nodes : int
+        Initial collocation nodes (≥ 3; refined by the solver).
+    tol : float
+        Collocation tolerance of :func:`scipy.integrate.solve_bvp`.
+    initial_guess : array_like, shape=(nodes, n), optional
+        Start curve; the straight chart line when omitted.
     at : array_like, shape=(m,), optional
         Curve parameters in ``[0, 1]`` to sample the solution at (default 101 equal steps).
 
     Returns
     -------
     GeodesicPath
+        Samples at ``at`` and the metric length ``L`` (from 1001 fine samples).
     """
     n = field.dim
     qa = _single_point(q_start, n, "q_start")

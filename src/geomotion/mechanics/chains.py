@@ -15,7 +15,6 @@ from geomotion.mechanics.mechanism import Body, Mechanism, PathConstraint, mass_
 __all__ = ["Link", "planar_serial_chain", "two_link_inverse_kinematics"]
 
 
-
 @dataclass(frozen=True)
 class Link:
     """A rigid link of a planar chain.
@@ -43,7 +42,13 @@ class Link:
         return cls(length, mass, length / 2.0, mass * length**2 / 12.0)
 
     def check(self, index: int) -> None:
-        """Raise :class:`SpecificationError` on non-physical values."""
+        """Raise :class:`SpecificationError` on non-physical values.
+
+        Parameters
+        ----------
+        index : int
+            Position of the link in its chain (for the message).
+        """
         values = (self.length, self.mass, self.com, self.inertia)
         if not all(np.isfinite(v) for v in values):
             raise SpecificationError(f"link {index}: values must be finite")
@@ -69,7 +74,11 @@ def planar_serial_chain(
     Parameters
     ----------
     name : str
+        Name of the mechanism.
     links : sequence of Link
+        The links, base first.
+    description : str
+        One line shown by ``geomotion systems``.
     tip_mass : float
         Point mass at the distal end of the last link, kg.
     lower, upper : sequence of float, optional
@@ -148,6 +157,20 @@ def two_link_inverse_kinematics(
     x: FloatArray, l1: float, l2: float, elbow: float = 1.0
 ) -> FloatArray:
     """Joint angles of a two-link arm reaching ``x`` (elbow ``+1``: q2 > 0).
+
+    Parameters
+    ----------
+    x : ndarray, shape=(2,)
+        Target point, m.
+    l1, l2 : float
+        Link lengths, m.
+    elbow : float
+        ``+1`` for the elbow-up branch (q2 > 0), ``−1`` for the other.
+
+    Returns
+    -------
+    ndarray, shape=(2,)
+        Joint angles ``(q1, q2)``, rad.
 
     Raises
     ------

@@ -26,7 +26,6 @@ from geomotion.mechanics.symbolic import CompiledArray
 __all__ = ["Body", "Mechanism", "PathConstraint", "mass_matrix_of_bodies"]
 
 
-
 @dataclass(frozen=True)
 class PathConstraint:
     """A scalar constraint ``lower ≤ g(q) ≤ upper`` that must hold along every trajectory.
@@ -70,7 +69,20 @@ class Body:
 
 
 def mass_matrix_of_bodies(bodies: Sequence[Body], coordinates: Sequence[sp.Symbol]) -> sp.Matrix:
-    """``M(q) = Σ mᵢ J_vᵢᵀ J_vᵢ + Iᵢ ∇φᵢ ∇φᵢᵀ`` from the bodies' kinetic energy."""
+    """``M(q) = Σ mᵢ J_vᵢᵀ J_vᵢ + Iᵢ ∇φᵢ ∇φᵢᵀ`` from the bodies' kinetic energy.
+
+    Parameters
+    ----------
+    bodies : sequence of Body
+        Point masses and rigid bodies with their positions as sympy expressions.
+    coordinates : sequence of sympy.Symbol
+        The generalised coordinates ``q``.
+
+    Returns
+    -------
+    sympy.Matrix, shape=(n, n)
+        The symbolic mass matrix.
+    """
     n = len(coordinates)
     total = sp.zeros(n, n)
     for body in bodies:
@@ -183,11 +195,33 @@ class Mechanism:
         return len(self.coordinates)
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Mass matrix ``M(q)``, ``shape=(..., n, n)``."""
+        """Mass matrix ``M(q)``, ``shape=(..., n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            SPD mass matrix, SI units.
+        """
         return self._metric(as_points(q, self.dim))
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """Exact ``∂M_ij/∂q_k``, ``shape=(..., n, n, n)``."""
+        """Exact ``∂M_ij/∂q_k``, ``shape=(..., n, n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``dM[..., i, j, k] = ∂M_ij/∂q_k``.
+        """
         return self._dmetric(as_points(q, self.dim))
 
     # --- kinematics ---------------------------------------------------------------------
@@ -202,31 +236,86 @@ class Mechanism:
         return 0 if self._task is None else self._task.shape[0]
 
     def forward_kinematics(self, q: ArrayLike) -> FloatArray:
-        """End-effector position ``x(q)``, ``shape=(..., d)``, m."""
+        """End-effector position ``x(q)``, ``shape=(..., d)``, m.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(..., d)
+            End-effector positions, m.
+        """
         if self._task is None:
             raise InvalidParameterError(f"system {self.name!r} has no task space")
         return self._task(as_points(q, self.dim))[..., :, 0]
 
     def task_jacobian(self, q: ArrayLike) -> FloatArray:
-        """``∂x/∂q``, ``shape=(..., d, n)``."""
+        """``∂x/∂q``, ``shape=(..., d, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(..., d, n)
+            Task Jacobian ``Jx``.
+        """
         if self._dtask is None:
             raise InvalidParameterError(f"system {self.name!r} has no task space")
         return self._dtask(as_points(q, self.dim))[..., :, 0, :]
 
     def elevation_of(self, q: ArrayLike) -> FloatArray | None:
-        """Height of the end effector or mass, ``shape=(...)``, m (None if undefined)."""
+        """Height of the end effector or mass, ``shape=(...)``, m (None if undefined).
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(...), or None
+            Height, m; None for systems without a vertical.
+        """
         if self._elev is None:
             return None
         return self._elev(as_points(q, self.dim))[..., 0, 0]
 
     def embed(self, q: ArrayLike) -> FloatArray | None:
-        """Position in the embedding space used for 3-D plots, ``shape=(..., 3)`` (or None)."""
+        """Position in the embedding space used for 3-D plots, ``shape=(..., 3)`` (or None).
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(..., 3), or None
+            Positions, m; None without an embedding.
+        """
         if self._embed is None:
             return None
         return self._embed(as_points(q, self.dim))[..., :, 0]
 
     def solve_inverse_kinematics(self, x: ArrayLike) -> FloatArray:
-        """Joint coordinates for a task-space point, ``shape=(n,)``."""
+        """Joint coordinates for a task-space point, ``shape=(n,)``.
+
+        Parameters
+        ----------
+        x : array_like, shape=(d,)
+            Task-space point, m.
+
+        Returns
+        -------
+        ndarray, shape=(n,)
+            A configuration with ``x(q) = x`` (the catalogue's branch).
+        """
         if self.inverse_kinematics is None:
             raise InvalidParameterError(
                 f"system {self.name!r} has no inverse kinematics: give joint coordinates instead"
@@ -242,23 +331,75 @@ class Mechanism:
 
     # --- actuation ----------------------------------------------------------------------
     def actuator(self, q: ArrayLike) -> FloatArray:
-        """Actuator matrix ``B(q)`` with ``τ = Bᵀ u``, ``shape=(..., n, n)``."""
+        """Actuator matrix ``B(q)`` with ``τ = Bᵀ u``, ``shape=(..., n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``B(q)``; the identity for direct joint actuation.
+        """
         pts = as_points(q, self.dim)
         if self._actuator is None:
             return np.broadcast_to(np.eye(self.dim), pts.shape[:-1] + (self.dim, self.dim))
         return self._actuator(pts)
 
     def effort_weight(self, q: ArrayLike) -> FloatArray:
-        """``W = (BᵀB)⁻¹`` with actuator effort ``‖u‖² = τᵀ W τ``, ``shape=(..., n, n)``."""
+        """``W = (BᵀB)⁻¹`` with actuator effort ``‖u‖² = τᵀ W τ``, ``shape=(..., n, n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``W(q)`` of the everted metric ``J W Jᵀ`` (eqs. 3.6, 3.12).
+        """
         b = self.actuator(q)
         return np.asarray(np.linalg.inv(np.swapaxes(b, -1, -2) @ b), dtype=float)
 
     def generalized_force(self, q: ArrayLike, qdot: ArrayLike, qddot: ArrayLike) -> FloatArray:
-        """Inverse dynamics ``τ = M q̈ + C(q, q̇) q̇`` (eq. 2.1), ``shape=(..., n)``."""
+        """Inverse dynamics ``τ = M q̈ + C(q, q̇) q̇`` (eq. 2.1), ``shape=(..., n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+        qdot : array_like, shape=(..., n)
+            Joint velocities.
+        qddot : array_like, shape=(..., n)
+            Joint accelerations.
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            Generalised forces (N·m or N per coordinate).
+        """
         return inverse_dynamics(self, q, qdot, qddot)
 
     def actuator_effort(self, q: ArrayLike, qdot: ArrayLike, qddot: ArrayLike) -> FloatArray:
-        """Actuator inputs ``u = B⁻ᵀ τ`` along a trajectory, ``shape=(..., n)``."""
+        """Actuator inputs ``u = B⁻ᵀ τ`` along a trajectory, ``shape=(..., n)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+        qdot : array_like, shape=(..., n)
+            Joint velocities.
+        qddot : array_like, shape=(..., n)
+            Joint accelerations.
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            Actuator inputs (e.g. motor torques, N·m) of the inverse dynamics, eq. (3.12).
+        """
         tau = self.generalized_force(q, qdot, qddot)
         if self._actuator is None:
             return tau
@@ -269,7 +410,18 @@ class Mechanism:
 
     # --- CasADi -------------------------------------------------------------------------
     def casadi_metric(self, q: Any) -> Any:
-        """CasADi expression of ``M(q)`` for a symbolic ``q`` (length ``n``)."""
+        """CasADi expression of ``M(q)`` for a symbolic ``q`` (length ``n``).
+
+        Parameters
+        ----------
+        q : casadi.SX or MX, shape=(n, 1)
+            Symbolic configuration.
+
+        Returns
+        -------
+        casadi expression, shape=(n, n)
+            The mass matrix.
+        """
         return self._metric.casadi(q)
 
     def casadi_generalized_force(self, q: Any, qd: Any, qdd: Any, from_bodies: bool = True) -> Any:
@@ -278,6 +430,23 @@ class Mechanism:
         From the bodies, ``τ = Σ mᵢ J_vᵢᵀ (J_vᵢ q̈ + J̇_vᵢ q̇) + Iᵢ ∇φᵢ (∇φᵢ·q̈ + q̇ᵀ∇²φᵢ q̇)``;
         otherwise (or with ``from_bodies=False``) by Lagrange's equations on ``M``:
         ``C q̇ = ∂(M q̇)/∂q · q̇ − ½ ∂(q̇ᵀ M q̇)/∂q``.
+
+        Parameters
+        ----------
+        q : casadi.SX or MX, shape=(n, 1)
+            Symbolic configuration.
+        qd : casadi.SX or MX, shape=(n, 1)
+            Symbolic velocity.
+        qdd : casadi.SX or MX, shape=(n, 1)
+            Symbolic acceleration.
+        from_bodies : bool
+            Use the bodies' Jacobians (exact and short) instead of Lagrange's equations on
+            ``M``.
+
+        Returns
+        -------
+        casadi expression, shape=(n, 1)
+            Generalised force ``τ`` (eq. 2.1).
         """
         if not self._bodies or not from_bodies:
             m = self.casadi_metric(q)
@@ -299,29 +468,82 @@ class Mechanism:
         return tau
 
     def casadi_actuator(self, q: Any) -> Any:
-        """CasADi expression of ``B(q)`` (identity when the mechanism has none)."""
+        """CasADi expression of ``B(q)`` (identity when the mechanism has none).
+
+        Parameters
+        ----------
+        q : casadi.SX or MX, shape=(n, 1)
+            Symbolic configuration.
+
+        Returns
+        -------
+        casadi.SX or DM, shape=(n, n)
+            ``B(q)`` (a DM identity when the mechanism has no actuator map).
+        """
         if self._actuator is None:
             return ca.DM.eye(self.dim)
         return self._actuator.casadi(q)
 
     def casadi_task(self, q: Any) -> Any:
-        """CasADi expression of the task map ``x(q)``."""
+        """CasADi expression of the task map ``x(q)``.
+
+        Parameters
+        ----------
+        q : casadi.SX or MX, shape=(n, 1)
+            Symbolic configuration.
+
+        Returns
+        -------
+        casadi expression, shape=(d, 1)
+            End-effector position, m.
+        """
         if self._task is None:
             raise InvalidParameterError(f"system {self.name!r} has no task space")
         return self._task.casadi(q)
 
     def casadi_constraints(self, q: Any) -> list[tuple[Any, float, float]]:
-        """Path constraints as ``(g(q), lower, upper)`` CasADi triples."""
+        """Path constraints as ``(g(q), lower, upper)`` CasADi triples.
+
+        Parameters
+        ----------
+        q : casadi.SX or MX, shape=(n, 1)
+            Symbolic configuration.
+
+        Returns
+        -------
+        list of (expression, float, float)
+            Each path constraint's ``g(q)`` with its lower and upper bound.
+        """
         return [(compiled.casadi(q)[0], c.lower, c.upper) for c, compiled in self._constraints]
 
     # --- validation ---------------------------------------------------------------------
     def constraint_values(self, q: ArrayLike) -> list[tuple[PathConstraint, FloatArray]]:
-        """Each path constraint's value ``g(q)``, ``shape=(...)``."""
+        """Each path constraint's value ``g(q)``, ``shape=(...)``.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+
+        Returns
+        -------
+        list of (PathConstraint, ndarray)
+            Each constraint with its values, ``shape=(...)``, in the constraint's units.
+        """
         pts = as_points(q, self.dim)
         return [(c, compiled(pts)[..., 0, 0]) for c, compiled in self._constraints]
 
     def validate(self, q: ArrayLike, what: str = "configuration", tol: float = 1e-9) -> None:
         """Raise unless ``q`` satisfies the path constraints and ``M(q)`` is SPD.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Configurations (rad or m per coordinate).
+        what : str
+            Name of ``q`` in error messages.
+        tol : float
+            Allowed constraint violation, in the constraint's units.
 
         Raises
         ------

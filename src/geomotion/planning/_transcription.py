@@ -330,7 +330,18 @@ class Variables:
         self.x = ca.MX.sym("x", self.size)
 
     def full(self, x: FloatArray) -> FloatArray:
-        """``X`` from values of ``x``."""
+        """``X`` from values of ``x``.
+
+        Parameters
+        ----------
+        x : ndarray, shape=(size,)
+            Values of the NLP variables.
+
+        Returns
+        -------
+        ndarray, shape=(len(X),)
+            The full vector ``X``, fixed entries included.
+        """
         out = self.values.copy()
         out[self.free] = x
         return out
@@ -339,6 +350,18 @@ class Variables:
         """The column ``vertcat(L_1 X[cols_1], …)`` (``lmat.shape=(B, m, r)``) in terms of ``x``.
 
         A constant sparse matrix times ``x`` plus the fixed entries' constant contribution.
+
+        Parameters
+        ----------
+        lmat : ndarray, shape=(B, m, r)
+            Block maps ``L_b``.
+        cols : ndarray of int, shape=(B, r)
+            Positions in ``X`` of each block's ``r`` inputs.
+
+        Returns
+        -------
+        casadi.MX, shape=(B·m, 1)
+            ``vertcat(L_b X[cols_b])`` as an affine function of ``x``.
         """
         count, m, _r = lmat.shape
         rows = np.broadcast_to(np.arange(count * m).reshape(count, m, 1), lmat.shape)
@@ -401,6 +424,30 @@ def fixed_transcription(
     (:func:`_local_hessian_map`), and those into the NLP Hessian by a 0/1 matrix
     (:func:`_hessian_scatter`). Likewise for the path constraints ``g(q)`` at the quadrature
     nodes and the right knot of every interval.
+
+    Parameters
+    ----------
+    node : NodeModel
+        Integrand and constraints at one node.
+    variables : Variables
+        The NLP variables.
+    knot_cols : ndarray of int, shape=(N, 6n)
+        Positions in ``X`` of each interval's end values.
+    intervals : list of int
+        Intervals per segment.
+    lengths : ndarray, shape=(S,)
+        Interval length on each segment, s.
+    quad : int
+        Gauss–Legendre nodes per interval.
+    cost : str
+        The plan cost (a constant Hessian for ``joint-spline``).
+    jit : bool
+        Compile the node functions.
+
+    Returns
+    -------
+    Transcription
+        Objective, constraints and exact Hessian.
     """
     count, width = knot_cols.shape
     n3 = node.size
@@ -470,6 +517,28 @@ def free_transcription(
     The functions of :class:`_IntervalModel` act on ``z_i = P_i x`` (end values and ``h``);
     their Hessian blocks ``P_iᵀ ∇²_z P_i`` are summed into the NLP Hessian as in the fixed case.
     CasADi differentiates the objective.
+
+    Parameters
+    ----------
+    node : NodeModel
+        Integrand and constraints at one node.
+    variables : Variables
+        The NLP variables.
+    knot_cols : ndarray of int, shape=(N, 6n)
+        Positions in ``X`` of each interval's end values.
+    intervals : list of int
+        Intervals per segment.
+    quad : int
+        Gauss–Legendre nodes per interval.
+    duration : float
+        Total time T, s (the durations sum to it).
+    jit : bool
+        Compile the node functions.
+
+    Returns
+    -------
+    Transcription
+        Objective, constraints and exact Hessian.
     """
     count, width = knot_cols.shape
     segments = len(intervals)

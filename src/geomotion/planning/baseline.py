@@ -76,6 +76,45 @@ class BaselineResult:
         )
 
 
+def _hermite_simpson_interval(
+    system: Mechanism, h: float, big_n: int
+) -> tuple[ca.Function, list[tuple[Any, float, float]]]:
+    """Cost and defects of one Hermite–Simpson interval of length ``h``, mapped over ``big_n``.
+
+    The mapped function takes ``(x0, u0, um, x1, u1)`` (states ``(q, q̇)`` and efforts at the
+    knots and the midpoint) and returns the Simpson cost ``∫‖u‖² dt`` and the stacked defects
+    and path constraints; the constraints' ``(g, lower, upper)`` triples come with it.
+    """
+    n = system.dim
+    q, v, u = ca.SX.sym("q", n), ca.SX.sym("v", n), ca.SX.sym("u", n)
+    bias = system.casadi_generalized_force(q, v, ca.SX.zeros(n), from_bodies=False)
+    b = system.casadi_actuator(q)
+    force = u if isinstance(b, ca.DM) else b.T @ u
+    qdd = ca.solve(system.casadi_metric(q), force - bias)
+    dynamics = ca.Function("f", [q, v, u], [ca.vertcat(v, qdd)])
+
+    x0s, u0s, ums, x1s, u1s = (
+        ca.SX.sym(name, k)
+        for name, k in (("x0", 2 * n), ("u0", n), ("um", n), ("x1", 2 * n), ("u1", n))
+    )
+    f0 = dynamics(x0s[:n], x0s[n:], u0s)
+    f1 = dynamics(x1s[:n], x1s[n:], u1s)
+    xm = 0.5 * (x0s + x1s) + h / 8 * (f0 - f1)
+    fm = dynamics(xm[:n], xm[n:], ums)
+    defect = x1s - x0s - h / 6 * (f0 + 4 * fm + f1)
+    local_cost = h / 6 * (ca.sumsqr(u0s) + 4 * ca.sumsqr(ums) + ca.sumsqr(u1s))
+    qc = ca.SX.sym("qc", n)
+    triples = system.casadi_constraints(qc)
+    g_mid: list[Any] = []
+    if triples:
+        g_fn = ca.Function("g", [qc], [ca.vertcat(*[t[0] for t in triples])])
+        g_mid = [g_fn(xm[:n]), g_fn(x1s[:n])]
+    interval = ca.Function(
+        "interval", [x0s, u0s, ums, x1s, u1s], [local_cost, ca.vertcat(defect, *g_mid)]
+    ).map(big_n)
+    return interval, triples
+
+
 def plan_full_dynamics(
     system: Mechanism,
     *,
@@ -126,32 +165,7 @@ def plan_full_dynamics(
     n = system.dim
     big_n = knots - 1
     h = duration / big_n
-    q, v, u = ca.SX.sym("q", n), ca.SX.sym("v", n), ca.SX.sym("u", n)
-    bias = system.casadi_generalized_force(q, v, ca.SX.zeros(n), from_bodies=False)
-    b = system.casadi_actuator(q)
-    force = u if isinstance(b, ca.DM) else b.T @ u
-    qdd = ca.solve(system.casadi_metric(q), force - bias)
-    dynamics = ca.Function("f", [q, v, u], [ca.vertcat(v, qdd)])
-
-    x0s, u0s, ums, x1s, u1s = (
-        ca.SX.sym(name, k)
-        for name, k in (("x0", 2 * n), ("u0", n), ("um", n), ("x1", 2 * n), ("u1", n))
-    )
-    f0 = dynamics(x0s[:n], x0s[n:], u0s)
-    f1 = dynamics(x1s[:n], x1s[n:], u1s)
-    xm = 0.5 * (x0s + x1s) + h / 8 * (f0 - f1)
-    fm = dynamics(xm[:n], xm[n:], ums)
-    defect = x1s - x0s - h / 6 * (f0 + 4 * fm + f1)
-    local_cost = h / 6 * (ca.sumsqr(u0s) + 4 * ca.sumsqr(ums) + ca.sumsqr(u1s))
-    qc = ca.SX.sym("qc", n)
-    triples = system.casadi_constraints(qc)
-    g_mid: list[Any] = []
-    if triples:
-        g_fn = ca.Function("g", [qc], [ca.vertcat(*[t[0] for t in triples])])
-        g_mid = [g_fn(xm[:n]), g_fn(x1s[:n])]
-    interval = ca.Function(
-        "interval", [x0s, u0s, ums, x1s, u1s], [local_cost, ca.vertcat(defect, *g_mid)]
-    ).map(big_n)
+    interval, triples = _hermite_simpson_interval(system, h, big_n)
 
     X = ca.MX.sym("X", 2 * n, knots)
     U = ca.MX.sym("U", n, knots)

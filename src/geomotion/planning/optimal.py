@@ -81,7 +81,26 @@ def resolve_waypoints(
     via: Sequence[ArrayLike] = (),
     via_q: Sequence[ArrayLike] = (),
 ) -> FloatArray:
-    """Joint-space waypoints ``(S+1, n)`` from task-space or joint-space specifications."""
+    """Joint-space waypoints ``(S+1, n)`` from task-space or joint-space specifications.
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism.
+    start, goal : array_like, shape=(d,) or None
+        Task-space endpoints, m (solved by inverse kinematics).
+    start_q, goal_q : array_like, shape=(n,) or None
+        Joint-space endpoints; give each endpoint in one space only.
+    via : sequence of array_like, shape=(d,)
+        Task-space via points, in order.
+    via_q : sequence of array_like, shape=(n,)
+        Joint-space via points (not with ``via``).
+
+    Returns
+    -------
+    ndarray, shape=(S+1, n)
+        Start, via points and goal in joint coordinates.
+    """
 
     def one(task: ArrayLike | None, joint: ArrayLike | None, what: str) -> FloatArray:
         if (task is None) == (joint is None):
@@ -205,6 +224,8 @@ def plan(
     system : Mechanism
     start, goal : array_like, shape=(d,), optional
         Task-space endpoints, m (solved by inverse kinematics); or give ``start_q``/``goal_q``.
+    start_q, goal_q : array_like, shape=(n,), optional
+        Joint-space endpoints (rad or m per coordinate).
     via, via_q : sequence of array_like
         Via points in task space or in joint space (not both), in order.
     via_times : sequence of float, optional
@@ -221,6 +242,8 @@ def plan(
         exactly; 3 nodes cannot see one alternating acceleration mode).
     tol : float
         IPOPT tolerance.
+    max_iter : int
+        IPOPT iteration limit.
     jit : bool, optional
         Compile the per-node cost functions to machine code with a C compiler (``$CC``, default
         ``gcc``), cached on disk (``$GEOMOTION_JIT_CACHE``, default ``~/.cache/geomotion/jit``):

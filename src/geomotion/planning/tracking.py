@@ -323,14 +323,13 @@ def simulate_tracking(
     started = time.perf_counter()
     traj, name = _tracked(system, trajectory, label)
     n = system.dim
-    count = _count(commands, "commands", 2)
-    per = _count(samples_per_command, "samples_per_command", 1)
-    gain_p = _nonnegative(kp, "kp", n, "(effort per joint unit)")
-    gain_d = _nonnegative(kd, "kd", n, "(effort·s per joint unit)")
-    viscous = _nonnegative(viscous_friction, "viscous_friction", n, "(N·m·s/rad)")
-    coulomb = _nonnegative(coulomb_friction, "coulomb_friction", n, "(N·m)")
-    smoothing = _nonnegative_scalar(friction_smoothing, "friction_smoothing", "rad/s", True)
-    settle = _nonnegative_scalar(settle_time, "settle_time", "s")
+    count, per = (
+        _count(commands, "commands", 2),
+        _count(samples_per_command, "samples_per_command", 1),
+    )
+    gain_p, gain_d, viscous, coulomb, smoothing, settle = _settings(
+        n, kp, kd, viscous_friction, coulomb_friction, friction_smoothing, settle_time
+    )
     if velocity_command not in VELOCITY_COMMANDS:
         raise InvalidParameterError(
             f"velocity_command must be one of {', '.join(VELOCITY_COMMANDS)}; "
@@ -347,21 +346,11 @@ def simulate_tracking(
     q = states[:, :n]
     qd = states[:, n : 2 * n]
     u = gain_p * (qc - q) + gain_d * (vc - qd)
-    parameters: dict[str, Any] = {
-        "commands": count,
-        "command_interval": float(traj.duration) / (count - 1),
-        "kp": gain_p.tolist(),
-        "kd": gain_d.tolist(),
-        "viscous_friction": viscous.tolist(),
-        "coulomb_friction": coulomb.tolist(),
-        "friction_smoothing": smoothing,
-        "velocity_command": velocity_command,
-        "settle_time": settle,
-        "samples_per_command": per,
-        "method": method,
-        "rtol": _RTOL,
-        "atol": _ATOL,
-    }
+    parameters = _parameter_record(
+        traj, count, (gain_p, gain_d, viscous, coulomb), smoothing, velocity_command
+    )
+    parameters.update(settle_time=settle, samples_per_command=per, method=method)
+    parameters.update(rtol=_RTOL, atol=_ATOL)
     return TrackingResult(
         system=system.name,
         label=name,
@@ -382,6 +371,47 @@ def simulate_tracking(
         effort_label=system.effort_label,
         effort_units=tuple(system.effort_units or ()),
         **_errors(system, traj, t, q, u),
+    )
+
+
+def _parameter_record(
+    traj: AnyTrajectory,
+    count: int,
+    gains: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
+    smoothing: float,
+    velocity_command: str,
+) -> dict[str, Any]:
+    """The settings of a run, in the order of :attr:`TrackingResult.parameters`."""
+    gain_p, gain_d, viscous, coulomb = gains
+    return {
+        "commands": count,
+        "command_interval": float(traj.duration) / (count - 1),
+        "kp": gain_p.tolist(),
+        "kd": gain_d.tolist(),
+        "viscous_friction": viscous.tolist(),
+        "coulomb_friction": coulomb.tolist(),
+        "friction_smoothing": smoothing,
+        "velocity_command": velocity_command,
+    }
+
+
+def _settings(
+    n: int,
+    kp: ArrayLike,
+    kd: ArrayLike,
+    viscous_friction: ArrayLike,
+    coulomb_friction: ArrayLike,
+    friction_smoothing: float,
+    settle_time: float,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, float, float]:
+    """Gains and friction per joint, ``shape=(n,)``, the Coulomb smoothing and the settle time."""
+    return (
+        _nonnegative(kp, "kp", n, "(effort per joint unit)"),
+        _nonnegative(kd, "kd", n, "(effort·s per joint unit)"),
+        _nonnegative(viscous_friction, "viscous_friction", n, "(N·m·s/rad)"),
+        _nonnegative(coulomb_friction, "coulomb_friction", n, "(N·m)"),
+        _nonnegative_scalar(friction_smoothing, "friction_smoothing", "rad/s", True),
+        _nonnegative_scalar(settle_time, "settle_time", "s"),
     )
 
 

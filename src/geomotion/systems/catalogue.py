@@ -16,7 +16,6 @@ from geomotion.mechanics import Body, Link, Mechanism, PathConstraint, planar_se
 __all__ = ["CatalogueEntry", "CATALOGUE", "build_system", "minitaur_inverse_kinematics"]
 
 
-
 @dataclass(frozen=True)
 class CatalogueEntry:
     """A named system: one-line description, default parameters (SI), and its builder."""
@@ -124,6 +123,20 @@ def minitaur_inverse_kinematics(
     The toe lies on the bisector ``φ = (θ1+θ2)/2`` at distance
     ``ρ = L1 cos ψ + √(L2² − L1² sin² ψ)``, ``ψ = (θ1−θ2)/2``; the convex kite needs
     ``ψ ∈ [ψ_min, π/2]``.
+
+    Parameters
+    ----------
+    point : ndarray, shape=(2,)
+        Toe position, m.
+    l1, l2 : float
+        Proximal and distal link lengths, m.
+    psi_min : float
+        Smallest half-spread ψ of the convex kite, rad.
+
+    Returns
+    -------
+    ndarray, shape=(2,)
+        Motor angles ``(θ1, θ2)``, rad.
 
     Raises
     ------

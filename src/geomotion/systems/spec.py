@@ -16,7 +16,24 @@ __all__ = ["load_system_file", "chain_from_spec", "number_field"]
 def number_field(
     table: Mapping[str, Any], key: str, where: str, default: float | None = None
 ) -> float:
-    """``table[key]`` as a float (``default`` if absent); a clear error if not a number."""
+    """``table[key]`` as a float (``default`` if absent); a clear error if not a number.
+
+    Parameters
+    ----------
+    table : mapping
+        A parsed TOML table.
+    key : str
+        The entry.
+    where : str
+        Where the table is, for the message.
+    default : float, optional
+        Value when the entry is absent; required otherwise.
+
+    Returns
+    -------
+    float
+        The entry's value.
+    """
     if key not in table:
         if default is None:
             raise SpecificationError(f"{where}: missing '{key}'")
@@ -43,6 +60,18 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
         [bounds]                   # optional joint bounds, rad
         lower = [-3.0, -2.5]
         upper = [3.0, 2.5]
+
+    Parameters
+    ----------
+    spec : dict
+        The parsed TOML table (format above).
+    source : str
+        Name of the table in error messages (e.g. the file).
+
+    Returns
+    -------
+    Mechanism
+        A planar serial chain (:func:`~geomotion.mechanics.planar_serial_chain`).
     """
     kind = spec.get("type", "serial-chain")
     if kind != "serial-chain":
@@ -79,7 +108,18 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
 
 
 def load_system_file(path: str | Path) -> Mechanism:
-    """Read a TOML system file; malformed files raise :class:`SpecificationError`."""
+    """Read a TOML system file; malformed files raise :class:`SpecificationError`.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.toml`` file in the format of :func:`chain_from_spec`.
+
+    Returns
+    -------
+    Mechanism
+        The chain it describes.
+    """
     p = Path(path)
     try:
         text = p.read_text(encoding="utf-8")
