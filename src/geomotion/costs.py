@@ -145,6 +145,11 @@ def ic_tau(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
     return float(w @ parts.torque_cost_rate)
 
 
+def _name_value_lines(data: dict[str, Any]) -> str:
+    """``name value`` lines, names padded to 20 characters (the ``costs`` command's text)."""
+    return "\n".join(f"{k:<20} {v}" for k, v in data.items())
+
+
 @dataclass(frozen=True)
 class TrajectoryCosts:
     """All costs of one trajectory (SI units).
@@ -195,7 +200,7 @@ class TrajectoryCosts:
         -------
         str
         """
-        return "\n".join(f"{k:<20} {v}" for k, v in self.to_dict().items())
+        return _name_value_lines(self.to_dict())
 
 
 @dataclass(frozen=True)
@@ -243,7 +248,7 @@ class SampledCosts:
         -------
         str
         """
-        return "\n".join(f"{k:<20} {v}" for k, v in self.to_dict().items())
+        return _name_value_lines(self.to_dict())
 
 
 def trajectory_costs(system: Mechanism, traj: Trajectory, points: int = 6) -> TrajectoryCosts:

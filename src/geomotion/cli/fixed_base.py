@@ -34,6 +34,7 @@ from geomotion.planning.result import (
     PLAN_COSTS,
 )
 from geomotion.planning.tracking import DEFAULT_COMMANDS, DEFAULT_KD, DEFAULT_KP
+from geomotion.results import Result
 
 __all__ = ["plan_command", "geodesic", "costs", "ellipses", "racetrack", "track"]
 
@@ -85,6 +86,14 @@ def _plan_options(func: F) -> F:
         ),
     ]
     return apply_options(options, func)
+
+
+def _print(result: Result, as_json: bool) -> None:
+    """Print ``result.to_dict()`` as JSON, or its ``summary()``."""
+    if as_json:
+        emit(result.to_dict())
+    else:
+        click.echo(result.summary())
 
 
 def _plan_keywords(
@@ -152,10 +161,7 @@ def plan_command(
 
         planned = result.plan if isinstance(result, PlanComparison) else result
         save_figure(plot_plan(planned, plan_ellipses(planned)), plot)
-    if as_json:
-        emit(result.to_dict())
-        return
-    click.echo(result.summary())
+    _print(result, as_json)
 
 
 @click.command()
@@ -192,10 +198,7 @@ def geodesic(
         velocity=None if velocity is None else parse_required(velocity, "--velocity"),
         duration=duration,
     )
-    if as_json:
-        emit(result.to_dict())
-        return
-    click.echo(result.summary())
+    _print(result, as_json)
 
 
 @click.command()
@@ -223,10 +226,7 @@ def costs(
     except ValueError as exc:
         raise InvalidParameterError(f"cannot read {csv_path}: {exc}") from exc
     result = sampled_trajectory_costs(mech, raw, at_rest_ends=at_rest, source=csv_path)
-    if as_json:
-        emit(result.to_dict())
-        return
-    click.echo(result.summary())
+    _print(result, as_json)
 
 
 @click.command()
@@ -277,10 +277,7 @@ def ellipses(
         from geomotion.plots.ellipses import plot_ellipse_grid
 
         save_figure(plot_ellipse_grid(result).figure, plot)
-    if as_json:
-        emit(result.to_dict())
-        return
-    click.echo(result.summary())
+    _print(result, as_json)
 
 
 @click.command()
@@ -336,10 +333,7 @@ def racetrack(
         from geomotion.plots.racetrack import plot_racetrack
 
         save_figure(plot_racetrack(result), plot)
-    if as_json:
-        emit(result.to_dict())
-        return
-    click.echo(result.summary())
+    _print(result, as_json)
 
 
 @click.command()
@@ -394,7 +388,4 @@ def track(
         from geomotion.plots.tracking import plot_tracking
 
         save_figure(plot_tracking([result.tracking]), plot)
-    if as_json:
-        emit(result.to_dict())
-        return
-    click.echo(result.summary())
+    _print(result, as_json)

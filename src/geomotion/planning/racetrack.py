@@ -422,25 +422,14 @@ def pace_racetrack(
         start = time.perf_counter()
         v = np.full(s.size, track.length / lap_time)
         elapsed = time.perf_counter() - start
-        return _build_result(
-            track,
-            lap_time,
-            cost,
-            mass,
-            s,
-            ds,
-            v,
-            success=True,
-            message="closed form: constant speed length / lap_time",
-            solve_time_s=elapsed,
-            iterations=0,
-        )
-    v, success, status, elapsed, iterations = _solve_speed_nlp(track, lap_time, cost, s, ds)
-    if not success:
-        raise SolverError(
-            f"IPOPT failed on the {cost!r} racetrack pacing problem: {status} "
-            f"(after {iterations} iterations)"
-        )
+        success, status, iterations = True, "closed form: constant speed length / lap_time", 0
+    else:
+        v, success, status, elapsed, iterations = _solve_speed_nlp(track, lap_time, cost, s, ds)
+        if not success:
+            raise SolverError(
+                f"IPOPT failed on the {cost!r} racetrack pacing problem: {status} "
+                f"(after {iterations} iterations)"
+            )
     return _build_result(
         track,
         lap_time,

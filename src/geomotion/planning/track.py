@@ -83,6 +83,11 @@ class Racetrack:
         wrapped: FloatArray = np.mod(np.asarray(s, dtype=float), self.length)
         return wrapped
 
+    def _pieces(self, s: ArrayLike) -> tuple[FloatArray, float, float, float]:
+        """``s`` modulo the lap and the arc lengths where pieces 1, 2 and 3 begin."""
+        _, s1, s2, s3 = self.transitions
+        return self._wrap(s), s1, s2, s3
+
     def curvature(self, s: ArrayLike) -> FloatArray:
         """Signed curvature of the track at arc length ``s``.
 
@@ -100,8 +105,7 @@ class Racetrack:
         numpy.ndarray, shape (...)
             Curvature, 1/m.
         """
-        sw = self._wrap(s)
-        _, s1, s2, s3 = self.transitions
+        sw, s1, s2, s3 = self._pieces(s)
         in_curve = ((sw >= s1) & (sw < s2)) | (sw >= s3)
         return np.where(in_curve, 1.0 / self.radius, 0.0)
 
@@ -118,8 +122,7 @@ class Racetrack:
         numpy.ndarray, shape (...)
             Heading angle, rad, in ``[0, 2π)``: 0 on the lower straight, π on the upper one.
         """
-        sw = self._wrap(s)
-        _, s1, s2, s3 = self.transitions
+        sw, s1, s2, s3 = self._pieces(s)
         r = self.radius
         return np.select(
             [sw < s1, sw < s2, sw < s3],
@@ -141,9 +144,8 @@ class Racetrack:
             ``(x, y)`` coordinates, m; the track is centred on the origin with its straights
             parallel to the ``x`` axis.
         """
-        sw = self._wrap(s)
+        sw, s1, s2, s3 = self._pieces(s)
         r, half = self.radius, 0.5 * self.straight_length
-        _, s1, s2, s3 = self.transitions
         x = np.empty_like(sw)
         y = np.empty_like(sw)
         # Lower straight, heading +x.

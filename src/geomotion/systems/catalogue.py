@@ -218,6 +218,17 @@ def _two_link(p: Mapping[str, float]) -> Mechanism:
     return mech
 
 
+def _sphere_entry(name: str, description: str, radius_key: str) -> CatalogueEntry:
+    """The sphere (``radius_key="R"``) or the gimbal (``"rod"``): unit mass, unit radius."""
+    return CatalogueEntry(
+        name,
+        description,
+        {"m": 1.0, radius_key: 1.0, "pole_margin": 0.05},
+        lambda p: _sphere_like(p, radius_key, gimbal=radius_key == "rod"),
+        ("m", radius_key, "pole_margin"),
+    )
+
+
 CATALOGUE: dict[str, CatalogueEntry] = {
     "point-mass": CatalogueEntry(
         "point-mass",
@@ -226,19 +237,13 @@ CATALOGUE: dict[str, CatalogueEntry] = {
         _point_mass,
         ("m",),
     ),
-    "sphere": CatalogueEntry(
-        "sphere",
-        "a point mass on a sphere driven by tangential forces (eq. 2.11)",
-        {"m": 1.0, "R": 1.0, "pole_margin": 0.05},
-        lambda p: _sphere_like(p, "R", gimbal=False),
-        ("m", "R", "pole_margin"),
+    "sphere": _sphere_entry(
+        "sphere", "a point mass on a sphere driven by tangential forces (eq. 2.11)", "R"
     ),
-    "gimbal": CatalogueEntry(
+    "gimbal": _sphere_entry(
         "gimbal",
         "a point mass on a massless rod driven by yaw and pitch torques (fig. 3.1c)",
-        {"m": 1.0, "rod": 1.0, "pole_margin": 0.05},
-        lambda p: _sphere_like(p, "rod", gimbal=True),
-        ("m", "rod", "pole_margin"),
+        "rod",
     ),
     "prismatic-leg": CatalogueEntry(
         "prismatic-leg",
