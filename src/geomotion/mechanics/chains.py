@@ -12,7 +12,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError, UnreachableError
 from geomotion.mechanics.mechanism import Body, Mechanism, PathConstraint, mass_matrix_of_bodies
 
-__all__ = ["Link", "planar_serial_chain", "two_link_inverse_kinematics"]
+__all__ = ["Link", "check_link_values", "planar_serial_chain", "two_link_inverse_kinematics"]
 
 
 @dataclass(frozen=True)
@@ -49,13 +49,7 @@ class Link:
         index : int
             Position of the link in its chain (for the message).
         """
-        values = (self.length, self.mass, self.com, self.inertia)
-        if not all(np.isfinite(v) for v in values):
-            raise SpecificationError(f"link {index}: values must be finite")
-        if self.length <= 0:
-            raise SpecificationError(f"link {index}: length must be > 0, got {self.length}")
-        if self.mass < 0 or self.inertia < 0:
-            raise SpecificationError(f"link {index}: mass and inertia must be ≥ 0")
+        check_link_values(index, self.length, self.mass, self.inertia, (self.com,))
 
 
 def planar_serial_chain(
@@ -190,3 +184,34 @@ def two_link_inverse_kinematics(
     q2 = elbow * np.arccos(np.clip(c2, -1.0, 1.0))
     q1 = np.arctan2(x[1], x[0]) - np.arctan2(l2 * np.sin(q2), l1 + l2 * np.cos(q2))
     return np.array([q1, q2])
+
+
+def check_link_values(
+    index: int, length: float, mass: float, inertia: float, others: Sequence[float] = ()
+) -> None:
+    """Refuse a link with non-finite values, a length ≤ 0 or a negative mass or inertia.
+
+    Parameters
+    ----------
+    index : int
+        Position of the link in its chain (for the message).
+    length : float
+        Link length, m.
+    mass : float
+        Link mass, kg.
+    inertia : float
+        Moment of inertia about the centre of mass, kg·m².
+    others : sequence of float
+        Further values that must be finite (centre-of-mass offset, m; …).
+
+    Raises
+    ------
+    SpecificationError
+        Naming the link and the bad value.
+    """
+    if not all(np.isfinite(v) for v in (length, mass, inertia, *others)):
+        raise SpecificationError(f"link {index}: values must be finite")
+    if length <= 0:
+        raise SpecificationError(f"link {index}: length must be > 0, got {length}")
+    if mass < 0 or inertia < 0:
+        raise SpecificationError(f"link {index}: mass and inertia must be ≥ 0")
