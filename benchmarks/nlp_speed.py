@@ -43,8 +43,8 @@ from geomotion.planning.optimal import (
     _OK,
     PlanResult,
     _allocate_intervals,
-    _min_jerk_guess,
     _validate_path,
+    min_jerk_guess,
     resolve_waypoints,
 )
 from geomotion.trajectory import Trajectory, gauss_legendre, hermite_basis
@@ -209,7 +209,7 @@ def _legacy_optimal_plan(
     else:
         assert seg_fixed is not None
         guess_d = seg_fixed
-    _tg, qg, vg, ag = _min_jerk_guess(waypoints, intervals, guess_d)
+    _tg, qg, vg, ag = min_jerk_guess(waypoints, intervals, guess_d)
     x0 = np.concatenate([qg.ravel(), vg.ravel(), ag.ravel()] + ([guess_d] if free else []))
 
     scale_value = float(ca.Function("J", [x], [objective_raw])(x0))

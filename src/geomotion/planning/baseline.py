@@ -20,8 +20,13 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.mechanics import Mechanism
-from geomotion.planning.optimal import plan, resolve_waypoints
-from geomotion.planning.result import DEFAULT_DURATION, DEFAULT_KNOTS, PlanResult
+from geomotion.planning.optimal import min_jerk_guess, plan, resolve_waypoints
+from geomotion.planning.result import (
+    DEFAULT_DURATION,
+    DEFAULT_KNOTS,
+    PlanResult,
+    check_duration_and_knots,
+)
 from geomotion.serialization import dataclass_dict
 
 __all__ = ["BaselineResult", "PlanComparison", "plan_full_dynamics", "plan_with_baseline"]
@@ -156,12 +161,7 @@ def plan_full_dynamics(
     InvalidParameterError, SolverError
     """
     waypoints = resolve_waypoints(system, start, goal, start_q, goal_q)
-    if not (np.isfinite(duration) and duration > 0):
-        raise InvalidParameterError(
-            f"duration must be a positive number of seconds, got {duration}"
-        )
-    if int(knots) != knots or knots < 3:
-        raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
+    check_duration_and_knots(duration, knots)
     n = system.dim
     big_n = knots - 1
     h = duration / big_n
@@ -185,11 +185,8 @@ def plan_full_dynamics(
     lbX[:n, -1] = ubX[:n, -1] = waypoints[-1]
     lbX[n:, 0] = ubX[n:, 0] = 0.0
     lbX[n:, -1] = ubX[n:, -1] = 0.0
-    tau = np.linspace(0.0, 1.0, knots)
-    shape = 10 * tau**3 - 15 * tau**4 + 6 * tau**5
-    dshape = (30 * tau**2 - 60 * tau**3 + 30 * tau**4) / duration
-    delta = waypoints[-1] - waypoints[0]
-    xg = np.vstack([(waypoints[0] + shape[:, None] * delta).T, (dshape[:, None] * delta).T])
+    _tg, qg, vg, _ag = min_jerk_guess(waypoints, [big_n], np.array([float(duration)]))
+    xg = np.vstack([qg.T, vg.T])
     x0 = np.concatenate([xg.T.ravel(), np.zeros(n * knots + n * big_n)])
     lbx = np.concatenate([lbX.T.ravel(), np.full(n * (knots + big_n), -np.inf)])
     ubx = np.concatenate([ubX.T.ravel(), np.full(n * (knots + big_n), np.inf)])

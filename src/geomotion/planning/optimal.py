@@ -63,6 +63,7 @@ from geomotion.planning.result import (
     DEFAULT_PLAN_COST,
     PLAN_COSTS,
     PlanResult,
+    check_duration_and_knots,
 )
 from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
 
@@ -148,9 +149,27 @@ def _allocate_intervals(total: int, durations: FloatArray | None, segments: int)
     return base
 
 
-def _min_jerk_guess(
+def min_jerk_guess(
     waypoints: FloatArray, intervals: list[int], seg_durations: FloatArray
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Minimum-jerk rest-to-rest motion through the waypoints: the planners' start guess.
+
+    Parameters
+    ----------
+    waypoints : ndarray, shape=(S+1, n)
+        Start, via points and goal.
+    intervals : list of int
+        Knot intervals of each of the ``S`` segments.
+    seg_durations : ndarray, shape=(S,)
+        Duration of each segment, s.
+
+    Returns
+    -------
+    t : ndarray, shape=(K,)
+        Knot times, s (``K = 1 + Σ intervals``).
+    q, qdot, qddot : ndarray, shape=(K, n)
+        The quintic ``10τ³ − 15τ⁴ + 6τ⁵`` on each segment and its derivatives.
+    """
     ts, qs, vs, acs = [np.zeros(1)], [waypoints[:1]], [np.zeros((1, waypoints.shape[1]))], []
     acs.append(np.zeros((1, waypoints.shape[1])))
     t0 = 0.0
@@ -174,12 +193,7 @@ def _check_inputs(
 ) -> FloatArray | None:
     if cost not in PLAN_COSTS:
         raise InvalidParameterError(f"unknown cost {cost!r}; choose one of {', '.join(PLAN_COSTS)}")
-    if not (np.isfinite(duration) and duration > 0):
-        raise InvalidParameterError(
-            f"duration must be a positive number of seconds, got {duration}"
-        )
-    if int(knots) != knots or knots < 3:
-        raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
+    check_duration_and_knots(duration, knots)
     if via_times is None or len(via_times) == 0:
         if segments > 1 and via_times is not None and len(via_times) == 0:
             return None
@@ -324,7 +338,7 @@ def _bounds_and_guess(
         ubx = np.concatenate([ubx, np.full(segments, duration)])
     else:
         guess_d = seg_fixed
-    _tg, qg, vg, ag = _min_jerk_guess(waypoints, intervals, guess_d)
+    _tg, qg, vg, ag = min_jerk_guess(waypoints, intervals, guess_d)
     parts = [qg.ravel(), vg.ravel(), ag.ravel()] + ([guess_d] if seg_fixed is None else [])
     return lbx, ubx, np.concatenate(parts), fixed_knots.astype(np.int64)
 

@@ -53,7 +53,8 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
-from geomotion.planning.track import FIGURE_TRACK, Racetrack, _check_positive
+from geomotion.planning.track import FIGURE_TRACK, Racetrack
+from geomotion.validation import positive_scalar
 
 __all__ = [
     "RACETRACK_COSTS",
@@ -408,8 +409,8 @@ def pace_racetrack(
         track = Racetrack()
     if not isinstance(track, Racetrack):
         raise InvalidParameterError(f"track must be a Racetrack, got {type(track).__name__}")
-    lap_time = _check_positive("lap_time", lap_time)
-    mass = _check_positive("mass", mass)
+    lap_time = positive_scalar(lap_time, "lap_time", "s")
+    mass = positive_scalar(mass, "mass", "kg")
     if not isinstance(cost, str) or cost not in RACETRACK_COSTS:
         choices = ", ".join(RACETRACK_COSTS)
         raise InvalidParameterError(f"cost must be one of {choices}; got {cost!r}")

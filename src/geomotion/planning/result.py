@@ -9,6 +9,7 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.costs import TrajectoryCosts
+from geomotion.errors import InvalidParameterError
 from geomotion.mechanics import Mechanism
 from geomotion.trajectory import AnyTrajectory
 
@@ -18,6 +19,7 @@ __all__ = [
     "DEFAULT_DURATION",
     "DEFAULT_KNOTS",
     "PlanResult",
+    "check_duration_and_knots",
 ]
 
 PLAN_COSTS = ("torque", "geodesic", "joint-spline", "pathlength")
@@ -28,6 +30,29 @@ DEFAULT_DURATION = 1.0
 """Total time T of a plan, s."""
 DEFAULT_KNOTS = 100
 """Time knots of the transcription."""
+
+
+def check_duration_and_knots(duration: float, knots: int) -> None:
+    """Refuse a start–stop time that is not a positive number, or fewer than 3 knots.
+
+    Parameters
+    ----------
+    duration : float
+        Total time T, s.
+    knots : int
+        Time knots of a transcription.
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming the bad argument.
+    """
+    if not (np.isfinite(duration) and duration > 0):
+        raise InvalidParameterError(
+            f"duration must be a positive number of seconds, got {duration}"
+        )
+    if int(knots) != knots or knots < 3:
+        raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
 
 
 @dataclass(frozen=True)

@@ -10,20 +10,9 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.validation import non_negative_scalar, positive_scalar
 
 __all__ = ["Racetrack", "FIGURE_TRACK"]
-
-
-def _check_positive(name: str, value: float, *, allow_zero: bool = False) -> float:
-    """Return ``value`` as a float, or raise if it is not finite and positive (or zero)."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InvalidParameterError(f"{name} must be a real number, got {value!r}") from exc
-    if not math.isfinite(x) or x < 0.0 or (x == 0.0 and not allow_zero):
-        bound = "≥ 0" if allow_zero else "> 0"
-        raise InvalidParameterError(f"{name} must be finite and {bound}, got {value!r}")
-    return x
 
 
 @dataclass(frozen=True)
@@ -51,11 +40,11 @@ class Racetrack:
     straight_length: float = 2.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "radius", _check_positive("radius", self.radius))
+        object.__setattr__(self, "radius", positive_scalar(self.radius, "radius", "m"))
         object.__setattr__(
             self,
             "straight_length",
-            _check_positive("straight_length", self.straight_length, allow_zero=True),
+            non_negative_scalar(self.straight_length, "straight_length", "m"),
         )
 
     @property

@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from numbers import Integral, Real
+from numbers import Integral
 from typing import Any, Literal
 
 import numpy as np
@@ -63,6 +63,7 @@ from geomotion.mechanics import Mechanism
 from geomotion.planning.optimal import PlanResult, plan
 from geomotion.planning.tracking_result import TrackedPlan, TrackingResult
 from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
+from geomotion.validation import non_negative, non_negative_scalar, positive_scalar
 
 __all__ = [
     "DEFAULT_COMMANDS",
@@ -103,28 +104,12 @@ def _count(value: Any, name: str, minimum: int) -> int:
 
 def _nonnegative(value: Any, name: str, n: int, units: str) -> FloatArray:
     """A scalar or per-joint array of finite values ≥ 0, broadcast to ``shape=(n,)``."""
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise InvalidParameterError(f"{name} must be a number or {n} numbers ({units})") from exc
+    arr = non_negative(value, name, units)
     if arr.ndim > 1 or (arr.ndim == 1 and arr.shape != (n,)):
         raise InvalidParameterError(
             f"{name} must be a number or one per joint (shape ({n},)), got shape {arr.shape}"
         )
-    if not np.all(np.isfinite(arr)) or np.any(arr < 0):
-        raise InvalidParameterError(f"{name} must be finite and ≥ 0 {units}, got {value!r}")
     return np.broadcast_to(arr, (n,)).astype(float)
-
-
-def _nonnegative_scalar(value: Any, name: str, units: str, positive: bool = False) -> float:
-    if isinstance(value, bool | np.bool_) or not isinstance(value, Real):
-        raise InvalidParameterError(f"{name} must be a number ({units}), got {value!r}")
-    x = float(value)
-    bad = not math.isfinite(x) or (x <= 0 if positive else x < 0)
-    if bad:
-        relation = "> 0" if positive else "≥ 0"
-        raise InvalidParameterError(f"{name} must be finite and {relation} {units}, got {x!r}")
-    return x
 
 
 # --- simulation ----------------------------------------------------------------------------
@@ -410,8 +395,8 @@ def _settings(
         _nonnegative(kd, "kd", n, "(effort·s per joint unit)"),
         _nonnegative(viscous_friction, "viscous_friction", n, "(N·m·s/rad)"),
         _nonnegative(coulomb_friction, "coulomb_friction", n, "(N·m)"),
-        _nonnegative_scalar(friction_smoothing, "friction_smoothing", "rad/s", True),
-        _nonnegative_scalar(settle_time, "settle_time", "s"),
+        positive_scalar(friction_smoothing, "friction_smoothing", "rad/s"),
+        non_negative_scalar(settle_time, "settle_time", "s"),
     )
 
 
