@@ -43,13 +43,11 @@ from geomotion.planning.optimal import (
     _OK,
     PlanResult,
     _allocate_intervals,
-    _min_jerk_guess,
     _validate_path,
-    gauss_legendre,
-    hermite_basis,
+    min_jerk_guess,
     resolve_waypoints,
 )
-from geomotion.trajectory import Trajectory
+from geomotion.trajectory import Trajectory, gauss_legendre, hermite_basis
 
 FloatArray = NDArray[np.float64]
 
@@ -211,7 +209,7 @@ def _legacy_optimal_plan(
     else:
         assert seg_fixed is not None
         guess_d = seg_fixed
-    _tg, qg, vg, ag = _min_jerk_guess(waypoints, intervals, guess_d)
+    _tg, qg, vg, ag = min_jerk_guess(waypoints, intervals, guess_d)
     x0 = np.concatenate([qg.ravel(), vg.ravel(), ag.ravel()] + ([guess_d] if free else []))
 
     scale_value = float(ca.Function("J", [x], [objective_raw])(x0))

@@ -16,7 +16,6 @@ from geomotion.mechanics import Body, Link, Mechanism, PathConstraint, planar_se
 __all__ = ["CatalogueEntry", "CATALOGUE", "build_system", "minitaur_inverse_kinematics"]
 
 
-
 @dataclass(frozen=True)
 class CatalogueEntry:
     """A named system: one-line description, default parameters (SI), and its builder."""
@@ -125,6 +124,20 @@ def minitaur_inverse_kinematics(
     ``ρ = L1 cos ψ + √(L2² − L1² sin² ψ)``, ``ψ = (θ1−θ2)/2``; the convex kite needs
     ``ψ ∈ [ψ_min, π/2]``.
 
+    Parameters
+    ----------
+    point : ndarray, shape=(2,)
+        Toe position, m.
+    l1, l2 : float
+        Proximal and distal link lengths, m.
+    psi_min : float
+        Smallest half-spread ψ of the convex kite, rad.
+
+    Returns
+    -------
+    ndarray, shape=(2,)
+        Motor angles ``(θ1, θ2)``, rad.
+
     Raises
     ------
     UnreachableError
@@ -205,6 +218,17 @@ def _two_link(p: Mapping[str, float]) -> Mechanism:
     return mech
 
 
+def _sphere_entry(name: str, description: str, radius_key: str) -> CatalogueEntry:
+    """The sphere (``radius_key="R"``) or the gimbal (``"rod"``): unit mass, unit radius."""
+    return CatalogueEntry(
+        name,
+        description,
+        {"m": 1.0, radius_key: 1.0, "pole_margin": 0.05},
+        lambda p: _sphere_like(p, radius_key, gimbal=radius_key == "rod"),
+        ("m", radius_key, "pole_margin"),
+    )
+
+
 CATALOGUE: dict[str, CatalogueEntry] = {
     "point-mass": CatalogueEntry(
         "point-mass",
@@ -213,19 +237,13 @@ CATALOGUE: dict[str, CatalogueEntry] = {
         _point_mass,
         ("m",),
     ),
-    "sphere": CatalogueEntry(
-        "sphere",
-        "a point mass on a sphere driven by tangential forces (eq. 2.11)",
-        {"m": 1.0, "R": 1.0, "pole_margin": 0.05},
-        lambda p: _sphere_like(p, "R", gimbal=False),
-        ("m", "R", "pole_margin"),
+    "sphere": _sphere_entry(
+        "sphere", "a point mass on a sphere driven by tangential forces (eq. 2.11)", "R"
     ),
-    "gimbal": CatalogueEntry(
+    "gimbal": _sphere_entry(
         "gimbal",
         "a point mass on a massless rod driven by yaw and pitch torques (fig. 3.1c)",
-        {"m": 1.0, "rod": 1.0, "pole_margin": 0.05},
-        lambda p: _sphere_like(p, "rod", gimbal=True),
-        ("m", "rod", "pole_margin"),
+        "rod",
     ),
     "prismatic-leg": CatalogueEntry(
         "prismatic-leg",
