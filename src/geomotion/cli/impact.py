@@ -1,35 +1,21 @@
-"""Impact commands (ch. 5): ``bounce`` and ``bounce-sweep``."""
+"""Impact commands (ch. 5): ``bounce`` and ``bounce-sweep``.
+
+Each command parses its options, calls one library function
+(:func:`geomotion.impact.tether_bounce`, :func:`geomotion.impact.bounce_scan`) and prints the
+result's ``to_dict()`` (``--json``) or ``summary()``; the defaults shown are the library's.
+"""
 
 from __future__ import annotations
 
 import math
-from typing import Any
 
 import click
-import numpy as np
 
-from geomotion.cli.common import (
-    F,
-    apply_options,
-    emit,
-    friendly,
-    save_figure,
-)
-from geomotion.errors import InvalidParameterError
+from geomotion.cli.common import F, apply_options, emit, friendly, save_figure
+from geomotion.impact import commands as lib
+from geomotion.impact.puck import DEFAULT_PUCK_MASS, DEFAULT_PUCK_RADIUS, DEFAULT_TETHER_LENGTH
 
 __all__ = ["bounce", "bounce_sweep"]
-
-
-def _puck(
-    shape: str | None, inertia_ratio: float | None, radius: float, mass: float, centre: bool
-) -> Any:
-    from geomotion.impact import Puck
-
-    if shape is not None and inertia_ratio is not None:
-        raise InvalidParameterError("give either --shape or --inertia-ratio, not both")
-    ratio = {"disk": 0.5, "ring": 1.0}[shape or "disk"] if inertia_ratio is None else inertia_ratio
-    puck = Puck(radius=radius, mass=mass, inertia_ratio=ratio)
-    return puck.at_center() if centre else puck
 
 
 def _puck_options(func: F) -> F:
@@ -43,28 +29,34 @@ def _puck_options(func: F) -> F:
         click.option(
             "--radius",
             type=float,
-            default=0.063,
+            default=DEFAULT_PUCK_RADIUS,
             show_default=True,
             help="puck radius R, m (default implied by the worked example, §5.6)",
         ),
-        click.option("--mass", type=float, default=0.1, show_default=True, help="puck mass, kg"),
+        click.option(
+            "--mass", type=float, default=DEFAULT_PUCK_MASS, show_default=True, help="puck mass, kg"
+        ),
         click.option(
             "--centre", is_flag=True, help="tether at the centre of mass instead of the rim"
         ),
         click.option(
-            "--speed", type=float, default=1.0, show_default=True, help="pre-impact speed, m/s"
+            "--speed",
+            type=float,
+            default=lib.DEFAULT_SPEED,
+            show_default=True,
+            help="pre-impact speed, m/s",
         ),
         click.option(
             "--spin",
             type=float,
-            default=0.0,
+            default=lib.DEFAULT_SPIN,
             show_default=True,
             help="pre-impact spin, rad/s (counter-clockwise)",
         ),
         click.option(
             "--restitution",
             type=float,
-            default=1.0,
+            default=lib.DEFAULT_RESTITUTION,
             show_default=True,
             help="coefficient of restitution e in [0, 1]",
         ),
@@ -76,7 +68,7 @@ def _puck_options(func: F) -> F:
 @click.option(
     "--tether-angle",
     type=float,
-    default=45.0,
+    default=math.degrees(lib.DEFAULT_TETHER_ANGLE),
     show_default=True,
     help="direction of the pre-impact velocity from the tether line, DEGREES "
     "(45: the dissertation's 45° tether; 0: inline tether)",
@@ -84,7 +76,7 @@ def _puck_options(func: F) -> F:
 @click.option(
     "--offset",
     type=float,
-    default=90.0,
+    default=math.degrees(lib.DEFAULT_OFFSET_ANGLE),
     show_default=True,
     help="offset angle α of the attachment–centre line from the tether, DEGREES",
 )
@@ -99,12 +91,16 @@ def _puck_options(func: F) -> F:
 @click.option(
     "--stiffness-ratio",
     type=float,
-    default=1000.0,
+    default=lib.DEFAULT_STIFFNESS_RATIO,
     show_default=True,
     help="spring model: ρ = √(k/m)·L/v_θ (eq. 5.9; v = speed for an inline tether)",
 )
 @click.option(
-    "--length", type=float, default=1.0, show_default=True, help="spring model: tether length L, m"
+    "--length",
+    type=float,
+    default=DEFAULT_TETHER_LENGTH,
+    show_default=True,
+    help="spring model: tether length L, m",
 )
 @click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
@@ -120,92 +116,60 @@ def bounce(
     speed: float,
     spin: float,
     restitution: float,
-    model: str,
+    model: lib.Model,
     stiffness_ratio: float,
     length: float,
     plot: str | None,
     as_json: bool,
 ) -> None:
     """Post-bounce state of a tethered puck (ch. 5). Angles are typed in degrees."""
-    from geomotion import impact
+    from geomotion.impact import make_puck
 
-    puck = _puck(shape, inertia_ratio, radius, mass, centre)
-    psi, alpha = math.radians(tether_angle), math.radians(offset)
-    result = impact.bounce(
-        puck, psi, alpha, speed=speed, spin=spin, restitution_coefficient=restitution
+    puck = make_puck(shape, inertia_ratio, radius=radius, mass=mass, at_center=centre)
+    result = lib.tether_bounce(
+        puck,
+        math.radians(tether_angle),
+        math.radians(offset),
+        speed=speed,
+        spin=spin,
+        restitution_coefficient=restitution,
+        model=model,
+        stiffness_ratio=stiffness_ratio,
+        length=length,
     )
-    data = result.to_dict()
-    data["model"] = model
-    if model == "spring":
-        if not (math.isfinite(stiffness_ratio) and stiffness_ratio > 0):
-            raise InvalidParameterError(f"--stiffness-ratio must be > 0, got {stiffness_ratio}")
-        v_theta = abs(speed * math.sin(psi)) or abs(speed)
-        stiffness = mass * (stiffness_ratio * v_theta / length) ** 2
-        tether = impact.Tether(
-            length=length, stiffness=stiffness, restitution=max(restitution, 1e-6)
-        )
-        run = impact.simulate_bounce(puck, tether, psi, alpha, speed=speed, spin=spin)
-        record = run.first_bounce
-        impulse_values = {k: data[k] for k in ("v_r", "v_theta", "omega", "deflection_deg")}
-        for key in (
-            "v_r",
-            "v_theta",
-            "omega",
-            "speed_ratio",
-            "deflection_deg",
-            "rotational_energy_fraction",
-            "kinetic_energy_ratio",
-        ):
-            data[key] = float(getattr(record, key))
-        data["impulse_model"] = impulse_values
-        data["stiffness"] = stiffness
-        data["stiffness_ratio"] = stiffness_ratio
-        data["contact_duration"] = float(record.duration)
-        data["simulated_restitution"] = float(record.restitution)
     if plot:
-        from geomotion.plots.impact_cli import bounce_figure
+        from geomotion.plots.impact import bounce_figure
 
         save_figure(bounce_figure(result), plot)
     if as_json:
-        emit(data)
-        return
-    click.echo(
-        f"{model} bounce: tether {tether_angle:g}°, offset {offset:g}°, "
-        f"I/(mR²) = {puck.inertia_ratio:g}, e = {restitution:g}"
-    )
-    for key in (
-        "v_r",
-        "v_theta",
-        "omega",
-        "speed_ratio",
-        "deflection_deg",
-        "rotational_energy_fraction",
-        "kinetic_energy_ratio",
-    ):
-        click.echo(f"  {key:<27} {data[key]:.6g}")
+        emit(result.to_dict())
+    else:
+        click.echo(result.summary())
 
 
 @click.command("bounce-sweep")
 @click.option(
     "--vary",
-    type=click.Choice(["offset", "tether-angle", "inertia-ratio"]),
+    type=click.Choice(list(lib.SWEEP_SPANS)),
     required=True,
     help="the swept quantity",
 )
 @click.option("--start", "lo", type=float, help="sweep start (degrees for angles)")
 @click.option("--stop", "hi", type=float, help="sweep end (degrees for angles)")
-@click.option("--points", type=int, default=181, show_default=True, help="sweep points")
+@click.option(
+    "--points", type=int, default=lib.DEFAULT_SWEEP_POINTS, show_default=True, help="sweep points"
+)
 @click.option(
     "--tether-angle",
     type=float,
-    default=45.0,
+    default=math.degrees(lib.DEFAULT_TETHER_ANGLE),
     show_default=True,
     help="fixed tether angle when not swept, DEGREES",
 )
 @click.option(
     "--offset",
     type=float,
-    default=90.0,
+    default=math.degrees(lib.DEFAULT_OFFSET_ANGLE),
     show_default=True,
     help="fixed offset angle when not swept, DEGREES",
 )
@@ -214,7 +178,7 @@ def bounce(
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def bounce_sweep(
-    vary: str,
+    vary: lib.Varied,
     lo: float | None,
     hi: float | None,
     points: int,
@@ -232,44 +196,26 @@ def bounce_sweep(
     as_json: bool,
 ) -> None:
     """Impulse-model bounces over a range of offset angle, tether angle or inertia ratio."""
-    from geomotion import impact
+    from geomotion.impact import make_puck
 
-    if points < 2:
-        raise InvalidParameterError(f"--points must be at least 2, got {points}")
-    defaults = {
-        "offset": (-180.0, 180.0),
-        "tether-angle": (-89.0, 89.0),
-        "inertia-ratio": (0.05, 2.0),
-    }
-    start = defaults[vary][0] if lo is None else lo
-    stop = defaults[vary][1] if hi is None else hi
-    if not (math.isfinite(start) and math.isfinite(stop) and start < stop):
-        raise InvalidParameterError("--start must be below --stop")
-    grid = np.linspace(start, stop, points)
-    puck = _puck(shape, inertia_ratio, radius, mass, centre)
-    kwargs: dict[str, Any] = {
-        "offset_angle": math.radians(offset),
-        "tether_angle": math.radians(tether_angle),
-    }
-    if vary == "offset":
-        kwargs["offset_angle"] = np.radians(grid)
-    elif vary == "tether-angle":
-        kwargs["tether_angle"] = np.radians(grid)
-    else:
-        kwargs["inertia_ratio"] = grid
-    sweep = impact.bounce_sweep(
-        puck, speed=speed, spin=spin, restitution_coefficient=restitution, **kwargs
+    puck = make_puck(shape, inertia_ratio, radius=radius, mass=mass, at_center=centre)
+    scan = lib.bounce_scan(
+        vary,
+        puck,
+        start=lo,
+        stop=hi,
+        points=points,
+        tether_angle=math.radians(tether_angle),
+        offset_angle=math.radians(offset),
+        speed=speed,
+        spin=spin,
+        restitution_coefficient=restitution,
     )
     if plot:
-        from geomotion.plots.impact_cli import sweep_figure
+        from geomotion.plots.impact import sweep_figure
 
-        save_figure(sweep_figure(sweep, vary), plot)
-    data = {"vary": vary, "values": grid.tolist(), **sweep.to_dict()}
+        save_figure(sweep_figure(scan), plot)
     if as_json:
-        emit(data)
-        return
-    click.echo(
-        f"{points} bounces over {vary} {start:g}…{stop:g}: deflection "
-        f"{np.min(sweep.deflection_deg):.4g}–{np.max(sweep.deflection_deg):.4g}°, speed ratio "
-        f"{np.min(sweep.speed_ratio):.4g}–{np.max(sweep.speed_ratio):.4g}"
-    )
+        emit(scan.to_dict())
+    else:
+        click.echo(scan.summary())

@@ -12,146 +12,45 @@ coefficient of restitution, ``u = v_r + ω ℓ sin α`` attachment velocity alon
 ``m_eff = (1/m + ℓ² sin²α / I)⁻¹``, ``ρ = √(k/m) L₀ / v_θ``.
 """
 
-from geomotion.impact.bounce import (
-    BounceResult,
-    BounceSweep,
-    bounce,
-    bounce_sweep,
-    pre_impact_velocity,
-)
-from geomotion.impact.convergence import (
-    ConvergenceStudy,
-    characteristic_ratio,
-    convergence_study,
-)
-from geomotion.impact.critical import (
-    CriticalPoint,
-    CriticalPoints,
-    OffsetLocus,
-    critical_points,
-    deadspin_offsets,
-    dissipation_prediction,
-    extremal_offset,
-    maximal_deceleration,
-    maximal_deceleration_locus,
-    maximal_deflection,
-    minimal_deflection,
-    spin_prediction,
-)
-from geomotion.impact.damping import (
-    damping_coefficient,
-    damping_coefficient_as_printed,
-    damping_ratio_from_restitution,
-    restitution_from_damping_ratio,
-)
-from geomotion.impact.ellipse import (
-    EllipsePrediction,
-    EnergyEllipse,
-    RestitutionFrame,
-    ellipse_prediction,
-    energy_ellipse,
-    from_normalized,
-    line_of_action_slope,
-    restitution_by_coordinate_change,
-    restitution_frame,
-    to_normalized,
-)
-from geomotion.impact.hybrid import (
-    BounceRecord,
-    HybridResult,
-    contact_state,
-    simulate_bounce,
-    simulate_hybrid,
-)
-from geomotion.impact.impulse import (
-    ImpulseResponse,
-    attachment_velocity,
-    effective_mass,
-    kinetic_energy,
-    tether_impulse,
-)
-from geomotion.impact.puck import (
-    DEFAULT_PUCK_MASS,
-    DEFAULT_PUCK_RADIUS,
-    DEFAULT_TETHER_LENGTH,
-    DEFAULT_TETHER_STIFFNESS,
-    DISK_INERTIA_RATIO,
-    RING_INERTIA_RATIO,
-    Puck,
-    Tether,
-)
-from geomotion.impact.tether_error import (
-    TetherErrorStudy,
-    lie_bracket_polar,
-    stretch_error_estimate,
-    tether_error_study,
-)
-from geomotion.impact.worked_example import (
-    PRINTED_WORKED_EXAMPLE,
-    ImpliedRadius,
-    implied_puck_radius,
-    worked_example,
-)
+from geomotion.impact import commands as _commands
+from geomotion.impact import convergence as _convergence
+from geomotion.impact import critical as _critical
+from geomotion.impact import damping as _damping
+from geomotion.impact import ellipse as _ellipse
+from geomotion.impact import hybrid as _hybrid
+from geomotion.impact import impulse as _impulse
+from geomotion.impact import outcomes as _outcomes
+from geomotion.impact import puck as _puck
+from geomotion.impact import restitution_check as _restitution_check
+from geomotion.impact import tether_error as _tether_error
+from geomotion.impact import trajectory as _trajectory
+from geomotion.impact import worked as _worked
+from geomotion.impact.commands import *  # noqa: F403
+from geomotion.impact.convergence import *  # noqa: F403
+from geomotion.impact.critical import *  # noqa: F403
+from geomotion.impact.damping import *  # noqa: F403
+from geomotion.impact.ellipse import *  # noqa: F403
+from geomotion.impact.hybrid import *  # noqa: F403
+from geomotion.impact.impulse import *  # noqa: F403
+from geomotion.impact.outcomes import *  # noqa: F403
+from geomotion.impact.puck import *  # noqa: F403
+from geomotion.impact.restitution_check import *  # noqa: F403
+from geomotion.impact.tether_error import *  # noqa: F403
+from geomotion.impact.trajectory import *  # noqa: F403
+from geomotion.impact.worked import *  # noqa: F403
 
 __all__ = [
-    "DEFAULT_PUCK_MASS",
-    "DEFAULT_PUCK_RADIUS",
-    "DEFAULT_TETHER_LENGTH",
-    "DEFAULT_TETHER_STIFFNESS",
-    "DISK_INERTIA_RATIO",
-    "PRINTED_WORKED_EXAMPLE",
-    "RING_INERTIA_RATIO",
-    "BounceRecord",
-    "BounceResult",
-    "BounceSweep",
-    "ConvergenceStudy",
-    "CriticalPoint",
-    "CriticalPoints",
-    "EllipsePrediction",
-    "EnergyEllipse",
-    "HybridResult",
-    "ImpliedRadius",
-    "ImpulseResponse",
-    "OffsetLocus",
-    "Puck",
-    "RestitutionFrame",
-    "Tether",
-    "TetherErrorStudy",
-    "attachment_velocity",
-    "bounce",
-    "bounce_sweep",
-    "characteristic_ratio",
-    "contact_state",
-    "convergence_study",
-    "critical_points",
-    "damping_coefficient",
-    "damping_coefficient_as_printed",
-    "damping_ratio_from_restitution",
-    "deadspin_offsets",
-    "dissipation_prediction",
-    "effective_mass",
-    "ellipse_prediction",
-    "energy_ellipse",
-    "extremal_offset",
-    "from_normalized",
-    "implied_puck_radius",
-    "kinetic_energy",
-    "lie_bracket_polar",
-    "line_of_action_slope",
-    "maximal_deceleration",
-    "maximal_deceleration_locus",
-    "maximal_deflection",
-    "minimal_deflection",
-    "pre_impact_velocity",
-    "restitution_by_coordinate_change",
-    "restitution_frame",
-    "restitution_from_damping_ratio",
-    "simulate_bounce",
-    "simulate_hybrid",
-    "spin_prediction",
-    "stretch_error_estimate",
-    "tether_error_study",
-    "tether_impulse",
-    "to_normalized",
-    "worked_example",
+    *_commands.__all__,
+    *_convergence.__all__,
+    *_critical.__all__,
+    *_damping.__all__,
+    *_ellipse.__all__,
+    *_hybrid.__all__,
+    *_impulse.__all__,
+    *_outcomes.__all__,
+    *_puck.__all__,
+    *_restitution_check.__all__,
+    *_tether_error.__all__,
+    *_trajectory.__all__,
+    *_worked.__all__,
 ]

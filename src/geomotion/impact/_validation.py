@@ -7,7 +7,9 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.validation import unit_interval
+from geomotion.validation import as_float_array, non_negative, positive, unit_interval
+
+__all__ = ["require_stretching", "restitution", "tether_geometry"]
 
 
 def restitution(
@@ -32,3 +34,15 @@ def require_stretching(u: FloatArray, scale: ArrayLike = 0.0) -> None:
             f"velocity along the tether, v_r + ω ℓ sin α, must be > 0, got {float(u[index]):.6g} "
             f"m/s{where}"
         )
+
+
+def tether_geometry(
+    offset_angle: ArrayLike, mass: ArrayLike, inertia: ArrayLike, attachment_radius: ArrayLike
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Checked ``(α, m, I, ℓ)``: a finite offset angle, ``m > 0``, ``I > 0``, ``ℓ >= 0``."""
+    return (
+        as_float_array(offset_angle, "offset_angle"),
+        positive(mass, "mass"),
+        positive(inertia, "inertia"),
+        non_negative(attachment_radius, "attachment_radius"),
+    )

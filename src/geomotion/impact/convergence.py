@@ -11,20 +11,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.impact.bounce import bounce
+from geomotion.impact._results import Evaluated
 from geomotion.impact.hybrid import simulate_bounce
+from geomotion.impact.outcomes import bounce
 from geomotion.impact.puck import Puck, Tether
 from geomotion.validation import positive, positive_scalar
 
-__all__ = ["ConvergenceStudy", "characteristic_ratio", "convergence_study"]
-
+__all__ = ["ConvergenceStudy", "characteristic_ratio", "convergence_study", "tether_stiffness"]
 
 
 def characteristic_ratio(
@@ -52,8 +51,37 @@ def characteristic_ratio(
     )
 
 
+def tether_stiffness(
+    rho: ArrayLike, *, mass: ArrayLike, length: ArrayLike, v_theta: ArrayLike
+) -> FloatArray:
+    """Stiffness that gives a characteristic ratio ``ρ``: ``k = m (ρ |v_θ| / L)²`` (eq. 5.9 solved).
+
+    Parameters
+    ----------
+    rho : array_like, shape=(...)
+        ``ρ = √(k/m)·L/|v_θ|`` (> 0 for a tether; not checked here).
+    mass : array_like, shape=(...)
+        ``m``, kg.
+    length : array_like, shape=(...)
+        Tether length ``L``, m.
+    v_theta : array_like, shape=(...)
+        Velocity across the tether at the slack→taut instant, m/s.
+
+    Returns
+    -------
+    ndarray, shape=(...)
+        ``k``, N/m.
+    """
+    rho_ = np.asarray(rho, dtype=float)
+    return np.asarray(
+        np.asarray(mass, dtype=float)
+        * (rho_ * np.abs(np.asarray(v_theta, dtype=float)) / np.asarray(length, dtype=float)) ** 2,
+        dtype=float,
+    )
+
+
 @dataclass(frozen=True)
-class ConvergenceStudy:
+class ConvergenceStudy(Evaluated):
     """Bounce direction of the full model against ``ρ`` (fig. 5.5).
 
     Attributes
@@ -85,18 +113,7 @@ class ConvergenceStudy:
     length: float
     puck: Puck
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        out: dict[str, Any] = {}
-        for name in self.__dataclass_fields__:
-            value = getattr(self, name)
-            if isinstance(value, Puck):
-                out[name] = value.to_dict()
-            elif isinstance(value, np.ndarray):
-                out[name] = value.tolist()
-            else:
-                out[name] = float(value)
-        return out
+    _how = "one spring-tether simulation per ρ (DOP853), against the impulse model"
 
 
 def convergence_study(
@@ -139,7 +156,7 @@ def convergence_study(
             "`tether_angle` must not be 0 or π: ρ = √(k/m)·L/v_θ is undefined when v_θ = 0"
         )
     impulse = bounce(puck, tether_angle, offset_angle, speed=s).bounce_direction
-    stiffness = puck.mass * (rho_arr * abs(v_theta) / length_) ** 2
+    stiffness = tether_stiffness(rho_arr, mass=puck.mass, length=length_, v_theta=v_theta)
     direction = np.empty_like(rho_arr)
     duration = np.empty_like(rho_arr)
     for i, k in enumerate(stiffness):

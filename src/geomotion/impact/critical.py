@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -30,16 +30,16 @@ from scipy.optimize import minimize_scalar
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.impact._results import Evaluated
 from geomotion.impact._validation import restitution
-from geomotion.impact.bounce import BounceResult, bounce, bounce_sweep, pre_impact_velocity
 from geomotion.impact.ellipse import (
     ellipse_prediction,
     from_normalized,
     restitution_frame,
     to_normalized,
 )
+from geomotion.impact.outcomes import BounceResult, bounce, bounce_sweep, pre_impact_velocity
 from geomotion.impact.puck import Puck
-from geomotion.serialization import dataclass_dict
 from geomotion.validation import finite_scalar, non_negative, positive
 
 __all__ = [
@@ -61,7 +61,7 @@ Extremum = Literal["max_deflection", "min_deflection", "max_deceleration"]
 
 
 @dataclass(frozen=True)
-class CriticalPoint:
+class CriticalPoint(Evaluated):
     """A critical point of §5.9 with the bounce there and its geometric prediction.
 
     Attributes
@@ -86,16 +86,7 @@ class CriticalPoint:
     predicted_v_r: float
     predicted_omega: float
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return {
-            "name": self.name,
-            "description": self.description,
-            "offset_angles": [float(a) for a in self.offset_angles],
-            "result": self.result.to_dict(),
-            "predicted_v_r": float(self.predicted_v_r),
-            "predicted_omega": float(self.predicted_omega),
-        }
+    _how = "impulse-model bounce and its geometric prediction, closed form (§5.9)"
 
 
 def _ellipse_check(result: BounceResult) -> tuple[float, float]:
@@ -423,7 +414,7 @@ def dissipation_prediction(
 
 
 @dataclass(frozen=True)
-class CriticalPoints:
+class CriticalPoints(Evaluated):
     """All five critical points of §5.9 for one puck and tether angle."""
 
     maximal_deflection: CriticalPoint
@@ -432,9 +423,7 @@ class CriticalPoints:
     spin_prediction: CriticalPoint
     dissipation_prediction: CriticalPoint
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document keyed by point name."""
-        return {name: getattr(self, name).to_dict() for name in self.__dataclass_fields__}
+    _how = "closed forms and geometric predictions of the five critical points (§5.9)"
 
 
 def critical_points(
@@ -479,7 +468,7 @@ def critical_points(
 
 
 @dataclass(frozen=True)
-class OffsetLocus:
+class OffsetLocus(Evaluated):
     """Offset angles against ``I/(mR²)`` (figs. 5.7 c and f).
 
     Attributes
@@ -498,9 +487,7 @@ class OffsetLocus:
     upper: FloatArray
     exists: NDArray[np.bool_]
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return dataclass_dict(self)
+    _how = "closed form sin²α = e κ / (ℓ/R)² (eq. 5.10)"
 
 
 def _locus(

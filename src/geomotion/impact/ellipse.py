@@ -20,22 +20,23 @@ the energy ellipses circles ``½|w|² = KE_rφ`` and the line of action horizont
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.geometry.ellipses import ellipse_field
-from geomotion.impact._validation import restitution
-from geomotion.impact.impulse import attachment_velocity
-from geomotion.serialization import dataclass_dict
-from geomotion.validation import as_float_array, non_negative, positive
+from geomotion.impact._results import Evaluated
+from geomotion.impact._validation import restitution, tether_geometry
+from geomotion.impact.impulse import attachment_velocity, effective_mass
+from geomotion.validation import as_float_array, positive
 
 __all__ = [
+    "EllipseConstruction",
     "EllipsePrediction",
     "EnergyEllipse",
     "RestitutionFrame",
+    "ellipse_construction",
     "energy_ellipse",
     "ellipse_prediction",
     "from_normalized",
@@ -46,9 +47,8 @@ __all__ = [
 ]
 
 
-
 @dataclass(frozen=True)
-class EnergyEllipse:
+class EnergyEllipse(Evaluated):
     """Level set ``½ m v_r² + ½ I φ̇² = energy`` in the ``(v_r, φ̇)`` plane (eqs. 5.11–5.12).
 
     Attributes
@@ -65,16 +65,25 @@ class EnergyEllipse:
     semi_axis_velocity: FloatArray
     semi_axis_spin: FloatArray
 
+    _how = "closed form (eqs. 5.11–5.12)"
+
     def outline(self, points: int = 120) -> FloatArray:
-        """Closed outline ``(v_r, φ̇)``, shape=(..., points, 2)."""
+        """Closed outline of the ellipse.
+
+        Parameters
+        ----------
+        points : int
+            Samples of the outline (first and last coincide).
+
+        Returns
+        -------
+        ndarray, shape=(..., points, 2)
+            ``(v_r, φ̇)`` in m/s and rad/s.
+        """
         t = np.linspace(0.0, 2.0 * np.pi, points)
         a = np.asarray(self.semi_axis_velocity)[..., None]
         b = np.asarray(self.semi_axis_spin)[..., None]
         return np.stack([a * np.cos(t), b * np.sin(t)], axis=-1)
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return dataclass_dict(self)
 
 
 def energy_ellipse(
@@ -139,15 +148,12 @@ def line_of_action_slope(
     ndarray, shape=(...)
         ``tan γ``, rad/(s·(m/s)) = 1/m.
     """
-    alpha = as_float_array(offset_angle, "offset_angle")
-    m = positive(mass, "mass")
-    inertia_ = positive(inertia, "inertia")
-    ell = non_negative(attachment_radius, "attachment_radius")
+    alpha, m, inertia_, ell = tether_geometry(offset_angle, mass, inertia, attachment_radius)
     return np.asarray(m * ell * np.sin(alpha) / inertia_, dtype=float)
 
 
 @dataclass(frozen=True)
-class EllipsePrediction:
+class EllipsePrediction(Evaluated):
     """Post-impact state found by intersecting the line of action with an energy ellipse.
 
     Attributes
@@ -171,13 +177,7 @@ class EllipsePrediction:
     ellipse_before: EnergyEllipse
     ellipse_after: EnergyEllipse
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        out: dict[str, Any] = {}
-        for name in self.__dataclass_fields__:
-            value = getattr(self, name)
-            out[name] = value.to_dict() if hasattr(value, "to_dict") else np.asarray(value).tolist()
-        return out
+    _how = "intersection of the line of action with an energy ellipse (figs. 5.9, 5.11)"
 
 
 def ellipse_prediction(
@@ -217,15 +217,12 @@ def ellipse_prediction(
     """
     vr = as_float_array(v_r, "v_r")
     w = as_float_array(omega, "omega")
-    alpha = as_float_array(offset_angle, "offset_angle")
-    m = positive(mass, "mass")
-    inertia_ = positive(inertia, "inertia")
-    ell = non_negative(attachment_radius, "attachment_radius")
+    alpha, m, inertia_, ell = tether_geometry(offset_angle, mass, inertia, attachment_radius)
     e = restitution(restitution_coefficient, "restitution")
     vr, w, alpha, m, inertia_, ell, e = np.broadcast_arrays(vr, w, alpha, m, inertia_, ell, e)
     slope = line_of_action_slope(alpha, mass=m, inertia=inertia_, attachment_radius=ell)
     u = attachment_velocity(vr, w, alpha, ell)
-    m_eff = 1.0 / (1.0 / m + (ell * np.sin(alpha)) ** 2 / inertia_)
+    m_eff = effective_mass(alpha, mass=m, inertia=inertia_, attachment_radius=ell)
     quad_a = m + inertia_ * slope**2
     quad_b = 2.0 * (m * vr + inertia_ * slope * w)
     quad_c = (1.0 - e**2) * m_eff * u**2
@@ -251,7 +248,7 @@ def ellipse_prediction(
 
 
 @dataclass(frozen=True)
-class RestitutionFrame:
+class RestitutionFrame(Evaluated):
     """The coordinate change of eqs. (5.16)–(5.29) for one tether geometry.
 
     Attributes
@@ -269,9 +266,7 @@ class RestitutionFrame:
     metric: FloatArray
     tissot: FloatArray
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return dataclass_dict(self)
+    _how = "closed form (eqs. 5.16–5.29)"
 
 
 def restitution_frame(
@@ -290,11 +285,9 @@ def restitution_frame(
     -------
     RestitutionFrame
     """
-    alpha = as_float_array(offset_angle, "offset_angle")
-    m = positive(mass, "mass")
-    inertia_ = positive(inertia, "inertia")
-    ell = non_negative(attachment_radius, "attachment_radius")
-    alpha, m, inertia_, ell = np.broadcast_arrays(alpha, m, inertia_, ell)
+    alpha, m, inertia_, ell = np.broadcast_arrays(
+        *tether_geometry(offset_angle, mass, inertia, attachment_radius)
+    )
     arm = ell * np.sin(alpha)
     jac = np.empty(alpha.shape + (2, 2))
     jac[..., 0, 0] = 1.0
@@ -312,10 +305,24 @@ def restitution_frame(
 
 
 def to_normalized(v_r: ArrayLike, omega: ArrayLike, frame: RestitutionFrame) -> FloatArray:
-    """Normalised (Tissot) coordinates ``w = T⁻¹ Ĵ⁻¹ (v_r, φ̇)``, shape=(..., 2) (fig. 5.10).
+    """Normalised (Tissot) coordinates ``w = T⁻¹ Ĵ⁻¹ (v_r, φ̇)`` (fig. 5.10, eqs. 5.27–5.29).
 
     In them the kinetic energy ``½ m v_r² + ½ I φ̇²`` is ``½ |w|²`` and the impulse moves the state
     along ``w₁`` only.
+
+    Parameters
+    ----------
+    v_r : array_like, shape=(...)
+        Velocity along the tether, m/s.
+    omega : array_like, shape=(...)
+        Spin, rad/s.
+    frame : RestitutionFrame
+        The geometry's coordinate change, batch shape broadcasting with ``(...)``.
+
+    Returns
+    -------
+    ndarray, shape=(..., 2)
+        ``w``, √J = kg^½·m/s.
     """
     x = np.stack(
         np.broadcast_arrays(as_float_array(v_r, "v_r"), as_float_array(omega, "omega")), -1
@@ -325,7 +332,20 @@ def to_normalized(v_r: ArrayLike, omega: ArrayLike, frame: RestitutionFrame) -> 
 
 
 def from_normalized(w: ArrayLike, frame: RestitutionFrame) -> FloatArray:
-    """Inverse of :func:`to_normalized`: ``(v_r, φ̇) = Ĵ T w``, shape=(..., 2)."""
+    """Inverse of :func:`to_normalized`: ``(v_r, φ̇) = Ĵ T w``.
+
+    Parameters
+    ----------
+    w : array_like, shape=(..., 2)
+        Normalised coordinates, √J.
+    frame : RestitutionFrame
+        The geometry's coordinate change.
+
+    Returns
+    -------
+    ndarray, shape=(..., 2)
+        ``(v_r, φ̇)`` in m/s and rad/s.
+    """
     w_arr = as_float_array(w, "w")
     return np.asarray((frame.jacobian @ frame.tissot @ w_arr[..., None])[..., 0], dtype=float)
 
@@ -381,4 +401,103 @@ def _broadcast_batch(
         np.broadcast_to(jac, shape + (2, 2)),
         np.broadcast_to(x, shape + (2,)),
         np.broadcast_to(e, shape),
+    )
+
+
+@dataclass(frozen=True)
+class EllipseConstruction(Evaluated):
+    """The geometric bounce construction of figs. 5.9–5.11 for one tether geometry.
+
+    Attributes
+    ----------
+    offset_angle : float
+        ``α``, rad.
+    v_r : float
+        Pre-impact velocity along the tether, m/s.
+    slope : float
+        ``tan γ = m ℓ sin α / I`` of the line of action (eq. 5.13), 1/m.
+    frame : RestitutionFrame
+        ``Ĵ``, ``ℳ``, ``T`` of the geometry (eqs. 5.16–5.29).
+    elastic : EllipsePrediction
+        The spin-free elastic bounce (fig. 5.9), scalar.
+    restitutions : ndarray, shape=(k,)
+        Coefficients of restitution of the family of ellipses (fig. 5.11).
+    dissipative : EllipsePrediction
+        The spin-free bounces for each of ``restitutions``, shape=(k,).
+    spins : ndarray, shape=(j,)
+        Pre-impact spins of the elastic spinning bounces (§5.9, point 4), rad/s.
+    spinning : EllipsePrediction
+        Those bounces, shape=(j,).
+    normalized_before : ndarray, shape=(2,)
+        The spin-free pre-impact state in the normalised coordinates ``w = T⁻¹ Ĵ⁻¹ (v_r, φ̇)``,
+        √J (fig. 5.10).
+    normalized_after : ndarray, shape=(k, 2)
+        The post-impact states of ``dissipative`` in the same coordinates, √J.
+    normalized_radius : ndarray, shape=(k,)
+        ``√(2 KE⁺)``: radius of each post-impact energy circle in ``w``, √J.
+    """
+
+    offset_angle: float
+    v_r: float
+    slope: float
+    frame: RestitutionFrame
+    elastic: EllipsePrediction
+    restitutions: FloatArray
+    dissipative: EllipsePrediction
+    spins: FloatArray
+    spinning: EllipsePrediction
+    normalized_before: FloatArray
+    normalized_after: FloatArray
+    normalized_radius: FloatArray
+
+    _how = "energy ellipses and line of action, closed form (eqs. 5.11–5.13, 5.16–5.29)"
+
+
+def ellipse_construction(
+    offset_angle: float,
+    *,
+    mass: float,
+    inertia: float,
+    attachment_radius: float,
+    v_r: float = 1.0,
+    restitutions: ArrayLike = (1.0, 0.66, 0.33),
+    spins: ArrayLike = (-12.0, 0.0, 6.0),
+) -> EllipseConstruction:
+    """Everything the energy-ellipse figure draws for one geometry (figs. 5.9–5.11).
+
+    Parameters
+    ----------
+    offset_angle : float
+        ``α``, rad.
+    mass, inertia, attachment_radius : float
+        ``m`` (kg), ``I`` (kg·m²), ``ℓ`` (m).
+    v_r : float
+        Pre-impact velocity along the tether, m/s (> 0: stretching).
+    restitutions : array_like, shape=(k,)
+        ``e`` of the family of ellipses, each in ``[0, 1]``.
+    spins : array_like, shape=(j,)
+        Pre-impact spins of the elastic spinning cases, rad/s.
+
+    Returns
+    -------
+    EllipseConstruction
+    """
+    kw = {"mass": mass, "inertia": inertia, "attachment_radius": attachment_radius}
+    e = np.atleast_1d(restitution(restitutions, "restitutions"))
+    w = np.atleast_1d(as_float_array(spins, "spins"))
+    frame = restitution_frame(offset_angle, **kw)
+    dissipative = ellipse_prediction(v_r, 0.0, offset_angle, restitution_coefficient=e, **kw)
+    return EllipseConstruction(
+        offset_angle=float(offset_angle),
+        v_r=float(v_r),
+        slope=float(line_of_action_slope(offset_angle, **kw)),
+        frame=frame,
+        elastic=ellipse_prediction(v_r, 0.0, offset_angle, **kw),
+        restitutions=e,
+        dissipative=dissipative,
+        spins=w,
+        spinning=ellipse_prediction(v_r, w, offset_angle, **kw),
+        normalized_before=to_normalized(v_r, 0.0, frame),
+        normalized_after=to_normalized(dissipative.v_r, dissipative.omega, frame),
+        normalized_radius=np.sqrt(2.0 * np.asarray(dissipative.ellipse_after.energy)),
     )

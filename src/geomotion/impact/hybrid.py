@@ -33,9 +33,25 @@ from scipy.integrate import solve_ivp
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.impact._hybrid_model import (
+    SLACK,
+    TAUT,
+    Model,
+    check_reachable,
+    dashpot,
+    effective_mass_at,
+    frame_components,
+    free_rhs,
+    geometry,
+    shifted,
+    shifted_event,
+    state_energy,
+    taut_indicator,
+    taut_rhs,
+)
 from geomotion.impact._validation import require_stretching
-from geomotion.impact.damping import damping_coefficient
 from geomotion.impact.puck import Puck, Tether
+from geomotion.serialization import dataclass_dict
 from geomotion.validation import as_float_array, finite_scalar, positive_scalar
 
 __all__ = [
@@ -45,86 +61,6 @@ __all__ = [
     "simulate_bounce",
     "simulate_hybrid",
 ]
-
-
-SLACK = 0
-TAUT = 1
-
-
-@dataclass(frozen=True)
-class _Model:
-    m: float
-    inertia: float
-    ell: float
-    k: float
-    length: float
-
-
-def _geometry(y: FloatArray, model: _Model) -> tuple[float, float, float, float, float, float]:
-    """Attachment offset ``a``, unit tether direction ``û``, length ``L`` and ``L̇``."""
-    cphi, sphi = math.cos(y[2]), math.sin(y[2])
-    ax, ay = model.ell * cphi, model.ell * sphi
-    px, py = y[0] + ax, y[1] + ay
-    dist = math.hypot(px, py)
-    ux, uy = px / dist, py / dist
-    ldot = ux * (y[3] - y[5] * ay) + uy * (y[4] + y[5] * ax)
-    return ax, ay, ux, uy, dist, ldot
-
-
-def _free_rhs(t: float, y: FloatArray) -> list[float]:
-    return [y[3], y[4], y[5], 0.0, 0.0, 0.0]
-
-
-def _taut_rhs(model: _Model, c: float) -> Callable[[float, FloatArray], list[float]]:
-    m, inertia, k, length = model.m, model.inertia, model.k, model.length
-
-    def rhs(t: float, y: FloatArray) -> list[float]:
-        ax, ay, ux, uy, dist, ldot = _geometry(y, model)
-        # No clipping at zero: inside a taut phase the tension is positive by construction (the
-        # phase ends where it vanishes), and a smooth right-hand side keeps the dense output
-        # accurate across the step that contains the taut→slack event.
-        tension = k * (dist - length) + c * ldot
-        fx, fy = -tension * ux, -tension * uy
-        return [y[3], y[4], y[5], fx / m, fy / m, (ax * fy - ay * fx) / inertia]
-
-    return rhs
-
-
-def _taut_indicator(model: _Model, c: float) -> Callable[[float, FloatArray], float]:
-    ratio = c / model.k
-
-    def h(t: float, y: FloatArray) -> float:
-        _, _, _, _, dist, ldot = _geometry(y, model)
-        stretch = dist - model.length
-        return min(stretch, stretch + ratio * ldot)
-
-    return h
-
-
-def _shifted(
-    fun: Callable[[float, FloatArray], list[float]], origin: FloatArray
-) -> Callable[[float, FloatArray], list[float]]:
-    def shifted(t: float, z: FloatArray) -> list[float]:
-        return fun(t, origin + z)
-
-    return shifted
-
-
-def _shifted_event(
-    event: Callable[[float, FloatArray], float], origin: FloatArray
-) -> Callable[[float, FloatArray], float]:
-    def shifted(t: float, z: FloatArray) -> float:
-        return event(t, origin + z)
-
-    shifted.terminal = True  # type: ignore[attr-defined]
-    shifted.direction = event.direction  # type: ignore[attr-defined]
-    return shifted
-
-
-def _effective_mass(y: FloatArray, model: _Model) -> float:
-    ax, ay, ux, uy, _, _ = _geometry(y, model)
-    arm = ax * uy - ay * ux
-    return 1.0 / (1.0 / model.m + arm * arm / model.inertia)
 
 
 @dataclass(frozen=True)
@@ -195,11 +131,13 @@ class BounceRecord:
     kinetic_energy_ratio: float
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return {
-            name: (np.asarray(v).tolist() if isinstance(v, np.ndarray) else float(v))
-            for name, v in ((n, getattr(self, n)) for n in self.__dataclass_fields__)
-        }
+        """JSON-safe document: every field, arrays as lists.
+
+        Returns
+        -------
+        dict
+        """
+        return dataclass_dict(self)
 
 
 @dataclass(frozen=True)
@@ -238,8 +176,14 @@ class HybridResult:
         """The first completed bounce."""
         return self.bounces[0]
 
-    def summary(self) -> dict[str, Any]:
-        """JSON-safe summary without the sampled trajectory."""
+    def header(self) -> dict[str, Any]:
+        """JSON-safe document without the sampled trajectory.
+
+        Returns
+        -------
+        dict
+            ``puck``, ``tether``, ``success``, ``message``, ``t_end`` (s) and ``bounces``.
+        """
         return {
             "puck": self.puck.to_dict(),
             "tether": self.tether.to_dict(),
@@ -250,12 +194,34 @@ class HybridResult:
         }
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document: :meth:`summary` plus the sampled trajectory."""
-        out = self.summary()
-        out["t"] = self.t.tolist()
-        out["states"] = self.states.tolist()
-        out["phase"] = self.phase.tolist()
-        return out
+        """JSON-safe document: :meth:`header` plus the sampled ``t``, ``states``, ``phase``.
+
+        Returns
+        -------
+        dict
+        """
+        return {
+            **self.header(),
+            "t": self.t.tolist(),
+            "states": self.states.tolist(),
+            "phase": self.phase.tolist(),
+        }
+
+    def summary(self) -> str:
+        """The message, then one line per bounce (duration, direction, realised ``e``).
+
+        Returns
+        -------
+        str
+        """
+        lines = [f"hybrid run to t = {float(self.t[-1]):.6g} s: {self.message}"]
+        lines += [
+            f"  bounce {i + 1}: contact {b.duration:.6g} s, direction "
+            f"{math.degrees(b.bounce_direction):.6g}°, speed ratio {b.speed_ratio:.6g}, "
+            f"e = {b.restitution:.6g}"
+            for i, b in enumerate(self.bounces)
+        ]
+        return "\n".join(lines)
 
 
 def contact_state(
@@ -307,35 +273,27 @@ def contact_state(
     return np.array([cx, cy, phi, 0.0, s, w])
 
 
-def _frame_components(y: FloatArray, ux: float, uy: float) -> tuple[float, float, float]:
-    return (y[3] * ux + y[4] * uy, -y[3] * uy + y[4] * ux, float(y[5]))
-
-
-def _energy(y: FloatArray, model: _Model) -> float:
-    return 0.5 * model.m * (y[3] ** 2 + y[4] ** 2) + 0.5 * model.inertia * y[5] ** 2
-
-
 def _record(
     y_taut: FloatArray,
     y_slack: FloatArray,
     t_taut: float,
     t_slack: float,
-    model: _Model,
+    model: Model,
     c: float,
     max_stretch: float,
     max_tension: float,
 ) -> BounceRecord:
-    ax, ay, ux, uy, _, ldot0 = _geometry(y_taut, model)
-    _, _, ux1, uy1, _, ldot1 = _geometry(y_slack, model)
-    vr0, vt0, w0 = _frame_components(y_taut, ux, uy)
-    vr1, vt1, w1 = _frame_components(y_slack, ux, uy)
+    ax, ay, ux, uy, _, ldot0 = geometry(y_taut, model)
+    _, _, ux1, uy1, _, ldot1 = geometry(y_slack, model)
+    vr0, vt0, w0 = frame_components(y_taut, ux, uy)
+    vr1, vt1, w1 = frame_components(y_slack, ux, uy)
     # offset angle: direction of attachment→centre (= −a) from r̂
     alpha = math.atan2(-(-ax * uy + ay * ux), -(ax * ux + ay * uy)) if model.ell > 0 else 0.0
     cross = vr0 * vt1 - vt0 * vr1
     dot = vr0 * vr1 + vt0 * vt1
     direction = math.atan2(cross, dot)
     direction = direction + 2.0 * math.pi if direction <= -math.pi else direction
-    e0, e1 = _energy(y_taut, model), _energy(y_slack, model)
+    e0, e1 = state_energy(y_taut, model), state_energy(y_slack, model)
     rot = 0.5 * model.inertia * w1**2
     return BounceRecord(
         t_taut=float(t_taut),
@@ -366,30 +324,6 @@ def _record(
         rotational_energy_fraction=rot / e1 if e1 > 0 else 0.0,
         kinetic_energy_ratio=e1 / e0 if e0 > 0 else 0.0,
     )
-
-
-def _damping(tether: Tether, y: FloatArray, model: _Model) -> float:
-    """Dashpot coefficient for a taut phase starting at ``y`` (fixed, or tuned to ``m_eff``)."""
-    if tether.damping is not None:
-        return float(tether.damping)
-    if tether.restitution >= 1.0:
-        return 0.0
-    return damping_coefficient(tether.restitution, tether.stiffness, _effective_mass(y, model))
-
-
-def _check_reachable(y0: FloatArray, model: _Model) -> None:
-    """Raise if a slack puck can never stretch the tether (no translation, spin circle inside)."""
-    speed = math.hypot(y0[3], y0[4])
-    if speed > 0.0:
-        return
-    centre = math.hypot(y0[0], y0[1])
-    reach = centre + model.ell if y0[5] != 0.0 else _geometry(y0, model)[4]
-    if reach <= model.length:
-        raise InvalidParameterError(
-            "the puck never reaches the tether: with no translational velocity its attachment "
-            f"point stays within {reach:.6g} m of the anchor, inside the tether length "
-            f"{model.length:.6g} m; give it a velocity or start it farther out"
-        )
 
 
 def simulate_hybrid(
@@ -433,122 +367,49 @@ def simulate_hybrid(
         If the integration fails, the tether is not reached before ``t_max``, or the tether is
         still taut at ``t_max`` (the puck was captured).
     """
-    y0 = as_float_array(initial_state, "initial_state")
-    if y0.shape != (6,):
-        raise InvalidParameterError(f"`initial_state` must have shape (6,), got {y0.shape}")
-    t_end = positive_scalar(t_max, "t_max")
-    if not isinstance(max_bounces, int | np.integer) or max_bounces < 1:
-        raise InvalidParameterError(f"`max_bounces` must be an integer >= 1 (got {max_bounces!r})")
-    rtol_ = positive_scalar(rtol, "rtol")
-    if rtol_ > 1e-6:
-        raise InvalidParameterError(f"`rtol` must be in (0, 1e-6] (got {rtol_:g})")
-    model = _Model(puck.mass, puck.inertia, puck.attachment_radius, tether.stiffness, tether.length)
-    if _geometry(y0, model)[4] == 0.0:
-        raise InvalidParameterError("`initial_state` puts the attachment point on the anchor")
-    vscale = max(math.hypot(y0[3], y0[4]), abs(y0[5]) * max(puck.radius, model.ell), 1e-12)
-    if atol is None:
-        scales = np.array(
-            [tether.length, tether.length, 2 * math.pi, vscale, vscale, vscale / puck.radius]
-        )
-        atol_arr = rtol_ * 1e-3 * scales
-    else:
-        atol_arr = np.full(6, positive_scalar(atol, "atol"))
-
-    c = _damping(tether, y0, model)
-    _, _, _, _, dist0, ldot0 = _geometry(y0, model)
+    y0, t_end, rtol_, atol_arr, model = _settings(
+        puck, tether, initial_state, t_max, max_bounces, rtol, atol
+    )
+    c = dashpot(tether, y0, model)
+    _, _, _, _, dist0, ldot0 = geometry(y0, model)
     stretch0 = dist0 - model.length
-    pulling = _taut_indicator(model, c)(0.0, y0) > 0.0
+    pulling = taut_indicator(model, c)(0.0, y0) > 0.0
     phase = TAUT if pulling or (stretch0 == 0.0 and ldot0 > 0.0) else SLACK
     if phase == SLACK:
-        _check_reachable(y0, model)
+        check_reachable(y0, model)
 
     times: list[FloatArray] = []
     states: list[FloatArray] = []
     phases: list[FloatArray] = []
     bounces: list[BounceRecord] = []
     t0, y = 0.0, y0.copy()
-    taut_start: tuple[float, FloatArray] | None = None
-    message = ""
+    taut_start = (t0, y.copy()) if phase == TAUT else None
     while True:
         if phase == TAUT:
-            c = _damping(tether, y, model)
-        event = _taut_indicator(model, c)
-        event.terminal = True  # type: ignore[attr-defined]
-        if phase == SLACK:
-            event.direction = 1.0  # type: ignore[attr-defined]
-            rhs: Callable[[float, FloatArray], list[float]] = _free_rhs
-            spin = abs(y[5])
-            max_step = 2.0 * math.pi / spin / 32.0 if spin > 0 else math.inf
-        else:
-            event.direction = -1.0  # type: ignore[attr-defined]
-            rhs = _taut_rhs(model, c)
-            m_eff = min(_effective_mass(y, model), model.m)
-            max_step = 2.0 * math.pi * math.sqrt(m_eff / model.k) / 40.0
-            if taut_start is None:
-                taut_start = (t0, y.copy())
-        # Integrate the displacement from the phase's start, so that the tolerances act on the
-        # small motion during a stretch rather than on the ~L₀ world coordinates.
-        origin = y.copy()
-        sol = solve_ivp(
-            _shifted(rhs, origin),
-            (t0, t_end),
-            np.zeros(6),
-            method="DOP853",
-            rtol=rtol_,
-            atol=atol_arr,
-            events=_shifted_event(event, origin),
-            max_step=max_step,
-        )
-        if sol.status == -1:
-            raise SolverError(f"hybrid integration failed at t = {sol.t[-1]:.6g} s: {sol.message}")
+            c = dashpot(tether, y, model)
+        sol, origin = _solve_phase(phase, y, (t0, t_end), model, c, rtol_, atol_arr)
         times.append(sol.t)
         states.append(origin + sol.y.T)
         phases.append(np.full(sol.t.shape, phase))
         if sol.status == 0:
-            if phase == SLACK and not bounces:
-                raise SolverError(
-                    f"the tether never became taut before t_max = {t_end:g} s (the attachment "
-                    "point did not reach the tether length); increase `t_max` or aim the puck "
-                    "outward"
-                )
-            if phase == TAUT:
-                raise SolverError(
-                    f"the tether was still taut at t_max = {t_end:g} s (the puck was captured on "
-                    "the tether or t_max is too short)"
-                )
-            message = f"reached t_max = {t_end:g} s after {len(bounces)} bounce(s)"
+            message = _t_max_message(phase, len(bounces), t_end)
             break
         t_event = float(sol.t_events[0][0])
         y_event = origin + np.array(sol.y_events[0][0], dtype=float)
-        if phase == TAUT:
-            assert taut_start is not None
-            taut_states = origin + sol.y.T
-            stretches = []
-            tensions = []
-            for row in taut_states:
-                _, _, _, _, d, ld = _geometry(row, model)
-                stretches.append(d - model.length)
-                tensions.append(max(model.k * (d - model.length) + c * ld, 0.0))
-            bounces.append(
-                _record(
-                    taut_start[1],
-                    y_event,
-                    taut_start[0],
-                    t_event,
-                    model,
-                    c,
-                    max(stretches),
-                    max(tensions),
-                )
-            )
-            taut_start = None
-            if len(bounces) >= max_bounces:
-                message = f"completed {len(bounces)} bounce(s)"
-                break
-            phase = SLACK
-        else:
-            phase = TAUT
-            taut_start = (t_event, y_event.copy())
+        if phase == SLACK:
+            phase, taut_start = TAUT, (t_event, y_event.copy())
+            t0, y = t_event, y_event
+            continue
+        assert taut_start is not None
+        stretch, tension = _extremes(states[-1], model, c)
+        bounces.append(
+            _record(taut_start[1], y_event, taut_start[0], t_event, model, c, stretch, tension)
+        )
+        taut_start = None
+        if len(bounces) >= max_bounces:
+            message = f"completed {len(bounces)} bounce(s)"
+            break
+        phase = SLACK
         t0, y = t_event, y_event
     return HybridResult(
         puck=puck,
@@ -560,6 +421,106 @@ def simulate_hybrid(
         success=True,
         message=message,
     )
+
+
+def _settings(
+    puck: Puck,
+    tether: Tether,
+    initial_state: ArrayLike,
+    t_max: float,
+    max_bounces: int,
+    rtol: float,
+    atol: float | None,
+) -> tuple[FloatArray, float, float, FloatArray, Model]:
+    """Checked arguments of :func:`simulate_hybrid`: state, end time, tolerances, model."""
+    y0 = as_float_array(initial_state, "initial_state")
+    if y0.shape != (6,):
+        raise InvalidParameterError(f"`initial_state` must have shape (6,), got {y0.shape}")
+    t_end = positive_scalar(t_max, "t_max")
+    if not isinstance(max_bounces, int | np.integer) or max_bounces < 1:
+        raise InvalidParameterError(f"`max_bounces` must be an integer >= 1 (got {max_bounces!r})")
+    rtol_ = positive_scalar(rtol, "rtol")
+    if rtol_ > 1e-6:
+        raise InvalidParameterError(f"`rtol` must be in (0, 1e-6] (got {rtol_:g})")
+    model = Model(puck.mass, puck.inertia, puck.attachment_radius, tether.stiffness, tether.length)
+    if geometry(y0, model)[4] == 0.0:
+        raise InvalidParameterError("`initial_state` puts the attachment point on the anchor")
+    vscale = max(math.hypot(y0[3], y0[4]), abs(y0[5]) * max(puck.radius, model.ell), 1e-12)
+    if atol is None:
+        scales = np.array(
+            [tether.length, tether.length, 2 * math.pi, vscale, vscale, vscale / puck.radius]
+        )
+        atol_arr = rtol_ * 1e-3 * scales
+    else:
+        atol_arr = np.full(6, positive_scalar(atol, "atol"))
+    return y0, t_end, rtol_, atol_arr, model
+
+
+def _solve_phase(
+    phase: int,
+    y: FloatArray,
+    span: tuple[float, float],
+    model: Model,
+    c: float,
+    rtol: float,
+    atol: FloatArray,
+) -> tuple[Any, FloatArray]:
+    """Integrate one slack or taut phase from ``y`` until its transition (or ``span[1]``)."""
+    event = taut_indicator(model, c)
+    event.terminal = True  # type: ignore[attr-defined]
+    if phase == SLACK:
+        event.direction = 1.0  # type: ignore[attr-defined]
+        rhs: Callable[[float, FloatArray], list[float]] = free_rhs
+        spin = abs(y[5])
+        max_step = 2.0 * math.pi / spin / 32.0 if spin > 0 else math.inf
+    else:
+        event.direction = -1.0  # type: ignore[attr-defined]
+        rhs = taut_rhs(model, c)
+        m_eff = min(effective_mass_at(y, model), model.m)
+        max_step = 2.0 * math.pi * math.sqrt(m_eff / model.k) / 40.0
+    # Integrate the displacement from the phase's start, so that the tolerances act on the
+    # small motion during a stretch rather than on the ~L₀ world coordinates.
+    origin = y.copy()
+    sol = solve_ivp(
+        shifted(rhs, origin),
+        span,
+        np.zeros(6),
+        method="DOP853",
+        rtol=rtol,
+        atol=atol,
+        events=shifted_event(event, origin),
+        max_step=max_step,
+    )
+    if sol.status == -1:
+        raise SolverError(f"hybrid integration failed at t = {sol.t[-1]:.6g} s: {sol.message}")
+    return sol, origin
+
+
+def _t_max_message(phase: int, bounces: int, t_end: float) -> str:
+    """The message of a run that reached ``t_max``; raises where that is a failure."""
+    if phase == SLACK and not bounces:
+        raise SolverError(
+            f"the tether never became taut before t_max = {t_end:g} s (the attachment "
+            "point did not reach the tether length); increase `t_max` or aim the puck "
+            "outward"
+        )
+    if phase == TAUT:
+        raise SolverError(
+            f"the tether was still taut at t_max = {t_end:g} s (the puck was captured on "
+            "the tether or t_max is too short)"
+        )
+    return f"reached t_max = {t_end:g} s after {bounces} bounce(s)"
+
+
+def _extremes(taut_states: FloatArray, model: Model, c: float) -> tuple[float, float]:
+    """Largest stretch ``L − L₀`` (m) and tension (N) over the steps of a taut phase."""
+    stretches = []
+    tensions = []
+    for row in taut_states:
+        _, _, _, _, d, ld = geometry(row, model)
+        stretches.append(d - model.length)
+        tensions.append(max(model.k * (d - model.length) + c * ld, 0.0))
+    return max(stretches), max(tensions)
 
 
 def simulate_bounce(

@@ -22,15 +22,14 @@ attachment point must be moving away from the anchor, stretching the tether.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
-from geomotion.impact._validation import require_stretching, restitution
-from geomotion.serialization import dataclass_dict
-from geomotion.validation import as_float_array, non_negative, positive
+from geomotion.impact._results import Evaluated
+from geomotion.impact._validation import require_stretching, restitution, tether_geometry
+from geomotion.validation import as_float_array
 
 __all__ = [
     "ImpulseResponse",
@@ -41,9 +40,8 @@ __all__ = [
 ]
 
 
-
 @dataclass(frozen=True)
-class ImpulseResponse:
+class ImpulseResponse(Evaluated):
     """Post-impact state of a batch of tether bounces, in the tether-aligned frame (fig. 5.4).
 
     Attributes
@@ -69,9 +67,7 @@ class ImpulseResponse:
     energy_before: FloatArray
     energy_after: FloatArray
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document: every field as (nested) lists of floats."""
-        return dataclass_dict(self)
+    _how = "closed-form impulse model with Newton restitution (eqs. 5.7–5.8, 5.15)"
 
 
 def effective_mass(
@@ -95,10 +91,8 @@ def effective_mass(
     ndarray, shape=(...)
         ``m_eff = (1/m + (ℓ sin α)²/I)⁻¹ = m / (1 + m ℓ² sin²α / I)``, kg.
     """
-    alpha = as_float_array(offset_angle, "offset_angle")
-    m = positive(mass, "mass")
-    inertia_ = positive(inertia, "inertia")
-    arm = non_negative(attachment_radius, "attachment_radius") * np.sin(alpha)
+    alpha, m, inertia_, ell = tether_geometry(offset_angle, mass, inertia, attachment_radius)
+    arm = ell * np.sin(alpha)
     return np.asarray(1.0 / (1.0 / m + arm**2 / inertia_), dtype=float)
 
 
@@ -136,7 +130,24 @@ def attachment_velocity(
 def kinetic_energy(
     v_r: ArrayLike, v_theta: ArrayLike, omega: ArrayLike, *, mass: ArrayLike, inertia: ArrayLike
 ) -> FloatArray:
-    """Kinetic energy ``½ m (v_r² + v_θ²) + ½ I ω²`` (eq. 5.3), J, shape=(...)."""
+    """Kinetic energy ``½ m (v_r² + v_θ²) + ½ I ω²`` of the puck (eq. 5.3).
+
+    Parameters
+    ----------
+    v_r, v_theta : array_like, shape=(...)
+        Centre-of-mass velocity along / across the tether, m/s.
+    omega : array_like, shape=(...)
+        Spin, rad/s.
+    mass : array_like, shape=(...)
+        ``m``, kg.
+    inertia : array_like, shape=(...)
+        ``I``, kg·m².
+
+    Returns
+    -------
+    ndarray, shape=(...)
+        J.
+    """
     m = np.asarray(mass, dtype=float)
     inertia_ = np.asarray(inertia, dtype=float)
     vr, vt, w = (np.asarray(x, dtype=float) for x in (v_r, v_theta, omega))
@@ -193,10 +204,7 @@ def tether_impulse(
     vr = as_float_array(v_r, "v_r")
     vt = as_float_array(v_theta, "v_theta")
     w = as_float_array(omega, "omega")
-    alpha = as_float_array(offset_angle, "offset_angle")
-    m = positive(mass, "mass")
-    inertia_ = positive(inertia, "inertia")
-    ell = non_negative(attachment_radius, "attachment_radius")
+    alpha, m, inertia_, ell = tether_geometry(offset_angle, mass, inertia, attachment_radius)
     e = restitution(restitution_coefficient, "restitution")
     vr, vt, w, alpha, m, inertia_, ell, e = np.broadcast_arrays(
         vr, vt, w, alpha, m, inertia_, ell, e

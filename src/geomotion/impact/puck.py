@@ -41,9 +41,11 @@ __all__ = [
     "DEFAULT_TETHER_LENGTH",
     "DEFAULT_TETHER_STIFFNESS",
     "DISK_INERTIA_RATIO",
+    "PUCK_SHAPES",
     "RING_INERTIA_RATIO",
     "Puck",
     "Tether",
+    "make_puck",
 ]
 
 DEFAULT_PUCK_RADIUS = 0.063
@@ -63,6 +65,9 @@ DISK_INERTIA_RATIO = 0.5
 
 RING_INERTIA_RATIO = 1.0
 """``I / (m R²)`` of a thin ring."""
+
+PUCK_SHAPES: dict[str, float] = {"disk": DISK_INERTIA_RATIO, "ring": RING_INERTIA_RATIO}
+"""Named shapes and their ``I / (m R²)``; ``"disk"`` is the default shape."""
 
 
 @dataclass(frozen=True)
@@ -110,11 +115,27 @@ class Puck:
         return cls(radius=radius, mass=mass, inertia_ratio=RING_INERTIA_RATIO)
 
     def at_center(self) -> Puck:
-        """The same puck with the tether attached at its centre of mass."""
+        """The same puck with the tether attached at its centre of mass.
+
+        Returns
+        -------
+        Puck
+            ``attachment_ratio = 0``; radius, mass and inertia ratio unchanged.
+        """
         return replace(self, attachment_ratio=0.0)
 
     def with_inertia_ratio(self, inertia_ratio: float) -> Puck:
-        """The same puck with another ``I / (m R²)``."""
+        """The same puck with another ``I / (m R²)``.
+
+        Parameters
+        ----------
+        inertia_ratio : float
+            ``κ = I / (m R²)`` (> 0).
+
+        Returns
+        -------
+        Puck
+        """
         return replace(self, inertia_ratio=inertia_ratio)
 
     @property
@@ -196,3 +217,45 @@ class Tether:
             "restitution": float(self.restitution),
             "damping": None if self.damping is None else float(self.damping),
         }
+
+
+def make_puck(
+    shape: str | None = None,
+    inertia_ratio: float | None = None,
+    *,
+    radius: float = DEFAULT_PUCK_RADIUS,
+    mass: float = DEFAULT_PUCK_MASS,
+    at_center: bool = False,
+) -> Puck:
+    """A puck from a named shape or an inertia ratio (the options of ``geomotion bounce``).
+
+    Parameters
+    ----------
+    shape : {"disk", "ring"}, optional
+        A named shape of :data:`PUCK_SHAPES`; the disk when neither ``shape`` nor
+        ``inertia_ratio`` is given.
+    inertia_ratio : float, optional
+        Any ``κ = I/(mR²) > 0`` instead of ``shape`` (not both).
+    radius : float
+        ``R``, m (> 0).
+    mass : float
+        ``m``, kg (> 0).
+    at_center : bool
+        Tether at the centre of mass instead of the rim.
+
+    Returns
+    -------
+    Puck
+
+    Raises
+    ------
+    InvalidParameterError
+        When both ``shape`` and ``inertia_ratio`` are given, for an unknown shape, or a bad value.
+    """
+    if shape is not None and inertia_ratio is not None:
+        raise InvalidParameterError("give either --shape or --inertia-ratio, not both")
+    if shape is not None and shape not in PUCK_SHAPES:
+        raise InvalidParameterError(f"`shape` must be one of {sorted(PUCK_SHAPES)} (got {shape!r})")
+    ratio = PUCK_SHAPES[shape or "disk"] if inertia_ratio is None else inertia_ratio
+    puck = Puck(radius=radius, mass=mass, inertia_ratio=ratio)
+    return puck.at_center() if at_center else puck

@@ -29,13 +29,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.impact._results import Evaluated
 from geomotion.impact.hybrid import simulate_bounce
 from geomotion.impact.puck import Puck, Tether
 from geomotion.validation import as_float_array, non_negative, positive, positive_scalar
@@ -119,7 +120,7 @@ def stretch_error_estimate(
 
 
 @dataclass(frozen=True)
-class TetherErrorStudy:
+class TetherErrorStudy(Evaluated):
     """Full-simulation error against the Lie-bracket estimate (fig. 5.14).
 
     Attributes
@@ -153,18 +154,22 @@ class TetherErrorStudy:
     speed: float
     length: float
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        out: dict[str, Any] = {}
-        for name in self.__dataclass_fields__:
-            value = getattr(self, name)
-            if isinstance(value, np.ndarray):
-                out[name] = value.tolist()
-            elif isinstance(value, str):
-                out[name] = value
-            else:
-                out[name] = float(value)
-        return out
+    _how = "one spring-tether simulation per grid point, against the Lie-bracket estimate"
+
+    @property
+    def curvature_term(self) -> FloatArray:
+        """Radial curvature error the bracket omits, ``−(v_θ T)²/(2 L₀)``, shape=(n, m), m.
+
+        ``v_θ = speed · sin ψ`` and ``T`` the simulated stretch duration (§5.7, fig. 5.14b).
+        """
+        v_theta = self.speed * np.sin(np.asarray(self.tether_angle, dtype=float))
+        return np.asarray(-((v_theta[:, None] * self.duration) ** 2) / (2.0 * self.length))
+
+    @property
+    def tangential_relative_error(self) -> FloatArray:
+        """``|error_θ − estimate_θ| / |error_θ|`` of the tangential component, shape=(n, m)."""
+        err, est = self.error[..., 1], self.estimate[..., 1]
+        return np.asarray(np.abs(err - est) / np.maximum(np.abs(err), 1e-300))
 
 
 def tether_error_study(

@@ -16,10 +16,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
+from geomotion.impact._results import Evaluated
 from geomotion.impact._validation import restitution
-from geomotion.impact.bounce import BounceResult, bounce
+from geomotion.impact.outcomes import BounceResult, bounce
 from geomotion.impact.puck import DISK_INERTIA_RATIO, Puck
 
 __all__ = [
@@ -53,7 +53,7 @@ def worked_example(restitution_coefficient: float = 1.0, puck: Puck | None = Non
 
 
 @dataclass(frozen=True)
-class ImpliedRadius:
+class ImpliedRadius(Evaluated):
     """Puck radii consistent with the printed spins of the worked example.
 
     Attributes
@@ -74,15 +74,7 @@ class ImpliedRadius:
     consistent: bool
     intervals: dict[float, tuple[float, float]]
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return {
-            "low": self.low,
-            "high": self.high,
-            "value": self.value,
-            "consistent": self.consistent,
-            "intervals": {str(k): [float(v[0]), float(v[1])] for k, v in self.intervals.items()},
-        }
+    _how = "intersection of the radius intervals the printed spins allow (§5.6)"
 
 
 def implied_puck_radius(

@@ -16,9 +16,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.impact._results import Evaluated
 from geomotion.impact._validation import restitution
 from geomotion.impact.impulse import tether_impulse
 from geomotion.impact.puck import Puck
+from geomotion.serialization import dataclass_dict
 from geomotion.validation import as_float_array, positive
 
 __all__ = [
@@ -127,7 +129,7 @@ def _outcomes(
 
 
 @dataclass(frozen=True)
-class BounceResult:
+class BounceResult(Evaluated):
     """One tether bounce predicted by the impulse model (figs. 5.4, 5.6, 5.9).
 
     Attributes
@@ -184,15 +186,7 @@ class BounceResult:
     attachment_velocity_after: float
     deadspin: bool
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document (plain floats, the puck as a nested dict)."""
-        out: dict[str, Any] = {"puck": self.puck.to_dict()}
-        for name in self.__dataclass_fields__:
-            if name == "puck":
-                continue
-            value = getattr(self, name)
-            out[name] = bool(value) if isinstance(value, bool) else float(value)
-        return out
+    _how = "closed-form impulse model (eqs. 5.7–5.8, 5.15)"
 
 
 def bounce(
@@ -246,7 +240,7 @@ def bounce(
 
 
 @dataclass(frozen=True)
-class BounceSweep:
+class BounceSweep(Evaluated):
     """Impulse-model bounces over a broadcast grid of offset angle × tether angle × ``I/(mR²)``.
 
     Attributes
@@ -287,13 +281,45 @@ class BounceSweep:
         """The broadcast grid shape."""
         return tuple(self.v_r.shape)
 
+    @property
+    def message(self) -> str:
+        """How the bounces were obtained."""
+        return f"closed-form impulse model over a grid of shape {self.shape}"
+
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document: every array as nested lists."""
-        out: dict[str, Any] = {"puck": self.puck.to_dict(), "shape": list(self.shape)}
-        for name in self.__dataclass_fields__:
-            if name != "puck":
-                out[name] = np.asarray(getattr(self, name)).tolist()
-        return out
+        """JSON-safe document: the puck, the grid ``shape``, then every array as nested lists.
+
+        Returns
+        -------
+        dict
+        """
+        return {
+            "puck": self.puck.to_dict(),
+            "shape": list(self.shape),
+            **dataclass_dict(self, exclude=("puck",)),
+        }
+
+    def ranges(self) -> str:
+        """The ranges of the deflection (deg) and of the speed ratio over the grid, in words.
+
+        Returns
+        -------
+        str
+            ``"deflection 0–90°, speed ratio 0.7071–1"`` (4 significant figures).
+        """
+        return (
+            f"deflection {np.min(self.deflection_deg):.4g}–{np.max(self.deflection_deg):.4g}°, "
+            f"speed ratio {np.min(self.speed_ratio):.4g}–{np.max(self.speed_ratio):.4g}"
+        )
+
+    def summary(self) -> str:
+        """The number of bounces and :meth:`ranges`.
+
+        Returns
+        -------
+        str
+        """
+        return f"{self.v_r.size} bounces: {self.ranges()}"
 
 
 def bounce_sweep(

@@ -1,0 +1,372 @@
+"""One bounce and one sweep from physical options: the library side of ``geomotion bounce``.
+
+:func:`tether_bounce` and :func:`bounce_scan` take the quantities the commands ``bounce`` and
+``bounce-sweep`` read (a puck, angles, speed, spin, restitution; for the spring tether its
+characteristic ratio ``ρ`` and length) and return one result whose ``to_dict()`` is the command's
+JSON and whose ``summary()`` is its text. The defaults below are the commands' defaults: the
+dissertation's 45° tether with the offset perpendicular to it, a 1 m/s approach without spin, an
+elastic tether, and ``ρ = 1000`` (converged, fig. 5.5) for the spring model.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+
+from geomotion._typing import FloatArray
+from geomotion.errors import InvalidParameterError
+from geomotion.impact.convergence import tether_stiffness
+from geomotion.impact.ellipse import EllipsePrediction, ellipse_prediction
+from geomotion.impact.hybrid import BounceRecord, HybridResult, simulate_bounce
+from geomotion.impact.outcomes import BounceResult, BounceSweep, bounce, bounce_sweep
+from geomotion.impact.puck import DEFAULT_TETHER_LENGTH, Puck, Tether
+
+__all__ = [
+    "DEFAULT_OFFSET_ANGLE",
+    "DEFAULT_RESTITUTION",
+    "DEFAULT_SPEED",
+    "DEFAULT_SPIN",
+    "DEFAULT_STIFFNESS_RATIO",
+    "DEFAULT_SWEEP_POINTS",
+    "DEFAULT_TETHER_ANGLE",
+    "SWEEP_SPANS",
+    "BounceScan",
+    "TetherBounce",
+    "bounce_scan",
+    "tether_bounce",
+]
+
+DEFAULT_TETHER_ANGLE = math.pi / 4
+"""``ψ`` of the commands, rad: the dissertation's 45° tether."""
+
+DEFAULT_OFFSET_ANGLE = math.pi / 2
+"""``α`` of the commands, rad: attachment→centre line perpendicular to the tether."""
+
+DEFAULT_SPEED = 1.0
+"""Pre-impact speed of the commands, m/s."""
+
+DEFAULT_SPIN = 0.0
+"""Pre-impact spin of the commands, rad/s."""
+
+DEFAULT_RESTITUTION = 1.0
+"""Coefficient of restitution of the commands (elastic)."""
+
+DEFAULT_STIFFNESS_RATIO = 1000.0
+"""``ρ = √(k/m)·L/v_θ`` of the spring model (eq. 5.9), inside the converged ``ρ > 100``."""
+
+DEFAULT_SWEEP_POINTS = 181
+"""Points of a sweep."""
+
+SWEEP_SPANS: dict[str, tuple[float, float]] = {
+    "offset": (-180.0, 180.0),
+    "tether-angle": (-89.0, 89.0),
+    "inertia-ratio": (0.05, 2.0),
+}
+"""Default range of each swept quantity, in its unit (degrees for the angles)."""
+
+MIN_SPRING_RESTITUTION = 1e-6
+"""Smallest ``e`` of a spring–dashpot tether (``e = 0`` needs infinite damping)."""
+
+Model = Literal["impulse", "spring"]
+Varied = Literal["offset", "tether-angle", "inertia-ratio"]
+
+_REPORTED = (
+    "v_r",
+    "v_theta",
+    "omega",
+    "speed_ratio",
+    "deflection_deg",
+    "rotational_energy_fraction",
+    "kinetic_energy_ratio",
+)
+"""The post-impact quantities the spring model reports in place of the impulse model's."""
+
+_IMPULSE_KEPT = ("v_r", "v_theta", "omega", "deflection_deg")
+"""The impulse model's values the spring model's document keeps under ``impulse_model``."""
+
+
+@dataclass(frozen=True)
+class TetherBounce:
+    """One bounce by the impulse model or the full spring tether (``geomotion bounce``).
+
+    Attributes
+    ----------
+    model : {"impulse", "spring"}
+    impulse : BounceResult
+        The impulse-model bounce (eqs. 5.7–5.8, 5.15), always computed.
+    ellipse : EllipsePrediction
+        The energy-ellipse construction of the same bounce (figs. 5.9, 5.11), for its figure.
+    simulation : HybridResult or None
+        The spring-tether run (eqs. 5.1–5.6) when ``model == "spring"``.
+    stiffness : float or None
+        Spring constant ``k`` set from ``stiffness_ratio``, N/m.
+    stiffness_ratio : float or None
+        ``ρ`` (eq. 5.9).
+    """
+
+    model: Model
+    impulse: BounceResult
+    ellipse: EllipsePrediction
+    simulation: HybridResult | None = None
+    stiffness: float | None = None
+    stiffness_ratio: float | None = None
+
+    @property
+    def record(self) -> BounceRecord | None:
+        """The spring model's first bounce (``None`` for the impulse model)."""
+        return None if self.simulation is None else self.simulation.first_bounce
+
+    @property
+    def success(self) -> bool:
+        """Whether the bounce was found (the impulse model always; the simulation if it ran)."""
+        return True if self.simulation is None else bool(self.simulation.success)
+
+    @property
+    def message(self) -> str:
+        """How the bounce was obtained."""
+        if self.simulation is None:
+            return self.impulse.message
+        return f"spring-tether simulation: {self.simulation.message}"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The command's JSON: the impulse bounce, ``model``, and the spring model's values.
+
+        Returns
+        -------
+        dict
+            :meth:`BounceResult.to_dict`, then ``model``; for the spring model the post-impact
+            quantities are the simulation's (same keys, same places) followed by
+            ``impulse_model`` (the impulse values of ``v_r``, ``v_theta``, ``omega``,
+            ``deflection_deg``), ``stiffness`` (N/m), ``stiffness_ratio``, ``contact_duration`` (s)
+            and ``simulated_restitution``.
+        """
+        data = self.impulse.to_dict()
+        data["model"] = self.model
+        record = self.record
+        if record is None:
+            return data
+        impulse_values = {k: data[k] for k in _IMPULSE_KEPT}
+        for key in _REPORTED:
+            data[key] = float(getattr(record, key))
+        data["impulse_model"] = impulse_values
+        data["stiffness"] = self.stiffness
+        data["stiffness_ratio"] = self.stiffness_ratio
+        data["contact_duration"] = float(record.duration)
+        data["simulated_restitution"] = float(record.restitution)
+        return data
+
+    def summary(self) -> str:
+        """The command's text: the geometry, then one line per post-impact quantity.
+
+        Returns
+        -------
+        str
+        """
+        res = self.impulse
+        data = self.to_dict()
+        lines = [
+            f"{self.model} bounce: tether {math.degrees(res.tether_angle):g}°, offset "
+            f"{math.degrees(res.offset_angle):g}°, I/(mR²) = {res.puck.inertia_ratio:g}, "
+            f"e = {res.restitution:g}"
+        ]
+        lines += [f"  {key:<27} {data[key]:.6g}" for key in _REPORTED]
+        return "\n".join(lines)
+
+
+def tether_bounce(
+    puck: Puck,
+    tether_angle: float = DEFAULT_TETHER_ANGLE,
+    offset_angle: float = DEFAULT_OFFSET_ANGLE,
+    *,
+    speed: float = DEFAULT_SPEED,
+    spin: float = DEFAULT_SPIN,
+    restitution_coefficient: float = DEFAULT_RESTITUTION,
+    model: Model = "impulse",
+    stiffness_ratio: float = DEFAULT_STIFFNESS_RATIO,
+    length: float = DEFAULT_TETHER_LENGTH,
+) -> TetherBounce:
+    """A bounce by the impulse model, or by the full spring tether beside it.
+
+    For ``model="spring"`` the tether's stiffness is set from ``ρ`` (eq. 5.9) with
+    ``v_θ = speed·|sin ψ|`` (the speed itself for an inline tether), its dashpot realises
+    ``restitution_coefficient`` (at least :data:`MIN_SPRING_RESTITUTION`), and the bounce is
+    simulated from the slack→taut instant (:func:`geomotion.impact.simulate_bounce`).
+
+    Parameters
+    ----------
+    puck : Puck
+    tether_angle : float
+        ``ψ``, rad.
+    offset_angle : float
+        ``α``, rad.
+    speed : float
+        Pre-impact speed, m/s (> 0).
+    spin : float
+        Pre-impact spin, rad/s.
+    restitution_coefficient : float
+        ``e`` in ``[0, 1]``.
+    model : {"impulse", "spring"}
+        Instantaneous impulse, or the full spring-tether dynamics as well.
+    stiffness_ratio : float
+        Spring model: ``ρ = √(k/m)·L/v_θ`` (> 0).
+    length : float
+        Spring model: tether length ``L``, m (> 0).
+
+    Returns
+    -------
+    TetherBounce
+
+    Raises
+    ------
+    InvalidParameterError
+        On a bad parameter, or a pre-impact state that slackens the tether.
+    """
+    if model not in ("impulse", "spring"):
+        raise InvalidParameterError(f"`model` must be 'impulse' or 'spring' (got {model!r})")
+    result = bounce(
+        puck, tether_angle, offset_angle, speed=speed, spin=spin,
+        restitution_coefficient=restitution_coefficient,
+    )  # fmt: skip
+    ellipse = ellipse_prediction(
+        result.speed * math.cos(result.tether_angle),
+        result.spin,
+        result.offset_angle,
+        mass=puck.mass,
+        inertia=puck.inertia,
+        attachment_radius=puck.attachment_radius,
+        restitution_coefficient=result.restitution,
+    )
+    if model == "impulse":
+        return TetherBounce("impulse", result, ellipse)
+    if not (math.isfinite(stiffness_ratio) and stiffness_ratio > 0):
+        raise InvalidParameterError(f"--stiffness-ratio must be > 0, got {stiffness_ratio}")
+    v_theta = abs(speed * math.sin(tether_angle)) or abs(speed)
+    stiffness = float(
+        tether_stiffness(stiffness_ratio, mass=puck.mass, length=length, v_theta=v_theta)
+    )
+    tether = Tether(
+        length=length,
+        stiffness=stiffness,
+        restitution=max(restitution_coefficient, MIN_SPRING_RESTITUTION),
+    )
+    run = simulate_bounce(puck, tether, tether_angle, offset_angle, speed=speed, spin=spin)
+    return TetherBounce("spring", result, ellipse, run, stiffness, stiffness_ratio)
+
+
+@dataclass(frozen=True)
+class BounceScan:
+    """Impulse-model bounces over a range of one quantity (``geomotion bounce-sweep``).
+
+    Attributes
+    ----------
+    vary : {"offset", "tether-angle", "inertia-ratio"}
+        The swept quantity.
+    values : ndarray, shape=(n,)
+        Its values, in degrees for the angles, dimensionless for the inertia ratio.
+    sweep : BounceSweep
+        The bounces, shape=(n,).
+    """
+
+    vary: Varied
+    values: FloatArray
+    sweep: BounceSweep
+
+    @property
+    def success(self) -> bool:
+        """Always true: closed-form bounces."""
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the bounces were obtained."""
+        return f"closed-form impulse model over {self.values.size} values of {self.vary}"
+
+    @property
+    def axis_values(self) -> FloatArray:
+        """The swept values broadcast to the sweep's shape, flattened, shape=(n,)."""
+        return np.broadcast_to(self.values, self.sweep.shape).ravel()
+
+    def to_dict(self) -> dict[str, Any]:
+        """The command's JSON: ``vary``, ``values``, then :meth:`BounceSweep.to_dict`.
+
+        Returns
+        -------
+        dict
+        """
+        return {"vary": self.vary, "values": self.values.tolist(), **self.sweep.to_dict()}
+
+    def summary(self) -> str:
+        """One line: the span and the ranges of deflection (deg) and speed ratio.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"{self.values.size} bounces over {self.vary} {self.values[0]:g}…{self.values[-1]:g}: "
+            f"{self.sweep.ranges()}"
+        )
+
+
+def bounce_scan(
+    vary: Varied,
+    puck: Puck,
+    *,
+    start: float | None = None,
+    stop: float | None = None,
+    points: int = DEFAULT_SWEEP_POINTS,
+    tether_angle: float = DEFAULT_TETHER_ANGLE,
+    offset_angle: float = DEFAULT_OFFSET_ANGLE,
+    speed: float = DEFAULT_SPEED,
+    spin: float = DEFAULT_SPIN,
+    restitution_coefficient: float = DEFAULT_RESTITUTION,
+) -> BounceScan:
+    """Impulse-model bounces over evenly spaced values of one quantity (fig. 5.7 style).
+
+    Parameters
+    ----------
+    vary : {"offset", "tether-angle", "inertia-ratio"}
+        The swept quantity: ``α``, ``ψ`` or ``I/(mR²)``.
+    puck : Puck
+        Supplies ``R``, ``m``, the attachment and (unless swept) the inertia ratio.
+    start, stop : float, optional
+        The span, in degrees for the angles; defaults from :data:`SWEEP_SPANS`. ``start < stop``.
+    points : int
+        Number of values (>= 2).
+    tether_angle, offset_angle : float
+        ``ψ`` and ``α`` where not swept, rad.
+    speed, spin, restitution_coefficient : float
+        Pre-impact speed (m/s), spin (rad/s), ``e``.
+
+    Returns
+    -------
+    BounceScan
+
+    Raises
+    ------
+    InvalidParameterError
+        On a bad span or parameter, or if some value's pre-impact state slackens the tether.
+    """
+    if vary not in SWEEP_SPANS:
+        raise InvalidParameterError(f"`vary` must be one of {sorted(SWEEP_SPANS)} (got {vary!r})")
+    if points < 2:
+        raise InvalidParameterError(f"--points must be at least 2, got {points}")
+    lo = SWEEP_SPANS[vary][0] if start is None else start
+    hi = SWEEP_SPANS[vary][1] if stop is None else stop
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise InvalidParameterError("--start must be below --stop")
+    grid = np.linspace(lo, hi, points)
+    kwargs: dict[str, Any] = {"offset_angle": offset_angle, "tether_angle": tether_angle}
+    if vary == "offset":
+        kwargs["offset_angle"] = np.radians(grid)
+    elif vary == "tether-angle":
+        kwargs["tether_angle"] = np.radians(grid)
+    else:
+        kwargs["inertia_ratio"] = grid
+    sweep = bounce_sweep(
+        puck, speed=speed, spin=spin, restitution_coefficient=restitution_coefficient, **kwargs
+    )
+    return BounceScan(vary, grid, sweep)
