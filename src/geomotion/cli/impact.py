@@ -8,6 +8,7 @@ result's ``to_dict()`` (``--json``) or ``summary()``; the defaults shown are the
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import click
 
@@ -18,7 +19,41 @@ from geomotion.impact.puck import DEFAULT_PUCK_MASS, DEFAULT_PUCK_RADIUS, DEFAUL
 __all__ = ["bounce", "bounce_sweep"]
 
 
+_NUMBERS = (
+    (
+        "--radius",
+        DEFAULT_PUCK_RADIUS,
+        "puck radius R, m (default implied by the worked example, §5.6)",
+    ),
+    ("--mass", DEFAULT_PUCK_MASS, "puck mass, kg"),
+    ("--speed", lib.DEFAULT_SPEED, "pre-impact speed, m/s"),
+    ("--spin", lib.DEFAULT_SPIN, "pre-impact spin, rad/s (counter-clockwise)"),
+    ("--restitution", lib.DEFAULT_RESTITUTION, "coefficient of restitution e in [0, 1]"),
+)
+"""The puck and pre-impact options with a library default: (name, default, help)."""
+
+
+def _output(result: lib.TetherBounce | lib.BounceScan, plot: str | None, as_json: bool) -> None:
+    """Draw ``result`` if asked (its figure of :mod:`geomotion.plots.impact`), then print it."""
+    if plot:
+        from geomotion.plots.impact import bounce_figure, sweep_figure
+
+        if isinstance(result, lib.BounceScan):
+            save_figure(sweep_figure(result), plot)
+        else:
+            save_figure(bounce_figure(result), plot)
+    if as_json:
+        emit(result.to_dict())
+    else:
+        click.echo(result.summary())
+
+
+def _number(name: str, default: float, text: str) -> Callable[[F], F]:
+    return click.option(name, type=float, default=default, show_default=True, help=text)
+
+
 def _puck_options(func: F) -> F:
+    numbers = {name: _number(name, default, text) for name, default, text in _NUMBERS}
     options = [
         click.option(
             "--shape",
@@ -26,40 +61,14 @@ def _puck_options(func: F) -> F:
             help="disk (I = ½mR², default) or ring (I = mR²)",
         ),
         click.option("--inertia-ratio", type=float, help="any I/(mR²) > 0 instead of --shape"),
-        click.option(
-            "--radius",
-            type=float,
-            default=DEFAULT_PUCK_RADIUS,
-            show_default=True,
-            help="puck radius R, m (default implied by the worked example, §5.6)",
-        ),
-        click.option(
-            "--mass", type=float, default=DEFAULT_PUCK_MASS, show_default=True, help="puck mass, kg"
-        ),
+        numbers["--radius"],
+        numbers["--mass"],
         click.option(
             "--centre", is_flag=True, help="tether at the centre of mass instead of the rim"
         ),
-        click.option(
-            "--speed",
-            type=float,
-            default=lib.DEFAULT_SPEED,
-            show_default=True,
-            help="pre-impact speed, m/s",
-        ),
-        click.option(
-            "--spin",
-            type=float,
-            default=lib.DEFAULT_SPIN,
-            show_default=True,
-            help="pre-impact spin, rad/s (counter-clockwise)",
-        ),
-        click.option(
-            "--restitution",
-            type=float,
-            default=lib.DEFAULT_RESTITUTION,
-            show_default=True,
-            help="coefficient of restitution e in [0, 1]",
-        ),
+        numbers["--speed"],
+        numbers["--spin"],
+        numbers["--restitution"],
     ]
     return apply_options(options, func)
 
@@ -137,14 +146,7 @@ def bounce(
         stiffness_ratio=stiffness_ratio,
         length=length,
     )
-    if plot:
-        from geomotion.plots.impact import bounce_figure
-
-        save_figure(bounce_figure(result), plot)
-    if as_json:
-        emit(result.to_dict())
-    else:
-        click.echo(result.summary())
+    _output(result, plot, as_json)
 
 
 @click.command("bounce-sweep")
@@ -211,11 +213,4 @@ def bounce_sweep(
         spin=spin,
         restitution_coefficient=restitution,
     )
-    if plot:
-        from geomotion.plots.impact import sweep_figure
-
-        save_figure(sweep_figure(scan), plot)
-    if as_json:
-        emit(scan.to_dict())
-    else:
-        click.echo(scan.summary())
+    _output(scan, plot, as_json)

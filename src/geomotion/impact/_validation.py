@@ -15,15 +15,39 @@ __all__ = ["require_stretching", "restitution", "tether_geometry"]
 def restitution(
     value: ArrayLike, name: str = "restitution", *, allow_zero: bool = True
 ) -> FloatArray:
-    """A coefficient of restitution in ``[0, 1]`` (or ``(0, 1]`` when ``allow_zero`` is false)."""
+    """A coefficient of restitution in ``[0, 1]`` (or ``(0, 1]`` when ``allow_zero`` is false).
+
+    Parameters
+    ----------
+    value : array_like, shape=(...)
+        ``e``.
+    name : str
+        The argument's name, for the message.
+    allow_zero : bool
+        Whether ``e = 0`` (a perfectly plastic bounce) is allowed.
+
+    Returns
+    -------
+    ndarray, shape=(...)
+    """
     return unit_interval(value, name, allow_zero=allow_zero)
 
 
 def require_stretching(u: FloatArray, scale: ArrayLike = 0.0) -> None:
     """Raise unless every attachment velocity along the tether ``u`` is ``> 0`` (a bounce).
 
-    ``u`` within ``1e-12 · scale`` of zero (a grazing, rounding-level stretch) also counts as
-    slack; ``scale`` is a typical speed of the state, m/s.
+    Parameters
+    ----------
+    u : ndarray, shape=(...)
+        ``v_r + ω ℓ sin α``, m/s.
+    scale : array_like, shape=(...)
+        A typical speed of each state, m/s: ``u`` within ``1e-12 · scale`` of zero (a grazing,
+        rounding-level stretch) also counts as slack.
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming the first slack state.
     """
     u = np.asarray(u, dtype=float)
     if np.any(u <= 1e-12 * np.asarray(scale, dtype=float)):
@@ -39,7 +63,24 @@ def require_stretching(u: FloatArray, scale: ArrayLike = 0.0) -> None:
 def tether_geometry(
     offset_angle: ArrayLike, mass: ArrayLike, inertia: ArrayLike, attachment_radius: ArrayLike
 ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """Checked ``(α, m, I, ℓ)``: a finite offset angle, ``m > 0``, ``I > 0``, ``ℓ >= 0``."""
+    """Checked tether geometry: a finite offset angle, ``m > 0``, ``I > 0``, ``ℓ >= 0``.
+
+    Parameters
+    ----------
+    offset_angle : array_like, shape=(...)
+        ``α``, rad.
+    mass : array_like, shape=(...)
+        ``m``, kg.
+    inertia : array_like, shape=(...)
+        ``I``, kg·m².
+    attachment_radius : array_like, shape=(...)
+        ``ℓ``, m.
+
+    Returns
+    -------
+    alpha, mass, inertia, attachment_radius : ndarray, shape=(...)
+        As float arrays (not broadcast).
+    """
     return (
         as_float_array(offset_angle, "offset_angle"),
         positive(mass, "mass"),

@@ -19,7 +19,7 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.impact.convergence import tether_stiffness
-from geomotion.impact.ellipse import EllipsePrediction, ellipse_prediction
+from geomotion.impact.ellipse import EllipsePrediction, ellipse_of_bounce
 from geomotion.impact.hybrid import BounceRecord, HybridResult, simulate_bounce
 from geomotion.impact.outcomes import BounceResult, BounceSweep, bounce, bounce_sweep
 from geomotion.impact.puck import DEFAULT_TETHER_LENGTH, Puck, Tether
@@ -230,15 +230,7 @@ def tether_bounce(
         puck, tether_angle, offset_angle, speed=speed, spin=spin,
         restitution_coefficient=restitution_coefficient,
     )  # fmt: skip
-    ellipse = ellipse_prediction(
-        result.speed * math.cos(result.tether_angle),
-        result.spin,
-        result.offset_angle,
-        mass=puck.mass,
-        inertia=puck.inertia,
-        attachment_radius=puck.attachment_radius,
-        restitution_coefficient=result.restitution,
-    )
+    ellipse = ellipse_of_bounce(result)
     if model == "impulse":
         return TetherBounce("impulse", result, ellipse)
     if not (math.isfinite(stiffness_ratio) and stiffness_ratio > 0):

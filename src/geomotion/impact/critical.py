@@ -33,7 +33,7 @@ from geomotion.errors import InvalidParameterError
 from geomotion.impact._results import Evaluated
 from geomotion.impact._validation import restitution
 from geomotion.impact.ellipse import (
-    ellipse_prediction,
+    ellipse_of_bounce,
     from_normalized,
     restitution_frame,
     to_normalized,
@@ -89,25 +89,31 @@ class CriticalPoint(Evaluated):
     _how = "impulse-model bounce and its geometric prediction, closed form (§5.9)"
 
 
-def _ellipse_check(result: BounceResult) -> tuple[float, float]:
-    puck = result.puck
-    pred = ellipse_prediction(
-        result.speed * math.cos(result.tether_angle),
-        result.spin,
-        result.offset_angle,
-        mass=puck.mass,
-        inertia=puck.inertia,
-        attachment_radius=puck.attachment_radius,
-        restitution_coefficient=result.restitution,
-    )
-    return float(pred.v_r), float(pred.omega)
-
-
 def _point(
     name: str, description: str, offsets: tuple[float, ...], result: BounceResult
 ) -> CriticalPoint:
-    v_r, omega = _ellipse_check(result)
-    return CriticalPoint(name, description, offsets, result, v_r, omega)
+    pred = ellipse_of_bounce(result)
+    return CriticalPoint(name, description, offsets, result, float(pred.v_r), float(pred.omega))
+
+
+def _spin_free_point(
+    name: str,
+    description: str,
+    offsets: tuple[float, ...],
+    puck: Puck | None,
+    tether_angle: float,
+    speed: float,
+    restitution_coefficient: float,
+) -> CriticalPoint:
+    """The critical point ``name`` of a spin-free bounce at ``offsets[0]``."""
+    res = bounce(
+        Puck() if puck is None else puck,
+        tether_angle,
+        offsets[0],
+        speed=speed,
+        restitution_coefficient=restitution_coefficient,
+    )
+    return _point(name, description, offsets, res)
 
 
 def _objective(quantity: Extremum) -> tuple[str, float]:
@@ -214,26 +220,23 @@ def maximal_deflection(
 
     Parameters
     ----------
-    puck : Puck, optional
-    tether_angle : float
-        ``ψ``, rad.
-    speed, restitution_coefficient : float
-        Pre-impact speed (m/s) and ``e``.
+    puck, tether_angle, speed, restitution_coefficient
+        The puck (default: the catalogue disk), ``ψ`` (rad), pre-impact speed (m/s) and ``e``;
+        no pre-impact spin.
 
     Returns
     -------
     CriticalPoint
         At ``α = 0`` and ``α = π``; for ``e = 1`` the deflection is ``π − 2|ψ|``.
     """
-    puck = Puck() if puck is None else puck
-    res = bounce(
-        puck, tether_angle, 0.0, speed=speed, restitution_coefficient=restitution_coefficient
-    )
-    return _point(
+    return _spin_free_point(
         "maximal_deflection",
         "line of action through the centre of mass: no energy into spin",
         (0.0, math.pi),
-        res,
+        puck,
+        tether_angle,
+        speed,
+        restitution_coefficient,
     )
 
 
@@ -248,30 +251,22 @@ def minimal_deflection(
 
     Parameters
     ----------
-    puck : Puck, optional
-    tether_angle : float
-        ``ψ``, rad.
-    speed, restitution_coefficient : float
-        Pre-impact speed (m/s) and ``e``.
+    puck, tether_angle, speed, restitution_coefficient
+        As in :func:`maximal_deflection`.
 
     Returns
     -------
     CriticalPoint
         At ``α = π/2``.
     """
-    puck = Puck() if puck is None else puck
-    res = bounce(
-        puck,
-        tether_angle,
-        math.pi / 2,
-        speed=speed,
-        restitution_coefficient=restitution_coefficient,
-    )
-    return _point(
+    return _spin_free_point(
         "minimal_deflection",
         "line of action perpendicular to the attachment-centre line: largest moment arm",
         (math.pi / 2,),
-        res,
+        puck,
+        tether_angle,
+        speed,
+        restitution_coefficient,
     )
 
 
@@ -295,11 +290,8 @@ def maximal_deceleration(
 
     Parameters
     ----------
-    puck : Puck, optional
-    tether_angle : float
-        ``ψ``, rad.
-    speed, restitution_coefficient : float
-        Pre-impact speed (m/s) and ``e``.
+    puck, tether_angle, speed, restitution_coefficient
+        As in :func:`maximal_deflection`.
 
     Returns
     -------

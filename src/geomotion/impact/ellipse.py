@@ -19,6 +19,7 @@ the energy ellipses circles ``½|w|² = KE_rφ`` and the line of action horizont
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,6 +30,7 @@ from geomotion.geometry.ellipses import ellipse_field
 from geomotion.impact._results import Evaluated
 from geomotion.impact._validation import restitution, tether_geometry
 from geomotion.impact.impulse import attachment_velocity, effective_mass
+from geomotion.impact.outcomes import BounceResult
 from geomotion.validation import as_float_array, positive
 
 __all__ = [
@@ -37,6 +39,7 @@ __all__ = [
     "EnergyEllipse",
     "RestitutionFrame",
     "ellipse_construction",
+    "ellipse_of_bounce",
     "energy_ellipse",
     "ellipse_prediction",
     "from_normalized",
@@ -244,6 +247,32 @@ def ellipse_prediction(
             semi_axis_velocity=np.sqrt(2.0 * energy_after / m),
             semi_axis_spin=np.sqrt(2.0 * energy_after / inertia_),
         ),
+    )
+
+
+def ellipse_of_bounce(result: BounceResult) -> EllipsePrediction:
+    """The energy-ellipse construction of an impulse-model bounce (figs. 5.9, 5.11).
+
+    Parameters
+    ----------
+    result : BounceResult
+        A bounce of :func:`geomotion.impact.bounce`.
+
+    Returns
+    -------
+    EllipsePrediction
+        From the bounce's pre-impact ``v_r = s cos ψ``, spin, offset, puck and ``e``; it agrees
+        with the impulse model to rounding.
+    """
+    puck = result.puck
+    return ellipse_prediction(
+        result.speed * math.cos(result.tether_angle),
+        result.spin,
+        result.offset_angle,
+        mass=puck.mass,
+        inertia=puck.inertia,
+        attachment_radius=puck.attachment_radius,
+        restitution_coefficient=result.restitution,
     )
 
 

@@ -19,16 +19,52 @@ DEG_TICKS = np.arange(-180.0, 181.0, 45.0)
 
 
 def new_figure(fig: Figure | None, figsize: tuple[float, float]) -> Figure:
-    """``fig``, or a new constrained-layout Figure of ``figsize`` inches when it is ``None``."""
+    """The figure to draw on.
+
+    Parameters
+    ----------
+    fig : Figure or None
+        A caller's figure, used as is.
+    figsize : tuple of float
+        ``(width, height)`` in inches of the new figure made when ``fig`` is ``None``.
+
+    Returns
+    -------
+    Figure
+        ``fig``, or a new constrained-layout figure.
+    """
     return Figure(figsize=figsize, layout="constrained") if fig is None else fig
 
 
 def panel_title(ax: Axes, letter: str, text: str) -> None:
+    """Title a panel ``(letter) text``, left-aligned.
+
+    Parameters
+    ----------
+    ax : Axes
+    letter : str
+        Panel letter.
+    text : str
+        Title text.
+    """
     ax.set_title(f"({letter}) {text}", loc="left", fontsize=10)
 
 
 def break_jumps(x: FloatArray, y: FloatArray, jump: float) -> tuple[FloatArray, FloatArray]:
-    """Insert NaNs where ``y`` jumps by more than ``jump`` so a line is not drawn across."""
+    """Insert NaNs where ``y`` jumps by more than ``jump`` so a line is not drawn across.
+
+    Parameters
+    ----------
+    x, y : ndarray, shape=(n,)
+        The curve.
+    jump : float
+        Largest step of ``y`` drawn as a line, in ``y``'s unit.
+
+    Returns
+    -------
+    x, y : ndarray, shape=(n + k,)
+        With a NaN inserted before each of the ``k`` jumps.
+    """
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     cut = np.nonzero(np.abs(np.diff(y)) > jump)[0] + 1
@@ -36,7 +72,18 @@ def break_jumps(x: FloatArray, y: FloatArray, jump: float) -> tuple[FloatArray, 
 
 
 def world_basis(tether_angle: float) -> tuple[FloatArray, FloatArray]:
-    """World ``r̂`` and ``θ̂`` for a pre-impact velocity along ``+y`` (fig. 5.3)."""
+    """World ``r̂`` and ``θ̂`` for a pre-impact velocity along ``+y`` (fig. 5.3).
+
+    Parameters
+    ----------
+    tether_angle : float
+        ``ψ``, rad; the tether direction is at the world angle ``β = π/2 − ψ``.
+
+    Returns
+    -------
+    r_hat, theta_hat : ndarray, shape=(2,)
+        Unit vectors.
+    """
     beta = 0.5 * math.pi - tether_angle
     r_hat = np.array([math.cos(beta), math.sin(beta)])
     return r_hat, np.array([-r_hat[1], r_hat[0]])
@@ -45,6 +92,25 @@ def world_basis(tether_angle: float) -> tuple[FloatArray, FloatArray]:
 def colored_line(
     ax: Axes, x: FloatArray, y: FloatArray, c: FloatArray, norm: Normalize, cmap: str, **kw: object
 ) -> LineCollection:
+    """Draw ``(x, y)`` as a line coloured by ``c`` (segment midpoints).
+
+    Parameters
+    ----------
+    ax : Axes
+    x, y, c : ndarray, shape=(n,)
+        The curve and the colour value at each point.
+    norm : Normalize
+        Colour normalisation of ``c``.
+    cmap : str
+        Colour map name.
+    **kw
+        Passed to :class:`~matplotlib.collections.LineCollection`.
+
+    Returns
+    -------
+    LineCollection
+        The drawn collection (for a colour bar).
+    """
     pts = np.column_stack([x, y])
     segs = np.stack([pts[:-1], pts[1:]], axis=1)
     lc = LineCollection(list(segs), cmap=cmap, norm=norm, **kw)  # type: ignore[arg-type]

@@ -35,9 +35,12 @@ def convergence_figure(
     Parameters
     ----------
     studies : sequence of (label, ConvergenceStudy)
+        One curve per study (:func:`geomotion.impact.convergence_study`).
     converged_rho, experiment_rho : float
         ``ρ`` values to mark (the dissertation's "converged for ρ > 100" and the experiment's
         ``ρ > 850``).
+    fig : Figure, optional
+        Draw on this figure (default: a new one, 11.5 × 4.6 in).
 
     Returns
     -------

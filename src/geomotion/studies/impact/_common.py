@@ -30,23 +30,67 @@ INLINE = 0.0
 
 
 def deg(x: float) -> float:
-    """Radians to degrees, as a plain float."""
+    """Radians to degrees, as a plain float.
+
+    Parameters
+    ----------
+    x : float
+        rad.
+
+    Returns
+    -------
+    float
+        deg.
+    """
     return float(math.degrees(x))
 
 
 def scalar(x: Any) -> float:
-    """A 0-d array or NumPy scalar as a plain float."""
+    """A 0-d array or NumPy scalar as a plain float.
+
+    Parameters
+    ----------
+    x : array_like, shape=()
+
+    Returns
+    -------
+    float
+    """
     return float(np.asarray(x, dtype=float))
 
 
 def mirror(angles: tuple[float, ...]) -> list[float]:
-    """Offsets in ``[0, π]`` and their mirrors ``−α`` (the sweep of fig. 5.7 is ``[−π, π]``)."""
+    """Offsets in ``[0, π]`` and their mirrors ``−α`` (the sweep of fig. 5.7 is ``[−π, π]``).
+
+    Parameters
+    ----------
+    angles : tuple of float
+        Offsets, rad.
+
+    Returns
+    -------
+    list of float
+        The offsets and their negatives, sorted, without repeats (rad).
+    """
     out = sorted({round(a, 12) for a in angles} | {round(-a, 12) for a in angles})
     return [float(a) for a in out]
 
 
 def sweep_summary(sweep: BounceSweep) -> dict[str, Any]:
-    """Extremes of a 1-D offset sweep: deflections, speed ratio, spin share, deadspins (deg)."""
+    """Extremes of a 1-D offset sweep.
+
+    Parameters
+    ----------
+    sweep : BounceSweep
+        A sweep over the offset angle, shape=(n,).
+
+    Returns
+    -------
+    dict
+        Largest and smallest deflection (deg) and their offsets (deg; deadspins excluded), the
+        smallest speed ratio and every offset attaining it, the largest spin share of the
+        post-impact energy, and the deadspin offsets (deg).
+    """
     alpha = np.asarray(sweep.offset_angle)
     defl = np.asarray(sweep.deflection_deg)
     live = ~np.asarray(sweep.deadspin)
