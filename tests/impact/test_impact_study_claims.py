@@ -141,3 +141,13 @@ def test_experiment_claims(sections: dict[str, Section]) -> None:
     assert slope.dissertation == 2.0 and slope.verdict == REPRODUCED
     rho = _claim(section, "at the experiments' ρ > 850")
     assert f"{section.numbers['impulse_error_deg_at_rho_850']:.3f}°" in str(rho.ours)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_report_resolution_reproduces_every_claim(name: str) -> None:
+    section = getattr(studies, name)(quick=False)
+    try:
+        assert [c for c in section.claims if c.verdict == NOT_REPRODUCED] == []
+    finally:
+        for item in section.figures:
+            plt.close(item.figure)

@@ -14,7 +14,12 @@ import click
 
 from geomotion.cli.common import F, apply_options, emit, friendly, save_figure
 from geomotion.impact import commands as lib
-from geomotion.impact.puck import DEFAULT_PUCK_MASS, DEFAULT_PUCK_RADIUS, DEFAULT_TETHER_LENGTH
+from geomotion.impact.puck import (
+    DEFAULT_PUCK_MASS,
+    DEFAULT_PUCK_RADIUS,
+    DEFAULT_TETHER_LENGTH,
+    PUCK_SHAPES,
+)
 
 __all__ = ["bounce", "bounce_sweep"]
 
@@ -57,7 +62,7 @@ def _puck_options(func: F) -> F:
     options = [
         click.option(
             "--shape",
-            type=click.Choice(["disk", "ring"]),
+            type=click.Choice(list(PUCK_SHAPES)),
             help="disk (I = ½mR², default) or ring (I = mR²)",
         ),
         click.option("--inertia-ratio", type=float, help="any I/(mR²) > 0 instead of --shape"),
@@ -92,7 +97,7 @@ def _puck_options(func: F) -> F:
 @_puck_options
 @click.option(
     "--model",
-    type=click.Choice(["impulse", "spring"]),
+    type=click.Choice(list(lib.MODELS)),
     default="impulse",
     show_default=True,
     help="instantaneous impulse, or the full spring-tether dynamics",

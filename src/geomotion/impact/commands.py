@@ -32,6 +32,8 @@ __all__ = [
     "DEFAULT_STIFFNESS_RATIO",
     "DEFAULT_SWEEP_POINTS",
     "DEFAULT_TETHER_ANGLE",
+    "MIN_SPRING_RESTITUTION",
+    "MODELS",
     "SWEEP_SPANS",
     "BounceScan",
     "TetherBounce",
@@ -71,6 +73,8 @@ MIN_SPRING_RESTITUTION = 1e-6
 """Smallest ``e`` of a spring–dashpot tether (``e = 0`` needs infinite damping)."""
 
 Model = Literal["impulse", "spring"]
+MODELS: tuple[Model, ...] = ("impulse", "spring")
+"""The bounce models: the instantaneous impulse, and the full spring tether beside it."""
 Varied = Literal["offset", "tether-angle", "inertia-ratio"]
 
 _REPORTED = (
@@ -224,7 +228,7 @@ def tether_bounce(
     InvalidParameterError
         On a bad parameter, or a pre-impact state that slackens the tether.
     """
-    if model not in ("impulse", "spring"):
+    if model not in MODELS:
         raise InvalidParameterError(f"`model` must be 'impulse' or 'spring' (got {model!r})")
     result = bounce(
         puck, tether_angle, offset_angle, speed=speed, spin=spin,

@@ -139,12 +139,12 @@ def line_of_action_slope(
 ) -> FloatArray:
     """Slope of the impact line of action, ``tan γ = Δφ̇ / Δv_r = m ℓ sin α / I`` (eq. 5.13).
 
+    Every tether impulse moves the state ``(v_r, φ̇)`` along a line of this slope.
+
     Parameters
     ----------
-    offset_angle : array_like, shape=(...)
-        ``α``, rad.
-    mass, inertia, attachment_radius : array_like, shape=(...)
-        ``m`` (kg), ``I`` (kg·m²), ``ℓ`` (m).
+    offset_angle, mass, inertia, attachment_radius : array_like, shape=(...)
+        ``α`` (rad), ``m`` (kg), ``I`` (kg·m²) and ``ℓ`` (m), broadcast together.
 
     Returns
     -------
@@ -303,12 +303,19 @@ def restitution_frame(
 ) -> RestitutionFrame:
     """Jacobian ``Ĵ``, metric ``ℳ`` and Tissot transform ``T`` (eqs. 5.16–5.29).
 
+    The moment arm ``ℓ sin α`` fixes ``Ĵ`` (eqs. 5.20, 5.24–5.25); the mass matrix
+    ``diag(m, I)`` then gives ``ℳ`` (eq. 5.28) and its Tissot transform (eq. 5.29).
+
     Parameters
     ----------
     offset_angle : array_like, shape=(...)
-        ``α``, rad.
-    mass, inertia, attachment_radius : array_like, shape=(...)
-        ``m`` (kg), ``I`` (kg·m²), ``ℓ`` (m).
+        Offset ``α`` of the attachment→centre line from the tether, rad.
+    mass : array_like, shape=(...)
+        Puck mass ``m``, kg (> 0).
+    inertia : array_like, shape=(...)
+        Moment of inertia about the centre of mass ``I``, kg·m² (> 0).
+    attachment_radius : array_like, shape=(...)
+        Attachment distance from the centre of mass ``ℓ``, m (>= 0).
 
     Returns
     -------

@@ -15,6 +15,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.impact._results import Evaluated
 from geomotion.impact.hybrid import TAUT, BounceRecord, HybridResult
 from geomotion.results import ResultMixin
 from geomotion.validation import as_float_array, positive_scalar
@@ -55,7 +56,7 @@ def attachment_points(states: ArrayLike, attachment_radius: float) -> FloatArray
 
 
 @dataclass(frozen=True)
-class FreeFlight(ResultMixin):
+class FreeFlight(Evaluated):
     """Free flight (eq. 5.1) from a state, cut where the tether would go taut again.
 
     Attributes
@@ -72,11 +73,6 @@ class FreeFlight(ResultMixin):
     t: FloatArray
     states: FloatArray
     next_contact: float | None
-
-    @property
-    def success(self) -> bool:
-        """Always true: free flight is a closed form."""
-        return True
 
     @property
     def message(self) -> str:
@@ -133,7 +129,7 @@ def free_flight(
 
 
 @dataclass(frozen=True)
-class ContactProfile(ResultMixin):
+class ContactProfile(Evaluated):
     """Stretch, tension and tether-frame velocities through one bounce.
 
     Attributes
@@ -160,11 +156,6 @@ class ContactProfile(ResultMixin):
     v_r: FloatArray
     v_theta: FloatArray
     omega: FloatArray
-
-    @property
-    def success(self) -> bool:
-        """Always true: read off a finished run."""
-        return True
 
     @property
     def message(self) -> str:

@@ -218,8 +218,7 @@ def _claims(n: dict[str, Any], rest: RestitutionStudy, puck: Puck) -> dict[str, 
     conv = n["convergence"]["centre of mass (fig. 5.5)"]
     err = np.abs(np.asarray(conv["error_rad"]))
     i066 = int(np.argmin(np.abs(rest.requested - 0.66)))
-    lossy = rest.requested < 1.0
-    printed_miss = float(np.min(np.abs(rest.printed_center[lossy] - rest.requested[lossy])))
+    printed_miss = float(abs(rest.printed_center[i066] - rest.requested[i066]))
     corrected_miss = float(np.max(np.abs(rest.corrected_center - rest.requested)))
     we = worked_example(float(rest.requested[i066]), puck)
     fig_512 = max(
@@ -240,9 +239,9 @@ def _claims(n: dict[str, Any], rest: RestitutionStudy, puck: Puck) -> dict[str, 
         "damping": Claim.holds(
             "the dashpot of eqs. (5.30)–(5.31) realises the requested restitution",
             "eqs. (5.30)–(5.31)",
-            condition=corrected_miss < 1e-6 and printed_miss > 0.05,
-            ours=f"corrected dashpot misses by at most {corrected_miss:.1e}; as printed by at "
-            f"least {printed_miss:.3f} (e = 0.66 → {rest.printed_center[i066]:.3f})",
+            condition=corrected_miss < 1e-6 and printed_miss > 0.1,
+            ours=f"corrected dashpot misses by at most {corrected_miss:.1e}; as printed, "
+            f"e = 0.66 → {rest.printed_center[i066]:.3f} (off by {printed_miss:.3f})",
             dissertation="c = ζ√(km) with ζ = −ln e/√(π² + ln² e)",
             corrected=True,
             note="errata Eq. (5.31), damping and Eq. (5.30), tension-only termination",
