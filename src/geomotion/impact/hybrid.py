@@ -50,6 +50,7 @@ from geomotion.impact._hybrid_model import (
     taut_rhs,
 )
 from geomotion.impact._validation import require_stretching
+from geomotion.impact.outcomes import turn_angle
 from geomotion.impact.puck import Puck, Tether
 from geomotion.serialization import dataclass_dict
 from geomotion.validation import as_float_array, finite_scalar, positive_scalar
@@ -289,10 +290,7 @@ def _record(
     vr1, vt1, w1 = frame_components(y_slack, ux, uy)
     # offset angle: direction of attachment→centre (= −a) from r̂
     alpha = math.atan2(-(-ax * uy + ay * ux), -(ax * ux + ay * uy)) if model.ell > 0 else 0.0
-    cross = vr0 * vt1 - vt0 * vr1
-    dot = vr0 * vr1 + vt0 * vt1
-    direction = math.atan2(cross, dot)
-    direction = direction + 2.0 * math.pi if direction <= -math.pi else direction
+    direction = float(turn_angle(vr0, vt0, vr1, vt1))
     e0, e1 = state_energy(y_taut, model), state_energy(y_slack, model)
     rot = 0.5 * model.inertia * w1**2
     return BounceRecord(

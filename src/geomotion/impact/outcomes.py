@@ -29,6 +29,7 @@ __all__ = [
     "bounce",
     "bounce_sweep",
     "pre_impact_velocity",
+    "turn_angle",
 ]
 
 
@@ -64,6 +65,29 @@ def _wrap(angle: FloatArray) -> FloatArray:
     return np.asarray(np.where(angle <= -np.pi, angle + 2.0 * np.pi, angle), dtype=float)
 
 
+def turn_angle(
+    v_r_before: ArrayLike, v_theta_before: ArrayLike, v_r_after: ArrayLike, v_theta_after: ArrayLike
+) -> FloatArray:
+    """Signed angle from the pre- to the post-impact velocity (the bounce direction).
+
+    Parameters
+    ----------
+    v_r_before, v_theta_before : array_like, shape=(...)
+        Pre-impact velocity along / across the tether, m/s.
+    v_r_after, v_theta_after : array_like, shape=(...)
+        Post-impact velocity in the same frame, m/s.
+
+    Returns
+    -------
+    ndarray, shape=(...)
+        rad in ``(−π, π]``, counter-clockwise positive.
+    """
+    vr0, vt0, vr1, vt1 = (
+        np.asarray(x, dtype=float) for x in (v_r_before, v_theta_before, v_r_after, v_theta_after)
+    )
+    return _wrap(np.arctan2(vr0 * vt1 - vt0 * vr1, vr0 * vr1 + vt0 * vt1))
+
+
 def _outcomes(
     puck: Puck,
     offset_angle: ArrayLike,
@@ -92,10 +116,8 @@ def _outcomes(
     )
     speed_before = np.hypot(v_r, v_theta)
     speed_after = np.hypot(response.v_r, response.v_theta)
-    cross = v_r * response.v_theta - v_theta * response.v_r
-    dot = v_r * response.v_r + v_theta * response.v_theta
     deadspin = speed_after <= DEADSPIN_TOLERANCE * speed_before
-    direction = np.where(deadspin, 0.0, _wrap(np.arctan2(cross, dot)))
+    direction = np.where(deadspin, 0.0, turn_angle(v_r, v_theta, response.v_r, response.v_theta))
     rotational = 0.5 * inertia * response.omega**2
     energy_after = response.energy_after
     fraction = np.divide(
