@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -30,16 +30,16 @@ from scipy.optimize import minimize_scalar
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.impact._results import Evaluated
 from geomotion.impact._validation import restitution
-from geomotion.impact.bounce import BounceResult, bounce, bounce_sweep, pre_impact_velocity
 from geomotion.impact.ellipse import (
-    ellipse_prediction,
+    ellipse_of_bounce,
     from_normalized,
     restitution_frame,
     to_normalized,
 )
+from geomotion.impact.outcomes import BounceResult, bounce, bounce_sweep, pre_impact_velocity
 from geomotion.impact.puck import Puck
-from geomotion.serialization import dataclass_dict
 from geomotion.validation import finite_scalar, non_negative, positive
 
 __all__ = [
@@ -61,7 +61,7 @@ Extremum = Literal["max_deflection", "min_deflection", "max_deceleration"]
 
 
 @dataclass(frozen=True)
-class CriticalPoint:
+class CriticalPoint(Evaluated):
     """A critical point of §5.9 with the bounce there and its geometric prediction.
 
     Attributes
@@ -86,37 +86,34 @@ class CriticalPoint:
     predicted_v_r: float
     predicted_omega: float
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return {
-            "name": self.name,
-            "description": self.description,
-            "offset_angles": [float(a) for a in self.offset_angles],
-            "result": self.result.to_dict(),
-            "predicted_v_r": float(self.predicted_v_r),
-            "predicted_omega": float(self.predicted_omega),
-        }
-
-
-def _ellipse_check(result: BounceResult) -> tuple[float, float]:
-    puck = result.puck
-    pred = ellipse_prediction(
-        result.speed * math.cos(result.tether_angle),
-        result.spin,
-        result.offset_angle,
-        mass=puck.mass,
-        inertia=puck.inertia,
-        attachment_radius=puck.attachment_radius,
-        restitution_coefficient=result.restitution,
-    )
-    return float(pred.v_r), float(pred.omega)
+    _how = "impulse-model bounce and its geometric prediction, closed form (§5.9)"
 
 
 def _point(
     name: str, description: str, offsets: tuple[float, ...], result: BounceResult
 ) -> CriticalPoint:
-    v_r, omega = _ellipse_check(result)
-    return CriticalPoint(name, description, offsets, result, v_r, omega)
+    pred = ellipse_of_bounce(result)
+    return CriticalPoint(name, description, offsets, result, float(pred.v_r), float(pred.omega))
+
+
+def _spin_free_point(
+    name: str,
+    description: str,
+    offsets: tuple[float, ...],
+    puck: Puck | None,
+    tether_angle: float,
+    speed: float,
+    restitution_coefficient: float,
+) -> CriticalPoint:
+    """The critical point ``name`` of a spin-free bounce at ``offsets[0]``."""
+    res = bounce(
+        Puck() if puck is None else puck,
+        tether_angle,
+        offsets[0],
+        speed=speed,
+        restitution_coefficient=restitution_coefficient,
+    )
+    return _point(name, description, offsets, res)
 
 
 def _objective(quantity: Extremum) -> tuple[str, float]:
@@ -223,26 +220,23 @@ def maximal_deflection(
 
     Parameters
     ----------
-    puck : Puck, optional
-    tether_angle : float
-        ``ψ``, rad.
-    speed, restitution_coefficient : float
-        Pre-impact speed (m/s) and ``e``.
+    puck, tether_angle, speed, restitution_coefficient
+        The puck (default: the catalogue disk), ``ψ`` (rad), pre-impact speed (m/s) and ``e``;
+        no pre-impact spin.
 
     Returns
     -------
     CriticalPoint
         At ``α = 0`` and ``α = π``; for ``e = 1`` the deflection is ``π − 2|ψ|``.
     """
-    puck = Puck() if puck is None else puck
-    res = bounce(
-        puck, tether_angle, 0.0, speed=speed, restitution_coefficient=restitution_coefficient
-    )
-    return _point(
+    return _spin_free_point(
         "maximal_deflection",
         "line of action through the centre of mass: no energy into spin",
         (0.0, math.pi),
-        res,
+        puck,
+        tether_angle,
+        speed,
+        restitution_coefficient,
     )
 
 
@@ -257,30 +251,22 @@ def minimal_deflection(
 
     Parameters
     ----------
-    puck : Puck, optional
-    tether_angle : float
-        ``ψ``, rad.
-    speed, restitution_coefficient : float
-        Pre-impact speed (m/s) and ``e``.
+    puck, tether_angle, speed, restitution_coefficient
+        As in :func:`maximal_deflection`.
 
     Returns
     -------
     CriticalPoint
         At ``α = π/2``.
     """
-    puck = Puck() if puck is None else puck
-    res = bounce(
-        puck,
-        tether_angle,
-        math.pi / 2,
-        speed=speed,
-        restitution_coefficient=restitution_coefficient,
-    )
-    return _point(
+    return _spin_free_point(
         "minimal_deflection",
         "line of action perpendicular to the attachment-centre line: largest moment arm",
         (math.pi / 2,),
-        res,
+        puck,
+        tether_angle,
+        speed,
+        restitution_coefficient,
     )
 
 
@@ -304,11 +290,8 @@ def maximal_deceleration(
 
     Parameters
     ----------
-    puck : Puck, optional
-    tether_angle : float
-        ``ψ``, rad.
-    speed, restitution_coefficient : float
-        Pre-impact speed (m/s) and ``e``.
+    puck, tether_angle, speed, restitution_coefficient
+        As in :func:`maximal_deflection`.
 
     Returns
     -------
@@ -423,7 +406,7 @@ def dissipation_prediction(
 
 
 @dataclass(frozen=True)
-class CriticalPoints:
+class CriticalPoints(Evaluated):
     """All five critical points of §5.9 for one puck and tether angle."""
 
     maximal_deflection: CriticalPoint
@@ -432,9 +415,7 @@ class CriticalPoints:
     spin_prediction: CriticalPoint
     dissipation_prediction: CriticalPoint
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document keyed by point name."""
-        return {name: getattr(self, name).to_dict() for name in self.__dataclass_fields__}
+    _how = "closed forms and geometric predictions of the five critical points (§5.9)"
 
 
 def critical_points(
@@ -479,7 +460,7 @@ def critical_points(
 
 
 @dataclass(frozen=True)
-class OffsetLocus:
+class OffsetLocus(Evaluated):
     """Offset angles against ``I/(mR²)`` (figs. 5.7 c and f).
 
     Attributes
@@ -498,9 +479,7 @@ class OffsetLocus:
     upper: FloatArray
     exists: NDArray[np.bool_]
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document."""
-        return dataclass_dict(self)
+    _how = "closed form sin²α = e κ / (ℓ/R)² (eq. 5.10)"
 
 
 def _locus(
