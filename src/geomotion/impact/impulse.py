@@ -35,7 +35,7 @@ __all__ = [
     "ImpulseResponse",
     "attachment_velocity",
     "effective_mass",
-    "kinetic_energy",
+    "puck_kinetic_energy",
     "tether_impulse",
 ]
 
@@ -127,7 +127,7 @@ def attachment_velocity(
     )
 
 
-def kinetic_energy(
+def puck_kinetic_energy(
     v_r: ArrayLike, v_theta: ArrayLike, omega: ArrayLike, *, mass: ArrayLike, inertia: ArrayLike
 ) -> FloatArray:
     """Kinetic energy ``½ m (v_r² + v_θ²) + ½ I ω²`` of the puck (eq. 5.3).
@@ -223,6 +223,6 @@ def tether_impulse(
         impulse=np.asarray(impulse, dtype=float),
         attachment_velocity_before=np.array(u, dtype=float),
         attachment_velocity_after=np.asarray(vr_after + w_after * arm, dtype=float),
-        energy_before=kinetic_energy(vr, vt, w, mass=m, inertia=inertia_),
-        energy_after=kinetic_energy(vr_after, vt, w_after, mass=m, inertia=inertia_),
+        energy_before=puck_kinetic_energy(vr, vt, w, mass=m, inertia=inertia_),
+        energy_after=puck_kinetic_energy(vr_after, vt, w_after, mass=m, inertia=inertia_),
     )

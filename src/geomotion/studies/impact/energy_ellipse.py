@@ -15,7 +15,7 @@ from geomotion.impact import (
     critical_points,
     ellipse_construction,
     from_normalized,
-    kinetic_energy,
+    puck_kinetic_energy,
     restitution_by_coordinate_change,
 )
 from geomotion.plots.impact import energy_ellipse_figure
@@ -94,8 +94,8 @@ def _spin_cases(puck: Puck, c: EllipseConstruction) -> tuple[list[list[Any]], di
         res = bounce(puck, INLINE, c.offset_angle, speed=c.v_r, spin=w)
         ell_vr, ell_w = float(c.spinning.v_r[i]), float(c.spinning.omega[i])
         diff = max(abs(ell_vr - res.v_r), abs(ell_w - res.omega))
-        energy_pre = scalar(kinetic_energy(c.v_r, 0.0, w, mass=m, inertia=inertia))
-        energy_post = scalar(kinetic_energy(res.v_r, 0.0, res.omega, mass=m, inertia=inertia))
+        energy_pre = scalar(puck_kinetic_energy(c.v_r, 0.0, w, mass=m, inertia=inertia))
+        energy_post = scalar(puck_kinetic_energy(res.v_r, 0.0, res.omega, mass=m, inertia=inertia))
         rows.append([f"e = 1, φ̇⁻ = {w:g} rad/s", c.v_r, w, res.v_r, res.omega, ell_vr, ell_w])
         rows[-1] += ["—", "—", diff]
         numbers[f"spin={w:g}"] = {
