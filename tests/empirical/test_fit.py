@@ -140,7 +140,7 @@ def test_connection_field_and_save_load(tmp_path, grid, noisy):
     assert (field.kind, field.frame, field.name) == ("viscous", "empirical", "empirical")
     assert field.shape_labels == ("α1", "α2")
     assert field.shape_range == (-6.0, 6.0)
-    assert field.extra["empirical"]["synthetic"] is True
+    assert field.provenance["empirical"]["synthetic"] is True
     assert fit.connection_field("snake").name == "snake"
     json.dumps(fit.to_dict())
     for name in ("fit.json", "fit.npz"):
@@ -149,7 +149,7 @@ def test_connection_field_and_save_load(tmp_path, grid, noisy):
         assert np.array_equal(back.connection, fit.connection)
         assert np.array_equal(back.metric, fit.metric)
         assert all(np.array_equal(a, b) for a, b in zip(back.axes, fit.axes, strict=True))
-        assert back.summary() == fit.summary()
+        assert back.scalars() == fit.scalars()
         v0 = field.values(mesh[2:5, 3:6]).connection_derivative
         v1 = back.connection_field().values(mesh[2:5, 3:6]).connection_derivative
         assert np.allclose(v0, v1)
@@ -354,6 +354,6 @@ def test_shipped_datasets_are_labelled_and_fit(truth):
     values = truth.values(mesh)
     assert rel(fit.connection, values.connection) < 0.02
     assert rel(fit.metric, values.metric) < 0.025
-    assert fit.connection_field().extra["empirical"]["synthetic"]
+    assert fit.connection_field().provenance["empirical"]["synthetic"]
     with pytest.raises(InvalidParameterError, match="'connection' or 'power'"):
         shipped_dataset("other")

@@ -5,7 +5,7 @@ import pytest
 
 from geomotion.geometry import FunctionMetric
 from geomotion.locomotion import CircleGait, FourierGait, build_connection
-from geomotion.locomotion.gait_costs import gait_costs, trajectory_costs
+from geomotion.locomotion.gait_costs import gait_costs, gait_trajectory_costs
 from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
 from geomotion.systems.locomotors import get_locomotor
 
@@ -99,7 +99,7 @@ def coast_and_kick(eps, samples=20000):
     rd = np.column_stack([np.cos(heading), np.sin(heading)])
     rdd = (np.pi / 2) * dturn[:, None] * np.column_stack([-np.sin(heading), np.cos(heading)])
     r = np.zeros_like(rd)  # positions do not enter a flat metric's costs
-    return trajectory_costs(flat(), np.full(samples, period / samples), r, rd, rdd, period)
+    return gait_trajectory_costs(flat(), np.full(samples, period / samples), r, rd, rdd, period)
 
 
 def test_pointwise_cost_rewards_coast_and_kick_without_bound_but_mean_effort_does_not():

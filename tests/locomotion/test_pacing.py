@@ -6,8 +6,8 @@ import pytest
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import FunctionMetric
 from geomotion.locomotion import CircleGait, EllipseGait, PolygonGait, build_connection
-from geomotion.locomotion.displacement import gait_path_length
 from geomotion.locomotion.pacing import pace_gait
+from geomotion.locomotion.reconstruction import gait_path_length
 from geomotion.systems.locomotors import get_locomotor
 
 FLAT = FunctionMetric(

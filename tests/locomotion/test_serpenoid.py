@@ -170,7 +170,7 @@ def test_vectorised_pfaffian_equals_automatic_differentiation(frame, medium, con
 def test_elbow_down_smoothing_converges_to_the_sharp_weight_and_restores_fourth_order():
     """|K| ≈ √(K² + ε²): the model tends to eq. A.13 as ε → 0, and the Magnus steps converge
     at 4th order on the smoothed model but not on the cornered one."""
-    from geomotion.locomotion.displacement import _magnus_piece
+    from geomotion.locomotion.reconstruction import _magnus_piece
 
     r = np.array([[2.0, 3.0], [-4.0, 1.0]])
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import click
 
 from geomotion.cli.common import (
@@ -48,28 +50,18 @@ def fit(
 
     The saved fit is a system: pass its file wherever a system name is accepted.
     """
-    from geomotion.empirical import fit_from_csv, shipped_dataset
+    from geomotion.empirical.fitted import fit_dataset
 
-    if connection_data is None:
-        connection_data = str(shipped_dataset("connection"))
-        metric_data = metric_data or str(shipped_dataset("power"))
     bounds = parse_shape_box(shape_range)
-    result = fit_from_csv(connection_data, metric_data, grid=grid, shape_range=bounds)
-    saved = str(result.save(out)) if out else None
+    run = fit_dataset(connection_data, metric_data, grid=grid, shape_range=bounds, out=out)
     if plot:
         from geomotion.plots.empirical import empirical_figure
 
-        save_figure(empirical_figure(result), plot)
+        save_figure(empirical_figure(run.fit), plot)
+        run = replace(run, plot=plot)
     if as_json:
-        emit({**result.summary(), "saved": saved, "plot": plot})
+        emit(run.to_dict())
         return
-    summary = result.summary()
-    click.echo(
-        f"fitted {summary.get('connection_samples')} connection and "
-        f"{summary.get('power_samples')} power samples on a {grid}×{grid} grid"
-        + (" (SYNTHETIC data)" if result.synthetic else "")
-    )
-    if saved:
-        click.echo(f"fit saved to {saved}: use it as a system, e.g. geomotion field {saved}")
+    click.echo(run.summary())
     if plot:
         click.echo(f"figure written to {plot}")

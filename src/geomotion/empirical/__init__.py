@@ -10,7 +10,8 @@ body velocity ``ξ`` and the power ``P`` over ``dt``, then fit
 
 bundled as an :class:`EmpiricalFit` that becomes a
 :class:`~geomotion.locomotion.TabulatedConnection` (:meth:`EmpiricalFit.connection_field`) and
-saves to / loads from JSON or NPZ. :func:`cartographic_map` finds coordinates in which the metric
+saves to / loads from JSON or NPZ; a saved fit loads back as a connection
+(:func:`fitted_connection`) and :func:`fit_dataset` is the ``geomotion fit`` front door. :func:`cartographic_map` finds coordinates in which the metric
 is as Euclidean as possible (fig. 7.2B). CSV formats are in :mod:`geomotion.empirical.synthetic`,
 which also synthesises samples from a known model; the shipped datasets
 (:func:`shipped_dataset`) are SYNTHETIC, generated from ``serpenoid-low-re``.
@@ -37,6 +38,13 @@ from geomotion.empirical.fit import (
     fit_power_metric,
     fit_samples,
 )
+from geomotion.empirical.fitted import (
+    FIT_FRAME,
+    FitRun,
+    FittedBody,
+    fit_dataset,
+    fitted_connection,
+)
 from geomotion.empirical.synthetic import (
     CONNECTION_COLUMNS,
     POWER_COLUMNS,
@@ -54,6 +62,9 @@ from geomotion.empirical.synthetic import (
 __all__ = [
     "CONNECTION_COLUMNS",
     "FIT_FORMAT",
+    "FIT_FRAME",
+    "FitRun",
+    "FittedBody",
     "POWER_COLUMNS",
     "CartographicMap",
     "ConnectionSamples",
@@ -61,6 +72,8 @@ __all__ = [
     "PowerSamples",
     "cartographic_map",
     "fit_connection",
+    "fit_dataset",
+    "fitted_connection",
     "fit_from_csv",
     "fit_power_metric",
     "fit_samples",

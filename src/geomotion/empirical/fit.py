@@ -49,6 +49,7 @@ from geomotion.empirical.synthetic import (
 )
 from geomotion.errors import InvalidParameterError, SpecificationError
 from geomotion.locomotion.connection import TabulatedConnection
+from geomotion.results import format_summary
 
 __all__ = [
     "FIT_FORMAT",
@@ -349,7 +350,7 @@ class EmpiricalFit:
 
     def connection_field(self, name: str = "empirical") -> TabulatedConnection:
         """The fit as a :class:`TabulatedConnection` (kind viscous, frame "empirical")."""
-        summary = self.summary()
+        summary = self.scalars()
         return TabulatedConnection(
             self.axes,
             self.connection,
@@ -358,11 +359,47 @@ class EmpiricalFit:
             frame="empirical",
             kind="viscous",
             shape_labels=tuple(f"α{k + 1}" for k in range(self.dim)),
-            extra={"empirical": summary},
+            provenance={"empirical": summary},
         )
 
-    def summary(self) -> dict[str, Any]:
-        """The scalars of :meth:`to_dict` (no grids)."""
+    @property
+    def success(self) -> bool:
+        """A fit is a closed-form least-squares solve: always True.
+
+        Returns
+        -------
+        bool
+        """
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the fit was obtained.
+
+        Returns
+        -------
+        str
+        """
+        return f"local polynomial least squares (degree {self.degree}) on the shape grid"
+
+    def summary(self) -> str:
+        """A few lines: grid, samples and residuals.
+
+        Returns
+        -------
+        str
+        """
+        return format_summary("EmpiricalFit", self.scalars())
+
+    def scalars(self) -> dict[str, Any]:
+        """The scalars of :meth:`to_dict` (no grids): the ``fit --json`` document.
+
+        Returns
+        -------
+        dict
+            ``grid``, ``shape_range``, sample counts, residuals, bandwidth, degree,
+            ``metric_source``, ``synthetic``, ``comments``.
+        """
         return {
             "grid": [len(a) for a in self.axes],
             "shape_range": [[float(a[0]), float(a[-1])] for a in self.axes],
@@ -383,7 +420,7 @@ class EmpiricalFit:
         return {
             "format": FIT_FORMAT,
             "version": _VERSION,
-            **self.summary(),
+            **self.scalars(),
             "axes": [a.tolist() for a in self.axes],
             "connection": self.connection.tolist(),
             "metric": self.metric.tolist(),
@@ -399,7 +436,7 @@ class EmpiricalFit:
         """
         file = Path(path)
         if file.suffix.lower() == ".npz":
-            meta = {"format": FIT_FORMAT, "version": _VERSION, **self.summary()}
+            meta = {"format": FIT_FORMAT, "version": _VERSION, **self.scalars()}
             arrays: dict[str, Any] = {f"axis{k}": a for k, a in enumerate(self.axes)}
             arrays.update(
                 connection=self.connection, metric=self.metric, meta=np.array(json.dumps(meta))

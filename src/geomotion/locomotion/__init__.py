@@ -10,16 +10,7 @@ from geomotion.locomotion.connection import (
     shape_grid,
 )
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
-from geomotion.locomotion.displacement import (
-    DisplacementResult,
-    displacement,
-    exact_displacement,
-    gait_path_length,
-    se2_compose,
-    se2_inverse,
-    stokes_displacement,
-)
-from geomotion.locomotion.gait_costs import GaitCosts, gait_costs, trajectory_costs
+from geomotion.locomotion.gait_costs import GaitCosts, gait_costs, gait_trajectory_costs
 from geomotion.locomotion.gaits import (
     CircleGait,
     EllipseGait,
@@ -30,6 +21,15 @@ from geomotion.locomotion.gaits import (
     gait_from_csv,
 )
 from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
+from geomotion.locomotion.reconstruction import (
+    DisplacementResult,
+    displacement,
+    exact_displacement,
+    gait_path_length,
+    se2_compose,
+    se2_inverse,
+    stokes_displacement,
+)
 
 __all__ = [
     "MINIMUM_PERTURBATION",
@@ -61,6 +61,6 @@ __all__ = [
     "shape_pairs",
     "stokes_displacement",
     "tabulate",
-    "trajectory_costs",
+    "gait_trajectory_costs",
     "trig_matrices",
 ]

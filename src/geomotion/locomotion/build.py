@@ -13,7 +13,6 @@ import hashlib
 import json
 import os
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -21,6 +20,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.connection import (
     Connection,
+    FrameChange,
     LocalConnection,
     TabulatedConnection,
     _tensor_spline,
@@ -69,7 +69,11 @@ def _key(locomotor: Locomotor, axes: tuple[FloatArray, ...]) -> str:
 
 
 def tabulate(
-    locomotor: Any, axes: tuple[FloatArray, ...], *, cache: bool = True, progress: bool = False
+    locomotor: Locomotor,
+    axes: tuple[FloatArray, ...],
+    *,
+    cache: bool = True,
+    progress: bool = False,
 ) -> TabulatedConnection:
     """Tabulate a locomotor without closed-form derivatives (``pfaffian_values``) on ``axes``."""
     from geomotion.locomotion.connection import connection_from_pfaffian
@@ -105,7 +109,7 @@ def tabulate(
         frame=locomotor.frame,
         kind=locomotor.kind,
         shape_labels=locomotor.shape_labels,
-        extra={
+        provenance={
             "tabulated": {
                 "grid": [len(x) for x in axes],
                 "range": [float(axes[0][0]), float(axes[0][-1])],
@@ -170,10 +174,5 @@ def minimum_perturbation_connection(
         frame=MINIMUM_PERTURBATION,
         kind=base.kind,
         shape_labels=base.shape_labels,
-        extra={
-            "base_frame": base.frame,
-            "base": base,
-            "frame_shift": shift,
-            "pose": _tensor_spline(axes, shift.pose),
-        },
+        frame_change=FrameChange(base, shift, _tensor_spline(axes, shift.pose)),
     )

@@ -31,12 +31,12 @@ from geomotion.mechanics.locomotor import Locomotor
 __all__ = [
     "Connection",
     "ConnectionValues",
+    "FrameChange",
     "LocalConnection",
     "TabulatedConnection",
     "connection_from_pfaffian",
     "shape_grid",
 ]
-
 
 
 @dataclass(frozen=True)
@@ -69,6 +69,8 @@ class Connection(Protocol):
     kind: str
     shape_labels: tuple[str, ...]
     shape_range: tuple[float, float]
+    #: how a derived body frame sits in the model's own frame (``None`` for the model's own)
+    frame_change: FrameChange | None
 
     @property
     def dim(self) -> int:
@@ -131,6 +133,7 @@ class LocalConnection:
         self.kind = locomotor.kind
         self.shape_labels = locomotor.shape_labels
         self.shape_range = locomotor.shape_range
+        self.frame_change: FrameChange | None = None
 
     @property
     def dim(self) -> int:
@@ -183,11 +186,77 @@ def _tensor_spline(axes: Sequence[FloatArray], values: FloatArray) -> NdBSpline:
     return NdBSpline(tuple(knots), coef, 3, extrapolate=True)
 
 
+@dataclass(frozen=True)
+class FrameChange:
+    """How a derived body frame (minimum perturbation) sits in the model's own frame.
+
+    A connection built in a derived frame keeps this record so that displacements can be
+    integrated in the model's own (exact) frame and conjugated into the derived one:
+    ``g' = h(r₀)⁻¹ g h(r₀)`` for a closed gait starting at ``r₀``.
+
+    Attributes
+    ----------
+    base : Connection
+        The connection in the model's own frame (``base.frame`` names it).
+    shift : FrameShift
+        The frame shift found on the grid
+        (:class:`~geomotion.locomotion.min_perturbation.FrameShift`).
+    pose : NdBSpline
+        Cubic interpolant of the derived frame's pose ``h(r) = (x, y, θ)`` (m, m, rad) relative
+        to the base frame, on the shift's grid.
+    """
+
+    base: Any
+    shift: Any
+    pose: NdBSpline
+
+    @property
+    def base_frame(self) -> str:
+        """Name of the model's own body frame."""
+        return str(self.base.frame)
+
+    def pose_at(self, r: ArrayLike) -> FloatArray:
+        """Pose ``h(r)`` of the derived frame in the base frame.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoids).
+
+        Returns
+        -------
+        ndarray, shape=(..., 3)
+            ``(x, y, θ)`` in m, m, rad.
+        """
+        pts = np.asarray(r, dtype=float)
+        flat = pts.reshape(-1, pts.shape[-1])
+        out = np.asarray(self.pose(flat))
+        return out.reshape(pts.shape[:-1] + out.shape[1:])
+
+
 class TabulatedConnection:
     """A connection and metric given on a uniform shape grid, cubic-spline interpolated.
 
     Derivatives are those of the interpolant (exact for it, approximate for the model it
     samples). Points outside the grid raise :class:`InvalidParameterError`.
+
+    Parameters
+    ----------
+    axes : sequence of array_like, each shape=(k_i,)
+        Uniform grid axes of the ``n`` shape variables (k_i ≥ 4).
+    connection : array_like, shape=(k_1, ..., k_n, 3, n)
+        A on the grid (rows x, y, θ; ``ξ = −A ṙ``).
+    metric : array_like, shape=(k_1, ..., k_n, n, n)
+        Reduced metric on the grid.
+    name, frame, kind : str
+        System name, body-frame name, ``"inertial"`` or ``"viscous"``.
+    shape_labels : sequence of str
+        Labels of the shape variables.
+    provenance : dict, optional
+        Descriptive metadata (how the table was made: tabulation grid, empirical fit summary);
+        read by people and reports, never by algorithms.
+    frame_change : FrameChange, optional
+        Set when the table is a derived frame of another connection.
     """
 
     def __init__(
@@ -200,7 +269,8 @@ class TabulatedConnection:
         frame: str,
         kind: str,
         shape_labels: Sequence[str],
-        extra: dict[str, Any] | None = None,
+        provenance: dict[str, Any] | None = None,
+        frame_change: FrameChange | None = None,
     ) -> None:
         self.axes = tuple(np.asarray(a, dtype=float) for a in axes)
         n = len(self.axes)
@@ -225,7 +295,8 @@ class TabulatedConnection:
         self.shape_range = (max(lows), min(highs))
         self.grid_connection = a
         self.grid_metric = m
-        self.extra = dict(extra or {})
+        self.provenance = dict(provenance or {})
+        self.frame_change = frame_change
         self._a = _tensor_spline(self.axes, a)
         self._m = _tensor_spline(self.axes, m)
 

@@ -23,7 +23,6 @@ from geomotion.locomotion.connection import ConnectionValues
 __all__ = ["constraint_curvature", "lie_bracket", "shape_pairs"]
 
 
-
 def shape_pairs(n: int) -> list[tuple[int, int]]:
     """The index pairs ``(i, j), i < j`` of D's components, in order."""
     return list(combinations(range(n), 2))

@@ -27,8 +27,7 @@ from geomotion._typing import FloatArray
 from geomotion.geometry import MetricField, inverse_dynamics
 from geomotion.locomotion.paced_gait import PacedGait
 
-__all__ = ["GaitCosts", "gait_costs", "trajectory_costs"]
-
+__all__ = ["GaitCosts", "gait_costs", "gait_trajectory_costs"]
 
 
 @dataclass(frozen=True)
@@ -58,7 +57,7 @@ class GaitCosts:
         }
 
 
-def trajectory_costs(
+def gait_trajectory_costs(
     metric: MetricField,
     weights: FloatArray,
     r: FloatArray,
@@ -88,4 +87,6 @@ def gait_costs(metric: MetricField, gait: PacedGait, samples: int | None = None)
     count = samples or max(256, 8 * gait.count)
     t = np.arange(count) * gait.period / count
     r, rd, rdd = gait.evaluate(t)
-    return trajectory_costs(metric, np.full(count, gait.period / count), r, rd, rdd, gait.period)
+    return gait_trajectory_costs(
+        metric, np.full(count, gait.period / count), r, rd, rdd, gait.period
+    )

@@ -34,15 +34,15 @@ from scipy.optimize import minimize
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.locomotion.connection import Connection, LocalConnection, TabulatedConnection
-from geomotion.locomotion.displacement import (
+from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
+from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
+from geomotion.locomotion.reconstruction import (
     exact_displacement,
     magnus_nodes,
     magnus_twists,
     se2_compose,
     se2_exp,
 )
-from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
-from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
 from geomotion.mechanics.potential_flow import crosses_itself
 
 __all__ = [
@@ -57,10 +57,10 @@ __all__ = [
 ]
 
 
-OBJECTIVES = ("displacement", "efficiency")
-DIRECTIONS = ("x", "y", "theta")
-COSTS = ("pathlength", "inertial")
-METHODS = ("nlp", "soap-bubble")
+GAIT_OBJECTIVES = ("displacement", "efficiency")
+GAIT_DIRECTIONS = ("x", "y", "theta")
+GAIT_COSTS = ("pathlength", "inertial")
+GAIT_METHODS = ("nlp", "soap-bubble")
 # Relative tolerance of the adaptive re-evaluation of a gait's displacement: well below the
 # optimiser's own accuracy, and reachable where the connection is only piecewise smooth (the
 # elbow-down snake's |K| makes step doubling converge slowly below ~1e-9).
@@ -76,10 +76,10 @@ def self_intersects(points: ArrayLike) -> bool:
 def _torque_function(connection: Connection) -> ca.Function:
     """CasADi ``(r, ṙ, r̈) ↦ (‖τ‖², ∂/∂r, ∂/∂ṙ, ∂/∂r̈)`` of the reduced metric."""
     n = connection.dim
-    if isinstance(connection, LocalConnection) and hasattr(connection.locomotor, "pfaffian_casadi"):
+    if isinstance(connection, LocalConnection) and connection.locomotor.casadi_form:
         sym: Any = ca.SX
         r = sym.sym("r", n)
-        m_full = connection.locomotor.pfaffian_casadi(r)  # type: ignore[attr-defined]
+        m_full = connection.locomotor.pfaffian_casadi(r)
         metric = m_full[3:, 3:] - m_full[:3, 3:].T @ ca.solve(m_full[:3, :3], m_full[:3, 3:])
     elif isinstance(connection, TabulatedConnection):
         sym = ca.MX
@@ -381,14 +381,14 @@ def optimize_gait(
     its ``success`` is false when the flow did not settle or the gait crossed itself.
     ``max_iterations`` defaults to 500 SLSQP iterations or 3000 flow steps.
     """
-    if objective not in OBJECTIVES:
-        raise InvalidParameterError(f"objective must be one of {', '.join(OBJECTIVES)}")
-    if direction not in DIRECTIONS:
-        raise InvalidParameterError(f"direction must be one of {', '.join(DIRECTIONS)}")
-    if cost not in COSTS:
-        raise InvalidParameterError(f"cost must be one of {', '.join(COSTS)}")
-    if method not in METHODS:
-        raise InvalidParameterError(f"method must be one of {', '.join(METHODS)}")
+    if objective not in GAIT_OBJECTIVES:
+        raise InvalidParameterError(f"objective must be one of {', '.join(GAIT_OBJECTIVES)}")
+    if direction not in GAIT_DIRECTIONS:
+        raise InvalidParameterError(f"direction must be one of {', '.join(GAIT_DIRECTIONS)}")
+    if cost not in GAIT_COSTS:
+        raise InvalidParameterError(f"cost must be one of {', '.join(GAIT_COSTS)}")
+    if method not in GAIT_METHODS:
+        raise InvalidParameterError(f"method must be one of {', '.join(GAIT_METHODS)}")
     if initial.dim != connection.dim:
         raise InvalidParameterError(
             f"initial gait has {initial.dim} shape variables, {connection.name} has "

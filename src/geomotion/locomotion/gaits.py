@@ -30,7 +30,6 @@ __all__ = [
 ]
 
 
-
 class Gait(ABC):
     """A closed shape-space curve over one cycle ``t ∈ [0, 1)``."""
 

@@ -23,7 +23,6 @@ from geomotion.locomotion.gaits import FourierGait, Gait
 __all__ = ["PacedGait", "trig_matrices"]
 
 
-
 def trig_matrices(count: int, t: ArrayLike, period: float = 1.0) -> tuple[FloatArray, ...]:
     """Matrices ``E_d`` with ``dᵈr/dtᵈ(t) = E_d @ W`` for ``count`` waypoints ``W``, d = 0, 1, 2.
 

@@ -36,7 +36,6 @@ from geomotion.locomotion.paced_gait import PacedGait
 __all__ = ["GaitPacing", "pace_gait"]
 
 
-
 @dataclass(frozen=True)
 class GaitPacing:
     """An optimal pacing of a fixed gait curve.

@@ -120,6 +120,8 @@ class LinkChain(Locomotor):
         Default range of every joint angle, rad.
     """
 
+    casadi_form = True
+
     def __init__(
         self,
         name: str,
@@ -340,6 +342,7 @@ class CoupledFluidChain(LinkChain):
     """
 
     tabulated = True
+    casadi_form = False
 
     def __init__(self, *args: Any, panels: int = 96, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)

@@ -31,15 +31,26 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.mechanics.media import Medium
 
-__all__ = ["Locomotor", "pfaffian_blocks", "undefined_shape"]
-
+__all__ = ["Locomotor", "check_range", "pfaffian_blocks", "undefined_shape"]
 
 
 class Locomotor(ABC):
     """A moving-base system: position ``g ∈ SE(2)``, shape ``r ∈ ℝⁿ``, one medium.
 
-    Subclasses provide :meth:`pfaffian` and :meth:`outlines`. Everything downstream (the local
-    connection, constraint curvature, displacement, metric) is computed from the Pfaffian.
+    This is the extension point for a new locomotor. Everything downstream (the local
+    connection, constraint curvature, displacement, metric, gait optimisation and pacing) is
+    computed from the Pfaffian, so a subclass declares:
+
+    * the attributes ``name``, ``medium``, ``frame``, ``shape_range``, ``shape_labels``
+      (``shape_dim``, ``kind`` and ``metric_name`` follow from them);
+    * :meth:`pfaffian` (values and exact derivative) and :meth:`outlines` (for drawing);
+    * optionally :meth:`check_shape` (raise where the model is undefined) and
+      :meth:`parameters` (for ``--json``);
+    * for a model with no closed-form derivative: ``tabulated = True`` and
+      :meth:`pfaffian_values` (the connection is then tabulated on a grid,
+      :func:`geomotion.locomotion.build_connection`);
+    * for the gait optimizer's inertial cost in the model's own frame: ``casadi_form = True``
+      and :meth:`pfaffian_casadi` (a CasADi expression of the same Pfaffian, exact gradients).
     """
 
     #: catalogue or user name
@@ -54,26 +65,57 @@ class Locomotor(ABC):
     shape_labels: tuple[str, ...]
     #: one line for ``geomotion systems``
     description: str = ""
-    #: True when derivatives come from a tabulation (no closed form)
+    #: True when derivatives come from a tabulation (no closed form): see :meth:`pfaffian_values`
     tabulated: bool = False
+    #: True when :meth:`pfaffian_casadi` gives the Pfaffian as a CasADi expression
+    casadi_form: bool = False
 
     @property
     def shape_dim(self) -> int:
-        """Number ``n`` of shape variables."""
+        """Number of shape variables.
+
+        Returns
+        -------
+        int
+            ``n = len(shape_labels)``.
+        """
         return len(self.shape_labels)
 
     @property
     def kind(self) -> str:
-        """``inertial`` or ``viscous``: which conservation law gives the connection."""
+        """Which conservation law gives the connection.
+
+        Returns
+        -------
+        str
+            ``"inertial"`` (zero momentum) or ``"viscous"`` (zero net force).
+        """
         return self.medium.kind
 
     @property
     def metric_name(self) -> str:
-        """What the reduced metric measures: ``inertia`` or ``power``."""
+        """What the reduced metric measures.
+
+        Returns
+        -------
+        str
+            ``"inertia"`` (kinetic energy, eq. 4.7) or ``"power"`` (dissipation, eq. A.6).
+        """
         return "inertia" if self.kind == "inertial" else "power"
 
     def points(self, r: ArrayLike) -> FloatArray:
-        """``r`` as a float array ``(..., n)``; raises on a wrong last axis or non-finite input."""
+        """Validated shapes.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid curvature amplitudes).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``r`` as float64; raises on a wrong last axis or non-finite input.
+        """
         arr = np.asarray(r, dtype=float)
         if arr.ndim == 0 or arr.shape[-1] != self.shape_dim:
             raise InvalidParameterError(
@@ -84,28 +126,123 @@ class Locomotor(ABC):
         return arr
 
     def check_shape(self, r: ArrayLike) -> None:  # noqa: B027 - optional hook
-        """Raise a :class:`~geomotion.errors.GeomotionError` where the model is not defined."""
+        """Raise a :class:`~geomotion.errors.GeomotionError` where the model is not defined.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes to check.
+
+        Returns
+        -------
+        None
+        """
 
     @abstractmethod
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``(𝓜, ∂𝓜/∂r)`` with shapes ``(..., 3+n, 3+n)`` and ``(..., 3+n, 3+n, n)``."""
+        """The Pfaffian and its exact derivative (module docstring; eqs. 4.2, A.6).
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        m : ndarray, shape=(..., 3+n, 3+n)
+            ``𝓜`` (kg, kg·m, kg·m² blocks for inertia; N·s/m etc. for drag).
+        dm : ndarray, shape=(..., 3+n, 3+n, n)
+            ``∂𝓜/∂r_k`` in the last axis.
+        """
+
+    def pfaffian_values(self, r: ArrayLike) -> FloatArray:
+        """The Pfaffian alone, for tabulated models (no derivative needed).
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., 3+n, 3+n)
+            ``𝓜``; the default takes it from :meth:`pfaffian`.
+        """
+        return self.pfaffian(r)[0]
+
+    def pfaffian_casadi(self, r: Any) -> Any:
+        """The Pfaffian as a CasADi expression (needed where ``casadi_form`` is True).
+
+        Parameters
+        ----------
+        r : casadi.SX, shape=(n, 1)
+            Symbolic shape.
+
+        Returns
+        -------
+        casadi.SX, shape=(3+n, 3+n)
+            ``𝓜(r)``, the same model as :meth:`pfaffian`.
+        """
+        raise InvalidParameterError(f"{self.name} has no CasADi form of its Pfaffian")
 
     @abstractmethod
     def outlines(self, r: ArrayLike) -> list[FloatArray]:
-        """Polylines ``(k, 2)`` of the body at one shape, in the body frame (for drawing)."""
+        """The body at one shape, in the body frame (for drawing).
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape.
+
+        Returns
+        -------
+        list of ndarray, each shape=(k, 2)
+            Polylines, m.
+        """
 
     def parameters(self) -> dict[str, Any]:
-        """The model's parameters for ``--json`` and the report."""
+        """The model's parameters for ``--json`` and the report.
+
+        Returns
+        -------
+        dict
+            JSON-safe values in SI units.
+        """
         return {"medium": self.medium.name}
 
 
 def pfaffian_blocks(m: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """``(𝓜_gg, 𝓜_gr, 𝓜_rr)`` of a Pfaffian ``(..., 3+n, 3+n)`` (or its derivative's slices)."""
+    """The blocks of a Pfaffian (module docstring).
+
+    Parameters
+    ----------
+    m : ndarray, shape=(..., 3+n, 3+n)
+        A Pfaffian (or one slice of its derivative).
+
+    Returns
+    -------
+    m_gg : ndarray, shape=(..., 3, 3)
+    m_gr : ndarray, shape=(..., 3, n)
+    m_rr : ndarray, shape=(..., n, n)
+    """
     return m[..., :3, :3], m[..., :3, 3:], m[..., 3:, 3:]
 
 
 def check_range(bounds: Sequence[float], what: str = "shape range") -> tuple[float, float]:
-    """A validated ``(lo, hi)`` with ``lo < hi``."""
+    """A validated shape interval.
+
+    Parameters
+    ----------
+    bounds : sequence of float, length 2
+        ``(lo, hi)`` (rad, or rad/m).
+    what : str
+        Name used in the message.
+
+    Returns
+    -------
+    (float, float)
+        ``(lo, hi)`` with ``lo < hi``, both finite.
+    """
     if len(bounds) != 2:
         raise InvalidParameterError(f"{what} needs two numbers lo,hi; got {list(bounds)}")
     lo, hi = (float(b) for b in bounds)
@@ -117,7 +254,24 @@ def check_range(bounds: Sequence[float], what: str = "shape range") -> tuple[flo
 def undefined_shape(
     name: str, shape: FloatArray, cause: Exception, why: str
 ) -> SingularConfigurationError:
-    """One readable error for a shape where a model is not defined (overlap, fold)."""
+    """One readable error for a shape where a model is not defined (overlap, fold).
+
+    Parameters
+    ----------
+    name : str
+        Model name.
+    shape : ndarray, shape=(n,)
+        The offending shape.
+    cause : Exception
+        The underlying error.
+    why : str
+        What it means for the model.
+
+    Returns
+    -------
+    SingularConfigurationError
+        To be raised by the caller.
+    """
     where = ", ".join(f"{v:.3g}" for v in shape)
     return SingularConfigurationError(
         f"{name} at shape ({where}): {cause}; {why} (use a smaller shape range)"

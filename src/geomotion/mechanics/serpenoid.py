@@ -90,6 +90,8 @@ class Serpenoid(Locomotor):
         Chebyshev points ``K`` (odd, so that ``s = L/2`` is one of them).
     """
 
+    casadi_form = True
+
     def __init__(
         self,
         name: str,
@@ -468,6 +470,7 @@ class CoupledSerpenoid(Serpenoid):
     """
 
     tabulated = True
+    casadi_form = False
 
     def __init__(
         self,

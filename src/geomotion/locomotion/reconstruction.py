@@ -38,7 +38,6 @@ __all__ = [
 ]
 
 
-
 def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:
     """``a · b`` for poses ``(x, y, θ)``."""
     c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
@@ -232,12 +231,12 @@ def displacement(
             f"gait has {gait.dim} shape variables but {connection.name} has {connection.dim}"
         )
     stokes = stokes_displacement(connection, gait)
-    extra = getattr(connection, "extra", {})
-    if "base" in extra and "pose" in extra:
+    change = connection.frame_change
+    if change is not None:
         # a derived frame: integrate in the model's own frame, then conjugate by the frame's
         # pose at the start shape (exact for closed gaits: g' = h(r₀)⁻¹ g h(r₀))
-        start = extra["pose"](gait.point(np.array([0.0])))[0]
-        moved = exact_displacement(extra["base"], gait)
+        start = change.pose_at(gait.point(np.array([0.0])))[0]
+        moved = exact_displacement(change.base, gait)
         exact = se2_compose(se2_inverse(start), se2_compose(moved, start))
     else:
         exact = exact_displacement(connection, gait)
