@@ -12,7 +12,7 @@ from scipy.spatial.distance import pdist
 
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.embedding import MetricSurface, _standard_pose, metric_surface
-from geomotion.plots.embedding import metric_surface_figure
+from geomotion.plots.locomotion.embedding import metric_surface_figure
 
 RADIUS = 2.0
 

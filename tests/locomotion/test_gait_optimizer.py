@@ -15,7 +15,8 @@ from geomotion.locomotion import (
     build_connection,
     exact_displacement,
 )
-from geomotion.locomotion.gait_optimizer import GaitProblem, optimize_gait, self_intersects
+from geomotion.locomotion.gait_optimizer import optimize_gait
+from geomotion.locomotion.gait_problem import GaitProblem, self_intersects
 from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.systems.locomotors import get_locomotor
 
@@ -148,7 +149,7 @@ def test_gait_cli_contract(tmp_path):
 
 def test_soap_bubble_flow_and_the_nlp_reach_the_same_optimum(low_re):
     """The dissertation's gradient flow (eq. 4.16) and SLSQP on the same discrete objective."""
-    from geomotion.locomotion.gait_optimizer import soap_bubble_flow, soap_bubble_terms
+    from geomotion.locomotion.soap_bubble import soap_bubble_flow, soap_bubble_terms
 
     start = initial(1.0, 12)
     flow = soap_bubble_flow(low_re, start, tolerance=1e-6)

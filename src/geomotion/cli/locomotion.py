@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Sequence
-from pathlib import Path
+from dataclasses import replace
 from typing import Any
 
 import click
@@ -25,69 +25,22 @@ from geomotion.errors import InvalidParameterError, SolverError
 __all__ = ["connection", "displacement", "pacing", "gait", "field"]
 
 
-def _connection(
+def _model(
     system: str,
     params: Sequence[str],
     frame: str | None,
     shape_range: str | None = None,
-    grid: int | None = None,
-) -> tuple[Any, Any]:
-    from geomotion.locomotion import MINIMUM_PERTURBATION, build_connection
-    from geomotion.systems.locomotors import get_locomotor
+) -> Any:
+    """The :class:`~geomotion.locomotion.models.LocomotionModel` the options name."""
+    from geomotion.locomotion.models import locomotion_model
 
-    derived = frame == MINIMUM_PERTURBATION
-    bounds = parse_shape_box(shape_range)
-    if system.endswith((".npz", ".json")):
-        return _fitted_connection(system, params, frame, bounds, grid)
-    locomotor = get_locomotor(system, parse_locomotor_params(params), None if derived else frame)
-    connection = build_connection(
-        locomotor,
-        frame=MINIMUM_PERTURBATION if derived else None,
-        shape_range=bounds,
-        grid=grid,
+    return locomotion_model(
+        system,
+        params=parse_locomotor_params(params) if params else None,
+        frame=frame,
+        shape_range=parse_shape_box(shape_range),
         progress=sys.stderr.isatty(),
     )
-    return locomotor, connection
-
-
-class _FittedBody:
-    """What the plots need of a body for a fitted (empirical) model: a name, no outline."""
-
-    metric_name = "power"
-
-    def __init__(self, name: str) -> None:
-        self.name = name
-
-    def outlines(self, r: Any) -> list[np.ndarray]:
-        return [np.array([[-0.05, 0.0], [0.05, 0.0]])]
-
-    def parameters(self) -> dict[str, Any]:
-        return {"medium": "empirical"}
-
-
-def _fitted_connection(
-    path: str,
-    params: Sequence[str],
-    frame: str | None,
-    bounds: tuple[float, float] | None,
-    grid: int | None,
-) -> tuple[Any, Any]:
-    from geomotion.empirical import EmpiricalFit
-    from geomotion.locomotion import MINIMUM_PERTURBATION
-    from geomotion.locomotion.build import FRAME_GRID, minimum_perturbation_connection
-
-    if params:
-        raise InvalidParameterError("a fitted model has no parameters to set")
-    fit = EmpiricalFit.load(path)
-    conn = fit.connection_field(name=Path(path).stem)
-    if frame not in (None, "empirical", MINIMUM_PERTURBATION):
-        raise InvalidParameterError(
-            f"a fitted model is in its measured frame; only {MINIMUM_PERTURBATION!r} can be "
-            f"derived, not {frame!r}"
-        )
-    if frame == MINIMUM_PERTURBATION:
-        conn = minimum_perturbation_connection(conn, bounds or conn.shape_range, grid or FRAME_GRID)
-    return _FittedBody(conn.name), conn
 
 
 _FRAME_HELP = (
@@ -111,18 +64,6 @@ def _locomotion_options(func: F) -> F:
     return apply_options(options, func)
 
 
-def _ccf_dict(values: Any) -> dict[str, Any]:
-    from geomotion.locomotion import constraint_curvature, shape_pairs
-
-    ccf = constraint_curvature(values)
-    n = values.connection.shape[-1]
-    if n == 2:
-        return {c: float(ccf[k, 0]) for k, c in enumerate(("x", "y", "theta"))}
-    out: dict[str, Any] = {c: ccf[k].tolist() for k, c in enumerate(("x", "y", "theta"))}
-    out["pairs"] = [list(p) for p in shape_pairs(n)]
-    return out
-
-
 @click.command()
 @_locomotion_options
 @click.option("--shape", required=True, help="shape A1,A2,… (rad; serpenoids: rad/m)")
@@ -137,34 +78,14 @@ def connection(
     as_json: bool,
 ) -> None:
     """Local connection A (ξ = −A ṙ), reduced metric and constraint curvature at one shape."""
-    locomotor, conn = _connection(system, params, frame, shape_range)
-    point = parse_required(shape, "--shape")
-    if point.size != conn.dim:
-        raise InvalidParameterError(
-            f"{conn.name} has {conn.dim} shape variables; --shape gave {point.size}"
-        )
-    values = conn.values(point)
-    data = {
-        "system": conn.name,
-        "frame": conn.frame,
-        "kind": conn.kind,
-        "metric_name": locomotor.metric_name,
-        "shape": point.tolist(),
-        "A": values.connection.tolist(),
-        "dA": values.connection_derivative.tolist(),
-        "metric": values.metric.tolist(),
-        "ccf": _ccf_dict(values),
-        "parameters": locomotor.parameters(),
-    }
+    from geomotion.locomotion.fields import connection_at
+
+    model = _model(system, params, frame, shape_range)
+    result = connection_at(model, parse_required(shape, "--shape"))
     if as_json:
-        emit(data)
+        emit(result.to_dict())
         return
-    click.echo(f"{conn.name} at shape {point.tolist()} (frame {conn.frame}, ξ = −A ṙ)")
-    for label, row in zip(("x", "y", "θ"), values.connection, strict=True):
-        click.echo(f"  A_{label} = " + "  ".join(f"{v: .6g}" for v in row))
-    click.echo(f"  {locomotor.metric_name} metric = {np.array2string(values.metric, precision=6)}")
-    ccf = data["ccf"]
-    click.echo(f"  CCF  x {ccf['x']}  y {ccf['y']}  θ {ccf['theta']}")
+    click.echo(result.summary())
 
 
 def _gait_options(func: F) -> F:
@@ -271,7 +192,7 @@ def displacement(
     """Net displacement of one gait cycle: exact (SE(2) reconstruction) and Stokes (∬ D)."""
     from geomotion.locomotion import displacement as net_displacement
 
-    _, conn = _connection(system, params, frame, shape_range)
+    conn = _model(system, params, frame, shape_range).connection
     gait = _gait(**gait_options)
     if waypoints < 3:
         raise InvalidParameterError(f"--waypoints must be at least 3, got {waypoints}")
@@ -279,17 +200,7 @@ def displacement(
     if as_json:
         emit(result.to_dict())
         return
-    fmt = "  ".join
-    click.echo(f"{conn.name}, {gait.kind} gait, frame {conn.frame}")
-    click.echo("  exact  (x, y, θ) = " + fmt(f"{v: .6g}" for v in result.exact))
-    click.echo("  stokes (x, y, θ) = " + fmt(f"{v: .6g}" for v in result.stokes))
-    click.echo(f"  {result.metric_name} path length = {result.path_length:.6g}")
-    if result.costs is not None:
-        c = result.costs
-        click.echo(
-            f"  inertial costs (unit period): C_i = {c['cost_pointwise']:.6g}, "
-            f"C_ii = {c['cost_mean_effort']:.6g}, ∫‖τ‖² = {c['torque_squared']:.6g}"
-        )
+    click.echo(result.summary())
 
 
 @click.command()
@@ -326,7 +237,8 @@ def pacing(
     """Pace a fixed gait curve (fig. 4.11): only the timing along it is optimised."""
     from geomotion.locomotion.pacing import pace_gait
 
-    locomotor, conn = _connection(system, params, frame, shape_range)
+    model = _model(system, params, frame, shape_range)
+    conn = model.connection
     gait = _gait(**gait_options)
     if gait.dim != conn.dim:
         raise InvalidParameterError(
@@ -336,19 +248,29 @@ def pacing(
         conn, gait, cost=cost, period=period, nodes=nodes, waypoints=waypoints, name=conn.name
     )
     if plot:
-        from geomotion.plots.pacing import pacing_figure
+        from geomotion.locomotion.fields import cartographic_chart, shape_field
+        from geomotion.plots.locomotion import pacing_figure, shape_unit
 
-        save_figure(pacing_figure(locomotor, conn, gait, result), plot)
+        other = pace_gait(
+            conn,
+            gait,
+            cost="pathlength" if cost == "inertial" else "inertial",
+            period=period,
+            waypoints=waypoints,
+        )
+        ccf = shape_field(model, "ccf", "x", grid=41)
+        fig = pacing_figure(
+            ccf,
+            cartographic_chart(ccf),
+            gait,
+            [result, other],
+            shape_unit=shape_unit(model.body),
+        )
+        save_figure(fig, plot)
     if as_json:
         emit(result.to_dict())
         return
-    c, u = result.costs, result.uniform_costs
-    click.echo(f"{conn.name}: {gait.kind} gait paced for the {cost} cost over T = {period:g} s")
-    click.echo(
-        f"  ∫‖τ‖² = {c.torque_squared:.6g} (constant phase rate: {u.torque_squared:.6g}), "
-        f"C_ii = {c.cost_mean_effort:.6g}, C_i = {c.cost_pointwise:.6g}"
-    )
-    click.echo(f"  metric speed {result.metric_speed.min():.4g} … {result.metric_speed.max():.4g}")
+    click.echo(result.summary())
     if plot:
         click.echo(f"figure written to {plot}")
 
@@ -433,7 +355,8 @@ def gait(
     if waypoints < 5:
         raise InvalidParameterError(f"--waypoints must be at least 5, got {waypoints}")
     # minimum-perturbation coordinates by default (the frame the dissertation optimises in)
-    locomotor, conn = _connection(system, params, frame or "minimum-perturbation", shape_range)
+    model = _model(system, params, frame or "minimum-perturbation", shape_range)
+    conn = model.connection
     start = _initial_gait(initial, conn.shape_range, waypoints)
     result = optimize_gait(
         conn,
@@ -447,25 +370,26 @@ def gait(
     if not result.success:
         raise SolverError(f"the gait optimiser did not converge: {result.status}")
     if plot:
-        from geomotion.plots.gait import gait_figure
-        from geomotion.plots.locomotion import shape_unit
+        from geomotion.locomotion.fields import shape_field
+        from geomotion.plots.locomotion import (
+            GAIT_ELLIPSE_GRID,
+            GAIT_FIGURE_GRID,
+            gait_figure,
+            shape_unit,
+        )
 
-        save_figure(gait_figure(conn, result, start, shape_unit=shape_unit(locomotor)), plot)
+        fig = gait_figure(
+            shape_field(model, "ccf", result.direction, grid=GAIT_FIGURE_GRID),
+            shape_field(model, "metric", "x", grid=GAIT_ELLIPSE_GRID),
+            result,
+            start,
+            shape_unit=shape_unit(model.body),
+        )
+        save_figure(fig, plot)
     if as_json:
         emit(result.to_dict())
         return
-    g = result.displacement
-    click.echo(
-        f"{conn.name} ({conn.frame}): max {objective} in {direction}, {cost} cost, {method}: "
-        f"{result.iterations} iterations in {result.solve_time_s:.2f} s"
-    )
-    click.echo(f"  displacement (x, y, θ) = ({g[0]:.6g}, {g[1]:.6g}, {g[2]:.6g})")
-    click.echo(
-        f"  cost {result.cost:.6g}, efficiency {result.efficiency:.6g} "
-        f"(initial {result.initial_efficiency:.6g})"
-    )
-    if result.active_bounds:
-        click.echo(f"  active shape bounds: {result.active_bounds}")
+    click.echo(result.summary())
     if plot:
         click.echo(f"figure written to {plot}")
 
@@ -503,99 +427,43 @@ def field(
     as_json: bool,
 ) -> None:
     """A field over shape space: connection, constraint curvature (CCF) or metric."""
-    from geomotion.locomotion import constraint_curvature, shape_grid
+    from geomotion.locomotion.fields import metric_surface_field, shape_field
 
     if grid < 2:
         raise InvalidParameterError(f"--grid must be at least 2, got {grid}")
-    locomotor, conn = _connection(system, params, frame, shape_range)
-    span = parse_shape_box(shape_range) or conn.shape_range
+    model = _model(system, params, frame, shape_range)
+    span = parse_shape_box(shape_range)
+    result: Any
     if kind == "surface":
-        _metric_surface_field(locomotor, conn, span, grid, plot, as_json)
-        return
-    axes, mesh = shape_grid([span] * conn.dim, grid)
-    values = conn.values(mesh)
-    index = {"x": 0, "y": 1, "theta": 2}[component]
-    if kind == "ccf":
-        data = constraint_curvature(values)[..., index, :]
-        data = data[..., 0] if conn.dim == 2 else data
-    elif kind == "connection":
-        data = values.connection[..., index, :]
+        result = metric_surface_field(model, grid=grid, shape_range=span)
     else:
-        data = values.metric
+        result = shape_field(model, kind, component, grid=grid, shape_range=span)
     if plot:
-        from geomotion.plots.locomotion import field_figure
-
-        fig = field_figure(locomotor, conn, kind, component, grid=grid, shape_range=span)
-        save_figure(fig, plot)
+        save_figure(_field_figure(model, result), plot)
+        result = replace(result, plot=plot)
     if as_json:
-        emit(
-            {
-                "system": conn.name,
-                "frame": conn.frame,
-                "kind": kind,
-                "component": component if kind != "metric" else None,
-                "metric_name": locomotor.metric_name,
-                "axes": [a.tolist() for a in axes],
-                "values": data.tolist(),
-                "plot": plot,
-            }
-        )
+        emit(result.to_dict())
         return
-    click.echo(
-        f"{conn.name} {kind}{'' if kind == 'metric' else ' ' + component} on a "
-        f"{'×'.join([str(grid)] * conn.dim)} grid over [{span[0]:g}, {span[1]:g}]: "
-        f"min {np.min(data):.4g}, max {np.max(data):.4g}"
-    )
+    click.echo(result.summary())
     if plot:
         click.echo(f"figure written to {plot}")
 
 
-def _metric_surface_field(
-    locomotor: Any,
-    conn: Any,
-    span: tuple[float, float],
-    grid: int,
-    plot: str | None,
-    as_json: bool,
-) -> None:
-    """``geomotion field --kind surface``: the metric relaxed into ℝ³ (fig. 4.12b)."""
-    from geomotion.locomotion import shape_grid
-    from geomotion.locomotion.embedding import metric_surface
+def _field_figure(model: Any, result: Any) -> Any:
+    """The figure of a field or metric-surface result."""
+    from geomotion.locomotion.fields import MetricSurfaceField
 
-    if conn.dim != 2:
-        raise InvalidParameterError(
-            f"--kind surface needs 2 shape variables, {conn.name} has {conn.dim}"
-        )
-    if grid < 3:
-        raise InvalidParameterError(f"--kind surface needs --grid ≥ 3, got {grid}")
-    axes, mesh = shape_grid([span] * 2, grid)
-    surface = metric_surface(axes, conn.metric(mesh))
-    if plot:
-        from geomotion.plots.embedding import metric_surface_figure
-        from geomotion.plots.locomotion import shape_unit
+    if isinstance(result, MetricSurfaceField):
+        from geomotion.plots.locomotion import metric_surface_figure, shape_unit
 
-        unit = shape_unit(locomotor)
-        title = f"{conn.name}: {locomotor.metric_name} metric as a surface in ℝ³ (fig. 4.12b)"
-        fig = metric_surface_figure(
-            surface, [], title, shape_labels=conn.shape_labels, shape_unit=unit
+        title = f"{result.system}: {result.metric_name} metric as a surface in ℝ³ (fig. 4.12b)"
+        return metric_surface_figure(
+            result.surface,
+            [],
+            title,
+            shape_labels=result.shape_labels,
+            shape_unit=shape_unit(model.body),
         )
-        save_figure(fig, plot)
-    if as_json:
-        emit(
-            {
-                "system": conn.name,
-                "kind": "surface",
-                "metric_name": locomotor.metric_name,
-                **surface.to_dict(),
-                "plot": plot,
-            }
-        )
-        return
-    extent = np.ptp(surface.positions.reshape(-1, 3), axis=0)
-    click.echo(
-        f"{conn.name} {locomotor.metric_name} metric as a surface on a {grid}×{grid} grid: "
-        f"extent {extent[0]:.4g} × {extent[1]:.4g} × {extent[2]:.4g}, spring distortion "
-        f"{surface.flat_distortion:.4f} flat → {surface.distortion:.4f}"
-    )
-    if plot:
-        click.echo(f"figure written to {plot}")
+    from geomotion.plots.locomotion import shape_field_figure
+
+    return shape_field_figure(model.body, result)

@@ -11,8 +11,9 @@ body velocity ``ξ`` and the power ``P`` over ``dt``, then fit
 bundled as an :class:`EmpiricalFit` that becomes a
 :class:`~geomotion.locomotion.TabulatedConnection` (:meth:`EmpiricalFit.connection_field`) and
 saves to / loads from JSON or NPZ; a saved fit loads back as a connection
-(:func:`fitted_connection`) and :func:`fit_dataset` is the ``geomotion fit`` front door. :func:`cartographic_map` finds coordinates in which the metric
-is as Euclidean as possible (fig. 7.2B). CSV formats are in :mod:`geomotion.empirical.synthetic`,
+(:func:`fitted_connection`) and :func:`fit_dataset` is the ``geomotion fit`` front door.
+:func:`cartographic_map` finds coordinates in which the metric is as Euclidean as possible
+(fig. 7.2B). CSV formats are in :mod:`geomotion.empirical.synthetic`,
 which also synthesises samples from a known model; the shipped datasets
 (:func:`shipped_dataset`) are SYNTHETIC, generated from ``serpenoid-low-re``.
 

@@ -1,16 +1,50 @@
-"""Locomotion geometry on shape space: connections, curvature, body frames, gaits, displacement."""
+"""Locomotion geometry on shape space (ch. 4, app. A): connections, curvature, frames, gaits.
+
+Front doors (each returns a result with ``success``, ``message``, ``to_dict()``, ``summary()``):
+
+* :func:`locomotion_model` — a named locomotor, ``.toml`` chain or saved fit → body and
+  :class:`Connection` (:func:`build_connection` for a locomotor object);
+* :func:`connection_at`, :func:`shape_field`, :func:`metric_surface_field` — A, ∂A, the metric
+  and the constraint curvature at a shape or on a grid, the metric as a surface in ℝ³;
+* :func:`displacement` — exact (SE(2) reconstruction) and Stokes displacement of a gait;
+* :func:`optimize_gait`, :func:`soap_bubble_flow` — maximum-displacement/efficiency gaits;
+* :func:`pace_gait` — the optimal timing along a fixed gait curve;
+* :func:`minimum_perturbation_frame` — the minimum-perturbation body frame on a grid.
+
+A new locomotor subclasses :class:`~geomotion.mechanics.locomotor.Locomotor` (see its docstring
+for what it must declare); everything here works from its Pfaffian.
+"""
 
 from geomotion.locomotion.build import MINIMUM_PERTURBATION, build_connection, tabulate
 from geomotion.locomotion.connection import (
     Connection,
     ConnectionValues,
+    FrameChange,
     LocalConnection,
     TabulatedConnection,
     connection_from_pfaffian,
     shape_grid,
 )
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
+from geomotion.locomotion.fields import (
+    ConnectionAtShape,
+    MetricSurfaceField,
+    ShapeField,
+    cartographic_chart,
+    connection_at,
+    metric_surface_field,
+    shape_field,
+)
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs, gait_trajectory_costs
+from geomotion.locomotion.gait_optimizer import (
+    GAIT_COSTS,
+    GAIT_DIRECTIONS,
+    GAIT_METHODS,
+    GAIT_OBJECTIVES,
+    GaitResult,
+    optimize_gait,
+)
+from geomotion.locomotion.gait_problem import GaitProblem
 from geomotion.locomotion.gaits import (
     CircleGait,
     EllipseGait,
@@ -20,7 +54,10 @@ from geomotion.locomotion.gaits import (
     SplineGait,
     gait_from_csv,
 )
+from geomotion.locomotion.min_perturbation import FrameShift, minimum_perturbation_frame
+from geomotion.locomotion.models import Body, LocomotionModel, locomotion_model
 from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
+from geomotion.locomotion.pacing import GaitPacing, pace_gait
 from geomotion.locomotion.reconstruction import (
     DisplacementResult,
     displacement,
@@ -30,23 +67,42 @@ from geomotion.locomotion.reconstruction import (
     se2_inverse,
     stokes_displacement,
 )
+from geomotion.locomotion.soap_bubble import FlowResult, SoapBubbleTerms, soap_bubble_flow
 
 __all__ = [
+    "GAIT_COSTS",
+    "GAIT_DIRECTIONS",
+    "GAIT_METHODS",
+    "GAIT_OBJECTIVES",
     "MINIMUM_PERTURBATION",
+    "Body",
     "CircleGait",
     "Connection",
+    "ConnectionAtShape",
     "ConnectionValues",
     "DisplacementResult",
     "EllipseGait",
+    "FlowResult",
     "FourierGait",
-    "GaitCosts",
-    "PacedGait",
+    "FrameChange",
+    "FrameShift",
     "Gait",
+    "GaitCosts",
+    "GaitPacing",
+    "GaitProblem",
+    "GaitResult",
     "LocalConnection",
+    "LocomotionModel",
+    "MetricSurfaceField",
+    "PacedGait",
     "PolygonGait",
+    "ShapeField",
+    "SoapBubbleTerms",
     "SplineGait",
     "TabulatedConnection",
     "build_connection",
+    "cartographic_chart",
+    "connection_at",
     "connection_from_pfaffian",
     "constraint_curvature",
     "displacement",
@@ -54,13 +110,20 @@ __all__ = [
     "gait_costs",
     "gait_from_csv",
     "gait_path_length",
+    "gait_trajectory_costs",
     "lie_bracket",
+    "locomotion_model",
+    "metric_surface_field",
+    "minimum_perturbation_frame",
+    "optimize_gait",
+    "pace_gait",
     "se2_compose",
     "se2_inverse",
+    "shape_field",
     "shape_grid",
     "shape_pairs",
+    "soap_bubble_flow",
     "stokes_displacement",
     "tabulate",
-    "gait_trajectory_costs",
     "trig_matrices",
 ]

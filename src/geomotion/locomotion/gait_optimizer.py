@@ -1,22 +1,22 @@
 """Maximum-displacement and maximum-efficiency gaits from the geometry (§4.6).
 
 The gait is a :class:`~geomotion.locomotion.paced_gait.PacedGait`: ``N`` waypoints evenly spaced
-in time, joined by the trigonometric interpolant. For it this module evaluates, with exact
-gradients with respect to the waypoints,
+in time, joined by the trigonometric interpolant. :class:`~geomotion.locomotion.gait_problem.
+GaitProblem` evaluates its displacement and cost with exact gradients; this module maximises
+``|g| / cost`` (efficiency) or ``|g|`` (displacement), eqs. 4.16–4.17, with SciPy's SLSQP
+(``method="nlp"``) or with the dissertation's soap-bubble flow (``method="soap-bubble"``,
+:mod:`~geomotion.locomotion.soap_bubble`). ``direction`` ``x`` / ``y`` maximises the norm of the
+net translation subject to zero net rotation (invariant to the gait's start point and to
+rotations of the body frame); ``theta`` maximises the net rotation in the sign of the initial
+gait. The gait is kept inside the shape range at every quadrature node, and simple:
+star-shaped about its centroid and winding once. The optimum is re-evaluated with the
+adaptive integrator (relative tolerance 1e-8).
 
-* the net displacement ``g`` of one cycle by the 4th-order Magnus scheme of
-  :func:`~geomotion.locomotion.exact_displacement` at fixed steps (its gradient by the chain rule
-  through ``ξ = −A(r)ṙ``, the Magnus terms, the SE(2) exponentials and the ordered product);
-* the cost: the metric path length (drag-dominated systems, §4.3.3) or the mean-effort inertial
-  cost ``C_ii = (∫₀¹‖τ‖²dt)^¼`` for a unit period, ``τ = M r̈ + C ṙ`` (its node gradients by
-  CasADi automatic differentiation of the same reduced metric);
-
-and maximises ``|g| / cost`` (efficiency) or ``|g|`` (displacement), eq. 4.16–4.17, with SciPy's
-SLSQP. ``direction`` ``x`` / ``y`` maximises the norm of the net translation subject to zero net
-rotation (invariant to the gait's start point and to rotations of the body frame); ``theta``
-maximises the net rotation in the sign of the initial gait. The gait is kept inside the shape
-range at every quadrature node, and simple: star-shaped about its centroid and winding once.
-The optimum is re-evaluated with the adaptive integrator (relative tolerance 1e-8).
+Extending: any :class:`~geomotion.locomotion.Connection` can be optimised for the path-length
+cost; the inertial cost needs a CasADi form of the metric, which a
+:class:`~geomotion.mechanics.locomotor.Locomotor` declares with ``casadi_form = True`` and
+:meth:`~geomotion.mechanics.locomotor.Locomotor.pfaffian_casadi` (tabulated connections have
+one from their grid).
 """
 
 from __future__ import annotations
@@ -24,288 +24,76 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from typing import Any
-from weakref import WeakKeyDictionary
 
-import casadi as ca
 import numpy as np
-from numpy.typing import ArrayLike
 from scipy.optimize import minimize
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
-from geomotion.locomotion.connection import Connection, LocalConnection, TabulatedConnection
+from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
-from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
-from geomotion.locomotion.reconstruction import (
-    exact_displacement,
-    magnus_nodes,
-    magnus_twists,
-    se2_compose,
-    se2_exp,
-)
-from geomotion.mechanics.potential_flow import crosses_itself
+from geomotion.locomotion.gait_problem import REPORT_RTOL, GaitProblem, self_intersects
+from geomotion.locomotion.paced_gait import PacedGait
+from geomotion.locomotion.reconstruction import exact_displacement
+from geomotion.locomotion.soap_bubble import soap_bubble_flow
 
 __all__ = [
-    "FlowResult",
-    "GaitProblem",
+    "GAIT_COSTS",
+    "GAIT_DIRECTIONS",
+    "GAIT_METHODS",
+    "GAIT_OBJECTIVES",
     "GaitResult",
-    "SoapBubbleTerms",
     "optimize_gait",
-    "self_intersects",
-    "soap_bubble_flow",
-    "soap_bubble_terms",
 ]
 
-
+#: what :func:`optimize_gait` can maximise
 GAIT_OBJECTIVES = ("displacement", "efficiency")
+#: body-velocity components a gait can be optimised for
 GAIT_DIRECTIONS = ("x", "y", "theta")
+#: gait costs: metric path length, or the mean-effort inertial cost C_ii
 GAIT_COSTS = ("pathlength", "inertial")
+#: solvers: SLSQP on the constrained problem, or the soap-bubble flow of eq. 4.16
 GAIT_METHODS = ("nlp", "soap-bubble")
-# Relative tolerance of the adaptive re-evaluation of a gait's displacement: well below the
-# optimiser's own accuracy, and reachable where the connection is only piecewise smooth (the
-# elbow-down snake's |K| makes step doubling converge slowly below ~1e-9).
-REPORT_RTOL = 1e-8
-_C = np.sqrt(3.0) / 12.0
-
-
-def self_intersects(points: ArrayLike) -> bool:
-    """Whether a closed planar polyline ``(k, 2)`` crosses itself (non-adjacent edges)."""
-    return crosses_itself(points)
-
-
-def _torque_function(connection: Connection) -> ca.Function:
-    """CasADi ``(r, ṙ, r̈) ↦ (‖τ‖², ∂/∂r, ∂/∂ṙ, ∂/∂r̈)`` of the reduced metric."""
-    n = connection.dim
-    if isinstance(connection, LocalConnection) and connection.locomotor.casadi_form:
-        sym: Any = ca.SX
-        r = sym.sym("r", n)
-        m_full = connection.locomotor.pfaffian_casadi(r)
-        metric = m_full[3:, 3:] - m_full[:3, 3:].T @ ca.solve(m_full[:3, :3], m_full[:3, 3:])
-    elif isinstance(connection, TabulatedConnection):
-        sym = ca.MX
-        r = sym.sym("r", n)
-        axes = [list(map(float, x)) for x in connection.axes]
-        grid: FloatArray = np.asarray(connection.grid_metric).reshape(
-            tuple(connection.grid_metric.shape[:n]) + (n * n,)
-        )
-        flat = grid.reshape((-1, n * n), order="F")
-        spline = ca.interpolant("M", "bspline", axes, flat.T.ravel(order="F"))
-        metric = ca.reshape(spline(r), n, n).T
-    else:
-        raise InvalidParameterError(f"{connection.name} has no CasADi form for the inertial cost")
-    metric = 0.5 * (metric + metric.T)
-    rd, rdd = sym.sym("rd", n), sym.sym("rdd", n)
-    mrd = metric @ rd
-    tau = metric @ rdd + ca.jtimes(mrd, r, rd) - 0.5 * ca.gradient(ca.dot(rd, mrd), r)
-    tau2 = ca.dot(tau, tau)
-    grads = [ca.gradient(tau2, v) for v in (r, rd, rdd)]
-    return ca.Function("torque", [r, rd, rdd], [tau2, *grads])
-
-
-_TORQUE_FUNCTIONS: WeakKeyDictionary[Connection, dict[int, ca.Function]] = WeakKeyDictionary()
-
-
-def _mapped_torque_function(connection: Connection, count: int) -> ca.Function:
-    """:func:`_torque_function` mapped over ``count`` nodes, built once per connection."""
-    built = _TORQUE_FUNCTIONS.setdefault(connection, {})
-    if count not in built:
-        built[count] = _torque_function(connection).map(count)
-    return built[count]
-
-
-def _exp_jacobian(v: FloatArray) -> FloatArray:
-    """``∂ exp(v) / ∂v`` for twists ``(..., 3)``, shape ``(..., 3, 3)`` (pose coordinates)."""
-    w = v[..., 2]
-    small = np.abs(w) < 1e-4
-    safe = np.where(small, 1.0, w)
-    s, c = np.sin(safe), np.cos(safe)
-    a = np.where(small, 1 - w**2 / 6, s / safe)
-    b = np.where(small, w / 2 - w**3 / 24, (1 - c) / safe)
-    da = np.where(small, -w / 3 + w**3 / 30, (safe * c - s) / safe**2)
-    db = np.where(small, 0.5 - w**2 / 8, (safe * s - (1 - c)) / safe**2)
-    out = np.zeros(v.shape + (3,))
-    out[..., 0, 0], out[..., 0, 1], out[..., 0, 2] = a, -b, da * v[..., 0] - db * v[..., 1]
-    out[..., 1, 0], out[..., 1, 1], out[..., 1, 2] = b, a, db * v[..., 0] + da * v[..., 1]
-    out[..., 2, 2] = 1.0
-    return out
-
-
-def _bracket_jacobians(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """``∂[a, b]/∂a`` and ``∂[a, b]/∂b`` (se(2) bracket of eq. 4.5), ``(..., 3, 3)``."""
-    za = np.zeros(a.shape + (3,))
-    zb = np.zeros(a.shape + (3,))
-    za[..., 0, 1], za[..., 0, 2] = b[..., 2], -b[..., 1]
-    za[..., 1, 0], za[..., 1, 2] = -b[..., 2], b[..., 0]
-    zb[..., 0, 1], zb[..., 0, 2] = -a[..., 2], a[..., 1]
-    zb[..., 1, 0], zb[..., 1, 2] = a[..., 2], -a[..., 0]
-    return za, zb
-
-
-class GaitProblem:
-    """The discrete gait problem: displacement, costs and constraints with exact gradients."""
-
-    def __init__(
-        self,
-        connection: Connection,
-        count: int,
-        *,
-        steps_per_waypoint: int = 4,
-        quadrature_per_waypoint: int = 4,
-        shape_range: tuple[float, float] | None = None,
-    ) -> None:
-        if connection.dim != 2:
-            raise InvalidParameterError("gait optimisation is implemented for two shape variables")
-        self.connection = connection
-        self.count = int(count)
-        self.n = connection.dim
-        lo, hi = connection.shape_range
-        self._domain = (lo, hi)
-        if shape_range is None and isinstance(connection, TabulatedConnection):
-            # keep the gait strictly inside the table: iterates may step slightly outside
-            inset = 0.01 * (hi - lo)
-            shape_range = (lo + inset, hi - inset)
-        self.bounds = shape_range or (lo, hi)
-        steps = steps_per_waypoint * self.count
-        self.steps = steps
-        self.h = 1.0 / steps
-        left, right = magnus_nodes(0.0, 1.0, steps)
-        gl, gr = trig_matrices(self.count, left), trig_matrices(self.count, right)
-        self._g0 = np.vstack([gl[0], gr[0]])  # (2S, N)
-        self._g1 = np.vstack([gl[1], gr[1]])
-        quad = quadrature_per_waypoint * self.count
-        self.quad = quad
-        self._q0, self._q1, self._q2 = trig_matrices(self.count, np.arange(quad) / quad)
-        self._torque: ca.Function | None = None
-        self._last_displacement: tuple[bytes, tuple[FloatArray, FloatArray]] | None = None
-        #: ∂(curve at the quadrature nodes, flattened)/∂(waypoints, flattened): constant
-        self.curve_jacobian = np.kron(self._q0, np.eye(self.n))
-
-    def _values(self, r: FloatArray) -> Any:
-        """Connection values; a tabulated field is read at the nearest point of its table.
-
-        Only infeasible iterates of the solver ever reach outside it.
-        """
-        if isinstance(self.connection, TabulatedConnection):
-            r = np.clip(r, *self._domain)
-        return self.connection.values(r)
-
-    # --- displacement -------------------------------------------------------------------
-
-    def displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """Net ``g`` of the fixed-step Magnus scheme and ``∂g/∂W`` ``(3, N, n)``.
-
-        The last result is kept: the solver asks for it from the objective, the zero-rotation
-        constraint and that constraint's Jacobian at the same point.
-        """
-        key = np.asarray(w, dtype=float).tobytes()
-        if self._last_displacement is not None and self._last_displacement[0] == key:
-            return self._last_displacement[1]
-        result = self._displacement(w)
-        self._last_displacement = (key, result)
-        return result
-
-    def _displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
-        r, rd = self._g0 @ w, self._g1 @ w
-        values = self._values(r)
-        a, da = values.connection, values.connection_derivative  # (2S,3,n), (2S,3,n,n)
-        xi = -np.einsum("qci,qi->qc", a, rd)
-        jr = -np.einsum("qcik,qi->qck", da, rd)  # ∂ξ/∂r
-        jd = -a  # ∂ξ/∂ṙ
-        s, h = self.steps, self.h
-        xl, xr = xi[:s], xi[s:]
-        bl, br = _bracket_jacobians(xl, xr)
-        omega = magnus_twists(xl, xr, h)
-        eye = np.eye(3)
-        d_left = 0.5 * h * eye + _C * h**2 * bl
-        d_right = 0.5 * h * eye + _C * h**2 * br
-        poses = se2_exp(omega)
-        dexp = _exp_jacobian(omega)
-        prefix = np.zeros((s + 1, 3))
-        for k in range(s):
-            prefix[k + 1] = se2_compose(prefix[k], poses[k])
-        suffix = np.zeros((s + 1, 3))
-        for k in range(s - 1, -1, -1):
-            suffix[k] = se2_compose(poses[k], suffix[k + 1])
-        g = prefix[s]
-        # ∂g/∂P_k for g = L_k · P_k · R_k (pose coordinates)
-        lt = prefix[:s, 2]
-        rot_l = np.zeros((s, 3, 3))
-        rot_l[:, 0, 0], rot_l[:, 0, 1] = np.cos(lt), -np.sin(lt)
-        rot_l[:, 1, 0], rot_l[:, 1, 1] = np.sin(lt), np.cos(lt)
-        rot_l[:, 2, 2] = 1.0
-        pt = poses[:, 2]
-        rx, ry = suffix[1:, 0], suffix[1:, 1]
-        inner = np.tile(eye, (s, 1, 1))
-        inner[:, 0, 2] = -np.sin(pt) * rx - np.cos(pt) * ry
-        inner[:, 1, 2] = np.cos(pt) * rx - np.sin(pt) * ry
-        dg_domega = rot_l @ inner @ dexp  # (S, 3, 3)
-        dg_dxi = np.concatenate([dg_domega @ d_left, dg_domega @ d_right])  # (2S, 3, 3)
-        dg_dr = dg_dxi @ jr  # (2S, 3, n)
-        dg_drd = dg_dxi @ jd
-        grad = np.einsum("qck,qm->cmk", dg_dr, self._g0) + np.einsum(
-            "qck,qm->cmk", dg_drd, self._g1
-        )
-        return g, grad
-
-    # --- costs --------------------------------------------------------------------------
-
-    def path_length(self, w: FloatArray) -> tuple[float, FloatArray]:
-        """``∫√(ṙᵀMṙ)dt`` and its gradient ``(N, n)``."""
-        r, rd = self._q0 @ w, self._q1 @ w
-        values = self._values(r)
-        m, dm = values.metric, values.metric_derivative
-        mrd = np.einsum("qij,qj->qi", m, rd)
-        speed = np.sqrt(np.maximum(np.einsum("qi,qi->q", rd, mrd), 1e-24))
-        d_rd = mrd / speed[:, None]
-        d_r = 0.5 * np.einsum("qi,qijk,qj->qk", rd, dm, rd) / speed[:, None]
-        weight = 1.0 / self.quad
-        grad = (self._q1.T @ d_rd + self._q0.T @ d_r) * weight
-        return float(np.sum(speed) * weight), grad
-
-    def cost(self, name: str, w: FloatArray) -> tuple[float, FloatArray]:
-        """The cost ``name`` (``pathlength`` or ``inertial``) and its gradient ``(N, n)``."""
-        return self.path_length(w) if name == "pathlength" else self.mean_effort(w)
-
-    def mean_effort(self, w: FloatArray) -> tuple[float, FloatArray]:
-        """``C_ii = (∫₀¹‖τ‖²dt)^¼`` (unit period) and its gradient ``(N, n)``."""
-        if self._torque is None:
-            self._torque = _mapped_torque_function(self.connection, self.quad)
-        r, rd, rdd = self._q0 @ w, self._q1 @ w, self._q2 @ w
-        tau2, gr, grd, grdd = (np.asarray(v) for v in self._torque(r.T, rd.T, rdd.T))
-        weight = 1.0 / self.quad
-        energy = float(np.sum(tau2) * weight)
-        d_energy = (self._q0.T @ gr.T + self._q1.T @ grd.T + self._q2.T @ grdd.T) * weight
-        value = max(energy, 1e-300) ** 0.25
-        return value, 0.25 * value / max(energy, 1e-300) * d_energy
-
-    # --- simplicity and bounds ------------------------------------------------------------
-
-    def star_constraints(self, w: FloatArray, orientation: float) -> tuple[FloatArray, FloatArray]:
-        """Signed cross products about the centroid (≥ 0 keeps the gait star-shaped)."""
-        r = self._q0 @ w
-        q = self.quad
-        centre = r.mean(axis=0)
-        rel = r - centre
-        nxt = np.roll(rel, -1, axis=0)
-        cross = orientation * (rel[:, 0] * nxt[:, 1] - rel[:, 1] * nxt[:, 0])
-        # ∂cross/∂r at node j and j+1; the centroid's share is −1/q per node on both
-        d_rel = orientation * np.stack([nxt[:, 1], -nxt[:, 0]], axis=1)
-        d_nxt = orientation * np.stack([-rel[:, 1], rel[:, 0]], axis=1)
-        jac = np.zeros((q, q, 2))
-        idx = np.arange(q)
-        jac[idx, idx] += d_rel
-        jac[idx, (idx + 1) % q] += d_nxt
-        jac -= (d_rel + d_nxt)[:, None, :] / q
-        return cross, np.einsum("cqk,qm->cmk", jac, self._q0)
-
-    def curve(self, w: FloatArray) -> FloatArray:
-        """The gait at the quadrature nodes ``(Q, n)``."""
-        return self._q0 @ w
 
 
 @dataclass(frozen=True)
 class GaitResult:
-    """An optimised gait with its exact displacement, costs and solver report."""
+    """An optimised gait with its exact displacement, costs and solver report (§4.6).
+
+    Attributes
+    ----------
+    system, frame : str
+        Model name and body frame.
+    objective, direction, cost_name, method : str
+        What was optimised (``displacement``/``efficiency``, ``x``/``y``/``theta``,
+        ``pathlength``/``inertial``, ``nlp``/``soap-bubble``).
+    gait : PacedGait
+        The optimised waypoints ``(N, n)`` over a unit period.
+    displacement : ndarray, shape=(3,)
+        Net ``(x, y, θ)`` of one cycle (m, m, rad), adaptive reconstruction.
+    costs : GaitCosts
+        All costs of the optimised gait.
+    cost : float
+        The optimised cost (metric length, or ``C_ii``).
+    efficiency : float
+        ``|g| / cost`` (eq. 4.16).
+    active_bounds : list of dict
+        Shape bounds the gait touches.
+    iterations : int
+        Solver iterations or flow steps.
+    solve_time_s : float
+        Wall time, s.
+    success : bool
+        Whether the solver converged and the gait is simple.
+    status : str
+        The solver's message (also :attr:`message`).
+    self_intersecting : bool
+        Whether the gait crosses itself.
+    initial_efficiency : float
+        Efficiency of the start.
+    initial_displacement : ndarray, shape=(3,)
+        Net displacement of the start.
+    """
 
     system: str
     frame: str
@@ -327,8 +115,45 @@ class GaitResult:
     initial_displacement: FloatArray
     method: str = "nlp"
 
+    @property
+    def message(self) -> str:
+        """The solver's status in words (the protocol name of :attr:`status`).
+
+        Returns
+        -------
+        str
+        """
+        return self.status
+
+    def summary(self) -> str:
+        """The text ``geomotion gait`` prints.
+
+        Returns
+        -------
+        str
+        """
+        g = self.displacement
+        lines = [
+            f"{self.system} ({self.frame}): max {self.objective} in {self.direction}, "
+            f"{self.cost_name} cost, {self.method}: "
+            f"{self.iterations} iterations in {self.solve_time_s:.2f} s",
+            f"  displacement (x, y, θ) = ({g[0]:.6g}, {g[1]:.6g}, {g[2]:.6g})",
+            f"  cost {self.cost:.6g}, efficiency {self.efficiency:.6g} "
+            f"(initial {self.initial_efficiency:.6g})",
+        ]
+        if self.active_bounds:
+            lines.append(f"  active shape bounds: {self.active_bounds}")
+        return "\n".join(lines)
+
     def to_dict(self) -> dict[str, Any]:
-        """Plain numbers for ``--json``."""
+        """Plain numbers for ``--json``.
+
+        Returns
+        -------
+        dict
+            Settings, ``displacement``, ``cost``, ``efficiency``, the waypoints and times,
+            the solver report and (inertial cost) ``cost_pointwise``/``cost_mean_effort``.
+        """
         out = {
             "system": self.system,
             "frame": self.frame,
@@ -433,11 +258,7 @@ def optimize_gait(
         )
         waypoints, iterations = flowed.gait.waypoints, flowed.iterations
         success = flowed.converged
-        status = (
-            "the flow reached equilibrium"
-            if success
-            else f"the flow did not settle in {max_iterations} steps"
-        )
+        status = flowed.message
     solve_time = time.perf_counter() - t0
     if not np.all(np.isfinite(waypoints)):
         raise SolverError(f"gait optimisation failed: {status}")
@@ -500,11 +321,8 @@ def _solve_nlp(
     shape = w0.shape
 
     def moved(w: FloatArray) -> tuple[float, FloatArray]:
-        g, dg = problem.displacement(w)
-        if direction == "theta":
-            return sign * g[2], sign * dg[2]
-        norm = float(np.hypot(g[0], g[1]))
-        return norm, (g[0] * dg[0] + g[1] * dg[1]) / max(norm, 1e-300)
+        value, grad = problem.moved(w, direction)
+        return sign * value, sign * grad
 
     def fun(x: FloatArray) -> tuple[float, FloatArray]:
         w = x.reshape(shape)
@@ -554,111 +372,3 @@ def _solve_nlp(
         options={"maxiter": int(max_iterations), "ftol": 1e-10},
     )
     return sol.x.reshape(shape), int(sol.nit), bool(sol.success), str(sol.message)
-
-
-@dataclass(frozen=True)
-class SoapBubbleTerms:
-    """The two forces of eq. 4.17 on the waypoints, ``(N, n)`` each.
-
-    ``pressure = ∇g`` pushes the gait out over the sign-definite region of the curvature (the
-    boundary integral of D, eqs. 4.18–4.21); ``stiffness = (g/C)∇C`` holds it back (bending and
-    tension from the cost, eqs. 4.22–4.37). ``∇(g/C) = (pressure − stiffness)/C``, so at an
-    optimum they balance (eq. 4.17 with its normalisation corrected: after factoring out 1/C the
-    second term is (g/C)∇C, not (g/C²)∇C).
-    """
-
-    displacement: float
-    cost: float
-    pressure: FloatArray
-    stiffness: FloatArray
-
-    @property
-    def flow(self) -> FloatArray:
-        """``∇(g/C) = (pressure − stiffness)/C`` (eq. 4.16)."""
-        return (self.pressure - self.stiffness) / self.cost
-
-
-def soap_bubble_terms(
-    problem: GaitProblem, w: FloatArray, direction: str = "x", cost: str = "pathlength"
-) -> SoapBubbleTerms:
-    """Pressure and stiffness of eq. 4.17 at the waypoints ``w`` (exact gradients)."""
-    g, dg = problem.displacement(w)
-    if direction == "theta":
-        moved, grad = float(g[2]), dg[2]
-    else:
-        moved = float(np.hypot(g[0], g[1]))
-        grad = (g[0] * dg[0] + g[1] * dg[1]) / max(moved, 1e-300)
-    value, dcost = problem.cost(cost, w)
-    return SoapBubbleTerms(moved, value, grad, moved / value * dcost)
-
-
-@dataclass(frozen=True)
-class FlowResult:
-    """Where :func:`soap_bubble_flow` stopped: gait, objective value, steps, whether settled."""
-
-    gait: PacedGait
-    value: float
-    iterations: int
-    converged: bool
-
-
-def soap_bubble_flow(
-    connection: Connection,
-    initial: PacedGait,
-    *,
-    objective: str = "efficiency",
-    direction: str = "x",
-    cost: str = "pathlength",
-    max_iterations: int = 3000,
-    tolerance: float = 1e-7,
-    rotation_penalty: float = 100.0,
-    shape_range: tuple[float, float] | None = None,
-) -> FlowResult:
-    """Integrate the soap-bubble gradient flow ``ẇ = ∇η`` (eq. 4.16) to its equilibrium.
-
-    Steepest ascent on ``η − μθ²`` (translations; ``θ`` itself for turning) with Barzilai–Borwein
-    steps and Armijo backtracking, waypoints held inside the shape range. ``objective=
-    "displacement"`` flows on the pressure alone (``ẇ = ∇g``, the gait grows out to the zero
-    contour of the curvature or to the shape bounds). ``value`` is the flowed objective (the
-    efficiency, or the displacement, less the rotation penalty). This is the dissertation's
-    optimizer; :func:`optimize_gait` solves the same discrete problem as a constrained NLP.
-    """
-    problem = GaitProblem(connection, initial.count, shape_range=shape_range)
-    lo, hi = problem.bounds
-    sign = 1.0
-    if direction == "theta":
-        sign = float(np.sign(problem.displacement(initial.waypoints)[0][2]) or 1.0)
-
-    def value(w: FloatArray) -> tuple[float, FloatArray]:
-        terms = soap_bubble_terms(problem, w, direction, cost)
-        if objective == "displacement":
-            eta, grad = sign * terms.displacement, sign * terms.pressure
-        else:
-            eta, grad = sign * terms.displacement / terms.cost, sign * terms.flow
-        if direction != "theta":
-            g, dg = problem.displacement(w)
-            eta -= rotation_penalty * g[2] ** 2
-            grad = grad - 2 * rotation_penalty * g[2] * dg[2]
-        return eta, grad
-
-    w = np.clip(initial.waypoints, lo, hi)
-    f, grad = value(w)
-    step = 1e-2 / max(float(np.max(np.abs(grad))), 1e-12)
-    iterations = 0
-    converged = False
-    while iterations < max_iterations:
-        iterations += 1
-        while True:
-            trial = np.clip(w + step * grad, lo, hi)
-            f_trial, grad_trial = value(trial)
-            if f_trial >= f + 1e-4 * np.sum(grad * (trial - w)) or step < 1e-14:
-                break
-            step *= 0.5
-        s, y = trial - w, grad_trial - grad
-        converged = np.max(np.abs(s)) < tolerance * max(1.0, float(np.max(np.abs(w))))
-        w, f, grad = trial, f_trial, grad_trial
-        if converged:
-            break
-        curvature = -float(np.sum(s * y))
-        step = float(np.sum(s * s)) / curvature if curvature > 0 else 2 * step
-    return FlowResult(PacedGait(w, 1.0), float(f), iterations, bool(converged))

@@ -52,6 +52,14 @@ class GaitPacing:
         The paced gait, waypoints evenly spaced in time.
     costs, uniform_costs : GaitCosts
         Costs of the result and of the same curve at constant phase rate.
+    iterations : int
+        IPOPT iterations (0 for the closed-form path-length pacing).
+    solve_time_s : float
+        Wall time of the solve, s.
+    success : bool
+        Whether the solver converged (the path-length pacing is closed form).
+    gait_kind : str
+        Kind of the paced curve (``circle``, ``polygon``, …).
     """
 
     system: str
@@ -66,9 +74,49 @@ class GaitPacing:
     iterations: int
     solve_time_s: float
     success: bool
+    gait_kind: str = ""
+
+    @property
+    def message(self) -> str:
+        """How the pacing was obtained.
+
+        Returns
+        -------
+        str
+        """
+        if self.cost_name == "pathlength":
+            return "constant metric speed (closed form)"
+        return f"IPOPT with the exact Hessian: {'converged' if self.success else 'failed'}"
+
+    def summary(self) -> str:
+        """The text ``geomotion pacing`` prints.
+
+        Returns
+        -------
+        str
+        """
+        c, u = self.costs, self.uniform_costs
+        speed = self.metric_speed
+        return "\n".join(
+            [
+                f"{self.system}: {self.gait_kind} gait paced for the {self.cost_name} cost over "
+                f"T = {self.period:g} s",
+                f"  ∫‖τ‖² = {c.torque_squared:.6g} (constant phase rate: {u.torque_squared:.6g}), "
+                f"C_ii = {c.cost_mean_effort:.6g}, C_i = {c.cost_pointwise:.6g}",
+                f"  metric speed {speed.min():.4g} … {speed.max():.4g}",
+            ]
+        )
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain numbers for ``--json``."""
+        """Plain numbers for ``--json``.
+
+        Returns
+        -------
+        dict
+            ``system``, ``cost``, ``period``, ``phase``, ``rate``, ``metric_speed``,
+            ``waypoints``, ``times``, ``costs``, ``uniform_costs``, ``torque_squared_ratio``,
+            ``iterations``, ``solve_time_s``, ``success``.
+        """
         return {
             "system": self.system,
             "cost": self.cost_name,
@@ -184,4 +232,5 @@ def pace_gait(
         iterations=iterations,
         solve_time_s=solve_time,
         success=success,
+        gait_kind=gait.kind,
     )

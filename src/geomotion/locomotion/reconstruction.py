@@ -26,6 +26,7 @@ from geomotion.errors import SolverError
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.gaits import Gait
+from geomotion.serialization import jsonable
 
 __all__ = [
     "DisplacementResult",
@@ -176,13 +177,20 @@ class DisplacementResult:
 
     Attributes
     ----------
+    system, frame, metric_name : str
+        Model name, body frame, ``inertia`` or ``power``.
+    gait : dict
+        The gait's definition (:meth:`Gait.to_dict`).
     exact, stokes : ndarray, shape=(3,)
-        Net ``(x, y, θ)`` (m, m, rad) in the body frame at the start of the cycle.
+        Net ``(x, y, θ)`` (m, m, rad) in the body frame at the start of the cycle: SE(2)
+        reconstruction (eq. 4.1) and the curvature integral ``∬ D`` (eqs. 4.4, A.2).
     path_length : float
         Gait length in the reduced metric (√J for inertia, √(J·s) for power, per unit time
         parametrisation of the cycle).
     area : float
         Signed area enclosed in the (first, second) shape plane, rad².
+    costs : dict or None
+        Gait costs at constant phase rate over a unit period (:class:`GaitCosts` entries).
     """
 
     system: str
@@ -196,24 +204,82 @@ class DisplacementResult:
     costs: dict[str, float] | None = None
 
     @property
+    def success(self) -> bool:
+        """The adaptive reconstruction converged (it raises otherwise): always True.
+
+        Returns
+        -------
+        bool
+        """
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the displacement was obtained.
+
+        Returns
+        -------
+        str
+        """
+        return "4th-order Magnus reconstruction (rtol 1e-10) and Stokes cone quadrature"
+
+    @property
     def stokes_error(self) -> FloatArray:
-        """``stokes − exact``."""
+        """The Stokes approximation's error.
+
+        Returns
+        -------
+        ndarray, shape=(3,)
+            ``stokes − exact`` (m, m, rad).
+        """
         return self.stokes - self.exact
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain numbers for ``--json``."""
+        """Plain numbers for ``--json``.
+
+        Returns
+        -------
+        dict
+            ``system``, ``frame``, ``gait``, ``exact``, ``stokes``, ``stokes_error``,
+            ``path_length``, ``metric``, ``area`` and, when computed, ``costs``.
+        """
         return {
             "system": self.system,
             "frame": self.frame,
             "gait": self.gait,
-            "exact": [float(v) for v in self.exact],
-            "stokes": [float(v) for v in self.stokes],
-            "stokes_error": [float(v) for v in self.stokes_error],
+            "exact": jsonable(self.exact),
+            "stokes": jsonable(self.stokes),
+            "stokes_error": jsonable(self.stokes_error),
             "path_length": self.path_length,
             "metric": self.metric_name,
             "area": self.area,
             **({"costs": self.costs} if self.costs is not None else {}),
         }
+
+    def summary(self) -> str:
+        """The text ``geomotion displacement`` prints.
+
+        Returns
+        -------
+        str
+        """
+
+        def row(v: FloatArray) -> str:
+            return "  ".join(f"{x: .6g}" for x in v)
+
+        lines = [
+            f"{self.system}, {self.gait.get('kind')} gait, frame {self.frame}",
+            "  exact  (x, y, θ) = " + row(self.exact),
+            "  stokes (x, y, θ) = " + row(self.stokes),
+            f"  {self.metric_name} path length = {self.path_length:.6g}",
+        ]
+        if self.costs is not None:
+            c = self.costs
+            lines.append(
+                f"  inertial costs (unit period): C_i = {c['cost_pointwise']:.6g}, "
+                f"C_ii = {c['cost_mean_effort']:.6g}, ∫‖τ‖² = {c['torque_squared']:.6g}"
+            )
+        return "\n".join(lines)
 
 
 def displacement(

@@ -152,7 +152,7 @@ def _trend(xs: list[float], values: list[float]) -> str:
 
 def contact_snake_study(quick: bool = False) -> Section:
     """Figs. A.4–A.5 and the sharpness effect (module docstring)."""
-    from geomotion.plots.contact_snake import (
+    from geomotion.plots.locomotion.contact_snake import (
         drag_force_figure,
         height_function_figure,
         sharpness_figure,

@@ -31,6 +31,8 @@ from geomotion.locomotion import (
     shape_grid,
     stokes_displacement,
 )
+from geomotion.locomotion.fields import cartographic_chart, shape_field
+from geomotion.locomotion.models import LocomotionModel
 from geomotion.mechanics.media import ellipse_added_mass_diagonal
 from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
 from geomotion.plots.locomotion import locomotor_figure, plot_ccf, shape_unit
@@ -387,7 +389,7 @@ def coupled_flow_study(quick: bool = False) -> Section:
 def pacing_study(quick: bool = False) -> Section:
     """Fig. 4.11: pacing a fixed circular gait of the low-Re serpenoid for both costs."""
     from geomotion.locomotion.pacing import pace_gait
-    from geomotion.plots.pacing import pacing_figure
+    from geomotion.plots.locomotion.pacing import pacing_figure
 
     t0 = time.perf_counter()
     locomotor = get_locomotor("serpenoid-low-re")
@@ -431,7 +433,15 @@ def pacing_study(quick: bool = False) -> Section:
             "",
         ]
     )
-    fig = pacing_figure(locomotor, conn, gait, results["inertial"])
+    model = LocomotionModel(locomotor, conn)
+    ccf = shape_field(model, "ccf", "x", grid=41)
+    fig = pacing_figure(
+        ccf,
+        cartographic_chart(ccf),
+        gait,
+        list(results.values()),
+        shape_unit=shape_unit(locomotor),
+    )
     ratio = results["inertial"].costs.torque_squared / results["pathlength"].costs.torque_squared
     numbers["torque_squared_ratio_inertial_to_pathlength"] = ratio
     speeds = results["inertial"].metric_speed
@@ -585,7 +595,7 @@ def _high_re_serpenoid_surface(
 ) -> FigureItem:
     """Fig. 4.12b: the high-Re serpenoid's metric as a surface in ℝ³, with its optimal gaits."""
     from geomotion.locomotion.embedding import metric_surface
-    from geomotion.plots.embedding import metric_surface_figure
+    from geomotion.plots.locomotion.embedding import metric_surface_figure
 
     runs = {
         "max displacement": results["displacement", "pathlength"],
@@ -647,7 +657,11 @@ def gait_optimizer_study(quick: bool = False) -> Section:
     """Figs. 4.8–4.10, 4.12: max-efficiency gaits for the inertial and the path-length cost."""
     from geomotion.locomotion import PacedGait
     from geomotion.locomotion.gait_optimizer import optimize_gait
-    from geomotion.plots.gait import gait_figure
+    from geomotion.plots.locomotion.gait import (
+        GAIT_ELLIPSE_GRID,
+        GAIT_FIGURE_GRID,
+        gait_figure,
+    )
 
     t0 = time.perf_counter()
     rows, figures = [], []
@@ -656,6 +670,7 @@ def gait_optimizer_study(quick: bool = False) -> Section:
     for name, direction, centre, radius, figure in cases:
         locomotor = get_locomotor(name)
         conn = build_connection(locomotor)
+        model = LocomotionModel(locomotor, conn)
         start = PacedGait.from_gait(CircleGait(list(centre), radius, clockwise=True), 16)
         runs = [("efficiency", "pathlength"), ("efficiency", "inertial")]
         if direction != "theta":
@@ -697,7 +712,8 @@ def gait_optimizer_study(quick: bool = False) -> Section:
             FigureItem(
                 f"fig_4_gait_{name.replace('-', '_')}",
                 gait_figure(
-                    conn,
+                    shape_field(model, "ccf", direction, grid=GAIT_FIGURE_GRID),
+                    shape_field(model, "metric", "x", grid=GAIT_ELLIPSE_GRID),
                     results["efficiency", "inertial"],
                     start,
                     others=others,
@@ -712,7 +728,7 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         if name == "serpenoid-high-re":
             figures.append(_high_re_serpenoid_surface(conn, results, numbers))
     scaling = _scaling_rows(numbers)
-    from geomotion.locomotion.gait_optimizer import soap_bubble_flow
+    from geomotion.locomotion.soap_bubble import soap_bubble_flow
 
     low_re = build_connection(get_locomotor("low-re-swimmer"))
     start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 16)

@@ -1,4 +1,4 @@
-"""Figures of locomotion on shape space: constraint curvature, connection and metric fields.
+"""Drawing primitives of locomotion on shape space: curvature maps, arrows, ellipses, bodies.
 
 Drawn from a :class:`~geomotion.locomotion.Connection` (ch. 4, app. A; figs. 4.4, 7.1, A.4):
 heat maps of the constraint curvature functions ``D`` (red, white and black for positive, zero
@@ -20,7 +20,6 @@ from contourpy import contour_generator
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection, PolyCollection, QuadMesh
 from matplotlib.colors import Colormap, LinearSegmentedColormap, ListedColormap
-from matplotlib.figure import Figure
 from matplotlib.quiver import Quiver
 from matplotlib.ticker import ScalarFormatter
 from numpy.typing import ArrayLike, NDArray
@@ -29,8 +28,7 @@ from scipy.interpolate import RectBivariateSpline
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import ellipse_field
-from geomotion.locomotion.connection import Connection, shape_grid
-from geomotion.locomotion.curvature import constraint_curvature
+from geomotion.locomotion.connection import Connection
 from geomotion.mechanics.locomotor import Locomotor
 from geomotion.plots.ellipses import ellipse_scale, plot_ellipse_field
 
@@ -38,8 +36,6 @@ __all__ = [
     "CCF_CMAP",
     "COMPONENTS",
     "FIELD_KINDS",
-    "field_figure",
-    "locomotor_figure",
     "plot_ccf",
     "plot_connection_field",
     "plot_metric_ellipses",
@@ -471,163 +467,3 @@ def plot_shapes(
         h = np.array(heads)
         added.append(ax.scatter(h[:, 0], h[:, 1], s=9, color="tab:red", zorder=7, linewidths=0))
     return added
-
-
-# --- figures ------------------------------------------------------------------------------------
-
-
-def _curvature_grid(
-    connection: Connection, shape_range: tuple[float, float], grid: int
-) -> tuple[tuple[FloatArray, ...], FloatArray, Any]:
-    axes, mesh = shape_grid([shape_range, shape_range], grid)
-    values = connection.values(mesh)
-    return axes, constraint_curvature(values)[..., 0], values
-
-
-def _metric_panel(
-    ax: Axes,
-    locomotor: Locomotor,
-    connection: Connection,
-    shape_range: tuple[float, float],
-    count: int,
-) -> None:
-    centers, spacing = _lattice(shape_range, count)
-    metric = connection.values(centers).metric
-    plot_metric_ellipses(ax, centers, metric, spacing=spacing, fill=0.45)
-    plot_shapes(ax, locomotor, centers, size=0.62 * spacing)
-    ax.set_xlim(*shape_range)
-    ax.set_ylim(*shape_range)
-    ax.set_aspect("equal")
-
-
-def _suptitle(fig: Figure, connection: Connection) -> None:
-    fig.suptitle(
-        f"{connection.name} ({connection.kind}), body frame: {connection.frame}", fontsize=11
-    )
-
-
-def locomotor_figure(
-    locomotor: Locomotor,
-    connection: Connection,
-    *,
-    grid: int = 41,
-    gait_points: ArrayLike | None = None,
-    shapes: int = 5,
-) -> Figure:
-    """Constraint curvature and metric of a two-shape locomotor (figs. 4.4, 4.11, A.4).
-
-    Panels: (a)–(c) the constraint curvature functions ``D_x``, ``D_y``, ``D_θ`` (eqs. 4.4–4.5,
-    A.2), each with its colour bar; (d) the Tissot ellipses of the reduced metric (eq. 4.7,
-    the inertia or power metric) with the robot's body drawn at the same shapes.
-
-    Parameters
-    ----------
-    locomotor : Locomotor
-        For the body outlines, the metric's name and the shape units.
-    connection : Connection
-        Its connection (:func:`~geomotion.locomotion.build_connection`), evaluated on a
-        ``grid × grid`` :func:`~geomotion.locomotion.shape_grid` over ``connection.shape_range``.
-    grid : int
-        Grid points per axis of the curvature maps.
-    gait_points : array_like, shape=(k, 2), optional
-        A gait drawn over the curvature maps (see :meth:`Gait.point`).
-    shapes : int
-        Ellipses and bodies per axis in panel (d) (3 to 7).
-
-    Returns
-    -------
-    Figure
-    """
-    _check_two(connection)
-    if not 3 <= shapes <= 7:
-        raise InvalidParameterError(f"shapes must be between 3 and 7, got {shapes}")
-    shape_range = (float(connection.shape_range[0]), float(connection.shape_range[1]))
-    axes, curvature, _ = _curvature_grid(connection, shape_range, grid)
-    unit = shape_unit(locomotor)
-    fig = Figure(figsize=(10.0, 8.5), layout="compressed")
-    panels = fig.subplots(2, 2).ravel()
-    titles = {
-        "x": "x constraint curvature",
-        "y": "y constraint curvature",
-        "theta": "θ constraint curvature",
-    }
-    for ax, letter, (name, row) in zip(panels[:3], "abc", COMPONENTS.items(), strict=True):
-        plot_ccf(
-            ax, axes, curvature[..., row], label=_ccf_label(name, unit), gait_points=gait_points
-        )
-        _title(ax, letter, f"{titles[name]} {_d(name)}")
-    ax = panels[3]
-    _metric_panel(ax, locomotor, connection, shape_range, shapes)
-    _title(ax, "d", _METRIC_TITLE.get(locomotor.metric_name, f"{locomotor.metric_name} metric"))
-    for ax in panels:
-        _label_shape_axes(ax, connection.shape_labels, unit)
-    _suptitle(fig, connection)
-    return fig
-
-
-def field_figure(
-    locomotor: Locomotor,
-    connection: Connection,
-    kind: str,
-    component: str = "theta",
-    *,
-    grid: int = 41,
-    shape_range: tuple[float, float] | None = None,
-) -> Figure:
-    """One shape-space field of a locomotor (``geomotion field SYSTEM``).
-
-    Parameters
-    ----------
-    locomotor : Locomotor
-    connection : Connection
-    kind : {'ccf', 'connection', 'metric'}
-        ``ccf``: the constraint curvature ``D_c``; ``connection``: arrows of ``−A^c`` (the
-        shape motion that produces positive ``ξ_c``) over a faint map of ``D_c``; ``metric``:
-        Tissot ellipses of the reduced metric with the body drawn at the same shapes.
-    component : {'x', 'y', 'theta'}
-        Body-velocity component ``c`` (ignored for ``metric``, but checked).
-    grid : int
-        Grid points per axis (the metric is drawn on a 7 × 7 lattice, 5 × 5 below 21).
-    shape_range : (float, float), optional
-        Range of both shape variables (default ``connection.shape_range``).
-
-    Returns
-    -------
-    Figure
-    """
-    if kind not in FIELD_KINDS:
-        raise InvalidParameterError(f"kind must be one of {', '.join(FIELD_KINDS)}, got {kind!r}")
-    if component not in COMPONENTS:
-        raise InvalidParameterError(
-            f"component must be one of {', '.join(COMPONENTS)}, got {component!r}"
-        )
-    _check_two(connection)
-    span = connection.shape_range if shape_range is None else shape_range
-    if len(span) != 2:
-        raise InvalidParameterError(f"shape_range needs two numbers lo, hi; got {span}")
-    lo, hi = float(span[0]), float(span[1])
-    if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
-        raise InvalidParameterError(f"shape_range must have lo < hi, got {lo}, {hi}")
-    unit = shape_unit(locomotor)
-    fig = Figure(figsize=(6.2, 5.4), layout="compressed")
-    ax = fig.add_subplot()
-    row = COMPONENTS[component]
-    sym = _SYMBOL[component]
-    if kind == "metric":
-        _metric_panel(ax, locomotor, connection, (lo, hi), 7 if grid >= 21 else 5)
-        metric_title = _METRIC_TITLE.get(locomotor.metric_name, "metric")
-        _title(ax, None, f"{metric_title}: unit-cost shape velocities")
-    else:
-        axes, curvature, values = _curvature_grid(connection, (lo, hi), grid)
-        label = _ccf_label(component, unit)
-        if kind == "ccf":
-            plot_ccf(ax, axes, curvature[..., row], label=label)
-            _title(ax, None, f"constraint curvature {_d(component)}")
-        else:
-            plot_ccf(ax, axes, curvature[..., row], label=label, alpha=0.45)
-            plot_connection_field(ax, axes, -values.connection[..., row, :])
-            arrows = f"$-A^{{{sym}}}$ (ṙ giving $\\xi_{{{sym}}} > 0$)"
-            _title(ax, None, f"connection {arrows} over {_d(component)}")
-    _label_shape_axes(ax, connection.shape_labels, unit)
-    _suptitle(fig, connection)
-    return fig

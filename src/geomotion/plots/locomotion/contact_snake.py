@@ -11,7 +11,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 
 from geomotion.empirical.cartographic import CartographicMap
-from geomotion.plots.locomotion import CCF_CMAP
+from geomotion.plots.locomotion.primitives import CCF_CMAP
 
 __all__ = [
     "drag_force_figure",

@@ -2,23 +2,30 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
-from geomotion.empirical.cartographic import cartographic_map
-from geomotion.locomotion import constraint_curvature, shape_grid
-from geomotion.locomotion.connection import Connection
+from geomotion.empirical.cartographic import CartographicMap
+from geomotion.errors import InvalidParameterError
+from geomotion.locomotion.fields import ShapeField
 from geomotion.locomotion.gaits import Gait
-from geomotion.locomotion.pacing import GaitPacing, pace_gait
-from geomotion.mechanics.locomotor import Locomotor
-from geomotion.plots.locomotion import plot_ccf, shape_unit
+from geomotion.locomotion.pacing import GaitPacing
+from geomotion.plots.locomotion.primitives import plot_ccf
 
 __all__ = ["pacing_figure"]
 
 
 def pacing_figure(
-    locomotor: Locomotor, connection: Connection, gait: Gait, result: GaitPacing, grid: int = 41
+    curvature: ShapeField,
+    chart: CartographicMap,
+    gait: Gait,
+    pacings: Sequence[GaitPacing],
+    *,
+    shape_unit: str = "rad",
+    fig: Figure | None = None,
 ) -> Figure:
     """Fig. 4.11: a fixed gait paced for the path-length and the inertial cost.
 
@@ -26,22 +33,37 @@ def pacing_figure(
     gait and its waypoints in coordinates normalised by the metric (the cartographic map, fig.
     4.11c), where distance corresponds closely to metric arc length; (c) the metric speed along
     the gait; (d) the shape velocities over one period.
+
+    Parameters
+    ----------
+    curvature : ShapeField
+        The ``ccf`` field of ``x`` (:func:`~geomotion.locomotion.fields.shape_field`).
+    chart : CartographicMap
+        Normalised coordinates of the same grid
+        (:func:`~geomotion.locomotion.fields.cartographic_chart`).
+    gait : Gait
+        The fixed curve.
+    pacings : sequence of GaitPacing
+        One path-length and one inertial pacing of ``gait`` (:func:`pace_gait`), any order.
+    shape_unit : str
+        Unit of the shape variables (``rad`` or ``rad/m``).
+    fig : Figure, optional
+        Draw into this (empty) figure; default a new 17 × 4 in one.
+
+    Returns
+    -------
+    Figure
     """
-    other = pace_gait(
-        connection,
-        gait,
-        cost="pathlength" if result.cost_name == "inertial" else "inertial",
-        period=result.period,
-        waypoints=result.paced.count,
-    )
-    inertial, pathlength = (result, other) if result.cost_name == "inertial" else (other, result)
-    fig = Figure(figsize=(17.0, 4.0), layout="constrained")
+    by_cost = {p.cost_name: p for p in pacings}
+    if set(by_cost) != {"inertial", "pathlength"}:
+        raise InvalidParameterError(
+            f"pacings must hold one inertial and one pathlength pacing, got {sorted(by_cost)}"
+        )
+    inertial, pathlength = by_cost["inertial"], by_cost["pathlength"]
+    fig = fig or Figure(figsize=(17.0, 4.0), layout="constrained")
     ax_a, ax_n, ax_b, ax_c = fig.subplots(1, 4)
-    axes, mesh = shape_grid([connection.shape_range] * 2, grid)
-    values = connection.values(mesh)
-    ccf = constraint_curvature(values)[..., 0, 0]
-    coarse = slice(None, None, max(1, (grid - 1) // 20))
-    chart = cartographic_map([a[coarse] for a in axes], values.metric[coarse, coarse])
+    axes = curvature.axes
+    ccf = curvature.values
     pos = chart.normalized_positions
     ax_n.add_collection(
         LineCollection(
@@ -52,7 +74,7 @@ def pacing_figure(
     )
     curve = chart.map_points(gait.point(np.linspace(0, 1, 400)))
     ax_n.plot(*np.vstack([curve, curve[:1]]).T, color="0.2", lw=1.2)
-    unit = shape_unit(locomotor)
+    unit = shape_unit
     plot_ccf(
         ax_a,
         axes,
@@ -100,7 +122,7 @@ def pacing_figure(
     ax_c.grid(alpha=0.3)
     ratio = inertial.costs.torque_squared / pathlength.costs.torque_squared
     fig.suptitle(
-        f"{connection.name}: pacing a fixed {gait.kind} gait (∫‖τ‖² inertial / path-length "
+        f"{curvature.system}: pacing a fixed {gait.kind} gait (∫‖τ‖² inertial / path-length "
         f"pacing = {ratio:.3f})"
     )
     return fig

@@ -1,0 +1,305 @@
+"""The discrete gait problem of §4.6 with exact gradients: displacement, costs, constraints.
+
+A :class:`~geomotion.locomotion.paced_gait.PacedGait` of ``N`` waypoints evenly spaced in time
+is joined by the trigonometric interpolant. :class:`GaitProblem` evaluates, with exact
+gradients with respect to the waypoints,
+
+* the net displacement ``g`` of one cycle by the 4th-order Magnus scheme of
+  :func:`~geomotion.locomotion.exact_displacement` at fixed steps (its gradient by the chain rule
+  through ``ξ = −A(r)ṙ``, the Magnus terms, the SE(2) exponentials and the ordered product);
+* the cost: the metric path length (drag-dominated systems, §4.3.3) or the mean-effort inertial
+  cost ``C_ii = (∫₀¹‖τ‖²dt)^¼`` for a unit period, ``τ = M r̈ + C ṙ`` (its node gradients by
+  CasADi automatic differentiation of the same reduced metric: the locomotor's
+  :meth:`~geomotion.mechanics.locomotor.Locomotor.pfaffian_casadi` where it declares
+  ``casadi_form``, or a B-spline of a tabulated metric);
+* the simplicity (star-shape) and shape-bound constraints.
+
+:mod:`~geomotion.locomotion.gait_optimizer` (SLSQP) and :mod:`~geomotion.locomotion.soap_bubble`
+(the gradient flow of eq. 4.16) both optimise it.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+from weakref import WeakKeyDictionary
+
+import casadi as ca
+import numpy as np
+from numpy.typing import ArrayLike
+
+from geomotion._typing import FloatArray
+from geomotion.errors import InvalidParameterError
+from geomotion.locomotion.connection import Connection, LocalConnection, TabulatedConnection
+from geomotion.locomotion.paced_gait import trig_matrices
+from geomotion.locomotion.reconstruction import (
+    magnus_nodes,
+    magnus_twists,
+    se2_compose,
+    se2_exp,
+)
+from geomotion.mechanics.potential_flow import crosses_itself
+
+__all__ = ["REPORT_RTOL", "GaitProblem", "self_intersects"]
+
+# Relative tolerance of the adaptive re-evaluation of a gait's displacement: well below the
+# optimiser's own accuracy, and reachable where the connection is only piecewise smooth (the
+# elbow-down snake's |K| makes step doubling converge slowly below ~1e-9).
+REPORT_RTOL = 1e-8
+_C = np.sqrt(3.0) / 12.0
+
+
+def self_intersects(points: ArrayLike) -> bool:
+    """Whether a closed planar polyline ``(k, 2)`` crosses itself (non-adjacent edges)."""
+    return crosses_itself(points)
+
+
+def _torque_function(connection: Connection) -> ca.Function:
+    """CasADi ``(r, ṙ, r̈) ↦ (‖τ‖², ∂/∂r, ∂/∂ṙ, ∂/∂r̈)`` of the reduced metric."""
+    n = connection.dim
+    if isinstance(connection, LocalConnection) and connection.locomotor.casadi_form:
+        sym: Any = ca.SX
+        r = sym.sym("r", n)
+        m_full = connection.locomotor.pfaffian_casadi(r)
+        metric = m_full[3:, 3:] - m_full[:3, 3:].T @ ca.solve(m_full[:3, :3], m_full[:3, 3:])
+    elif isinstance(connection, TabulatedConnection):
+        sym = ca.MX
+        r = sym.sym("r", n)
+        axes = [list(map(float, x)) for x in connection.axes]
+        grid: FloatArray = np.asarray(connection.grid_metric).reshape(
+            tuple(connection.grid_metric.shape[:n]) + (n * n,)
+        )
+        flat = grid.reshape((-1, n * n), order="F")
+        spline = ca.interpolant("M", "bspline", axes, flat.T.ravel(order="F"))
+        metric = ca.reshape(spline(r), n, n).T
+    else:
+        raise InvalidParameterError(f"{connection.name} has no CasADi form for the inertial cost")
+    metric = 0.5 * (metric + metric.T)
+    rd, rdd = sym.sym("rd", n), sym.sym("rdd", n)
+    mrd = metric @ rd
+    tau = metric @ rdd + ca.jtimes(mrd, r, rd) - 0.5 * ca.gradient(ca.dot(rd, mrd), r)
+    tau2 = ca.dot(tau, tau)
+    grads = [ca.gradient(tau2, v) for v in (r, rd, rdd)]
+    return ca.Function("torque", [r, rd, rdd], [tau2, *grads])
+
+
+_TORQUE_FUNCTIONS: WeakKeyDictionary[Connection, dict[int, ca.Function]] = WeakKeyDictionary()
+
+
+def _mapped_torque_function(connection: Connection, count: int) -> ca.Function:
+    """:func:`_torque_function` mapped over ``count`` nodes, built once per connection."""
+    built = _TORQUE_FUNCTIONS.setdefault(connection, {})
+    if count not in built:
+        built[count] = _torque_function(connection).map(count)
+    return built[count]
+
+
+def _exp_jacobian(v: FloatArray) -> FloatArray:
+    """``∂ exp(v) / ∂v`` for twists ``(..., 3)``, shape ``(..., 3, 3)`` (pose coordinates)."""
+    w = v[..., 2]
+    small = np.abs(w) < 1e-4
+    safe = np.where(small, 1.0, w)
+    s, c = np.sin(safe), np.cos(safe)
+    a = np.where(small, 1 - w**2 / 6, s / safe)
+    b = np.where(small, w / 2 - w**3 / 24, (1 - c) / safe)
+    da = np.where(small, -w / 3 + w**3 / 30, (safe * c - s) / safe**2)
+    db = np.where(small, 0.5 - w**2 / 8, (safe * s - (1 - c)) / safe**2)
+    out = np.zeros(v.shape + (3,))
+    out[..., 0, 0], out[..., 0, 1], out[..., 0, 2] = a, -b, da * v[..., 0] - db * v[..., 1]
+    out[..., 1, 0], out[..., 1, 1], out[..., 1, 2] = b, a, db * v[..., 0] + da * v[..., 1]
+    out[..., 2, 2] = 1.0
+    return out
+
+
+def _bracket_jacobians(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """``∂[a, b]/∂a`` and ``∂[a, b]/∂b`` (se(2) bracket of eq. 4.5), ``(..., 3, 3)``."""
+    za = np.zeros(a.shape + (3,))
+    zb = np.zeros(a.shape + (3,))
+    za[..., 0, 1], za[..., 0, 2] = b[..., 2], -b[..., 1]
+    za[..., 1, 0], za[..., 1, 2] = -b[..., 2], b[..., 0]
+    zb[..., 0, 1], zb[..., 0, 2] = -a[..., 2], a[..., 1]
+    zb[..., 1, 0], zb[..., 1, 2] = a[..., 2], -a[..., 0]
+    return za, zb
+
+
+class GaitProblem:
+    """The discrete gait problem: displacement, costs and constraints with exact gradients."""
+
+    def __init__(
+        self,
+        connection: Connection,
+        count: int,
+        *,
+        steps_per_waypoint: int = 4,
+        quadrature_per_waypoint: int = 4,
+        shape_range: tuple[float, float] | None = None,
+    ) -> None:
+        if connection.dim != 2:
+            raise InvalidParameterError("gait optimisation is implemented for two shape variables")
+        self.connection = connection
+        self.count = int(count)
+        self.n = connection.dim
+        lo, hi = connection.shape_range
+        self._domain = (lo, hi)
+        if shape_range is None and isinstance(connection, TabulatedConnection):
+            # keep the gait strictly inside the table: iterates may step slightly outside
+            inset = 0.01 * (hi - lo)
+            shape_range = (lo + inset, hi - inset)
+        self.bounds = shape_range or (lo, hi)
+        steps = steps_per_waypoint * self.count
+        self.steps = steps
+        self.h = 1.0 / steps
+        left, right = magnus_nodes(0.0, 1.0, steps)
+        gl, gr = trig_matrices(self.count, left), trig_matrices(self.count, right)
+        self._g0 = np.vstack([gl[0], gr[0]])  # (2S, N)
+        self._g1 = np.vstack([gl[1], gr[1]])
+        quad = quadrature_per_waypoint * self.count
+        self.quad = quad
+        self._q0, self._q1, self._q2 = trig_matrices(self.count, np.arange(quad) / quad)
+        self._torque: ca.Function | None = None
+        self._last_displacement: tuple[bytes, tuple[FloatArray, FloatArray]] | None = None
+        #: ∂(curve at the quadrature nodes, flattened)/∂(waypoints, flattened): constant
+        self.curve_jacobian = np.kron(self._q0, np.eye(self.n))
+
+    def _values(self, r: FloatArray) -> Any:
+        """Connection values; a tabulated field is read at the nearest point of its table.
+
+        Only infeasible iterates of the solver ever reach outside it.
+        """
+        if isinstance(self.connection, TabulatedConnection):
+            r = np.clip(r, *self._domain)
+        return self.connection.values(r)
+
+    # --- displacement -------------------------------------------------------------------
+
+    def displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Net ``g`` of the fixed-step Magnus scheme and ``∂g/∂W`` ``(3, N, n)``.
+
+        The last result is kept: the solver asks for it from the objective, the zero-rotation
+        constraint and that constraint's Jacobian at the same point.
+        """
+        key = np.asarray(w, dtype=float).tobytes()
+        if self._last_displacement is not None and self._last_displacement[0] == key:
+            return self._last_displacement[1]
+        result = self._displacement(w)
+        self._last_displacement = (key, result)
+        return result
+
+    def _displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
+        r, rd = self._g0 @ w, self._g1 @ w
+        values = self._values(r)
+        a, da = values.connection, values.connection_derivative  # (2S,3,n), (2S,3,n,n)
+        xi = -np.einsum("qci,qi->qc", a, rd)
+        jr = -np.einsum("qcik,qi->qck", da, rd)  # ∂ξ/∂r
+        jd = -a  # ∂ξ/∂ṙ
+        s, h = self.steps, self.h
+        xl, xr = xi[:s], xi[s:]
+        bl, br = _bracket_jacobians(xl, xr)
+        omega = magnus_twists(xl, xr, h)
+        eye = np.eye(3)
+        d_left = 0.5 * h * eye + _C * h**2 * bl
+        d_right = 0.5 * h * eye + _C * h**2 * br
+        poses = se2_exp(omega)
+        dexp = _exp_jacobian(omega)
+        prefix = np.zeros((s + 1, 3))
+        for k in range(s):
+            prefix[k + 1] = se2_compose(prefix[k], poses[k])
+        suffix = np.zeros((s + 1, 3))
+        for k in range(s - 1, -1, -1):
+            suffix[k] = se2_compose(poses[k], suffix[k + 1])
+        g = prefix[s]
+        # ∂g/∂P_k for g = L_k · P_k · R_k (pose coordinates)
+        lt = prefix[:s, 2]
+        rot_l = np.zeros((s, 3, 3))
+        rot_l[:, 0, 0], rot_l[:, 0, 1] = np.cos(lt), -np.sin(lt)
+        rot_l[:, 1, 0], rot_l[:, 1, 1] = np.sin(lt), np.cos(lt)
+        rot_l[:, 2, 2] = 1.0
+        pt = poses[:, 2]
+        rx, ry = suffix[1:, 0], suffix[1:, 1]
+        inner = np.tile(eye, (s, 1, 1))
+        inner[:, 0, 2] = -np.sin(pt) * rx - np.cos(pt) * ry
+        inner[:, 1, 2] = np.cos(pt) * rx - np.sin(pt) * ry
+        dg_domega = rot_l @ inner @ dexp  # (S, 3, 3)
+        dg_dxi = np.concatenate([dg_domega @ d_left, dg_domega @ d_right])  # (2S, 3, 3)
+        dg_dr = dg_dxi @ jr  # (2S, 3, n)
+        dg_drd = dg_dxi @ jd
+        grad = np.einsum("qck,qm->cmk", dg_dr, self._g0) + np.einsum(
+            "qck,qm->cmk", dg_drd, self._g1
+        )
+        return g, grad
+
+    def moved(self, w: FloatArray, direction: str) -> tuple[float, FloatArray]:
+        """How far the gait moves in ``direction`` and the gradient of that.
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, n)
+            Waypoints.
+        direction : {'x', 'y', 'theta'}
+            ``x``/``y``: the norm of the net translation (m); ``theta``: the net rotation
+            (rad, signed).
+
+        Returns
+        -------
+        value : float
+        gradient : ndarray, shape=(N, n)
+        """
+        g, dg = self.displacement(w)
+        if direction == "theta":
+            return float(g[2]), dg[2]
+        norm = float(np.hypot(g[0], g[1]))
+        return norm, (g[0] * dg[0] + g[1] * dg[1]) / max(norm, 1e-300)
+
+    # --- costs --------------------------------------------------------------------------
+
+    def path_length(self, w: FloatArray) -> tuple[float, FloatArray]:
+        """``∫√(ṙᵀMṙ)dt`` and its gradient ``(N, n)``."""
+        r, rd = self._q0 @ w, self._q1 @ w
+        values = self._values(r)
+        m, dm = values.metric, values.metric_derivative
+        mrd = np.einsum("qij,qj->qi", m, rd)
+        speed = np.sqrt(np.maximum(np.einsum("qi,qi->q", rd, mrd), 1e-24))
+        d_rd = mrd / speed[:, None]
+        d_r = 0.5 * np.einsum("qi,qijk,qj->qk", rd, dm, rd) / speed[:, None]
+        weight = 1.0 / self.quad
+        grad = (self._q1.T @ d_rd + self._q0.T @ d_r) * weight
+        return float(np.sum(speed) * weight), grad
+
+    def cost(self, name: str, w: FloatArray) -> tuple[float, FloatArray]:
+        """The cost ``name`` (``pathlength`` or ``inertial``) and its gradient ``(N, n)``."""
+        return self.path_length(w) if name == "pathlength" else self.mean_effort(w)
+
+    def mean_effort(self, w: FloatArray) -> tuple[float, FloatArray]:
+        """``C_ii = (∫₀¹‖τ‖²dt)^¼`` (unit period) and its gradient ``(N, n)``."""
+        if self._torque is None:
+            self._torque = _mapped_torque_function(self.connection, self.quad)
+        r, rd, rdd = self._q0 @ w, self._q1 @ w, self._q2 @ w
+        tau2, gr, grd, grdd = (np.asarray(v) for v in self._torque(r.T, rd.T, rdd.T))
+        weight = 1.0 / self.quad
+        energy = float(np.sum(tau2) * weight)
+        d_energy = (self._q0.T @ gr.T + self._q1.T @ grd.T + self._q2.T @ grdd.T) * weight
+        value = max(energy, 1e-300) ** 0.25
+        return value, 0.25 * value / max(energy, 1e-300) * d_energy
+
+    # --- simplicity and bounds ------------------------------------------------------------
+
+    def star_constraints(self, w: FloatArray, orientation: float) -> tuple[FloatArray, FloatArray]:
+        """Signed cross products about the centroid (≥ 0 keeps the gait star-shaped)."""
+        r = self._q0 @ w
+        q = self.quad
+        centre = r.mean(axis=0)
+        rel = r - centre
+        nxt = np.roll(rel, -1, axis=0)
+        cross = orientation * (rel[:, 0] * nxt[:, 1] - rel[:, 1] * nxt[:, 0])
+        # ∂cross/∂r at node j and j+1; the centroid's share is −1/q per node on both
+        d_rel = orientation * np.stack([nxt[:, 1], -nxt[:, 0]], axis=1)
+        d_nxt = orientation * np.stack([-rel[:, 1], rel[:, 0]], axis=1)
+        jac = np.zeros((q, q, 2))
+        idx = np.arange(q)
+        jac[idx, idx] += d_rel
+        jac[idx, (idx + 1) % q] += d_nxt
+        jac -= (d_rel + d_nxt)[:, None, :] / q
+        return cross, np.einsum("cqk,qm->cmk", jac, self._q0)
+
+    def curve(self, w: FloatArray) -> FloatArray:
+        """The gait at the quadrature nodes ``(Q, n)``."""
+        return self._q0 @ w
