@@ -53,7 +53,7 @@ def swimmer():
 
 def test_connection_at_is_the_cli_document_and_text(swimmer):
     result = connection_at(swimmer, [0.3, -0.5])
-    data = _json_safe(result)
+    _json_safe(result)
     cli = run("connection", "low-re-swimmer", "--shape", "0.3,-0.5", "--json")
     assert cli.output == json.dumps(result.to_dict(), allow_nan=False) + "\n"
     text = run("connection", "low-re-swimmer", "--shape", "0.3,-0.5")
