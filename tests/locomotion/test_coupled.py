@@ -90,8 +90,8 @@ def test_overlapping_links_are_refused():
 
 def test_coupled_serpenoid_straight_body_is_an_ellipse():
     """At r = 0 the planform w₀√(1 − (2s/L − 1)²) is an ellipse: analytic added mass."""
+    from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
     from geomotion.mechanics.media import Medium
-    from geomotion.mechanics.serpenoid import CoupledSerpenoid
 
     body = CoupledSerpenoid("s", Medium("ideal-fluid-coupled"), nodes=65, half_width=0.08)
     pfaffian = body.pfaffian_values(np.zeros(2))
@@ -104,8 +104,8 @@ def test_coupled_serpenoid_straight_body_is_an_ellipse():
 
 
 def test_coupled_serpenoid_converges_and_refuses_folds():
+    from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
     from geomotion.mechanics.media import Medium
-    from geomotion.mechanics.serpenoid import CoupledSerpenoid
 
     r = np.array([3.0, -2.0])
     values = [

@@ -27,9 +27,10 @@ from geomotion.locomotion import (
     shape_field,
     soap_bubble_flow,
 )
+from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
 from geomotion.mechanics.link_chain import CoupledFluidChain, LinkChain
 from geomotion.mechanics.locomotor import Locomotor
-from geomotion.mechanics.serpenoid import CoupledSerpenoid, Serpenoid
+from geomotion.mechanics.serpenoid import Serpenoid
 from geomotion.results import Result
 from geomotion.systems.locomotors import get_locomotor
 

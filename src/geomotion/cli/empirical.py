@@ -55,9 +55,10 @@ def fit(
     bounds = parse_shape_box(shape_range)
     run = fit_dataset(connection_data, metric_data, grid=grid, shape_range=bounds, out=out)
     if plot:
+        from geomotion.empirical.fitted import fit_figure_data
         from geomotion.plots.empirical import empirical_figure
 
-        save_figure(empirical_figure(run.fit), plot)
+        save_figure(empirical_figure(fit_figure_data(run.fit)), plot)
         run = replace(run, plot=plot)
     if as_json:
         emit(run.to_dict())

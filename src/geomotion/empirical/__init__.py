@@ -32,8 +32,6 @@ from __future__ import annotations
 
 from geomotion.empirical.cartographic import CartographicMap, cartographic_map, spring_network
 from geomotion.empirical.fit import (
-    FIT_FORMAT,
-    EmpiricalFit,
     fit_connection,
     fit_from_csv,
     fit_power_metric,
@@ -46,6 +44,7 @@ from geomotion.empirical.fitted import (
     fit_dataset,
     fitted_connection,
 )
+from geomotion.empirical.model import FIT_FORMAT, EmpiricalFit
 from geomotion.empirical.synthetic import (
     CONNECTION_COLUMNS,
     POWER_COLUMNS,

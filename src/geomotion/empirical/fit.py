@@ -22,34 +22,29 @@ regressors are ``dα_i dα_j, i ≤ j`` (row-major upper triangle), with coeffic
 ``2 M_ij``. A degree-0 fit needs ``n(n+1)/2`` samples with independent directions per node.
 Fitted metrics are made symmetric positive definite by clipping eigenvalues below a floor.
 
-:class:`EmpiricalFit` bundles the grids, turns them into a
-:class:`~geomotion.locomotion.TabulatedConnection` and saves / loads them (JSON or NPZ, see
-:meth:`EmpiricalFit.save`).
+The result is an :class:`~geomotion.empirical.model.EmpiricalFit`.
 """
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 from itertools import combinations_with_replacement
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from geomotion._typing import FloatArray
+from geomotion.empirical.model import FIT_FORMAT, EmpiricalFit
 from geomotion.empirical.synthetic import (
     ConnectionSamples,
     PowerSamples,
     read_connection_csv,
     read_power_csv,
 )
-from geomotion.errors import InvalidParameterError, SpecificationError
+from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.connection import TabulatedConnection
-from geomotion.results import format_summary
 
 __all__ = [
     "FIT_FORMAT",
@@ -61,9 +56,6 @@ __all__ = [
 ]
 
 
-#: the ``format`` tag of a saved fit
-FIT_FORMAT = "geomotion-empirical-fit"
-_VERSION = 1
 #: a kernel width in shape units: one for all axes or one per axis; None for the grid spacing
 Bandwidth = float | Sequence[float] | FloatArray | None
 #: nodes × samples × regressors handled at once
@@ -172,11 +164,16 @@ def _local_fit(
     return coef.reshape(grid + (f, targets.shape[1])), effective.reshape(grid)
 
 
-def _check_points(samples_shape: FloatArray, axes: Sequence[FloatArray]) -> None:
-    if samples_shape.shape[1] != len(axes):
+def _grid_and_bandwidth(
+    samples_shape: FloatArray, axes: Sequence[ArrayLike], bandwidth: Bandwidth
+) -> tuple[tuple[FloatArray, ...], FloatArray]:
+    """Checked grid axes for samples at ``samples_shape (S, n)`` and the kernel widths."""
+    grid_axes = _axes(axes, samples_shape.shape[1])
+    if samples_shape.shape[1] != len(grid_axes):
         raise InvalidParameterError(
-            f"samples have {samples_shape.shape[1]} shape variables but the grid {len(axes)}"
+            f"samples have {samples_shape.shape[1]} shape variables but the grid {len(grid_axes)}"
         )
+    return grid_axes, _bandwidth(bandwidth, grid_axes)
 
 
 def fit_connection(
@@ -203,9 +200,7 @@ def fit_connection(
     ndarray, shape=grid + (3, n)
         Rows x, y, θ; ``ξ = −A α̇``.
     """
-    grid_axes = _axes(axes, samples.dim)
-    _check_points(samples.shape, grid_axes)
-    h = _bandwidth(bandwidth, grid_axes)
+    grid_axes, h = _grid_and_bandwidth(samples.shape, axes, bandwidth)
     coef, _ = _local_fit(
         samples.shape,
         samples.velocity,
@@ -251,11 +246,9 @@ def fit_power_metric(
     clipped : int
         Number of nodes whose metric needed the floor.
     """
-    grid_axes = _axes(axes, samples.dim)
-    _check_points(samples.shape, grid_axes)
     if not (math.isfinite(spd_floor) and 0 < spd_floor < 1):
         raise InvalidParameterError(f"spd_floor must be in (0, 1), got {spd_floor}")
-    h = _bandwidth(bandwidth, grid_axes)
+    grid_axes, h = _grid_and_bandwidth(samples.shape, axes, bandwidth)
     n = samples.dim
     pairs = _pairs(n)
     d = samples.change
@@ -288,219 +281,6 @@ def fit_power_metric(
         eigval = np.maximum(eigval, floor)
         metric = np.einsum("...ik,...k,...jk->...ij", eigvec, eigval, eigvec)
     return 0.5 * (metric + np.swapaxes(metric, -1, -2)), clipped
-
-
-# --------------------------------------------------------------------------------------------
-# the fitted system
-
-
-@dataclass(frozen=True, eq=False)
-class EmpiricalFit:
-    """A connection and power metric fitted on a shape grid from test motions.
-
-    Attributes
-    ----------
-    axes : tuple of ndarray
-        Grid axes, one per shape variable ('ij' indexing).
-    connection : ndarray, shape=grid + (3, n)
-        Fitted A, rows x, y, θ (``ξ = −A α̇``).
-    metric : ndarray, shape=grid + (n, n)
-        Fitted power metric M_p (``P² = α̇ᵀ M_p α̇``), or the identity where
-        ``metric_source == "identity"`` (no power data).
-    connection_samples, power_samples : int
-        Samples used.
-    connection_residual_rms : tuple of float
-        RMS of ``ξ − (−A(α) α̇)`` (x, y, θ) over the samples inside the grid, A interpolated.
-    power_residual_rms : float or None
-        RMS of ``P − √(dαᵀ M_p(α) dα)/dt`` over the power samples inside the grid.
-    metric_clipped_nodes : int
-        Nodes whose fitted metric needed its eigenvalues raised to be positive definite.
-    bandwidth : tuple of float
-        Kernel width per axis.
-    degree : int
-        Local polynomial degree.
-    metric_source : str
-        ``"power"`` (fitted) or ``"identity"``.
-    comments : tuple of str
-        Provenance: the comment lines of the data (e.g. ``SYNTHETIC ...``).
-    """
-
-    axes: tuple[FloatArray, ...]
-    connection: FloatArray
-    metric: FloatArray
-    connection_samples: int
-    power_samples: int
-    connection_residual_rms: tuple[float, ...]
-    power_residual_rms: float | None
-    metric_clipped_nodes: int
-    bandwidth: tuple[float, ...]
-    degree: int
-    metric_source: str = "power"
-    comments: tuple[str, ...] = field(default=())
-
-    @property
-    def dim(self) -> int:
-        """Number of shape variables."""
-        return len(self.axes)
-
-    @property
-    def synthetic(self) -> bool:
-        """Whether the data say they are synthetic (a comment line starting ``SYNTHETIC``)."""
-        return any(c.upper().startswith("SYNTHETIC") for c in self.comments)
-
-    def connection_field(self, name: str = "empirical") -> TabulatedConnection:
-        """The fit as a :class:`TabulatedConnection` (kind viscous, frame "empirical")."""
-        summary = self.scalars()
-        return TabulatedConnection(
-            self.axes,
-            self.connection,
-            self.metric,
-            name=name,
-            frame="empirical",
-            kind="viscous",
-            shape_labels=tuple(f"α{k + 1}" for k in range(self.dim)),
-            provenance={"empirical": summary},
-        )
-
-    @property
-    def success(self) -> bool:
-        """A fit is a closed-form least-squares solve: always True.
-
-        Returns
-        -------
-        bool
-        """
-        return True
-
-    @property
-    def message(self) -> str:
-        """How the fit was obtained.
-
-        Returns
-        -------
-        str
-        """
-        return f"local polynomial least squares (degree {self.degree}) on the shape grid"
-
-    def summary(self) -> str:
-        """A few lines: grid, samples and residuals.
-
-        Returns
-        -------
-        str
-        """
-        return format_summary("EmpiricalFit", self.scalars())
-
-    def scalars(self) -> dict[str, Any]:
-        """The scalars of :meth:`to_dict` (no grids): the ``fit --json`` document.
-
-        Returns
-        -------
-        dict
-            ``grid``, ``shape_range``, sample counts, residuals, bandwidth, degree,
-            ``metric_source``, ``synthetic``, ``comments``.
-        """
-        return {
-            "grid": [len(a) for a in self.axes],
-            "shape_range": [[float(a[0]), float(a[-1])] for a in self.axes],
-            "connection_samples": self.connection_samples,
-            "power_samples": self.power_samples,
-            "connection_residual_rms": list(self.connection_residual_rms),
-            "power_residual_rms": self.power_residual_rms,
-            "metric_clipped_nodes": self.metric_clipped_nodes,
-            "bandwidth": list(self.bandwidth),
-            "degree": self.degree,
-            "metric_source": self.metric_source,
-            "synthetic": self.synthetic,
-            "comments": list(self.comments),
-        }
-
-    def to_dict(self) -> dict[str, Any]:
-        """Everything as plain lists and numbers (the JSON file's content)."""
-        return {
-            "format": FIT_FORMAT,
-            "version": _VERSION,
-            **self.scalars(),
-            "axes": [a.tolist() for a in self.axes],
-            "connection": self.connection.tolist(),
-            "metric": self.metric.tolist(),
-        }
-
-    def save(self, path: str | Path) -> Path:
-        """Write the fit to ``path``: ``.npz`` → NumPy archive, anything else → JSON.
-
-        The JSON file is :meth:`to_dict` (``format: "geomotion-empirical-fit"``, ``version``,
-        ``axes`` as lists, ``connection`` nested ``grid × 3 × n``, ``metric`` nested
-        ``grid × n × n``, and the scalars). The NPZ archive holds arrays ``axis0, axis1, ...``,
-        ``connection``, ``metric`` and ``meta``, a JSON string of the scalars.
-        """
-        file = Path(path)
-        if file.suffix.lower() == ".npz":
-            meta = {"format": FIT_FORMAT, "version": _VERSION, **self.scalars()}
-            arrays: dict[str, Any] = {f"axis{k}": a for k, a in enumerate(self.axes)}
-            arrays.update(
-                connection=self.connection, metric=self.metric, meta=np.array(json.dumps(meta))
-            )
-            with file.open("wb") as handle:
-                np.savez_compressed(handle, **arrays)
-        else:
-            file.write_text(json.dumps(self.to_dict()), encoding="utf-8")
-        return file
-
-    @classmethod
-    def load(cls, path: str | Path) -> EmpiricalFit:
-        """Read a file written by :meth:`save` (format by suffix, as there)."""
-        file = Path(path)
-        if not file.is_file():
-            raise SpecificationError(f"empirical fit file {str(file)!r} does not exist")
-        try:
-            if file.suffix.lower() == ".npz":
-                with np.load(file, allow_pickle=False) as data:
-                    meta = json.loads(str(data["meta"])) if "meta" in data.files else None
-                    if isinstance(meta, dict) and meta.get("format") == FIT_FORMAT:
-                        count = len(meta["grid"])
-                        axes = [data[f"axis{k}"] for k in range(count)]
-                        connection, metric = data["connection"], data["metric"]
-            else:
-                meta = json.loads(file.read_text(encoding="utf-8"))
-        except (OSError, ValueError, KeyError, TypeError) as exc:
-            raise SpecificationError(
-                f"empirical fit file {file.name} is not readable: {type(exc).__name__} {exc}"
-            ) from None
-        if not isinstance(meta, dict) or meta.get("format") != FIT_FORMAT:
-            raise SpecificationError(f"{file.name} is not a geomotion empirical fit file")
-        if file.suffix.lower() != ".npz":
-            try:
-                axes, connection, metric = meta["axes"], meta["connection"], meta["metric"]
-            except KeyError as exc:
-                raise SpecificationError(
-                    f"empirical fit file {file.name} is malformed: no {exc}"
-                ) from None
-        try:
-            fit = cls(
-                axes=tuple(np.asarray(a, dtype=float) for a in axes),
-                connection=np.asarray(connection, dtype=float),
-                metric=np.asarray(metric, dtype=float),
-                connection_samples=int(meta["connection_samples"]),
-                power_samples=int(meta["power_samples"]),
-                connection_residual_rms=tuple(float(v) for v in meta["connection_residual_rms"]),
-                power_residual_rms=(
-                    None
-                    if meta["power_residual_rms"] is None
-                    else float(meta["power_residual_rms"])
-                ),
-                metric_clipped_nodes=int(meta["metric_clipped_nodes"]),
-                bandwidth=tuple(float(v) for v in meta["bandwidth"]),
-                degree=int(meta["degree"]),
-                metric_source=str(meta["metric_source"]),
-                comments=tuple(str(c) for c in meta["comments"]),
-            )
-            fit.connection_field()
-        except (KeyError, TypeError, ValueError) as exc:
-            raise SpecificationError(
-                f"empirical fit file {file.name} is malformed: {type(exc).__name__} {exc}"
-            ) from None
-        return fit
 
 
 def _grid_axes(

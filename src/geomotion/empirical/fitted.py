@@ -22,11 +22,20 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
-from geomotion.empirical.fit import EmpiricalFit, fit_from_csv
+from geomotion.empirical.fit import fit_from_csv
+from geomotion.empirical.model import EmpiricalFit
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.connection import TabulatedConnection
 
-__all__ = ["FIT_FRAME", "FitRun", "FittedBody", "fit_dataset", "fitted_connection"]
+__all__ = [
+    "FIT_FRAME",
+    "FitFigureData",
+    "FitRun",
+    "FittedBody",
+    "fit_dataset",
+    "fit_figure_data",
+    "fitted_connection",
+]
 
 #: body frame of a fitted model: the frame its body velocities were measured in
 FIT_FRAME = "empirical"
@@ -238,3 +247,100 @@ def fit_dataset(
     fit = fit_from_csv(connection_data, metric_data, grid=grid, shape_range=shape_range)
     saved = str(fit.save(out)) if out else None
     return FitRun(fit, saved)
+
+
+@dataclass(frozen=True)
+class FitFigureData:
+    """What the figures of a fit draw (figs. 7.1–7.2), computed once.
+
+    Attributes
+    ----------
+    field : ShapeField
+        The fitted connection's ``ccf`` field (grid values give ``A`` and the metric), in
+        minimum-perturbation coordinates or in the measured frame.
+    chart : CartographicMap
+        The fitted metric's cartographic reparameterisation (fig. 7.2B).
+    synthetic : bool
+        Whether the data were SYNTHETIC.
+    """
+
+    field: Any
+    chart: Any
+    synthetic: bool
+
+    @property
+    def success(self) -> bool:
+        """Whether the cartographic relaxation converged.
+
+        Returns
+        -------
+        bool
+        """
+        return bool(self.chart.success)
+
+    @property
+    def message(self) -> str:
+        """How the data were obtained.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"{self.field.frame} frame; cartographic map {'' if self.success else 'not '}converged"
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """The field and the chart as plain data.
+
+        Returns
+        -------
+        dict
+        """
+        return {"field": self.field.to_dict(), "chart": self.chart.to_dict()}
+
+    def summary(self) -> str:
+        """The distortion before and after the cartographic map.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"{self.field.system} ({self.field.frame}): metric distortion "
+            f"{self.chart.distortion_before:.3f} → {self.chart.distortion_after:.3f}"
+        )
+
+
+#: grid points per axis of the minimum-perturbation frame drawn for a fit
+FIGURE_FRAME_GRID = 31
+
+
+def fit_figure_data(fit: EmpiricalFit, *, minimum_perturbation: bool = True) -> FitFigureData:
+    """The fields the fit's figures draw (figs. 7.1–7.2).
+
+    Parameters
+    ----------
+    fit : EmpiricalFit
+        The fitted connection and metric.
+    minimum_perturbation : bool
+        Draw the connection in minimum-perturbation coordinates (as fig. 7.1), found on a
+        31 × 31 grid over the fit's box; else in the measured frame on the fit's grid.
+
+    Returns
+    -------
+    FitFigureData
+    """
+    from geomotion.empirical.cartographic import cartographic_map
+    from geomotion.locomotion.build import minimum_perturbation_connection
+    from geomotion.locomotion.fields import shape_field
+    from geomotion.locomotion.models import LocomotionModel
+
+    conn: Any = fit.connection_field()
+    grid = int(conn.axes[0].size)
+    if minimum_perturbation:
+        conn = minimum_perturbation_connection(conn, conn.shape_range, FIGURE_FRAME_GRID)
+        grid = FIGURE_FRAME_GRID
+    model = LocomotionModel(FittedBody(conn.name, conn.shape_labels), conn)
+    field = shape_field(model, "ccf", "x", grid=grid)
+    return FitFigureData(field, cartographic_map(fit.axes, fit.metric), fit.synthetic)

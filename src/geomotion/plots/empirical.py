@@ -2,44 +2,48 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
-from geomotion.empirical import EmpiricalFit, cartographic_map
-from geomotion.locomotion import constraint_curvature
-from geomotion.locomotion.build import minimum_perturbation_connection
+from geomotion.empirical.fitted import FitFigureData
 from geomotion.plots.locomotion import plot_ccf, plot_connection_field, plot_metric_ellipses
 
 __all__ = ["empirical_figure"]
 
 
-def empirical_figure(fit: EmpiricalFit, *, minimum_perturbation: bool = True) -> Figure:
+def empirical_figure(data: FitFigureData, *, fig: Figure | None = None) -> Figure:
     """Figs. 7.1–7.2 for a fit.
 
     Four panels: (a) the fitted x connection field over its CCF and (b) the θ CCF, in
     minimum-perturbation coordinates as in fig. 7.1; (c) the fitted power metric's Tissot
     ellipses (fig. 7.2A); (d) the same ellipses after the cartographic reparameterisation
     (fig. 7.2B), drawn at the relaxed node positions with the relaxed grid.
+
+    Parameters
+    ----------
+    data : FitFigureData
+        The fit's field and cartographic chart
+        (:func:`~geomotion.empirical.fitted.fit_figure_data`).
+    fig : Figure, optional
+        Draw into this (empty) figure; default a new 11 × 9 in one.
+
+    Returns
+    -------
+    Figure
     """
-    conn: Any = fit.connection_field()
-    lo, hi = conn.shape_range
-    if minimum_perturbation:
-        conn = minimum_perturbation_connection(conn, (lo, hi), 31)
-    axes = conn.axes
+    field, chart = data.field, data.chart
+    axes = field.axes
     mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
-    values = conn.values(mesh)
-    ccf = constraint_curvature(values)[..., 0]
-    fig = Figure(figsize=(11.0, 9.0), layout="compressed")
+    values = field.grid_values
+    ccf = field.curvature[..., 0]
+    fig = fig or Figure(figsize=(11.0, 9.0), layout="compressed")
     (ax_a, ax_b), (ax_c, ax_d) = fig.subplots(2, 2)
     plot_ccf(ax_a, axes, ccf[..., 0], label="D_x (m/(rad/m)²)")
     plot_connection_field(ax_a, axes, -values.connection[..., 0, :])
     plot_ccf(ax_b, axes, ccf[..., 2], label="D_θ (rad/(rad/m)²)")
     coarse = mesh[::4, ::4].reshape(-1, 2)
     plot_metric_ellipses(ax_c, coarse, values.metric[::4, ::4].reshape(-1, 2, 2))
-    chart = cartographic_map(fit.axes, fit.metric)
     pos = chart.normalized_positions
     segments = [pos[i, :, :] for i in range(pos.shape[0])] + [
         pos[:, j, :] for j in range(pos.shape[1])
@@ -63,7 +67,9 @@ def empirical_figure(fit: EmpiricalFit, *, minimum_perturbation: bool = True) ->
         ax.set_aspect("equal")
     ax_d.set_xlabel("φ1 (scaled to α1 units)")
     ax_d.set_ylabel("φ2 (scaled to α2 units)")
-    label = "SYNTHETIC data" if fit.synthetic else "measured data"
-    frame = "minimum-perturbation frame" if minimum_perturbation else "measured frame"
+    label = "SYNTHETIC data" if data.synthetic else "measured data"
+    frame = (
+        "minimum-perturbation frame" if field.frame == "minimum-perturbation" else "measured frame"
+    )
     fig.suptitle(f"Empirical connection and power metric ({label}; {frame})")
     return fig

@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from geomotion.errors import InvalidParameterError, SpecificationError, UnknownSystemError
+from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
 from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkChain
 from geomotion.mechanics.locomotor import Locomotor
 from geomotion.mechanics.media import MEDIA, Medium
@@ -26,7 +27,6 @@ from geomotion.mechanics.serpenoid import (
     CONTACT_MODES,
     CONTACT_SCALE,
     CONTACT_SMOOTHING,
-    CoupledSerpenoid,
     Serpenoid,
 )
 from geomotion.systems.spec import number_field as _number
