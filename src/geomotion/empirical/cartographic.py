@@ -46,9 +46,23 @@ def check_grid_metric(
 ) -> tuple[tuple[FloatArray, FloatArray], FloatArray]:
     """Two increasing axes of ≥ 3 points and a finite, symmetric, positive-definite metric on them.
 
-    Returns the axes as arrays and the metric symmetrised (round-off asymmetry up to 1e-8 of the
-    largest entry is accepted); anything else raises :class:`InvalidParameterError` naming
-    ``what`` the metric is for.
+    Round-off asymmetry up to 1e-8 of the largest entry is accepted; anything else raises
+    :class:`InvalidParameterError` naming ``what`` the metric is for.
+
+    Parameters
+    ----------
+    axes : sequence of two array_like
+        Grid axes ('ij').
+    metric : array_like, shape=grid + (2, 2)
+        The metric at the nodes.
+    what : str
+        What the metric is for (in messages).
+
+    Returns
+    -------
+    axes : tuple of two ndarray
+    metric : ndarray, shape=grid + (2, 2)
+        Symmetrised.
     """
     grid_axes = tuple(np.asarray(a, dtype=float) for a in axes)
     if len(grid_axes) != 2:
@@ -75,7 +89,20 @@ def check_grid_metric(
 
 
 def spring_network(shape: tuple[int, int], *, diagonals: bool = True) -> IntArray:
-    """Node index pairs ``(E, 2)`` of the springs of a grid (flattened 'ij' node indices)."""
+    """Node index pairs of the springs of a grid (flattened 'ij' node indices).
+
+    Parameters
+    ----------
+    shape : (int, int)
+        Nodes per axis.
+    diagonals : bool
+        Add both diagonals of every cell.
+
+    Returns
+    -------
+    ndarray, shape=(E, 2)
+        Integer node pairs.
+    """
     n1, n2 = shape
     index = np.arange(n1 * n2).reshape(n1, n2)
     pairs = [
@@ -141,9 +168,19 @@ class CartographicMap:
         return np.asarray(self.positions / self.scale + self.centre)
 
     def map_points(self, points: ArrayLike) -> FloatArray:
-        """Shape points ``(..., 2)`` in normalised coordinates (bilinear between the nodes).
+        """Shape points in normalised coordinates (bilinear between the nodes).
 
         Points outside the grid are clamped to its edge.
+
+        Parameters
+        ----------
+        points : array_like, shape=(..., 2)
+            Shapes (rad or rad/m).
+
+        Returns
+        -------
+        ndarray, shape=(..., 2)
+            In units of ``α`` (:attr:`normalized_positions`).
         """
         from scipy.interpolate import RegularGridInterpolator
 
@@ -156,13 +193,23 @@ class CartographicMap:
         )
 
     def jacobian(self) -> FloatArray:
-        """``∂φ/∂α`` at the nodes ``grid + (2, 2)`` (second-order finite differences)."""
+        """``∂φ/∂α`` at the nodes (second-order finite differences).
+
+        Returns
+        -------
+        ndarray, shape=grid + (2, 2)
+        """
         d0 = np.gradient(self.positions, self.axes[0], axis=0)
         d1 = np.gradient(self.positions, self.axes[1], axis=1)
         return np.stack([d0, d1], axis=-1)
 
     def mapped_metric(self) -> FloatArray:
-        """The metric in the new coordinates, ``J⁻ᵀ M J⁻¹`` (≈ I where the map is good)."""
+        """The metric in the new coordinates, ``J⁻ᵀ M J⁻¹`` (≈ I where the map is good).
+
+        Returns
+        -------
+        ndarray, shape=grid + (2, 2)
+        """
         inverse = np.linalg.inv(self.jacobian())
         return np.asarray(np.swapaxes(inverse, -1, -2) @ self.metric @ inverse)
 

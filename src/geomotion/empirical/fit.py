@@ -333,12 +333,31 @@ def fit_samples(
     degree: int = 1,
     spd_floor: float = 1e-3,
 ) -> EmpiricalFit:
-    """Fit connection (and power metric, if given) on a grid.
+    """Fit the connection (and the power metric, if given) on a grid (§7.1, eqs. 7.4–7.6).
 
-    The grid is ``axes`` if given, else ``grid`` points per axis over ``shape_range`` (one
-    ``(lo, hi)`` for every axis or one per axis; default the bounding box of the connection
-    samples' shapes). Without power samples the metric is the identity
-    (``metric_source="identity"``).
+    Parameters
+    ----------
+    connection : ConnectionSamples
+        Test motions: shapes, shape velocities, body velocities.
+    power : PowerSamples, optional
+        Power samples; without them the metric is the identity (``metric_source="identity"``).
+    grid : int or sequence of int
+        Points per axis (when ``axes`` is not given).
+    shape_range : (float, float) or sequence of them, optional
+        One ``(lo, hi)`` for every axis or one per axis; default the bounding box of the
+        connection samples' shapes.
+    axes : sequence of array_like, optional
+        The grid axes themselves.
+    bandwidth : float or sequence of float, optional
+        Gaussian kernel width in shape units, per axis or for all; default the grid spacing.
+    degree : int
+        Local polynomial degree (0, 1 or 2).
+    spd_floor : float
+        Relative eigenvalue floor that keeps every node's metric positive definite.
+
+    Returns
+    -------
+    EmpiricalFit
     """
     if axes is None:
         grid_axes = _grid_axes(connection.shape, grid, shape_range)
@@ -421,7 +440,26 @@ def fit_from_csv(
 ) -> EmpiricalFit:
     """Read the CSV files (formats in :mod:`geomotion.empirical.synthetic`) and fit them.
 
-    See :func:`fit_samples` for the grid, the bandwidth and the metric without power data.
+    Parameters
+    ----------
+    connection_csv : str or Path
+        Connection samples.
+    power_csv : str or Path, optional
+        Power samples.
+    grid : int or sequence of int
+        Points per axis.
+    shape_range : (float, float) or sequence of them, optional
+        Fit box (default: the samples' extent).
+    bandwidth : float or sequence of float, optional
+        Gaussian kernel width in shape units, per axis or for all; default the grid spacing.
+    degree : int
+        Local polynomial degree (0, 1 or 2).
+    spd_floor : float
+        Relative eigenvalue floor that keeps every node's metric positive definite.
+
+    Returns
+    -------
+    EmpiricalFit
     """
     samples = read_connection_csv(connection_csv)
     power = None if power_csv is None else read_power_csv(power_csv)

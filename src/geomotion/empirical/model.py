@@ -82,7 +82,18 @@ class EmpiricalFit:
         return any(c.upper().startswith("SYNTHETIC") for c in self.comments)
 
     def connection_field(self, name: str = "empirical") -> TabulatedConnection:
-        """The fit as a :class:`TabulatedConnection` (kind viscous, frame "empirical")."""
+        """The fit as a connection (kind viscous, frame "empirical").
+
+        Parameters
+        ----------
+        name : str
+            The connection's name.
+
+        Returns
+        -------
+        TabulatedConnection
+            With ``provenance["empirical"]`` holding :meth:`scalars`.
+        """
         summary = self.scalars()
         return TabulatedConnection(
             self.axes,
@@ -166,6 +177,16 @@ class EmpiricalFit:
         ``axes`` as lists, ``connection`` nested ``grid × 3 × n``, ``metric`` nested
         ``grid × n × n``, and the scalars). The NPZ archive holds arrays ``axis0, axis1, ...``,
         ``connection``, ``metric`` and ``meta``, a JSON string of the scalars.
+
+        Parameters
+        ----------
+        path : str or Path
+            The file.
+
+        Returns
+        -------
+        Path
+            ``path``.
         """
         file = Path(path)
         if file.suffix.lower() == ".npz":

@@ -295,7 +295,17 @@ def _stack(columns: dict[str, FloatArray], prefix: str, n: int) -> FloatArray:
 
 
 def read_connection_csv(path: str | Path) -> ConnectionSamples:
-    """Connection samples from a CSV file (module docstring: columns, units, comments)."""
+    """Connection samples from a CSV file (module docstring: columns, units, comments).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    ConnectionSamples
+    """
     columns, n, comments = _read_csv(path, "connection")
     return ConnectionSamples(
         shape=_stack(columns, "alpha", n),
@@ -306,7 +316,17 @@ def read_connection_csv(path: str | Path) -> ConnectionSamples:
 
 
 def read_power_csv(path: str | Path) -> PowerSamples:
-    """Power samples from a CSV file (module docstring: columns, units, comments)."""
+    """Power samples from a CSV file (module docstring: columns, units, comments).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    PowerSamples
+    """
     columns, n, comments = _read_csv(path, "power")
     try:
         return PowerSamples(
@@ -338,7 +358,22 @@ def _write(
 def write_connection_csv(
     samples: ConnectionSamples, path: str | Path, *, comments: Sequence[str] | None = None
 ) -> Path:
-    """Write connection samples (9 significant digits); ``comments`` default to the samples'."""
+    """Write connection samples (9 significant digits).
+
+    Parameters
+    ----------
+    samples : ConnectionSamples
+        What to write.
+    path : str or Path
+        The file (overwritten).
+    comments : sequence of str, optional
+        ``#`` lines at the top; default the samples' own.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     n = samples.dim
     header = [f"alpha{k}" for k in range(1, n + 1)] + [f"dalpha{k}" for k in range(1, n + 1)]
     data = np.hstack([samples.shape, samples.velocity, samples.body_velocity])
@@ -349,7 +384,22 @@ def write_connection_csv(
 def write_power_csv(
     samples: PowerSamples, path: str | Path, *, comments: Sequence[str] | None = None
 ) -> Path:
-    """Write power samples (9 significant digits); ``comments`` default to the samples'."""
+    """Write power samples (9 significant digits).
+
+    Parameters
+    ----------
+    samples : PowerSamples
+        What to write.
+    path : str or Path
+        The file (overwritten).
+    comments : sequence of str, optional
+        ``#`` lines at the top; default the samples' own.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     n = samples.dim
     header = [f"alpha{k}" for k in range(1, n + 1)] + [f"dalpha{k}" for k in range(1, n + 1)]
     data = np.hstack([samples.shape, samples.change, samples.dt[:, None], samples.power[:, None]])
@@ -457,7 +507,18 @@ def synthetic_samples(
 
 
 def shipped_dataset(which: str) -> Path:
-    """Path of a shipped SYNTHETIC dataset: ``which`` is ``"connection"`` or ``"power"``."""
+    """Path of a shipped SYNTHETIC dataset.
+
+    Parameters
+    ----------
+    which : {'connection', 'power'}
+        Which file.
+
+    Returns
+    -------
+    Path
+        Inside the installed package (``geomotion/data``).
+    """
     names = {"connection": SHIPPED_CONNECTION_CSV, "power": SHIPPED_POWER_CSV}
     if which not in names:
         raise InvalidParameterError(
@@ -471,6 +532,16 @@ def make_shipped_datasets(folder: str | Path) -> tuple[Path, Path]:
 
     ``serpenoid-low-re`` with default parameters, a 15 × 15 grid over ±6 rad/m, 4 motions per
     shape (shapes jittered by up to ±0.2 rad/m), step 0.05 rad/m over 0.1 s, 2 % noise, seed 7.
+
+    Parameters
+    ----------
+    folder : str or Path
+        Where to write ``synthetic_snake_connection.csv`` and ``synthetic_snake_power.csv``.
+
+    Returns
+    -------
+    (Path, Path)
+        The connection and the power file.
     """
     from geomotion.locomotion import build_connection, shape_grid
     from geomotion.systems.locomotors import get_locomotor

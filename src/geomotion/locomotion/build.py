@@ -45,7 +45,14 @@ FRAME_GRID = 41
 
 
 def cache_folder() -> Path:
-    """Where tabulated connections are cached."""
+    """Where tabulated connections are cached.
+
+    Returns
+    -------
+    Path
+        ``$GEOMOTION_CACHE``, else ``$XDG_CACHE_HOME/geomotion/connections`` (default
+        ``~/.cache/geomotion/connections``).
+    """
     base = os.environ.get("GEOMOTION_CACHE")
     if base:
         return Path(base)
@@ -75,7 +82,24 @@ def tabulate(
     cache: bool = True,
     progress: bool = False,
 ) -> TabulatedConnection:
-    """Tabulate a locomotor without closed-form derivatives (``pfaffian_values``) on ``axes``."""
+    """Tabulate a locomotor without closed-form derivatives on a grid (cached on disk).
+
+    Parameters
+    ----------
+    locomotor : Locomotor
+        One with ``tabulated = True`` and :meth:`~Locomotor.pfaffian_values`.
+    axes : tuple of ndarray, each shape=(k,)
+        Grid axes (rad).
+    cache : bool
+        Read and write the cache (:func:`cache_folder`).
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    TabulatedConnection
+        With ``provenance["tabulated"]`` (grid and range).
+    """
     from geomotion.locomotion.connection import connection_from_pfaffian
 
     file = cache_folder() / f"{_key(locomotor, axes)}.npz"
@@ -131,12 +155,24 @@ def build_connection(
 
     Parameters
     ----------
+    locomotor : Locomotor
+        The model (closed form, or ``tabulated``).
     frame : str, optional
         ``None`` (the locomotor's frame) or ``"minimum-perturbation"``.
     shape_range : (float, float), optional
         Box used for tabulation and for the minimum-perturbation frame (default: the model's).
     grid : int, optional
         Points per axis of that box (defaults: 25 for tabulation, 41 for the frame).
+    cache : bool
+        Use the on-disk cache of tabulations.
+    progress : bool
+        Show a progress bar while tabulating.
+
+    Returns
+    -------
+    Connection
+        A :class:`LocalConnection` (closed form) or a :class:`TabulatedConnection` (tabulated or
+        derived frame, with its ``frame_change``).
     """
     span = check_range(shape_range or locomotor.shape_range)
     n = locomotor.shape_dim
@@ -160,7 +196,23 @@ def build_connection(
 def minimum_perturbation_connection(
     base: Connection, span: tuple[float, float], grid: int = FRAME_GRID
 ) -> TabulatedConnection:
-    """``base`` seen from minimum-perturbation coordinates built on a ``grid``-point box."""
+    """``base`` seen from minimum-perturbation coordinates built on a grid.
+
+    Parameters
+    ----------
+    base : Connection
+        The connection in the model's own frame.
+    span : (float, float)
+        Box of every shape variable.
+    grid : int
+        Points per axis.
+
+    Returns
+    -------
+    TabulatedConnection
+        In frame ``"minimum-perturbation"``, with ``frame_change`` recording ``base`` and the
+        frame's pose.
+    """
     from geomotion.locomotion.min_perturbation import minimum_perturbation_frame
 
     axes, mesh = shape_grid([span] * base.dim, grid)

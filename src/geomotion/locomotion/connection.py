@@ -78,20 +78,66 @@ class Connection(Protocol):
         ...
 
     def values(self, r: ArrayLike) -> ConnectionValues:
-        """Everything at ``r (..., n)``."""
+        """A, ∂A, M and ∂M at a batch of shapes.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ConnectionValues
+            ``A (..., 3, n)``, ``∂A (..., 3, n, n)``, ``M (..., n, n)``, ``∂M (..., n, n, n)``.
+        """
         ...
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Reduced metric, ``(..., n, n)``."""
+        """The reduced metric.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``M(r)`` (eq. 4.7): kg·m² per rad² (inertia) or W·s per rad² (power).
+        """
         ...
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        """The reduced metric's derivative.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``[..., i, j, k] = ∂M_ij/∂r_k``.
+        """
         ...
 
 
 def connection_from_pfaffian(m: FloatArray, dm: FloatArray) -> ConnectionValues:
-    """A, ∂A, M, ∂M from the Pfaffian ``(..., 3+n, 3+n)`` and its derivative (module docstring)."""
+    """A, ∂A, M and ∂M from the Pfaffian (module docstring; eqs. 4.3, 4.7, A.8).
+
+    Parameters
+    ----------
+    m : ndarray, shape=(..., 3+n, 3+n)
+        The Pfaffian ``𝓜``.
+    dm : ndarray, shape=(..., 3+n, 3+n, n)
+        ``∂𝓜/∂r_k`` in the last axis.
+
+    Returns
+    -------
+    ConnectionValues
+        Raises :class:`SingularConfigurationError` where ``𝓜_gg`` is singular.
+    """
     mgg, mgr, mrr = m[..., :3, :3], m[..., :3, 3:], m[..., 3:, 3:]
     if not np.all(np.isfinite(m)):
         raise SingularConfigurationError("the model is not defined at this shape (non-finite)")
@@ -141,24 +187,70 @@ class LocalConnection:
         return self.locomotor.shape_dim
 
     def values(self, r: ArrayLike) -> ConnectionValues:
-        """A, ∂A, M, ∂M at ``r (..., n)``, exact."""
+        """A, ∂A, M and ∂M at a batch of shapes, exact (from the Pfaffian).
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ConnectionValues
+            ``A (..., 3, n)``, ``∂A (..., 3, n, n)``, ``M (..., n, n)``, ``∂M (..., n, n, n)``.
+        """
         pts = self.locomotor.points(r)
         self.locomotor.check_shape(pts)
         return connection_from_pfaffian(*self.locomotor.pfaffian(pts))
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Reduced metric, ``(..., n, n)``."""
+        """The reduced metric, exact (from the Pfaffian).
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``M(r)`` (eq. 4.7): kg·m² per rad² (inertia) or W·s per rad² (power).
+        """
         return self.values(q).metric
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        """The reduced metric's derivative, exact (from the Pfaffian).
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``[..., i, j, k] = ∂M_ij/∂r_k``.
+        """
         return self.values(q).metric_derivative
 
 
 def shape_grid(
     axes_range: Sequence[tuple[float, float]], count: int | Sequence[int]
 ) -> tuple[tuple[FloatArray, ...], FloatArray]:
-    """Uniform axes and the ``'ij'`` meshgrid points ``grid_shape + (n,)`` of a box."""
+    """Uniform axes and the ``'ij'`` mesh of a box in shape space.
+
+    Parameters
+    ----------
+    axes_range : sequence of (float, float)
+        ``(lo, hi)`` per shape variable.
+    count : int or sequence of int
+        Points per axis (≥ 2).
+
+    Returns
+    -------
+    axes : tuple of ndarray, each shape=(k_i,)
+    mesh : ndarray, shape=(k_1, ..., k_n, n)
+    """
     counts = (
         [int(count)] * len(axes_range)
         if isinstance(count, int | np.integer)
@@ -326,7 +418,18 @@ class TabulatedConnection:
         return out.reshape(pts.shape[:-1] + out.shape[1:])
 
     def values(self, r: ArrayLike) -> ConnectionValues:
-        """A, ∂A, M, ∂M of the interpolant at ``r (..., n)``."""
+        """A, ∂A, M and ∂M at a batch of shapes of the interpolant.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ConnectionValues
+            ``A (..., 3, n)``, ``∂A (..., 3, n, n)``, ``M (..., n, n)``, ``∂M (..., n, n, n)``.
+        """
         pts = self._check(r)
         eye = np.eye(self.dim, dtype=int)
         a = self._eval(self._a, pts)
@@ -338,9 +441,31 @@ class TabulatedConnection:
         return ConnectionValues(a, da, m, dm)
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Reduced metric, ``(..., n, n)``."""
+        """The reduced metric of the interpolant.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``M(r)`` (eq. 4.7): kg·m² per rad² (inertia) or W·s per rad² (power).
+        """
         return np.asarray(self._eval(self._m, self._check(q)))
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        """The reduced metric's derivative of the interpolant.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``[..., i, j, k] = ∂M_ij/∂r_k``.
+        """
         return self.values(q).metric_derivative

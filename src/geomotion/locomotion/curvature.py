@@ -24,12 +24,34 @@ __all__ = ["constraint_curvature", "lie_bracket", "shape_pairs"]
 
 
 def shape_pairs(n: int) -> list[tuple[int, int]]:
-    """The index pairs ``(i, j), i < j`` of D's components, in order."""
+    """The index pairs of D's components, in order.
+
+    Parameters
+    ----------
+    n : int
+        Number of shape variables.
+
+    Returns
+    -------
+    list of (int, int)
+        ``(i, j), i < j``: ``n(n−1)/2`` pairs.
+    """
     return list(combinations(range(n), 2))
 
 
 def lie_bracket(x: FloatArray, y: FloatArray) -> FloatArray:
-    """se(2) bracket of ``(..., 3)`` arrays ``(v_x, v_y, ω)`` (eq. 4.5)."""
+    """The se(2) Lie bracket (eq. 4.5).
+
+    Parameters
+    ----------
+    x, y : ndarray, shape=(..., 3)
+        Twists ``(v_x, v_y, ω)`` (broadcast together).
+
+    Returns
+    -------
+    ndarray, shape=(..., 3)
+        ``[x, y] = (y_y x_ω − x_y y_ω, x_ω y_x − x_x y_ω, 0)``.
+    """
     out = np.zeros(np.broadcast_shapes(x.shape, y.shape))
     out[..., 0] = x[..., 1] * y[..., 2] - y[..., 1] * x[..., 2]
     out[..., 1] = y[..., 0] * x[..., 2] - x[..., 0] * y[..., 2]
@@ -37,7 +59,19 @@ def lie_bracket(x: FloatArray, y: FloatArray) -> FloatArray:
 
 
 def constraint_curvature(values: ConnectionValues) -> FloatArray:
-    """D(A), shape ``(..., 3, P)`` with P = n(n−1)/2 pairs (:func:`shape_pairs`)."""
+    """The constraint curvature D = −curl A + [A_i, A_j] (eqs. 4.4–4.5, A.2).
+
+    Parameters
+    ----------
+    values : ConnectionValues
+        ``A (..., 3, n)`` and ``∂A (..., 3, n, n)``.
+
+    Returns
+    -------
+    ndarray, shape=(..., 3, P)
+        Rows x (m), y (m), θ (rad) per unit shape area; ``P = n(n−1)/2`` pairs
+        (:func:`shape_pairs`).
+    """
     a = values.connection
     da = values.connection_derivative  # [..., c, i, k] = ∂A^c_i/∂r_k
     n = a.shape[-1]

@@ -128,7 +128,12 @@ class MetricSurface:
         return np.asarray(np.linalg.det(self.metric) ** 0.25)
 
     def normals(self) -> FloatArray:
-        """Unit normals ``∂p/∂α1 × ∂p/∂α2`` at the nodes, ``shape=grid + (3,)``."""
+        """Unit normals ``∂p/∂α1 × ∂p/∂α2`` at the nodes.
+
+        Returns
+        -------
+        ndarray, shape=grid + (3,)
+        """
         d0 = np.gradient(self.positions, self.axes[0], axis=0)
         d1 = np.gradient(self.positions, self.axes[1], axis=1)
         n = np.cross(d0, d1)

@@ -42,7 +42,18 @@ class GaitCosts:
     cost_mean_effort: float
 
     def optimised(self, cost: str) -> float:
-        """The cost the gait optimizer uses for ``cost``: path length, or C_ii for ``inertial``."""
+        """The cost the gait optimizer uses.
+
+        Parameters
+        ----------
+        cost : {'pathlength', 'inertial'}
+            Which cost.
+
+        Returns
+        -------
+        float
+            The path length, or the mean-effort cost ``C_ii`` for ``inertial``.
+        """
         return self.path_length if cost == "pathlength" else self.cost_mean_effort
 
     def to_dict(self) -> dict[str, Any]:
@@ -65,7 +76,24 @@ def gait_trajectory_costs(
     rddot: FloatArray,
     period: float,
 ) -> GaitCosts:
-    """Costs from samples ``(r, ṙ, r̈)`` at quadrature nodes with ``weights`` summing to ``T``."""
+    """Gait costs from samples at quadrature nodes (module docstring).
+
+    Parameters
+    ----------
+    metric : MetricField
+        The reduced metric ``M(r)`` with its derivative (eq. 4.7).
+    weights : ndarray, shape=(T,)
+        Quadrature weights, s, summing to the period.
+    r, rdot, rddot : ndarray, each shape=(T, n)
+        Shapes (rad), velocities (rad/s), accelerations (rad/s²) at the nodes.
+    period : float
+        The period ``T``, s.
+
+    Returns
+    -------
+    GaitCosts
+        Path length, ``∫‖τ‖²``, ``∫AᵀMA``, ``C_i`` (eq. 4.14) and ``C_ii``.
+    """
     m = metric.metric(r)
     tau = inverse_dynamics(metric, r, rdot, rddot)
     tau2 = np.einsum("ti,ti->t", tau, tau)
@@ -83,7 +111,21 @@ def gait_trajectory_costs(
 
 
 def gait_costs(metric: MetricField, gait: PacedGait, samples: int | None = None) -> GaitCosts:
-    """Costs of a paced gait (periodic trapezoid rule, spectrally accurate for it)."""
+    """Costs of a paced gait (periodic trapezoid rule, spectrally accurate for it).
+
+    Parameters
+    ----------
+    metric : MetricField
+        The reduced metric (a connection is one).
+    gait : PacedGait
+        Waypoints ``(N, n)`` over one period.
+    samples : int, optional
+        Quadrature nodes (default ``max(256, 8N)``).
+
+    Returns
+    -------
+    GaitCosts
+    """
     count = samples or max(256, 8 * gait.count)
     t = np.arange(count) * gait.period / count
     r, rd, rdd = gait.evaluate(t)

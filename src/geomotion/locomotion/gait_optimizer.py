@@ -183,6 +183,32 @@ class GaitResult:
         return out
 
 
+_CHOICES = {
+    "objective": GAIT_OBJECTIVES,
+    "direction": GAIT_DIRECTIONS,
+    "cost": GAIT_COSTS,
+    "method": GAIT_METHODS,
+}
+
+
+def _check_choices(**chosen: str) -> None:
+    """Refuse an objective, direction, cost or method that :func:`optimize_gait` lacks."""
+    for name, value in chosen.items():
+        if value not in _CHOICES[name]:
+            raise InvalidParameterError(f"{name} must be one of {', '.join(_CHOICES[name])}")
+
+
+def _active_bounds(curve: FloatArray, lo: float, hi: float) -> list[dict[str, Any]]:
+    """The shape bounds a gait ``(Q, n)`` touches (within 1e-6 of the range)."""
+    tol = 1e-6 * (hi - lo)
+    return [
+        {"shape": var + 1, "side": side, "bound": float(bound)}
+        for var in range(curve.shape[1])
+        for side, bound in (("lower", lo), ("upper", hi))
+        if np.any(np.abs(curve[:, var] - bound) < tol)
+    ]
+
+
 def _magnitude(g: FloatArray, direction: str) -> float:
     return float(np.hypot(g[0], g[1]) if direction in ("x", "y") else abs(g[2]))
 
@@ -198,22 +224,37 @@ def optimize_gait(
     max_iterations: int | None = None,
     method: str = "nlp",
 ) -> GaitResult:
-    """Optimise the waypoints of ``initial`` (module docstring).
+    """Maximum-displacement or maximum-efficiency gait from ``initial`` (§4.6, eqs. 4.16–4.17).
 
-    ``method="nlp"`` solves the constrained problem with SLSQP; ``method="soap-bubble"`` runs the
-    dissertation's gradient flow (eq. 4.16, :func:`soap_bubble_flow`) on the same discrete
-    objective, with the shape bounds enforced by projection and zero net rotation by a penalty;
-    its ``success`` is false when the flow did not settle or the gait crossed itself.
-    ``max_iterations`` defaults to 500 SLSQP iterations or 3000 flow steps.
+    ``method="nlp"`` solves the constrained problem with SLSQP; ``"soap-bubble"`` runs the
+    dissertation's gradient flow (eq. 4.16, :func:`soap_bubble_flow`) on the same objective
+    (bounds by projection, zero net rotation by a penalty; unsuccessful if it did not settle).
+
+    Parameters
+    ----------
+    connection : Connection
+        Two shape variables (module docstring for the inertial cost's requirement).
+    initial : PacedGait
+        The start, waypoints ``(N, 2)`` (rad); simple, inside the shape range, moving.
+    objective : {'efficiency', 'displacement'}
+        Maximise ``|g| / cost`` or ``|g|``.
+    direction : {'x', 'y', 'theta'}
+        ``x``/``y``: norm of the net translation with zero net rotation; ``theta``: rotation.
+    cost : {'pathlength', 'inertial'}
+        Metric path length, or the mean-effort cost ``C_ii``.
+    shape_range : (float, float), optional
+        Bounds of every shape variable (default: the connection's).
+    max_iterations : int, optional
+        Default 500 SLSQP iterations or 3000 flow steps.
+    method : {'nlp', 'soap-bubble'}
+        The solver.
+
+    Returns
+    -------
+    GaitResult
+        Raises :class:`SolverError` when the solver returns non-finite waypoints.
     """
-    if objective not in GAIT_OBJECTIVES:
-        raise InvalidParameterError(f"objective must be one of {', '.join(GAIT_OBJECTIVES)}")
-    if direction not in GAIT_DIRECTIONS:
-        raise InvalidParameterError(f"direction must be one of {', '.join(GAIT_DIRECTIONS)}")
-    if cost not in GAIT_COSTS:
-        raise InvalidParameterError(f"cost must be one of {', '.join(GAIT_COSTS)}")
-    if method not in GAIT_METHODS:
-        raise InvalidParameterError(f"method must be one of {', '.join(GAIT_METHODS)}")
+    _check_choices(objective=objective, direction=direction, cost=cost, method=method)
     if initial.dim != connection.dim:
         raise InvalidParameterError(
             f"initial gait has {initial.dim} shape variables, {connection.name} has "
@@ -270,13 +311,7 @@ def optimize_gait(
     crossing = self_intersects(curve)
     if crossing and success:
         success, status = False, "the optimised gait crosses itself"
-    tol = 1e-6 * (hi - lo)
-    active = [
-        {"shape": var + 1, "side": side, "bound": float(bound)}
-        for var in range(problem.n)
-        for side, bound in (("lower", lo), ("upper", hi))
-        if np.any(np.abs(curve[:, var] - bound) < tol)
-    ]
+    active = _active_bounds(curve, lo, hi)
     return GaitResult(
         system=connection.name,
         frame=connection.frame,

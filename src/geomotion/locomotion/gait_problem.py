@@ -49,7 +49,17 @@ _C = np.sqrt(3.0) / 12.0
 
 
 def self_intersects(points: ArrayLike) -> bool:
-    """Whether a closed planar polyline ``(k, 2)`` crosses itself (non-adjacent edges)."""
+    """Whether a closed planar polyline crosses itself (non-adjacent edges).
+
+    Parameters
+    ----------
+    points : array_like, shape=(k, 2)
+        Vertices, the closing edge implied.
+
+    Returns
+    -------
+    bool
+    """
     return crosses_itself(points)
 
 
@@ -122,7 +132,22 @@ def _bracket_jacobians(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatA
 
 
 class GaitProblem:
-    """The discrete gait problem: displacement, costs and constraints with exact gradients."""
+    """The discrete gait problem: displacement, costs and constraints with exact gradients.
+
+    Parameters
+    ----------
+    connection : Connection
+        Two shape variables; the inertial cost needs a CasADi form of the metric (a locomotor
+        with ``casadi_form``, or a tabulated connection).
+    count : int
+        Waypoints ``N``.
+    steps_per_waypoint : int
+        Fixed Magnus steps per waypoint interval.
+    quadrature_per_waypoint : int
+        Cost quadrature nodes per waypoint interval.
+    shape_range : (float, float), optional
+        Bounds of every shape variable (default: the connection's, inset 1 % for a table).
+    """
 
     def __init__(
         self,
@@ -172,10 +197,22 @@ class GaitProblem:
     # --- displacement -------------------------------------------------------------------
 
     def displacement(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """Net ``g`` of the fixed-step Magnus scheme and ``∂g/∂W`` ``(3, N, n)``.
+        """Net displacement of the fixed-step Magnus scheme and its gradient.
 
         The last result is kept: the solver asks for it from the objective, the zero-rotation
         constraint and that constraint's Jacobian at the same point.
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, n)
+            Waypoints (rad), evenly spaced in time over a unit period.
+
+        Returns
+        -------
+        g : ndarray, shape=(3,)
+            ``(x, y, θ)``, m, m, rad.
+        dg : ndarray, shape=(3, N, n)
+            ``∂g/∂W``.
         """
         key = np.asarray(w, dtype=float).tobytes()
         if self._last_displacement is not None and self._last_displacement[0] == key:
@@ -252,7 +289,18 @@ class GaitProblem:
     # --- costs --------------------------------------------------------------------------
 
     def path_length(self, w: FloatArray) -> tuple[float, FloatArray]:
-        """``∫√(ṙᵀMṙ)dt`` and its gradient ``(N, n)``."""
+        """The metric path length ``∫√(ṙᵀMṙ)dt`` and its gradient.
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, n)
+            Waypoints (rad), evenly spaced in time over a unit period.
+
+        Returns
+        -------
+        value : float
+        gradient : ndarray, shape=(N, n)
+        """
         r, rd = self._q0 @ w, self._q1 @ w
         values = self._values(r)
         m, dm = values.metric, values.metric_derivative
@@ -265,11 +313,35 @@ class GaitProblem:
         return float(np.sum(speed) * weight), grad
 
     def cost(self, name: str, w: FloatArray) -> tuple[float, FloatArray]:
-        """The cost ``name`` (``pathlength`` or ``inertial``) and its gradient ``(N, n)``."""
+        """The cost ``name`` and its gradient.
+
+        Parameters
+        ----------
+        name : {'pathlength', 'inertial'}
+            Path length, or the mean-effort cost ``C_ii``.
+        w : ndarray, shape=(N, n)
+            Waypoints (rad), evenly spaced in time over a unit period.
+
+        Returns
+        -------
+        value : float
+        gradient : ndarray, shape=(N, n)
+        """
         return self.path_length(w) if name == "pathlength" else self.mean_effort(w)
 
     def mean_effort(self, w: FloatArray) -> tuple[float, FloatArray]:
-        """``C_ii = (∫₀¹‖τ‖²dt)^¼`` (unit period) and its gradient ``(N, n)``."""
+        """The mean-effort cost ``C_ii = (∫₀¹‖τ‖²dt)^¼`` (unit period) and its gradient.
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, n)
+            Waypoints (rad), evenly spaced in time over a unit period.
+
+        Returns
+        -------
+        value : float
+        gradient : ndarray, shape=(N, n)
+        """
         if self._torque is None:
             self._torque = _mapped_torque_function(self.connection, self.quad)
         r, rd, rdd = self._q0 @ w, self._q1 @ w, self._q2 @ w
@@ -283,7 +355,21 @@ class GaitProblem:
     # --- simplicity and bounds ------------------------------------------------------------
 
     def star_constraints(self, w: FloatArray, orientation: float) -> tuple[FloatArray, FloatArray]:
-        """Signed cross products about the centroid (≥ 0 keeps the gait star-shaped)."""
+        """Signed cross products about the centroid (≥ 0 keeps the gait star-shaped).
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, n)
+            Waypoints (rad), evenly spaced in time over a unit period.
+        orientation : float
+            ``+1`` for a counter-clockwise gait, ``−1`` for clockwise.
+
+        Returns
+        -------
+        values : ndarray, shape=(Q,)
+            One per quadrature node.
+        jacobian : ndarray, shape=(Q, N, n)
+        """
         r = self._q0 @ w
         q = self.quad
         centre = r.mean(axis=0)
@@ -301,5 +387,15 @@ class GaitProblem:
         return cross, np.einsum("cqk,qm->cmk", jac, self._q0)
 
     def curve(self, w: FloatArray) -> FloatArray:
-        """The gait at the quadrature nodes ``(Q, n)``."""
+        """The gait at the quadrature nodes.
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, n)
+            Waypoints (rad), evenly spaced in time over a unit period.
+
+        Returns
+        -------
+        ndarray, shape=(Q, n)
+        """
         return self._q0 @ w

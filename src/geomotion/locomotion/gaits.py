@@ -38,21 +38,67 @@ class Gait(ABC):
 
     @abstractmethod
     def point(self, t: ArrayLike) -> FloatArray:
-        """``γ(t)``, ``shape=(..., n)``."""
+        """The curve ``γ(t)``.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            Shapes ``γ(t)`` (rad, or rad/m for serpenoid amplitudes).
+        """
 
     @abstractmethod
     def velocity(self, t: ArrayLike) -> FloatArray:
-        """``dγ/dt``, ``shape=(..., n)``."""
+        """The velocity ``dγ/dt``.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``dγ/dt`` per unit phase (rad, or rad/m for serpenoid amplitudes).
+        """
 
     def acceleration(self, t: ArrayLike) -> FloatArray:
-        """``d²γ/dt²``, ``shape=(..., n)``, for smooth gaits."""
+        """The acceleration ``d²γ/dt²`` (smooth gaits only).
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``d²γ/dt²`` per unit phase squared (rad, or rad/m for serpenoid amplitudes).
+        """
         raise InvalidParameterError(
             f"a {self.kind} gait has corners; this needs a smooth gait (circle, ellipse, "
             "Fourier or CSV spline)"
         )
 
     def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
-        """Nodes and weights over one cycle (periodic trapezoid rule)."""
+        """Nodes and weights over one cycle (periodic trapezoid rule).
+
+        Parameters
+        ----------
+        count : int
+            Number of nodes (at least; a method may use more).
+
+        Returns
+        -------
+        t : ndarray, shape=(m,)
+            Phases in ``[0, 1)``.
+        w : ndarray, shape=(m,)
+            Weights, summing to 1.
+        """
         t = np.arange(count) / count
         return t, np.full(count, 1.0 / count)
 
@@ -62,13 +108,25 @@ class Gait(ABC):
         return np.array([0.0, 1.0])
 
     def signed_area(self) -> float:
-        """Area enclosed in the plane of the first two shape variables (counter-clockwise > 0)."""
+        """Area enclosed in the plane of the first two shape variables.
+
+        Returns
+        -------
+        float
+            Counter-clockwise positive, shape units squared (rad² or (rad/m)²).
+        """
         t, w = self.quadrature(512)
         p, v = self.point(t), self.velocity(t)
         return float(0.5 * np.sum(w * (p[:, 0] * v[:, 1] - p[:, 1] * v[:, 0])))
 
     def spread(self) -> float:
-        """Size of the curve (largest coordinate range), for tolerances."""
+        """Size of the curve, for tolerances.
+
+        Returns
+        -------
+        float
+            The largest coordinate range of the curve, shape units.
+        """
         p = self.point(np.linspace(0.0, 1.0, 257))
         return float(np.max(np.ptp(p, axis=0)))
 
@@ -132,21 +190,54 @@ class EllipseGait(Gait):
         self._v[i], self._v[j] = -s, c
 
     def point(self, t: ArrayLike) -> FloatArray:
-        """``γ(t)``."""
+        """The curve ``γ(t)`` of the ellipse.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            Shapes ``γ(t)`` (rad, or rad/m for serpenoid amplitudes).
+        """
         phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None]
         sign = -1.0 if self.clockwise else 1.0
         a, b = self.semi_axes
         return self.center + a * np.cos(phase) * self._u + sign * b * np.sin(phase) * self._v
 
     def velocity(self, t: ArrayLike) -> FloatArray:
-        """``γ'(t)``."""
+        """The velocity ``dγ/dt`` of the ellipse.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``dγ/dt`` per unit phase (rad, or rad/m for serpenoid amplitudes).
+        """
         phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None]
         sign = -1.0 if self.clockwise else 1.0
         a, b = self.semi_axes
         return 2.0 * np.pi * (-a * np.sin(phase) * self._u + sign * b * np.cos(phase) * self._v)
 
     def acceleration(self, t: ArrayLike) -> FloatArray:
-        """``γ''(t)``."""
+        """The acceleration ``d²γ/dt²`` of the ellipse.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``d²γ/dt²`` per unit phase squared (rad, or rad/m for serpenoid amplitudes).
+        """
         return -((2.0 * np.pi) ** 2) * (self.point(t) - self.center)
 
     def to_dict(self) -> dict[str, Any]:
@@ -205,24 +296,70 @@ class FourierGait(Gait):
         self._k = np.arange(1, self.cos.shape[0] + 1)
 
     def point(self, t: ArrayLike) -> FloatArray:
-        """``γ(t)``."""
+        """The curve ``γ(t)`` of the series.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            Shapes ``γ(t)`` (rad, or rad/m for serpenoid amplitudes).
+        """
         phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None] * self._k
         return self.mean + np.cos(phase) @ self.cos + np.sin(phase) @ self.sin
 
     def velocity(self, t: ArrayLike) -> FloatArray:
-        """``γ'(t)``."""
+        """The velocity ``dγ/dt`` of the series.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``dγ/dt`` per unit phase (rad, or rad/m for serpenoid amplitudes).
+        """
         phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None] * self._k
         w = 2.0 * np.pi * self._k
         return (-np.sin(phase) * w) @ self.cos + (np.cos(phase) * w) @ self.sin
 
     def acceleration(self, t: ArrayLike) -> FloatArray:
-        """``γ''(t)``."""
+        """The acceleration ``d²γ/dt²`` of the series.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``d²γ/dt²`` per unit phase squared (rad, or rad/m for serpenoid amplitudes).
+        """
         phase = 2.0 * np.pi * np.asarray(t, dtype=float)[..., None] * self._k
         w2 = (2.0 * np.pi * self._k) ** 2
         return -(np.cos(phase) * w2) @ self.cos - (np.sin(phase) * w2) @ self.sin
 
     def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
-        """Trapezoid rule with enough nodes for the highest harmonic."""
+        """Trapezoid rule with enough nodes for the highest harmonic.
+
+        Parameters
+        ----------
+        count : int
+            Number of nodes (at least; a method may use more).
+
+        Returns
+        -------
+        t : ndarray, shape=(m,)
+            Phases in ``[0, 1)``.
+        w : ndarray, shape=(m,)
+            Weights, summing to 1.
+        """
         return super().quadrature(max(count, 16 * int(self._k[-1])))
 
     def to_dict(self) -> dict[str, Any]:
@@ -283,12 +420,34 @@ class PolygonGait(Gait):
         return index, (phase - self._start[index]) / self._span[index]
 
     def point(self, t: ArrayLike) -> FloatArray:
-        """``γ(t)``."""
+        """The curve ``γ(t)`` of the polygon.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            Shapes ``γ(t)`` (rad, or rad/m for serpenoid amplitudes).
+        """
         index, u = self._edge(np.asarray(t, dtype=float))
         return self.vertices[index] + u[..., None] * self._edges[index]
 
     def velocity(self, t: ArrayLike) -> FloatArray:
-        """``γ'(t)`` (one-sided at the vertices)."""
+        """The velocity ``dγ/dt`` of the polygon (one-sided at the vertices).
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``dγ/dt`` per unit phase (rad, or rad/m for serpenoid amplitudes).
+        """
         index, _ = self._edge(np.asarray(t, dtype=float))
         return self._edges[index] / self._span[index][..., None]
 
@@ -298,7 +457,20 @@ class PolygonGait(Gait):
         return np.concatenate([self._start, [1.0]])
 
     def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
-        """Gauss–Legendre on every edge."""
+        """Gauss–Legendre nodes on every edge.
+
+        Parameters
+        ----------
+        count : int
+            Number of nodes (at least; a method may use more).
+
+        Returns
+        -------
+        t : ndarray, shape=(m,)
+            Phases in ``[0, 1)``.
+        w : ndarray, shape=(m,)
+            Weights, summing to 1.
+        """
         per_edge = max(8, count // len(self._span))
         x, w = np.polynomial.legendre.leggauss(per_edge)
         t = (self._start[:, None] + 0.5 * (x + 1.0) * self._span[:, None]).ravel()
@@ -325,19 +497,65 @@ class SplineGait(Gait):
         )
 
     def point(self, t: ArrayLike) -> FloatArray:
-        """``γ(t)``."""
+        """The curve ``γ(t)`` of the periodic cubic spline.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            Shapes ``γ(t)`` (rad, or rad/m for serpenoid amplitudes).
+        """
         return np.asarray(self._spline(np.mod(np.asarray(t, dtype=float), 1.0)))
 
     def velocity(self, t: ArrayLike) -> FloatArray:
-        """``γ'(t)``."""
+        """The velocity ``dγ/dt`` of the periodic cubic spline.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``dγ/dt`` per unit phase (rad, or rad/m for serpenoid amplitudes).
+        """
         return np.asarray(self._spline(np.mod(np.asarray(t, dtype=float), 1.0), 1))
 
     def acceleration(self, t: ArrayLike) -> FloatArray:
-        """``γ''(t)`` (continuous: the spline is C²)."""
+        """The acceleration ``d²γ/dt²`` of the periodic cubic spline.
+
+        Parameters
+        ----------
+        t : array_like, shape=(...)
+            Phases; one cycle is ``t ∈ [0, 1)`` (periodic).
+
+        Returns
+        -------
+        ndarray, shape=(..., n)
+            ``d²γ/dt²`` per unit phase squared (rad, or rad/m for serpenoid amplitudes).
+        """
         return np.asarray(self._spline(np.mod(np.asarray(t, dtype=float), 1.0), 2))
 
     def quadrature(self, count: int = 256) -> tuple[FloatArray, FloatArray]:
-        """Gauss–Legendre on every spline piece (the spline is only C² at the samples)."""
+        """Gauss–Legendre on every spline piece (the spline is only C² at the samples).
+
+        Parameters
+        ----------
+        count : int
+            Number of nodes (at least; a method may use more).
+
+        Returns
+        -------
+        t : ndarray, shape=(m,)
+            Phases in ``[0, 1)``.
+        w : ndarray, shape=(m,)
+            Weights, summing to 1.
+        """
         knots = np.arange(self.samples.shape[0] + 1) / self.samples.shape[0]
         x, w = np.polynomial.legendre.leggauss(6)
         span = np.diff(knots)
@@ -353,6 +571,16 @@ def gait_from_csv(path: str | Path) -> SplineGait:
     """A gait from a CSV file of shape samples, one row per sample (a header row is allowed).
 
     The last row must repeat the first (that is how the file says the gait is closed).
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file: ``n`` comma-separated shape values per row (rad, or rad/m).
+
+    Returns
+    -------
+    SplineGait
+        The periodic cubic spline through the samples, evenly spaced in phase.
     """
     file = Path(path)
     if not file.is_file():

@@ -40,11 +40,28 @@ class Body(Protocol):
         ...
 
     def outlines(self, r: ArrayLike) -> list[FloatArray]:
-        """Polylines ``(k, 2)`` of the body at one shape ``(n,)``, body frame."""
+        """The body at one shape, in the body frame.
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape.
+
+        Returns
+        -------
+        list of ndarray, each shape=(k, 2)
+            Polylines, m.
+        """
         ...
 
     def parameters(self) -> dict[str, Any]:
-        """JSON-safe model parameters (SI)."""
+        """The model's parameters.
+
+        Returns
+        -------
+        dict
+            JSON-safe values, SI.
+        """
         ...
 
 

@@ -28,6 +28,20 @@ def trig_matrices(count: int, t: ArrayLike, period: float = 1.0) -> tuple[FloatA
 
     The interpolant uses harmonics ``|k| < count/2``; for even ``count`` the Nyquist harmonic
     enters as a cosine with half weight on each side (the symmetric real interpolant).
+
+    Parameters
+    ----------
+    count : int
+        Number ``N`` of waypoints, evenly spaced in time over one period.
+    t : array_like, shape=(T,)
+        Times, s (periodic with ``period``).
+    period : float
+        The period ``T``, s.
+
+    Returns
+    -------
+    tuple of three ndarray, each shape=(T, N)
+        ``E_0``, ``E_1`` (1/s), ``E_2`` (1/s²).
     """
     times = np.atleast_1d(np.asarray(t, dtype=float))
     j = np.arange(count)
@@ -81,16 +95,39 @@ class PacedGait:
         return np.arange(self.count) * self.period / self.count
 
     def evaluate(self, t: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """``(r, ṙ, r̈)`` at times ``t`` (periodic), each ``(len(t), n)``."""
+        """Position, velocity and acceleration of the paced gait.
+
+        Parameters
+        ----------
+        t : array_like, shape=(T,)
+            Times, s (periodic).
+
+        Returns
+        -------
+        r, rdot, rddot : ndarray, each shape=(T, n)
+            Shapes (rad), shape velocities (rad/s) and accelerations (rad/s²).
+        """
         e0, e1, e2 = trig_matrices(self.count, t, self.period)
         return e0 @ self.waypoints, e1 @ self.waypoints, e2 @ self.waypoints
 
     def as_gait(self) -> Gait:
-        """The curve as a :class:`Gait` over the phase ``t/T ∈ [0, 1)`` (for displacement)."""
+        """The curve as a :class:`Gait` over the phase ``t/T ∈ [0, 1)`` (for displacement).
+
+        Returns
+        -------
+        Gait
+            The identical curve (:meth:`to_fourier`).
+        """
         return self.to_fourier()
 
     def to_fourier(self) -> FourierGait:
-        """The identical curve as a Fourier series in the phase (exact)."""
+        """The identical curve as a Fourier series in the phase (exact).
+
+        Returns
+        -------
+        FourierGait
+            Harmonics ``|k| < N/2`` (the Nyquist harmonic split between cosine terms).
+        """
         coefficients = np.fft.rfft(self.waypoints, axis=0) / self.count
         mean = coefficients[0].real
         harmonics = coefficients[1:]

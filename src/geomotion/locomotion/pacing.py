@@ -173,7 +173,31 @@ def pace_gait(
     waypoints: int = 64,
     name: str = "",
 ) -> GaitPacing:
-    """The optimal pacing of ``gait``'s fixed curve for ``cost`` over ``period``."""
+    """The optimal pacing of ``gait``'s fixed curve for ``cost`` over ``period`` (fig. 4.11).
+
+    Parameters
+    ----------
+    metric : MetricField
+        The reduced metric (a connection is one).
+    gait : Gait
+        The fixed curve ``γ(φ)``, ``φ ∈ [0, 1)``.
+    cost : {'inertial', 'pathlength'}
+        ``inertial``: minimum ``∫‖τ‖²`` at fixed period (IPOPT, exact Hessian); ``pathlength``:
+        constant metric speed (closed form).
+    period : float
+        The period ``T``, s.
+    nodes : int
+        Pacing nodes ``K`` (≥ 8).
+    waypoints : int
+        Waypoints of the returned paced gait (≥ 3).
+    name : str
+        System name for the result.
+
+    Returns
+    -------
+    GaitPacing
+        Raises :class:`SolverError` when IPOPT fails.
+    """
     if cost not in ("pathlength", "inertial"):
         raise InvalidParameterError(f"cost must be pathlength or inertial, got {cost!r}")
     if not (np.isfinite(period) and period > 0):

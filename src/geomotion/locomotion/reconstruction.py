@@ -40,7 +40,17 @@ __all__ = [
 
 
 def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:
-    """``a · b`` for poses ``(x, y, θ)``."""
+    """The SE(2) product ``a · b``.
+
+    Parameters
+    ----------
+    a, b : ndarray, shape=(..., 3)
+        Poses ``(x, y, θ)`` (m, m, rad).
+
+    Returns
+    -------
+    ndarray, shape=(..., 3)
+    """
     c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
     return np.stack(
         [
@@ -53,7 +63,17 @@ def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:
 
 
 def se2_inverse(a: FloatArray) -> FloatArray:
-    """``a⁻¹`` for poses ``(x, y, θ)``."""
+    """The SE(2) inverse ``a⁻¹``.
+
+    Parameters
+    ----------
+    a : ndarray, shape=(..., 3)
+        Poses ``(x, y, θ)`` (m, m, rad).
+
+    Returns
+    -------
+    ndarray, shape=(..., 3)
+    """
     c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
     return np.stack(
         [-c * a[..., 0] - s * a[..., 1], s * a[..., 0] - c * a[..., 1], -a[..., 2]], axis=-1
@@ -114,11 +134,25 @@ def _magnus_piece(
 def exact_displacement(
     connection: Connection, gait: Gait, *, rtol: float = 1e-10, atol: float = 1e-12
 ) -> FloatArray:
-    """Net ``(x, y, θ)`` after one cycle from the identity, in the connection's body frame.
+    """Net ``(x, y, θ)`` after one cycle from the identity, by SE(2) reconstruction (eq. 4.1).
 
     Each smooth piece of the gait is integrated by a 4th-order Magnus method (exact SE(2)
     exponentials) with step doubling until two successive results agree to
     ``atol + rtol·|g|`` after Richardson extrapolation; the pieces are composed on SE(2).
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    rtol, atol : float
+        Relative and absolute tolerance of the step doubling.
+
+    Returns
+    -------
+    ndarray, shape=(3,)
+        ``(x, y, θ)`` in m, m, rad, in the connection's body frame.
     """
     g = np.zeros(3)
     breaks = gait.breaks
@@ -144,7 +178,24 @@ def exact_displacement(
 def stokes_displacement(
     connection: Connection, gait: Gait, *, radial: int = 24, count: int = 256
 ) -> FloatArray:
-    """``∬ D`` over the cone on the gait (module docstring), ``(x, y, θ)``."""
+    """The Stokes approximation ``∬ D`` over the cone on the gait (module docstring; eq. A.2).
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    radial : int
+        Gauss–Legendre nodes along the cone's generators.
+    count : int
+        Quadrature nodes along the gait.
+
+    Returns
+    -------
+    ndarray, shape=(3,)
+        ``(x, y, θ)`` in m, m, rad.
+    """
     gait.require_area()
     t, wt = gait.quadrature(count)
     u, wu = np.polynomial.legendre.leggauss(radial)
@@ -163,7 +214,22 @@ def stokes_displacement(
 
 
 def gait_path_length(connection: Connection, gait: Gait, count: int = 256) -> float:
-    """Length of the gait in the reduced metric, ``∫ √(γ'ᵀ M γ') dt``."""
+    """Length of the gait in the reduced metric, ``∫ √(γ'ᵀ M γ') dt``.
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    count : int
+        Quadrature nodes.
+
+    Returns
+    -------
+    float
+        √J per unit phase (inertia) or √(J·s) (power).
+    """
     t, w = gait.quadrature(count)
     v = gait.velocity(t)
     m = connection.metric(gait.point(t))
@@ -285,10 +351,24 @@ class DisplacementResult:
 def displacement(
     connection: Connection, gait: Gait, *, waypoints: int | None = None
 ) -> DisplacementResult:
-    """Exact and Stokes displacement and the metric length of ``gait``.
+    """Exact and Stokes displacement and the metric length of ``gait`` (the front door).
 
-    With ``waypoints``, the gait is also paced at constant phase rate over a unit period and its
-    gait costs (:func:`~geomotion.locomotion.gait_costs.gait_costs`) are added.
+    A connection in a derived frame (its ``frame_change``) is integrated in the model's own
+    frame and conjugated into the derived one.
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    waypoints : int, optional
+        With it, the gait is also paced at constant phase rate over a unit period and its
+        gait costs (:func:`~geomotion.locomotion.gait_costs.gait_costs`) are added.
+
+    Returns
+    -------
+    DisplacementResult
     """
     if gait.dim != connection.dim:
         from geomotion.errors import InvalidParameterError

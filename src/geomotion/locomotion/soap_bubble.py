@@ -48,7 +48,23 @@ class SoapBubbleTerms:
 def soap_bubble_terms(
     problem: GaitProblem, w: FloatArray, direction: str = "x", cost: str = "pathlength"
 ) -> SoapBubbleTerms:
-    """Pressure and stiffness of eq. 4.17 at the waypoints ``w`` (exact gradients)."""
+    """Pressure and stiffness of eq. 4.17 at the waypoints (exact gradients).
+
+    Parameters
+    ----------
+    problem : GaitProblem
+        The discrete problem.
+    w : ndarray, shape=(N, n)
+        Waypoints.
+    direction : {'x', 'y', 'theta'}
+        Which motion the gait is for.
+    cost : {'pathlength', 'inertial'}
+        Which cost.
+
+    Returns
+    -------
+    SoapBubbleTerms
+    """
     moved, grad = problem.moved(w, direction)
     value, dcost = problem.cost(cost, w)
     return SoapBubbleTerms(moved, value, grad, moved / value * dcost)
@@ -143,9 +159,35 @@ def soap_bubble_flow(
     Steepest ascent on ``η − μθ²`` (translations; ``θ`` itself for turning) with Barzilai–Borwein
     steps and Armijo backtracking, waypoints held inside the shape range. ``objective=
     "displacement"`` flows on the pressure alone (``ẇ = ∇g``, the gait grows out to the zero
-    contour of the curvature or to the shape bounds). ``value`` is the flowed objective (the
-    efficiency, or the displacement, less the rotation penalty). This is the dissertation's
-    optimizer; :func:`optimize_gait` solves the same discrete problem as a constrained NLP.
+    contour of the curvature or to the shape bounds). This is the dissertation's optimizer;
+    :func:`~geomotion.locomotion.gait_optimizer.optimize_gait` solves the same discrete problem
+    as a constrained NLP.
+
+    Parameters
+    ----------
+    connection : Connection
+        Two shape variables.
+    initial : PacedGait
+        Start waypoints ``(N, 2)``.
+    objective : {'efficiency', 'displacement'}
+        What the flow ascends.
+    direction : {'x', 'y', 'theta'}
+        Which motion.
+    cost : {'pathlength', 'inertial'}
+        Which cost.
+    max_iterations : int
+        Flow steps at most.
+    tolerance : float
+        Stop when no waypoint moves more than ``tolerance`` (relative to the largest).
+    rotation_penalty : float
+        ``μ`` of the zero-rotation penalty ``μθ²`` (translations), 1/rad².
+    shape_range : (float, float), optional
+        Bounds of every shape variable.
+
+    Returns
+    -------
+    FlowResult
+        ``value`` is the flowed objective (less the rotation penalty).
     """
     problem = GaitProblem(connection, initial.count, shape_range=shape_range)
     lo, hi = problem.bounds
