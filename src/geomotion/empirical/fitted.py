@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -25,6 +25,7 @@ from geomotion._typing import FloatArray
 from geomotion.empirical.fit import fit_from_csv
 from geomotion.empirical.model import EmpiricalFit
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._closed_form import ClosedForm
 from geomotion.locomotion.connection import TabulatedConnection
 
 __all__ = [
@@ -144,7 +145,7 @@ def fitted_connection(
 
 
 @dataclass(frozen=True)
-class FitRun:
+class FitRun(ClosedForm):
     """What ``geomotion fit`` reports: the fit, where it was saved, and the figure's path.
 
     Attributes
@@ -161,25 +162,7 @@ class FitRun:
     saved: str | None = None
     plot: str | None = None
 
-    @property
-    def success(self) -> bool:
-        """A fit is a closed-form least-squares solve: always True.
-
-        Returns
-        -------
-        bool
-        """
-        return True
-
-    @property
-    def message(self) -> str:
-        """How the fit was obtained.
-
-        Returns
-        -------
-        str
-        """
-        return "kernel-weighted local polynomial least squares (§7.1)"
+    _how: ClassVar[str] = "kernel-weighted local polynomial least squares (§7.1)"
 
     def to_dict(self) -> dict[str, Any]:
         """The fit's scalars, then ``saved`` and ``plot`` (the ``fit --json`` document).

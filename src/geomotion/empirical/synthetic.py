@@ -355,6 +355,11 @@ def _write(
     return file
 
 
+def _shape_header(n: int) -> list[str]:
+    """``alpha1..n, dalpha1..n``: the shape columns both CSV formats start with."""
+    return [f"alpha{k}" for k in range(1, n + 1)] + [f"dalpha{k}" for k in range(1, n + 1)]
+
+
 def write_connection_csv(
     samples: ConnectionSamples, path: str | Path, *, comments: Sequence[str] | None = None
 ) -> Path:
@@ -374,8 +379,7 @@ def write_connection_csv(
     Path
         ``path``.
     """
-    n = samples.dim
-    header = [f"alpha{k}" for k in range(1, n + 1)] + [f"dalpha{k}" for k in range(1, n + 1)]
+    header = _shape_header(samples.dim)
     data = np.hstack([samples.shape, samples.velocity, samples.body_velocity])
     notes = samples.comments if comments is None else tuple(comments)
     return _write(path, [*header, *_BODY], data, notes)
@@ -400,8 +404,7 @@ def write_power_csv(
     Path
         ``path``.
     """
-    n = samples.dim
-    header = [f"alpha{k}" for k in range(1, n + 1)] + [f"dalpha{k}" for k in range(1, n + 1)]
+    header = _shape_header(samples.dim)
     data = np.hstack([samples.shape, samples.change, samples.dt[:, None], samples.power[:, None]])
     notes = samples.comments if comments is None else tuple(comments)
     return _write(path, [*header, "dt", "power"], data, notes)

@@ -15,13 +15,14 @@ text). The figures of :mod:`geomotion.plots.locomotion` draw these results.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._closed_form import ClosedForm
 from geomotion.locomotion.connection import ConnectionValues, shape_grid
 from geomotion.locomotion.curvature import constraint_curvature, shape_pairs
 from geomotion.locomotion.embedding import MetricSurface, metric_surface
@@ -60,7 +61,7 @@ def _ccf_dict(values: ConnectionValues) -> dict[str, Any]:
 
 
 @dataclass(frozen=True)
-class ConnectionAtShape:
+class ConnectionAtShape(ClosedForm):
     """The local connection, its derivative, the metric and the curvature at one shape.
 
     Attributes
@@ -87,25 +88,7 @@ class ConnectionAtShape:
     ccf: dict[str, Any]
     parameters: dict[str, Any]
 
-    @property
-    def success(self) -> bool:
-        """Closed form (or interpolant) evaluation: always True.
-
-        Returns
-        -------
-        bool
-        """
-        return True
-
-    @property
-    def message(self) -> str:
-        """How the values were obtained.
-
-        Returns
-        -------
-        str
-        """
-        return "A = 𝓜_gg⁻¹ 𝓜_gr and M = 𝓜_rr − 𝓜_grᵀ A from the Pfaffian (eqs. 4.3, 4.7)"
+    _how: ClassVar[str] = "A = 𝓜_gg⁻¹ 𝓜_gr and M = 𝓜_rr − 𝓜_grᵀ A from the Pfaffian (eqs. 4.3, 4.7)"
 
     def to_dict(self) -> dict[str, Any]:
         """The ``connection --json`` document.

@@ -17,12 +17,13 @@ gait it weights each region by its winding number).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import SolverError
+from geomotion.locomotion._closed_form import ClosedForm
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.gaits import Gait
@@ -238,7 +239,7 @@ def gait_path_length(connection: Connection, gait: Gait, count: int = 256) -> fl
 
 
 @dataclass(frozen=True)
-class DisplacementResult:
+class DisplacementResult(ClosedForm):
     """Exact and Stokes displacement of one gait cycle.
 
     Attributes
@@ -269,25 +270,7 @@ class DisplacementResult:
     area: float
     costs: dict[str, float] | None = None
 
-    @property
-    def success(self) -> bool:
-        """The adaptive reconstruction converged (it raises otherwise): always True.
-
-        Returns
-        -------
-        bool
-        """
-        return True
-
-    @property
-    def message(self) -> str:
-        """How the displacement was obtained.
-
-        Returns
-        -------
-        str
-        """
-        return "4th-order Magnus reconstruction (rtol 1e-10) and Stokes cone quadrature"
+    _how: ClassVar[str] = "4th-order Magnus reconstruction (rtol 1e-10) and Stokes cone quadrature"
 
     @property
     def stokes_error(self) -> FloatArray:

@@ -128,7 +128,17 @@ class CoupledSerpenoid(Serpenoid):
         return polygon, velocity
 
     def check_shape(self, r: ArrayLike) -> None:
-        """Raise :class:`SingularConfigurationError` where the outline folds onto itself."""
+        """Raise :class:`SingularConfigurationError` where the outline folds onto itself.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        None
+        """
         from geomotion.mechanics.potential_flow import check_separated
 
         for shape in self.points(r).reshape(-1, 2):
@@ -139,7 +149,18 @@ class CoupledSerpenoid(Serpenoid):
                 raise undefined_shape(self.name, shape, exc, "the body folds onto itself") from None
 
     def pfaffian_values(self, r: ArrayLike) -> FloatArray:
-        """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 5, 5)``; no derivative."""
+        """``𝓜`` (body plus coupled fluid, BEM) at each shape.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ndarray, shape=(..., 5, 5)
+            ``𝓜`` (no derivative).
+        """
         from geomotion.mechanics.potential_flow import fluid_mass_matrix
 
         pts = self.points(r)
@@ -152,19 +173,45 @@ class CoupledSerpenoid(Serpenoid):
         return out.reshape(pts.shape[:-1] + (5, 5))
 
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """Not available in closed form: use the tabulated connection."""
-        raise InvalidParameterError(
-            f"{self.name} has no closed-form Pfaffian derivative; build its connection with "
-            "geomotion.locomotion.build_connection (tabulated)"
-        )
+        """Not available in closed form: use the tabulated connection.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        tuple of ndarray
+            Never: raises :class:`InvalidParameterError` (the coupled serpenoid is tabulated, see
+            :func:`geomotion.locomotion.build_connection`).
+        """
+        raise self._no_closed_form()
 
     def outlines(self, r: ArrayLike) -> list[FloatArray]:
-        """The body outline (closed)."""
+        """The body outline (closed).
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        list of ndarray, each shape=(k, 2)
+            Polylines in the body frame, m.
+        """
         polygon, _ = self._outline(np.asarray(r, dtype=float).reshape(2))
         return [np.vstack([polygon, polygon[:1]])]
 
     def parameters(self) -> dict[str, Any]:
-        """Model parameters, plain values."""
+        """Model parameters, plain values.
+
+        Returns
+        -------
+        dict
+            JSON-safe values, SI.
+        """
         return {
             "length": self.length,
             "wavelengths": self.wavelengths,

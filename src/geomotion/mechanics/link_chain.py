@@ -32,7 +32,7 @@ from geomotion.mechanics.locomotor import Locomotor, check_range, undefined_shap
 from geomotion.mechanics.media import Medium, ellipse_added_mass_diagonal, link_tensor
 from geomotion.mechanics.symbolic import CompiledArray
 
-__all__ = ["ChainLink", "LinkChain", "chain_frame_names", "element_jacobian"]
+__all__ = ["ChainLink", "CoupledFluidChain", "LinkChain", "chain_frame_names", "element_jacobian"]
 
 
 _FRAME = re.compile(r"^link:(\d+)(?::(start|end))?$")
@@ -62,7 +62,17 @@ class ChainLink:
     added_mass: tuple[float, float, float] | None = None
 
     def check(self, index: int) -> None:
-        """Raise :class:`SpecificationError` on non-physical values (1-based ``index``)."""
+        """Raise :class:`SpecificationError` on non-physical values.
+
+        Parameters
+        ----------
+        index : int
+            The link's 1-based position, for the message.
+
+        Returns
+        -------
+        None
+        """
         values = [self.length, self.mass, self.inertia]
         values += list(self.semi_axes or ()) + list(self.added_mass or ())
         if not all(np.isfinite(v) for v in values):
@@ -77,7 +87,18 @@ class ChainLink:
             raise SpecificationError(f"link {index}: added_mass must be three numbers ≥ 0")
 
     def decoupled_added_mass(self, density: float) -> tuple[float, float, float] | None:
-        """Surge, sway and rotation added mass, explicit or from the ellipse."""
+        """Surge, sway and rotation added mass, explicit or from the ellipse (eq. 4.42).
+
+        Parameters
+        ----------
+        density : float
+            Fluid density, kg/m² (2-D).
+
+        Returns
+        -------
+        (float, float, float) or None
+            kg, kg, kg·m²; None for a link with neither ``added_mass`` nor ``semi_axes``.
+        """
         if self.added_mass is not None:
             return self.added_mass
         if self.semi_axes is None:
@@ -87,7 +108,18 @@ class ChainLink:
 
 
 def chain_frame_names(count: int) -> list[str]:
-    """Every body-frame name a chain of ``count`` links accepts."""
+    """Every body-frame name a chain of ``count`` links accepts.
+
+    Parameters
+    ----------
+    count : int
+        Number of links.
+
+    Returns
+    -------
+    list of str
+        ``com``, ``middle``, ``head``, ``tail``, ``link:K``, ``link:K:start``, ``link:K:end``.
+    """
     names = ["com", "middle", "head", "tail"]
     for k in range(1, count + 1):
         names += [f"link:{k}", f"link:{k}:start", f"link:{k}:end"]
@@ -95,7 +127,22 @@ def chain_frame_names(count: int) -> list[str]:
 
 
 def element_jacobian(position: sp.Matrix, angle: sp.Expr, shape: Sequence[sp.Symbol]) -> sp.Matrix:
-    """``J_e`` (3 × (3+n)) of an element at ``(position, angle)`` in the body frame."""
+    """``J_e`` of an element at ``(position, angle)`` in the body frame (module docstring).
+
+    Parameters
+    ----------
+    position : sympy.Matrix, shape=(2, 1)
+        The element's position in the body frame, m.
+    angle : sympy.Expr
+        Its orientation, rad.
+    shape : sequence of sympy.Symbol
+        The shape variables ``r``.
+
+    Returns
+    -------
+    sympy.Matrix, shape=(3, 3+n)
+        ``ζ_e = J_e (ξ, ṙ)`` (eqs. 4.38–4.40 generalised).
+    """
     c, s = sp.cos(angle), sp.sin(angle)
     rot_t = sp.Matrix([[c, s], [-s, c]])
     perp = sp.Matrix([-position[1], position[0]])
@@ -113,7 +160,7 @@ class LinkChain(Locomotor):
     links : sequence of ChainLink
     medium : Medium
         ``vacuum``, ``ideal-fluid`` or ``viscous`` (``ideal-fluid-coupled`` is
-        :class:`~geomotion.mechanics.coupled_chain.CoupledFluidChain`).
+        :class:`CoupledFluidChain`).
     frame : str
         Body frame (module docstring).
     shape_range : (float, float)
@@ -227,7 +274,18 @@ class LinkChain(Locomotor):
         ]
 
     def body_tensors(self, include_fluid: bool = True) -> list[FloatArray]:
-        """Per-link 3×3 tensors of the medium (without the coupled fluid when that applies)."""
+        """Per-link tensors of the medium.
+
+        Parameters
+        ----------
+        include_fluid : bool
+            Include the decoupled added mass (ideal fluid); False gives the bodies alone.
+
+        Returns
+        -------
+        list of ndarray, each shape=(3, 3)
+            ``C_e`` of each link (:func:`~geomotion.mechanics.media.link_tensor`).
+        """
         out = []
         for link in self.links:
             added = link.decoupled_added_mass(self.medium.density) if include_fluid else None
@@ -265,7 +323,20 @@ class LinkChain(Locomotor):
         return out
 
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``(𝓜, ∂𝓜/∂r)``, exact: ``Σ J_eᵀ C_e J_e`` and its product-rule derivative."""
+        """``(𝓜, ∂𝓜/∂r)``, exact: ``Σ J_eᵀ C_e J_e`` and its product-rule derivative.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        m : ndarray, shape=(..., 3+n, 3+n)
+            The Pfaffian ``𝓜`` (eqs. 4.2, A.6).
+        dm : ndarray, shape=(..., 3+n, 3+n, n)
+            ``∂𝓜/∂r_k`` in the last axis.
+        """
         pts = self.points(r)
         jac = self._stacked_jacobian(pts)  # (..., 3N, m)
         djac = np.moveaxis(self._stacked_jacobian_derivative(pts), -1, -3)  # (..., k, 3N, m)
@@ -275,7 +346,18 @@ class LinkChain(Locomotor):
         return pfaffian, half + np.swapaxes(half, -2, -3)
 
     def pfaffian_casadi(self, r: Any) -> Any:
-        """CasADi expression of 𝓜 for a symbolic shape ``r`` (for the gait optimizers)."""
+        """The Pfaffian as a CasADi expression (for the gait optimizers).
+
+        Parameters
+        ----------
+        r : casadi.SX, shape=(n, 1)
+            Symbolic shape.
+
+        Returns
+        -------
+        casadi.SX, shape=(3+n, 3+n)
+            ``𝓜(r)``, the model of :meth:`pfaffian`.
+        """
         import casadi as ca
 
         jac = self._stacked_jacobian.casadi(r)
@@ -286,15 +368,47 @@ class LinkChain(Locomotor):
         return total
 
     def element_poses(self, r: ArrayLike) -> FloatArray:
-        """Link centre and orientation ``(x, y, θ)`` in the body frame, ``(..., N, 3)``."""
+        """Link centres and orientations in the body frame.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ndarray, shape=(..., N, 3)
+            ``(x, y, θ)`` of every link, m, m, rad.
+        """
         return self._poses(self.points(r))
 
     def element_jacobians(self, r: ArrayLike) -> FloatArray:
-        """Stacked ``J_e`` of every link, ``(..., 3N, 3+n)``."""
+        """Stacked ``J_e`` of every link.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ndarray, shape=(..., 3N, 3+n)
+        """
         return self._stacked_jacobian(self.points(r))
 
     def outlines(self, r: ArrayLike) -> list[FloatArray]:
-        """Each link as a segment, or its ellipse where it has semi-axes."""
+        """Each link as a segment, or its ellipse where it has semi-axes.
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        list of ndarray, each shape=(k, 2)
+            Polylines in the body frame, m.
+        """
         poses = self.element_poses(np.asarray(r, dtype=float).reshape(self.shape_dim))
         out = []
         for (x, y, th), link in zip(poses, self.links, strict=True):
@@ -309,7 +423,13 @@ class LinkChain(Locomotor):
         return out
 
     def parameters(self) -> dict[str, Any]:
-        """Links and medium, plain numbers."""
+        """Links and medium, plain numbers.
+
+        Returns
+        -------
+        dict
+            JSON-safe values, SI.
+        """
         links = []
         for link in self.links:
             entry: dict[str, Any] = {
@@ -365,7 +485,17 @@ class CoupledFluidChain(LinkChain):
         )
 
     def check_shape(self, r: ArrayLike) -> None:
-        """Raise :class:`SingularConfigurationError` where links overlap (or touch)."""
+        """Raise :class:`SingularConfigurationError` where links overlap (or touch).
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        None
+        """
         from geomotion.mechanics.potential_flow import check_separated, ellipse_polygon
 
         pts = self.points(r).reshape(-1, self.shape_dim)
@@ -383,7 +513,18 @@ class CoupledFluidChain(LinkChain):
                 raise undefined_shape(self.name, shape, exc, why) from None
 
     def pfaffian_values(self, r: ArrayLike) -> FloatArray:
-        """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 3+n, 3+n)``; no derivative."""
+        """``𝓜`` (body plus coupled fluid, BEM) at each shape.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ndarray, shape=(..., 3+n, 3+n)
+            ``𝓜`` (no derivative).
+        """
         pts = self.points(r)
         flat = pts.reshape(-1, self.shape_dim)
         m = 3 + self.shape_dim
@@ -395,14 +536,29 @@ class CoupledFluidChain(LinkChain):
         return out.reshape(pts.shape[:-1] + (m, m))
 
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """Not available in closed form: use the tabulated connection."""
-        raise InvalidParameterError(
-            f"{self.name} has no closed-form Pfaffian derivative; build its connection with "
-            "geomotion.locomotion.build_connection (tabulated)"
-        )
+        """Not available in closed form: use the tabulated connection.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        tuple of ndarray
+            Never: raises :class:`InvalidParameterError` (the coupled fluid is tabulated, see
+            :func:`geomotion.locomotion.build_connection`).
+        """
+        raise self._no_closed_form()
 
     def parameters(self) -> dict[str, Any]:
-        """Links, medium and panel count."""
+        """Links, medium and panel count.
+
+        Returns
+        -------
+        dict
+            JSON-safe values, SI.
+        """
         out = super().parameters()
         out["panels_per_link"] = self.panels
         return out

@@ -155,6 +155,13 @@ class Locomotor(ABC):
             ``∂𝓜/∂r_k`` in the last axis.
         """
 
+    def _no_closed_form(self) -> InvalidParameterError:
+        """The error :meth:`pfaffian` of a tabulated model raises."""
+        return InvalidParameterError(
+            f"{self.name} has no closed-form Pfaffian derivative; build its connection with "
+            "geomotion.locomotion.build_connection (tabulated)"
+        )
+
     def pfaffian_values(self, r: ArrayLike) -> FloatArray:
         """The Pfaffian alone, for tabulated models (no derivative needed).
 

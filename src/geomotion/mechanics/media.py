@@ -76,6 +76,18 @@ def ellipse_added_mass_diagonal(a: float, b: float, density: float) -> FloatArra
     """2-D potential-flow added mass of an ellipse in its own frame (eq. 4.42).
 
     Surge (along the semi-axis ``a``) ``πρb²``, sway ``πρa²``, rotation ``πρ(a² − b²)²/8``.
+
+    Parameters
+    ----------
+    a, b : float
+        Semi-axes, m.
+    density : float
+        Fluid density, kg/m² (2-D).
+
+    Returns
+    -------
+    ndarray, shape=(3,)
+        Surge, sway (kg), rotation (kg·m²).
     """
     return np.array(
         [np.pi * density * b**2, np.pi * density * a**2, np.pi * density * (a**2 - b**2) ** 2 / 8]
@@ -95,6 +107,24 @@ def link_tensor(
     ``diag(m, m, I)``. ``ideal-fluid``: plus the decoupled ``added_mass`` (surge, sway,
     rotation). ``viscous``: drag integrated along the link, lateral velocity ``ζy + lζθ`` at
     ``l ∈ [−L/2, L/2]``, giving ``diag(cL, kcL, kcL³/12)`` (eqs. A.3–A.5 derived; see Errata).
+
+    Parameters
+    ----------
+    medium : Medium
+        The medium.
+    length : float
+        Link length ``L``, m.
+    mass : float
+        Link mass, kg.
+    inertia : float
+        Rotational inertia about the centre, kg·m².
+    added_mass : (float, float, float), optional
+        Decoupled added mass (ideal fluid).
+
+    Returns
+    -------
+    ndarray, shape=(3, 3)
+        Inertia (kg, kg·m²) or drag (N·s/m, N·m·s) tensor ``C_e``.
     """
     if medium.kind == "viscous":
         c, k = medium.drag, medium.drag_ratio
@@ -108,12 +138,26 @@ def link_tensor(
 
 
 def strip_tensor(medium: Medium, line_density: float, half_width: FloatArray) -> FloatArray:
-    """Per-unit-length tensor of a backbone element (continuum), shape ``(..., 3, 3)``.
+    """Per-unit-length tensor of a backbone element (continuum).
 
     A thin cross-section has no rotational inertia or drag of its own; turning is resisted
     through the lateral terms integrated along the backbone. ``viscous``: ``diag(c, kc, 0)``.
     ``vacuum``: ``diag(μ, μ, 0)``. ``ideal-fluid`` (strip theory, the continuum limit of
     eq. 4.42 for a slender body): sway added mass ``πρw²`` of the local half-width ``w``.
+
+    Parameters
+    ----------
+    medium : Medium
+        The medium.
+    line_density : float
+        Body mass per unit length ``μ``, kg/m.
+    half_width : ndarray, shape=(...)
+        Local half-width ``w``, m.
+
+    Returns
+    -------
+    ndarray, shape=(..., 3, 3)
+        Per unit length (kg/m or N·s/m²).
     """
     w = np.asarray(half_width, dtype=float)
     out = np.zeros(w.shape + (3, 3))

@@ -49,6 +49,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SolverError
+from geomotion.validation import finite_scalar, positive_scalar
 
 __all__ = [
     "crosses_itself",
@@ -68,26 +69,6 @@ _TWO_PI = 2.0 * np.pi
 
 
 # --------------------------------------------------------------------------- validation helpers
-
-
-def _positive(value: float, name: str) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InvalidParameterError(f"{name} must be a positive number, got {value!r}") from exc
-    if not np.isfinite(x) or x <= 0.0:
-        raise InvalidParameterError(f"{name} must be positive and finite, got {value!r}")
-    return x
-
-
-def _finite_scalar(value: float, name: str) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError) as exc:
-        raise InvalidParameterError(f"{name} must be a finite number, got {value!r}") from exc
-    if not np.isfinite(x):
-        raise InvalidParameterError(f"{name} must be finite, got {value!r}")
-    return x
 
 
 def _count(value: int, name: str) -> int:
@@ -168,9 +149,9 @@ def ellipse_polygon(center: ArrayLike, angle: float, a: float, b: float, count: 
         The vertices, counter-clockwise, the first on the positive ``a`` axis.
     """
     c = _point(center, "center")
-    ang = _finite_scalar(angle, "angle")
-    a = _positive(a, "semi-axis a")
-    b = _positive(b, "semi-axis b")
+    ang = finite_scalar(angle, "angle")
+    a = positive_scalar(a, "semi-axis a", "m")
+    b = positive_scalar(b, "semi-axis b", "m")
     n = _count(count, "count")
     t = _TWO_PI * np.arange(n) / n
     local = np.column_stack([a * np.cos(t), b * np.sin(t)])
@@ -224,7 +205,17 @@ def _non_adjacent(k: int) -> NDArray[np.bool_]:
 
 
 def crosses_itself(polygon: ArrayLike) -> bool:
-    """Whether two non-adjacent edges of a closed polygon ``(k, 2)`` cross properly."""
+    """Whether two non-adjacent edges of a closed polygon cross properly.
+
+    Parameters
+    ----------
+    polygon : array_like, shape=(k, 2)
+        Vertices (the closing edge implied).
+
+    Returns
+    -------
+    bool
+    """
     p = np.asarray(polygon, dtype=float)
     nxt = np.roll(p, -1, axis=0)
     return bool(np.any(_crossings(p, nxt, p, nxt) & _non_adjacent(len(p))))
@@ -258,7 +249,7 @@ def check_separated(polygons: Sequence[ArrayLike], clearance: float = 0.0) -> No
         On malformed input.
     """
     polys = _polygons(polygons)
-    clear = _finite_scalar(clearance, "clearance")
+    clear = finite_scalar(clearance, "clearance")
     if clear < 0.0:
         raise InvalidParameterError(f"clearance must be ≥ 0, got {clearance!r}")
     for i, p in enumerate(polys):
@@ -304,7 +295,7 @@ def _raw_fluid_mass_matrix(
     check: bool = True,
 ) -> FloatArray:
     """The unsymmetrised panel-method matrix ``−ρ ∮ φ_k (n·V_l) ds`` (see fluid_mass_matrix)."""
-    rho = _positive(density, "density")
+    rho = positive_scalar(density, "density", "kg/m²")
     polys = _polygons(polygons)
     for i, p in enumerate(polys):
         if _signed_area(p) <= 0.0:
@@ -432,7 +423,7 @@ def rigid_vertex_velocity(polygon: ArrayLike, center: ArrayLike, angle: float) -
     """
     p = _polygon(polygon, "polygon")
     c = _point(center, "center")
-    rot = _rotation(_finite_scalar(angle, "angle"))
+    rot = _rotation(finite_scalar(angle, "angle"))
     out = np.empty((len(p), 2, 3))
     out[:, :, 0] = rot[:, 0]
     out[:, :, 1] = rot[:, 1]
@@ -457,9 +448,9 @@ def ellipse_added_mass(a: float, b: float, density: float) -> FloatArray:
     ndarray, shape (3, 3)
         ``diag(πρb², πρa², πρ(a² − b²)²/8)`` for body velocity (surge along ``a``, sway, ω).
     """
-    a = _positive(a, "semi-axis a")
-    b = _positive(b, "semi-axis b")
-    rho = _positive(density, "density")
+    a = positive_scalar(a, "semi-axis a", "m")
+    b = positive_scalar(b, "semi-axis b", "m")
+    rho = positive_scalar(density, "density", "kg/m²")
     return np.diag(
         [np.pi * rho * b * b, np.pi * rho * a * a, np.pi * rho * (a * a - b * b) ** 2 / 8]
     )
@@ -515,12 +506,12 @@ def ellipse_chain_added_mass(
         raise InvalidParameterError(f"semi_axes must have shape ({count}, 2), got {ab.shape}")
     if np.any(ab <= 0.0):
         raise InvalidParameterError("semi_axes must be positive")
-    _positive(density, "density")
+    positive_scalar(density, "density", "kg/m²")
     k = _count(panels, "panels")
     clear = (
         _DEFAULT_CLEARANCE_FRACTION * float(ab[:, 1].min())
         if clearance is None
-        else _finite_scalar(clearance, "clearance")
+        else finite_scalar(clearance, "clearance")
     )
     polys = [ellipse_polygon(c[i], ang[i], ab[i, 0], ab[i, 1], k) for i in range(count)]
     check_separated(polys, clear)

@@ -50,6 +50,20 @@ def spectral_integration(count: int, length: float) -> tuple[FloatArray, FloatAr
     """Chebyshev–Lobatto points on ``[0, L]`` and the matrix ``Q`` with ``(Qf)_k ≈ ∫₀^{s_k} f``.
 
     The last row of ``Q`` is the Clenshaw–Curtis rule over the whole interval.
+
+    Parameters
+    ----------
+    count : int
+        Number ``K`` of points.
+    length : float
+        ``L``, m.
+
+    Returns
+    -------
+    s : ndarray, shape=(K,)
+        Points, m.
+    q : ndarray, shape=(K, K)
+        Cumulative integration matrix, m.
     """
     x = -np.cos(np.pi * np.arange(count) / (count - 1))
     vander = cheb.chebvander(x, count - 1)
@@ -238,7 +252,20 @@ class Serpenoid(Locomotor):
         return [np.asarray(out) for out in mapped(flat.T)]
 
     def pfaffian_ad(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``(𝓜, ∂𝓜/∂r)`` from the CasADi model by automatic differentiation (the reference)."""
+        """``(𝓜, ∂𝓜/∂r)`` from the CasADi model by automatic differentiation (the reference).
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        m : ndarray, shape=(..., 5, 5)
+            The Pfaffian ``𝓜`` (eqs. 4.2, A.6).
+        dm : ndarray, shape=(..., 5, 5, n)
+            ``∂𝓜/∂r_k`` in the last axis.
+        """
         pts = self.points(r)
         model, _ = self._functions
         flat, derivative = self._batched(model, pts)
@@ -286,9 +313,19 @@ class Serpenoid(Locomotor):
         return weight, slope[..., None] * dbig
 
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``(𝓜, ∂𝓜/∂r)``, exact, vectorised NumPy (hand-derived first and second derivatives).
+        """``(𝓜, ∂𝓜/∂r)``, exact, vectorised NumPy; equals :meth:`pfaffian_ad` to round-off.
 
-        Agrees with the automatic differentiation of :meth:`pfaffian_ad` to round-off (tested).
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        m : ndarray, shape=(..., 5, 5)
+            The Pfaffian ``𝓜`` (eqs. 4.2, A.6).
+        dm : ndarray, shape=(..., 5, 5, n)
+            ``∂𝓜/∂r_k`` in the last axis.
         """
         pts = self.points(r)
         batch = pts.shape[:-1]
@@ -396,7 +433,18 @@ class Serpenoid(Locomotor):
         return m.reshape(batch + (5, 5)), dm.reshape(batch + (5, 5, 2))
 
     def pfaffian_casadi(self, r: Any) -> Any:
-        """CasADi expression of 𝓜 for a symbolic shape ``r``."""
+        """The Pfaffian as a CasADi expression (for the gait optimizers).
+
+        Parameters
+        ----------
+        r : casadi.SX, shape=(n, 1)
+            Symbolic shape.
+
+        Returns
+        -------
+        casadi.SX, shape=(5, 5)
+            ``𝓜(r)``, the model of :meth:`pfaffian`.
+        """
         model, _ = self._functions
         return ca.reshape(model(r)[0], 5, 5).T
 
@@ -413,9 +461,21 @@ class Serpenoid(Locomotor):
     def drag_forces(self, r: ArrayLike, velocity: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Drag force per unit length on each backbone point, body frame, and its contact weight.
 
-        ``velocity`` is ``(ξ_x, ξ_y, ξ_θ, ṙ1, ṙ2)``; returns forces ``(K, 2)`` (N/m) at the
-        points of :meth:`element_poses` and the contact weights ``(K,)`` (eqs. A.3–A.4, A.12–A.13;
-        fig. A.6). With ``ξ = −A ṙ`` their integral and moment vanish (eq. A.7).
+        With ``ξ = −A ṙ`` their integral and moment vanish (eq. A.7; fig. A.6).
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+        velocity : array_like, shape=(5,)
+            ``(ξ_x, ξ_y, ξ_θ, ṙ1, ṙ2)`` (m/s, m/s, rad/s, rad/(m·s)).
+
+        Returns
+        -------
+        forces : ndarray, shape=(K, 2)
+            N/m at the points of :meth:`element_poses` (eqs. A.3–A.4, A.12–A.13).
+        contact : ndarray, shape=(K,)
+            Contact weights.
         """
         if self.medium.kind != "viscous":
             raise InvalidParameterError(f"{self.name} is not in a viscous medium; no drag forces")
@@ -425,16 +485,44 @@ class Serpenoid(Locomotor):
         return np.asarray(forces), np.asarray(contact).ravel()
 
     def element_poses(self, r: ArrayLike) -> FloatArray:
-        """Backbone points and tangent angles ``(x, y, θ)`` in the body frame, ``(K, 3)``."""
+        """Backbone points and tangent angles in the body frame.
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ndarray, shape=(K, 3)
+            ``(x, y, θ)``, m, m, rad.
+        """
         _, poses = self._functions
         return np.asarray(poses(np.asarray(r, dtype=float).reshape(2)))
 
     def outlines(self, r: ArrayLike) -> list[FloatArray]:
-        """The backbone as one polyline (Chebyshev points)."""
+        """The backbone as one polyline (Chebyshev points).
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        list of ndarray, each shape=(k, 2)
+            Polylines in the body frame, m.
+        """
         return [self.element_poses(r)[:, :2]]
 
     def parameters(self) -> dict[str, Any]:
-        """Model parameters, plain values."""
+        """Model parameters, plain values.
+
+        Returns
+        -------
+        dict
+            JSON-safe values, SI.
+        """
         out: dict[str, Any] = {
             "length": self.length,
             "wavelengths": self.wavelengths,

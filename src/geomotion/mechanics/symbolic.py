@@ -96,9 +96,17 @@ class CompiledArray:
         return sp.lambdify(self.symbols, self._flat, modules=[_CASADI_MODULE, "math"], cse=True)
 
     def casadi(self, q: Any) -> Any:
-        """CasADi expression (``SX``/``MX``) for symbolic ``q`` of length ``n``.
+        """CasADi expression for a symbolic ``q``.
 
-        Returns a ``(rows, cols)`` CasADi matrix for 1-D and 2-D shapes.
+        Parameters
+        ----------
+        q : casadi.SX or casadi.MX, shape=(n, 1)
+            Symbolic coordinates.
+
+        Returns
+        -------
+        casadi.SX or casadi.MX
+            A ``(rows, cols)`` matrix for 1-D and 2-D shapes.
         """
         parts = [q[i] for i in range(len(self.symbols))]
         values = list(self._casadi(*parts)) if self._flat else []
@@ -108,7 +116,13 @@ class CompiledArray:
         return ca.vertcat(*[ca.horzcat(*values[r * cols : (r + 1) * cols]) for r in range(rows)])
 
     def jacobian(self) -> CompiledArray:
-        """The exact derivative with respect to the coordinates, shape ``self.shape + (n,)``."""
+        """The exact derivative with respect to the coordinates.
+
+        Returns
+        -------
+        CompiledArray
+            Shape ``self.shape + (n,)``.
+        """
         derived = sp.derive_by_array(sp.Array(self._flat), self.symbols)  # (n, size)
         size = len(self._flat)
         n = len(self.symbols)

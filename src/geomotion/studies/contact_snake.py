@@ -44,6 +44,23 @@ def optimise_contact_case(
 
     The shape box is ``±bound`` rad/m and the start a clockwise circle of radius
     ``bound · START_RADIUS / BOUND`` about the straight shape.
+
+    Parameters
+    ----------
+    contact : {'normal', 'elbow-up', 'elbow-down'}
+        Contact mode (eqs. A.12–A.14).
+    wavelengths : float
+        Wavelengths along the body.
+    sharpness : float
+        Contact sharpness ``a``.
+    bound : float
+        Curvature bound, rad/m.
+
+    Returns
+    -------
+    dict
+        The case's settings and, under ``displacement`` and ``efficiency``, each optimum's
+        ``moved`` (body lengths), ``efficiency``, ``path_length``, ``waypoints``, solver report.
     """
     from geomotion.locomotion import CircleGait, PacedGait, build_connection
     from geomotion.locomotion.gait_optimizer import optimize_gait

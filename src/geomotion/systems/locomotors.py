@@ -80,30 +80,35 @@ def _ellipse_link(p: Mapping[str, Param]) -> ChainLink:
 
 
 def _swimmer(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
-    medium = Medium("ideal-fluid", density=float(p["density"]))
-    return LinkChain(
-        name,
-        _three(_ellipse_link(p)),
-        medium,
-        frame,
-        shape_range=(-2.0, 2.0),
-        description=LOCOMOTORS[name].description,
-    )
+    return _three_link_swimmer(name, p, frame, coupled=False)
 
 
 def _coupled_swimmer(name: str, p: Mapping[str, Param], frame: str) -> Locomotor:
-    medium = Medium("ideal-fluid-coupled", density=float(p["density"]))
-    panels = float(p["panels"])
-    if panels != int(panels):
-        raise InvalidParameterError(f"panels must be an integer, got {panels}")
-    return CoupledFluidChain(
+    return _three_link_swimmer(name, p, frame, coupled=True)
+
+
+def _three_link_swimmer(
+    name: str, p: Mapping[str, Param], frame: str, *, coupled: bool
+) -> Locomotor:
+    """Three elliptic links in an ideal fluid: decoupled added mass, or the coupled BEM flow."""
+    medium = Medium(
+        "ideal-fluid-coupled" if coupled else "ideal-fluid", density=float(p["density"])
+    )
+    options: dict[str, Any] = {}
+    if coupled:
+        panels = float(p["panels"])
+        if panels != int(panels):
+            raise InvalidParameterError(f"panels must be an integer, got {panels}")
+        options["panels"] = int(panels)
+    cls = CoupledFluidChain if coupled else LinkChain
+    return cls(
         name,
         _three(_ellipse_link(p)),
         medium,
         frame,
         shape_range=(-2.0, 2.0),
         description=LOCOMOTORS[name].description,
-        panels=int(panels),
+        **options,
     )
 
 
@@ -275,7 +280,22 @@ def _build_cached(name: str, items: tuple[tuple[str, Param], ...], frame: str) -
 def build_locomotor(
     name: str, params: Mapping[str, Param] | None = None, frame: str | None = None
 ) -> Locomotor:
-    """A catalogue locomotor with some parameters changed, in body frame ``frame``."""
+    """A catalogue locomotor with some parameters changed, in body frame ``frame``.
+
+    Parameters
+    ----------
+    name : str
+        Catalogue name (:data:`LOCOMOTORS`).
+    params : mapping, optional
+        Parameters ``NAME → value`` (SI; ``contact`` is a word) replacing the catalogue's.
+    frame : str, optional
+        Body frame (``com``, ``middle``, ``head``, ``tail``, ``link:K``, …); default the
+        system's own.
+
+    Returns
+    -------
+    Locomotor
+    """
     if name not in LOCOMOTORS:
         known = ", ".join(LOCOMOTORS)
         raise UnknownSystemError(f"unknown locomotor {name!r}; known locomotors: {known}")
@@ -339,6 +359,20 @@ def locomotor_from_spec(
         inertia = 0.083              # optional (m L²/12)
         semi_axes = [0.45, 0.05]     # ellipse (ideal fluids); or
         added_mass = [0.1, 0.6, 0.02]  # explicit decoupled added mass (surge, sway, rotation)
+
+    Parameters
+    ----------
+    spec : mapping
+        The parsed TOML document.
+    source : str
+        Where it came from (for messages and the default name).
+    frame : str, optional
+        Body frame, overriding the file's.
+
+    Returns
+    -------
+    Locomotor
+        A :class:`LinkChain`, or a :class:`CoupledFluidChain` for ``ideal-fluid-coupled``.
     """
     table = spec.get("locomotor")
     if not isinstance(table, dict):
@@ -394,7 +428,23 @@ def locomotor_from_spec(
 def get_locomotor(
     name: str, params: Mapping[str, Param] | None = None, frame: str | None = None
 ) -> Locomotor:
-    """A catalogue locomotor by name, or a user chain from a ``.toml`` file."""
+    """A catalogue locomotor by name, or a user chain from a ``.toml`` file.
+
+    Parameters
+    ----------
+    name : str
+        Catalogue name or ``.toml`` path.
+    params : mapping, optional
+        Parameters ``NAME → value`` (SI; ``contact`` is a word) replacing the catalogue's.
+    frame : str, optional
+        Body frame (``com``, ``middle``, ``head``, ``tail``, ``link:K``, …); default the
+        system's own.
+
+    Returns
+    -------
+    Locomotor
+        Raises :class:`UnknownSystemError` for an unknown name.
+    """
     if name in LOCOMOTORS:
         return build_locomotor(name, params, frame)
     if name.endswith(".toml") or Path(name).is_file():

@@ -25,20 +25,32 @@ __all__ = [
 CONTACT_COLOURS = {"normal": "#4d4d4d", "elbow-up": "#1f5fbf", "elbow-down": "#d95f02"}
 
 
-def height_function_figure(panels: Sequence[Mapping[str, Any]]) -> Figure:
+def height_function_figure(
+    panels: Sequence[Mapping[str, Any]], *, fig: Figure | None = None
+) -> Figure:
     """Fig. A.4: the x height function in normalised coordinates, one panel per case.
 
-    Each panel mapping holds ``contact``, ``wavelengths``, ``chart`` (a
-    :class:`~geomotion.empirical.cartographic.CartographicMap` of the power metric), ``ccf``
-    (``D_x`` on the chart's grid, minimum-perturbation frame) and ``gait`` (the
-    maximum-displacement gait's points in shape coordinates). Rows are contact modes, columns
-    numbers of wavelengths; each panel is scaled by its own largest ``|D_x|`` so that the shared
-    colour bar reads as a fraction of it. The grey curve is the zero contour, the black curve
-    the maximum-displacement gait.
+    Rows are contact modes, columns numbers of wavelengths; each panel is scaled by its own
+    largest ``|D_x|`` so that the shared colour bar reads as a fraction of it. The grey curve is
+    the zero contour, the black curve the maximum-displacement gait.
+
+    Parameters
+    ----------
+    panels : sequence of mapping
+        Each holds ``contact``, ``wavelengths``, ``chart`` (a
+        :class:`~geomotion.empirical.cartographic.CartographicMap` of the power metric),
+        ``ccf`` (``D_x`` on the chart's grid, minimum-perturbation frame, m/(rad/m)²) and
+        ``gait`` (the maximum-displacement gait's points ``(k, 2)``, rad/m).
+    fig : Figure, optional
+        Draw into this (empty) figure; default a new one.
+
+    Returns
+    -------
+    Figure
     """
     contacts = list(dict.fromkeys(p["contact"] for p in panels))
     waves = list(dict.fromkeys(p["wavelengths"] for p in panels))
-    fig = Figure(figsize=(3.4 * len(waves) + 1.0, 3.2 * len(contacts)), layout="constrained")
+    fig = fig or Figure(figsize=(3.4 * len(waves) + 1.0, 3.2 * len(contacts)), layout="constrained")
     grid = fig.subplots(len(contacts), len(waves), squeeze=False)
     mesh = None
     for panel in panels:
@@ -108,10 +120,14 @@ def _by_contact(
 
 
 def _optimum_panels(
-    rows: Sequence[Mapping[str, Any]], x_key: str, x_label: str, odd_even: bool
+    rows: Sequence[Mapping[str, Any]],
+    x_key: str,
+    x_label: str,
+    odd_even: bool,
+    fig: Figure | None = None,
 ) -> tuple[Figure, Any, Any]:
     """(a) max displacement and (b) max efficiency against ``x_key``, one line per contact."""
-    fig = Figure(figsize=(10.5, 4.2), layout="constrained")
+    fig = fig or Figure(figsize=(10.5, 4.2), layout="constrained")
     ax_d, ax_e = fig.subplots(1, 2)
     _by_contact(ax_d, rows, x_key, "displacement", odd_even)
     _by_contact(ax_e, rows, x_key, "efficiency", odd_even)
@@ -128,42 +144,77 @@ def _optimum_panels(
     return fig, ax_d, ax_e
 
 
-def wavelength_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
+def wavelength_figure(rows: Sequence[Mapping[str, Any]], *, fig: Figure | None = None) -> Figure:
     """Fig. A.5: maximum displacement and maximum efficiency against the number of wavelengths.
 
-    ``rows`` hold ``contact``, ``wavelengths``, ``displacement`` (the max-displacement gait's
-    ``|g_xy|``, body lengths per cycle) and ``efficiency`` (the max-efficiency gait's
-    ``|g_xy|`` over its power-metric path length), and optionally ``series`` (one line style
-    each: solid for the first, dashed for the others). Filled markers: odd ``n``; open: even.
+    Filled markers: odd ``n``; open: even.
+
+    Parameters
+    ----------
+    rows : sequence of mapping
+        Each holds ``contact``, ``wavelengths``, ``displacement`` (the max-displacement gait's
+        ``|g_xy|``, body lengths per cycle), ``efficiency`` (the max-efficiency gait's
+        ``|g_xy|`` over its power-metric path length) and optionally ``series`` (one line style
+        each: solid for the first, dashed for the others).
+    fig : Figure, optional
+        Draw into this (empty) figure; default a new one.
+
+    Returns
+    -------
+    Figure
     """
-    fig, ax_d, _ = _optimum_panels(rows, "wavelengths", "wavelengths along the body n", True)
+    fig, ax_d, _ = _optimum_panels(rows, "wavelengths", "wavelengths along the body n", True, fig)
     ax_d.set_yscale("log")
     ax_d.legend(title="contact, curvature bound (filled: odd n)", fontsize=7, loc="lower left")
     fig.suptitle("Contact-weighted snake: optimal gaits against the number of wavelengths")
     return fig
 
 
-def sharpness_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
-    """Displacement and efficiency of the optimal gaits against the contact sharpness ``a``."""
+def sharpness_figure(rows: Sequence[Mapping[str, Any]], *, fig: Figure | None = None) -> Figure:
+    """Displacement and efficiency of the optimal gaits against the contact sharpness ``a``.
+
+    Parameters
+    ----------
+    rows : sequence of mapping
+        Each holds ``contact``, ``sharpness``, ``displacement`` and ``efficiency`` (as for
+        :func:`wavelength_figure`).
+    fig : Figure, optional
+        Draw into this (empty) figure; default a new one.
+
+    Returns
+    -------
+    Figure
+    """
     label = "contact sharpness a (eqs. A.12–A.13), log scale"
-    fig, _, ax_e = _optimum_panels(rows, "sharpness", label, False)
+    fig, _, ax_e = _optimum_panels(rows, "sharpness", label, False, fig)
     ax_e.legend(title="contact", fontsize=8)
     fig.suptitle("Contact-weighted snake (n = 1): pointier contact against the gait optimum")
     return fig
 
 
-def drag_force_figure(panels: Sequence[Mapping[str, Any]]) -> Figure:
+def drag_force_figure(panels: Sequence[Mapping[str, Any]], *, fig: Figure | None = None) -> Figure:
     """Fig. A.6: drag force per unit length along the body, odd against even wavelengths.
 
-    Each panel mapping holds ``title``, ``poses`` (backbone ``(K, 3)`` in the body frame),
-    ``forces`` (``(K, 2)``, N/m) and ``contact`` (``(K,)`` weights). The backbone is shaded by
-    the contact weight; the arrows are the forces, each panel scaled so that its longest arrow
-    is a fifth of the body length (its title gives that force). All panels share their axes.
+    The backbone is shaded by the contact weight; the arrows are the forces, each panel scaled
+    so that its longest arrow is a fifth of the body length (its title gives that force). All
+    panels share their axes.
+
+    Parameters
+    ----------
+    panels : sequence of mapping
+        Each holds ``title``, ``poses`` (backbone ``(K, 3)`` in the body frame, m, m, rad),
+        ``forces`` (``(K, 2)``, N/m) and ``contact`` (``(K,)`` weights).
+    fig : Figure, optional
+        Draw into this (empty) figure; default a new one.
+
+    Returns
+    -------
+    Figure
     """
     count = len(panels)
     columns = 2 if count > 1 else 1
     rows = -(-count // columns)
-    fig = Figure(figsize=(5.6 * columns + 1.2, 2.9 * rows), layout="constrained")
+    fig = fig or Figure(figsize=(5.6 * columns + 1.2, 2.9 * rows), layout="constrained")
     grid = fig.subplots(rows, columns, squeeze=False, sharex=True, sharey=True)
     span = max(float(np.max(np.abs(np.asarray(p["poses"])[:, :2]))) for p in panels)
     arrow = 0.4 * span

@@ -421,6 +421,7 @@ def metric_surface_figure(
     length_unit: str = "metric units",
     elevation: float = 38.0,
     azimuth: float = -60.0,
+    fig: Figure | None = None,
 ) -> Figure:
     """The metric surface in ℝ³ with gaits on it, beside the shape space (fig. 4.12b).
 
@@ -441,11 +442,13 @@ def metric_surface_figure(
         Unit of metric length, for the 3-D axes and the colour bar.
     elevation, azimuth : float
         View of the 3-D panel, degrees.
+    fig : Figure, optional
+        Draw into this (empty) figure; default a new 12 × 6 in one.
 
     Returns
     -------
     Figure
-        A new figure: the lit surface (left), the shape space (right) and a shared colour bar
+        The figure: the lit surface (left), the shape space (right) and a shared colour bar
         of the local metric scale ``(det M)^¼``.
     """
     if len(shape_labels) != 2:
@@ -456,7 +459,7 @@ def metric_surface_figure(
     if high - low <= 1e-6 * high:
         low, high = 0.95 * low, 1.05 * high
     norm = Normalize(low, high)
-    fig = Figure(figsize=(12.0, 6.0), layout="constrained")
+    fig = fig or Figure(figsize=(12.0, 6.0), layout="constrained")
     grid = fig.add_gridspec(1, 2, width_ratios=(1.3, 1.0))
     ax3: Any = fig.add_subplot(grid[0, 0], projection="3d", computed_zorder=False)
     ax2 = fig.add_subplot(grid[0, 1])

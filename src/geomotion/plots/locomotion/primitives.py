@@ -76,7 +76,18 @@ def _is_serpenoid(locomotor: Locomotor) -> bool:
 
 
 def shape_unit(locomotor: Locomotor) -> str:
-    """Unit of the shape variables: joint angles (rad) or curvature amplitudes (rad/m)."""
+    """Unit of the shape variables: joint angles (rad) or curvature amplitudes (rad/m).
+
+    Parameters
+    ----------
+    locomotor : Locomotor or FittedBody
+        The body.
+
+    Returns
+    -------
+    str
+        ``"rad/m"`` for a serpenoid, else ``"rad"``.
+    """
     return "rad/m" if _is_serpenoid(locomotor) else "rad"
 
 

@@ -29,31 +29,9 @@ __all__ = [
 ]
 
 
-def pacing_study(quick: bool = False) -> Section:
-    """Fig. 4.11: pacing a fixed circular gait of the low-Re serpenoid for both costs.
-
-    Parameters
-    ----------
-    quick : bool
-        64 pacing nodes instead of 128.
-
-    Returns
-    -------
-    Section
-        With the claims of fig. 4.11 (the inertial pacing varies speed and lowers ∫‖τ‖²).
-    """
-    from geomotion.locomotion.pacing import pace_gait
-    from geomotion.plots.locomotion.pacing import pacing_figure
-
-    t0 = time.perf_counter()
-    locomotor = get_locomotor("serpenoid-low-re")
-    conn = build_connection(locomotor)
-    gait = CircleGait([0.0, 0.0], 4.0, clockwise=True)
-    nodes = 64 if quick else 128
-    results = {
-        cost: pace_gait(conn, gait, cost=cost, nodes=nodes) for cost in ("pathlength", "inertial")
-    }
-    rows = []
+def _pacing_rows(results: dict[str, Any]) -> tuple[list[list[Any]], dict[str, Any]]:
+    """Table rows and numbers of the two pacings and of the constant phase rate."""
+    rows: list[list[Any]] = []
     numbers: dict[str, Any] = {}
     for cost, result in results.items():
         c = result.costs
@@ -87,6 +65,34 @@ def pacing_study(quick: bool = False) -> Section:
             "",
         ]
     )
+    return rows, numbers
+
+
+def pacing_study(quick: bool = False) -> Section:
+    """Fig. 4.11: pacing a fixed circular gait of the low-Re serpenoid for both costs.
+
+    Parameters
+    ----------
+    quick : bool
+        64 pacing nodes instead of 128.
+
+    Returns
+    -------
+    Section
+        With the claims of fig. 4.11 (the inertial pacing varies speed and lowers ∫‖τ‖²).
+    """
+    from geomotion.locomotion.pacing import pace_gait
+    from geomotion.plots.locomotion.pacing import pacing_figure
+
+    t0 = time.perf_counter()
+    locomotor = get_locomotor("serpenoid-low-re")
+    conn = build_connection(locomotor)
+    gait = CircleGait([0.0, 0.0], 4.0, clockwise=True)
+    nodes = 64 if quick else 128
+    results = {
+        cost: pace_gait(conn, gait, cost=cost, nodes=nodes) for cost in ("pathlength", "inertial")
+    }
+    rows, numbers = _pacing_rows(results)
     model = LocomotionModel(locomotor, conn)
     ccf = shape_field(model, "ccf", "x", grid=41)
     fig = pacing_figure(
