@@ -249,7 +249,7 @@ def pacing(
     )
     if plot:
         from geomotion.locomotion.fields import cartographic_chart, shape_field
-        from geomotion.plots.locomotion import pacing_figure, shape_unit
+        from geomotion.plots.locomotion import PACING_FIGURE_GRID, pacing_figure, shape_unit
 
         other = pace_gait(
             conn,
@@ -258,7 +258,7 @@ def pacing(
             period=period,
             waypoints=waypoints,
         )
-        ccf = shape_field(model, "ccf", "x", grid=41)
+        ccf = shape_field(model, "ccf", "x", grid=PACING_FIGURE_GRID)
         fig = pacing_figure(
             ccf,
             cartographic_chart(ccf),
@@ -277,20 +277,15 @@ def pacing(
 
 def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> Any:
     """``circle:R`` (about the range's centre) or ``circle:R@C1,C2``; clockwise if R < 0."""
-    from geomotion.locomotion import CircleGait, PacedGait
+    from geomotion.locomotion.paced_gait import circle_start
 
     if not text.startswith("circle:"):
         raise InvalidParameterError(f"--initial must be circle:R or circle:R@C1,C2, got {text!r}")
     body = text[len("circle:") :]
     radius_text, _, centre_text = body.partition("@")
     radius = parse_required(radius_text, "--initial radius")[0]
-    centre = (
-        parse_required(centre_text, "--initial centre")
-        if centre_text
-        else np.full(2, 0.5 * (shape_range[0] + shape_range[1]))
-    )
-    gait = CircleGait(centre, abs(radius), clockwise=radius < 0)
-    return PacedGait.from_gait(gait, count)
+    centre = parse_required(centre_text, "--initial centre") if centre_text else None
+    return circle_start(radius, count, shape_range=shape_range, centre=centre)
 
 
 @click.command()
@@ -350,12 +345,11 @@ def gait(
 
     The body frame defaults to minimum-perturbation coordinates.
     """
-    from geomotion.locomotion.gait_optimizer import optimize_gait
+    from geomotion.locomotion.gait_optimizer import GAIT_FRAME, optimize_gait
 
     if waypoints < 5:
         raise InvalidParameterError(f"--waypoints must be at least 5, got {waypoints}")
-    # minimum-perturbation coordinates by default (the frame the dissertation optimises in)
-    model = _model(system, params, frame or "minimum-perturbation", shape_range)
+    model = _model(system, params, frame or GAIT_FRAME, shape_range)
     conn = model.connection
     start = _initial_gait(initial, conn.shape_range, waypoints)
     result = optimize_gait(

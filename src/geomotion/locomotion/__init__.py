@@ -39,6 +39,7 @@ from geomotion.locomotion.gait_costs import GaitCosts, gait_costs, gait_trajecto
 from geomotion.locomotion.gait_optimizer import (
     GAIT_COSTS,
     GAIT_DIRECTIONS,
+    GAIT_FRAME,
     GAIT_METHODS,
     GAIT_OBJECTIVES,
     GaitResult,
@@ -56,7 +57,7 @@ from geomotion.locomotion.gaits import (
 )
 from geomotion.locomotion.min_perturbation import FrameShift, minimum_perturbation_frame
 from geomotion.locomotion.models import Body, LocomotionModel, locomotion_model
-from geomotion.locomotion.paced_gait import PacedGait, trig_matrices
+from geomotion.locomotion.paced_gait import PacedGait, circle_start, trig_matrices
 from geomotion.locomotion.pacing import GaitPacing, pace_gait
 from geomotion.locomotion.reconstruction import (
     DisplacementResult,
@@ -72,6 +73,7 @@ from geomotion.locomotion.soap_bubble import FlowResult, SoapBubbleTerms, soap_b
 __all__ = [
     "GAIT_COSTS",
     "GAIT_DIRECTIONS",
+    "GAIT_FRAME",
     "GAIT_METHODS",
     "GAIT_OBJECTIVES",
     "MINIMUM_PERTURBATION",
@@ -101,6 +103,7 @@ __all__ = [
     "SplineGait",
     "TabulatedConnection",
     "build_connection",
+    "circle_start",
     "cartographic_chart",
     "connection_at",
     "connection_from_pfaffian",

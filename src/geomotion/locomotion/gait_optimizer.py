@@ -38,6 +38,7 @@ from geomotion.locomotion.reconstruction import exact_displacement
 from geomotion.locomotion.soap_bubble import soap_bubble_flow
 
 __all__ = [
+    "GAIT_FRAME",
     "GAIT_COSTS",
     "GAIT_DIRECTIONS",
     "GAIT_METHODS",
@@ -54,6 +55,8 @@ GAIT_DIRECTIONS = ("x", "y", "theta")
 GAIT_COSTS = ("pathlength", "inertial")
 #: solvers: SLSQP on the constrained problem, or the soap-bubble flow of eq. 4.16
 GAIT_METHODS = ("nlp", "soap-bubble")
+#: the body frame gaits are optimised in by default (the dissertation's, §4.6)
+GAIT_FRAME = "minimum-perturbation"
 
 
 @dataclass(frozen=True)

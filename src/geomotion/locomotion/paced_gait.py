@@ -20,7 +20,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.gaits import FourierGait, Gait
 
-__all__ = ["PacedGait", "trig_matrices"]
+__all__ = ["PacedGait", "circle_start", "trig_matrices"]
 
 
 def trig_matrices(count: int, t: ArrayLike, period: float = 1.0) -> tuple[FloatArray, ...]:
@@ -157,3 +157,35 @@ class PacedGait:
             "times": self.times.tolist(),
             "period": self.period,
         }
+
+
+def circle_start(
+    radius: float,
+    count: int,
+    *,
+    shape_range: tuple[float, float],
+    centre: ArrayLike | None = None,
+) -> PacedGait:
+    """A circular starting gait for the optimizers: clockwise when ``radius < 0``.
+
+    Parameters
+    ----------
+    radius : float
+        Signed radius (rad, or rad/m): negative runs the circle clockwise.
+    count : int
+        Waypoints ``N``.
+    shape_range : (float, float)
+        The shape box; the circle is centred in it unless ``centre`` is given.
+    centre : array_like, shape=(2,), optional
+        The circle's centre.
+
+    Returns
+    -------
+    PacedGait
+        ``N`` waypoints evenly spaced in time over a unit period.
+    """
+    from geomotion.locomotion.gaits import CircleGait
+
+    middle = np.full(2, 0.5 * (shape_range[0] + shape_range[1]))
+    where = middle if centre is None else np.asarray(centre, dtype=float)
+    return PacedGait.from_gait(CircleGait(where, abs(radius), clockwise=radius < 0), count)

@@ -26,7 +26,7 @@ from geomotion.plots.locomotion.fields import (
     shape_field_figure,
 )
 from geomotion.plots.locomotion.gait import GAIT_ELLIPSE_GRID, GAIT_FIGURE_GRID, gait_figure
-from geomotion.plots.locomotion.pacing import pacing_figure
+from geomotion.plots.locomotion.pacing import PACING_FIGURE_GRID, pacing_figure
 from geomotion.plots.locomotion.primitives import (
     CCF_CMAP,
     COMPONENTS,
@@ -44,6 +44,7 @@ __all__ = [
     "FIELD_KINDS",
     "GAIT_ELLIPSE_GRID",
     "GAIT_FIGURE_GRID",
+    "PACING_FIGURE_GRID",
     "drag_force_figure",
     "field_figure",
     "gait_figure",

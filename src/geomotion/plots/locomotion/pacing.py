@@ -15,7 +15,10 @@ from geomotion.locomotion.gaits import Gait
 from geomotion.locomotion.pacing import GaitPacing
 from geomotion.plots.locomotion.primitives import plot_ccf
 
-__all__ = ["pacing_figure"]
+__all__ = ["PACING_FIGURE_GRID", "pacing_figure"]
+
+#: grid points per axis of the curvature field :func:`pacing_figure` is drawn over
+PACING_FIGURE_GRID = 41
 
 
 def pacing_figure(

@@ -82,7 +82,7 @@ def pacing_study(quick: bool = False) -> Section:
         With the claims of fig. 4.11 (the inertial pacing varies speed and lowers ∫‖τ‖²).
     """
     from geomotion.locomotion.pacing import pace_gait
-    from geomotion.plots.locomotion.pacing import pacing_figure
+    from geomotion.plots.locomotion.pacing import PACING_FIGURE_GRID, pacing_figure
 
     t0 = time.perf_counter()
     locomotor = get_locomotor("serpenoid-low-re")
@@ -94,7 +94,7 @@ def pacing_study(quick: bool = False) -> Section:
     }
     rows, numbers = _pacing_rows(results)
     model = LocomotionModel(locomotor, conn)
-    ccf = shape_field(model, "ccf", "x", grid=41)
+    ccf = shape_field(model, "ccf", "x", grid=PACING_FIGURE_GRID)
     fig = pacing_figure(
         ccf,
         cartographic_chart(ccf),
