@@ -174,3 +174,34 @@ def test_field_figure_draws_a_given_result_and_solves_nothing(swimmer, monkeypat
     ax = fig.add_subplot()
     assert shape_field_figure(swimmer.body, result, ax=ax) is fig
     assert ax.get_xlabel() == "α1 (rad)" and ax.get_title(loc="left").startswith("connection")
+
+
+def test_frames_surfaces_costs_and_charts_follow_the_protocol(swimmer):
+    from geomotion.locomotion import (
+        cartographic_chart,
+        gait_costs,
+        minimum_perturbation_frame,
+        shape_grid,
+    )
+
+    axes, mesh = shape_grid([swimmer.connection.shape_range] * 2, 9)
+    frame = minimum_perturbation_frame(axes, swimmer.connection.values(mesh).connection)
+    data = _json_safe(frame)
+    assert list(data) == ["axes", "pose", "pose_jacobian", "connection"]
+    assert np.shape(data["pose"]) == (9, 9, 3) and "9×9" in frame.summary()
+    surface = metric_surface_field(swimmer, grid=5).surface
+    data = _json_safe(surface)
+    assert list(data)[-3:] == ["success", "message", "iterations"]
+    costs = gait_costs(swimmer.connection, PacedGait.from_gait(CircleGait([0.0, 0.0], 0.5), 16))
+    data = _json_safe(costs)
+    assert list(data) == [
+        "period",
+        "path_length",
+        "torque_squared",
+        "covariant_acceleration",
+        "cost_pointwise",
+        "cost_mean_effort",
+    ]
+    chart = cartographic_chart(shape_field(swimmer, "metric", "x", grid=7))
+    data = _json_safe(chart)
+    assert "metric" not in data and data["success"] == chart.success

@@ -35,6 +35,7 @@ from scipy.sparse import csc_matrix, csr_matrix
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.serialization import dataclass_dict
 
 __all__ = ["CartographicMap", "cartographic_map", "check_grid_metric", "spring_network"]
 
@@ -213,18 +214,37 @@ class CartographicMap:
         inverse = np.linalg.inv(self.jacobian())
         return np.asarray(np.swapaxes(inverse, -1, -2) @ self.metric @ inverse)
 
+    @property
+    def message(self) -> str:
+        """How the relaxation ended.
+
+        Returns
+        -------
+        str
+        """
+        state = "converged" if self.success else "did not converge"
+        return f"spring relaxation (least squares) {state} in {self.evaluations} evaluations"
+
     def to_dict(self) -> dict[str, Any]:
-        """Plain lists and numbers."""
-        return {
-            "axes": [a.tolist() for a in self.axes],
-            "positions": self.positions.tolist(),
-            "scale": self.scale,
-            "distortion_before": self.distortion_before,
-            "distortion_after": self.distortion_after,
-            "springs": self.springs,
-            "success": self.success,
-            "evaluations": self.evaluations,
-        }
+        """Plain lists and numbers (every field but the metric, in field order).
+
+        Returns
+        -------
+        dict
+        """
+        return dataclass_dict(self, exclude=("metric",))
+
+    def summary(self) -> str:
+        """The distortion before and after, and the springs.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"cartographic map: distortion {self.distortion_before:.4f} → "
+            f"{self.distortion_after:.4f} over {self.springs} springs ({self.message})"
+        )
 
 
 def cartographic_map(

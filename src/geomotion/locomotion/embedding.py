@@ -68,6 +68,7 @@ from scipy.sparse.csgraph import shortest_path
 from geomotion._typing import FloatArray
 from geomotion.empirical.cartographic import check_grid_metric, spring_network
 from geomotion.errors import InvalidParameterError
+from geomotion.serialization import dataclass_dict
 
 __all__ = ["MetricSurface", "metric_surface"]
 
@@ -155,18 +156,27 @@ class MetricSurface:
         return _bilinear(self.axes, self.positions, points)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain lists and numbers."""
-        return {
-            "axes": [a.tolist() for a in self.axes],
-            "metric": self.metric.tolist(),
-            "positions": self.positions.tolist(),
-            "distortion": self.distortion,
-            "flat_distortion": self.flat_distortion,
-            "bending": self.bending,
-            "success": self.success,
-            "message": self.message,
-            "iterations": self.iterations,
-        }
+        """Every field as plain lists and numbers (field order).
+
+        Returns
+        -------
+        dict
+        """
+        return dataclass_dict(self)
+
+    def summary(self) -> str:
+        """Extent of the surface and the spring distortion, flat and relaxed.
+
+        Returns
+        -------
+        str
+        """
+        extent = np.ptp(self.positions.reshape(-1, 3), axis=0)
+        return (
+            f"metric surface on a {self.axes[0].size}×{self.axes[1].size} grid: extent "
+            f"{extent[0]:.4g} × {extent[1]:.4g} × {extent[2]:.4g}, spring distortion "
+            f"{self.flat_distortion:.4f} flat → {self.distortion:.4f} ({self.message})"
+        )
 
 
 def _bilinear(

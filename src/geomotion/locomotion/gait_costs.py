@@ -26,6 +26,8 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.geometry import MetricField, inverse_dynamics
 from geomotion.locomotion.paced_gait import PacedGait
+from geomotion.results import format_summary
+from geomotion.serialization import dataclass_dict
 
 __all__ = ["GaitCosts", "gait_costs", "gait_trajectory_costs"]
 
@@ -56,16 +58,43 @@ class GaitCosts:
         """
         return self.path_length if cost == "pathlength" else self.cost_mean_effort
 
+    @property
+    def success(self) -> bool:
+        """Quadrature of a given gait: always True.
+
+        Returns
+        -------
+        bool
+        """
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the costs were obtained.
+
+        Returns
+        -------
+        str
+        """
+        return "quadrature of the reduced shape dynamics along the gait"
+
     def to_dict(self) -> dict[str, Any]:
-        """Plain numbers."""
-        return {
-            "period": self.period,
-            "path_length": self.path_length,
-            "torque_squared": self.torque_squared,
-            "covariant_acceleration": self.covariant_acceleration,
-            "cost_pointwise": self.cost_pointwise,
-            "cost_mean_effort": self.cost_mean_effort,
-        }
+        """Plain numbers, in field order.
+
+        Returns
+        -------
+        dict
+        """
+        return dataclass_dict(self)
+
+    def summary(self) -> str:
+        """The costs, one per line.
+
+        Returns
+        -------
+        str
+        """
+        return format_summary("GaitCosts", self.to_dict())
 
 
 def gait_trajectory_costs(

@@ -56,6 +56,7 @@ from scipy.sparse.linalg import splu
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.serialization import dataclass_dict
 
 __all__ = ["FrameShift", "transform_connection", "minimum_perturbation_frame"]
 
@@ -86,14 +87,48 @@ class FrameShift:
     pose_jacobian: FloatArray
     connection: FloatArray
 
+    @property
+    def success(self) -> bool:
+        """A sparse least-squares solve: always True (it raises on failure).
+
+        Returns
+        -------
+        bool
+        """
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the frame was found.
+
+        Returns
+        -------
+        str
+        """
+        return "weighted least squares for min ∫‖A‖² over the grid (Hodge–Helmholtz, app. A.3)"
+
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe dictionary of plain (nested) lists."""
-        return {
-            "axes": [ax.tolist() for ax in self.axes],
-            "pose": self.pose.tolist(),
-            "pose_jacobian": self.pose_jacobian.tolist(),
-            "connection": self.connection.tolist(),
-        }
+        """JSON-safe dictionary of plain (nested) lists, in field order.
+
+        Returns
+        -------
+        dict
+        """
+        return dataclass_dict(self)
+
+    def summary(self) -> str:
+        """Grid and the size of the frame shift.
+
+        Returns
+        -------
+        str
+        """
+        grid = "×".join(str(a.size) for a in self.axes)
+        shift = np.hypot(self.pose[..., 0], self.pose[..., 1])
+        return (
+            f"minimum-perturbation frame on a {grid} grid: |p| ≤ {float(np.max(shift)):.4g} m, "
+            f"|φ| ≤ {float(np.max(np.abs(self.pose[..., 2]))):.4g} rad"
+        )
 
 
 def transform_connection(A: ArrayLike, pose: ArrayLike, pose_jacobian: ArrayLike) -> FloatArray:
