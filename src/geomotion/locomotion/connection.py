@@ -31,12 +31,12 @@ from geomotion.mechanics.locomotor import Locomotor
 __all__ = [
     "Connection",
     "ConnectionValues",
+    "FrameChange",
     "LocalConnection",
     "TabulatedConnection",
     "connection_from_pfaffian",
     "shape_grid",
 ]
-
 
 
 @dataclass(frozen=True)
@@ -69,6 +69,8 @@ class Connection(Protocol):
     kind: str
     shape_labels: tuple[str, ...]
     shape_range: tuple[float, float]
+    #: how a derived body frame sits in the model's own frame (``None`` for the model's own)
+    frame_change: FrameChange | None
 
     @property
     def dim(self) -> int:
@@ -76,20 +78,66 @@ class Connection(Protocol):
         ...
 
     def values(self, r: ArrayLike) -> ConnectionValues:
-        """Everything at ``r (..., n)``."""
+        """A, ∂A, M and ∂M at a batch of shapes.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ConnectionValues
+            ``A (..., 3, n)``, ``∂A (..., 3, n, n)``, ``M (..., n, n)``, ``∂M (..., n, n, n)``.
+        """
         ...
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Reduced metric, ``(..., n, n)``."""
+        """The reduced metric.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``M(r)`` (eq. 4.7): kg·m² per rad² (inertia) or W·s per rad² (power).
+        """
         ...
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        """The reduced metric's derivative.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``[..., i, j, k] = ∂M_ij/∂r_k``.
+        """
         ...
 
 
 def connection_from_pfaffian(m: FloatArray, dm: FloatArray) -> ConnectionValues:
-    """A, ∂A, M, ∂M from the Pfaffian ``(..., 3+n, 3+n)`` and its derivative (module docstring)."""
+    """A, ∂A, M and ∂M from the Pfaffian (module docstring; eqs. 4.3, 4.7, A.8).
+
+    Parameters
+    ----------
+    m : ndarray, shape=(..., 3+n, 3+n)
+        The Pfaffian ``𝓜``.
+    dm : ndarray, shape=(..., 3+n, 3+n, n)
+        ``∂𝓜/∂r_k`` in the last axis.
+
+    Returns
+    -------
+    ConnectionValues
+        Raises :class:`SingularConfigurationError` where ``𝓜_gg`` is singular.
+    """
     mgg, mgr, mrr = m[..., :3, :3], m[..., :3, 3:], m[..., 3:, 3:]
     if not np.all(np.isfinite(m)):
         raise SingularConfigurationError("the model is not defined at this shape (non-finite)")
@@ -131,6 +179,7 @@ class LocalConnection:
         self.kind = locomotor.kind
         self.shape_labels = locomotor.shape_labels
         self.shape_range = locomotor.shape_range
+        self.frame_change: FrameChange | None = None
 
     @property
     def dim(self) -> int:
@@ -138,24 +187,70 @@ class LocalConnection:
         return self.locomotor.shape_dim
 
     def values(self, r: ArrayLike) -> ConnectionValues:
-        """A, ∂A, M, ∂M at ``r (..., n)``, exact."""
+        """A, ∂A, M and ∂M at a batch of shapes, exact (from the Pfaffian).
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ConnectionValues
+            ``A (..., 3, n)``, ``∂A (..., 3, n, n)``, ``M (..., n, n)``, ``∂M (..., n, n, n)``.
+        """
         pts = self.locomotor.points(r)
         self.locomotor.check_shape(pts)
         return connection_from_pfaffian(*self.locomotor.pfaffian(pts))
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Reduced metric, ``(..., n, n)``."""
+        """The reduced metric, exact (from the Pfaffian).
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``M(r)`` (eq. 4.7): kg·m² per rad² (inertia) or W·s per rad² (power).
+        """
         return self.values(q).metric
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        """The reduced metric's derivative, exact (from the Pfaffian).
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``[..., i, j, k] = ∂M_ij/∂r_k``.
+        """
         return self.values(q).metric_derivative
 
 
 def shape_grid(
     axes_range: Sequence[tuple[float, float]], count: int | Sequence[int]
 ) -> tuple[tuple[FloatArray, ...], FloatArray]:
-    """Uniform axes and the ``'ij'`` meshgrid points ``grid_shape + (n,)`` of a box."""
+    """Uniform axes and the ``'ij'`` mesh of a box in shape space.
+
+    Parameters
+    ----------
+    axes_range : sequence of (float, float)
+        ``(lo, hi)`` per shape variable.
+    count : int or sequence of int
+        Points per axis (≥ 2).
+
+    Returns
+    -------
+    axes : tuple of ndarray, each shape=(k_i,)
+    mesh : ndarray, shape=(k_1, ..., k_n, n)
+    """
     counts = (
         [int(count)] * len(axes_range)
         if isinstance(count, int | np.integer)
@@ -183,11 +278,77 @@ def _tensor_spline(axes: Sequence[FloatArray], values: FloatArray) -> NdBSpline:
     return NdBSpline(tuple(knots), coef, 3, extrapolate=True)
 
 
+@dataclass(frozen=True)
+class FrameChange:
+    """How a derived body frame (minimum perturbation) sits in the model's own frame.
+
+    A connection built in a derived frame keeps this record so that displacements can be
+    integrated in the model's own (exact) frame and conjugated into the derived one:
+    ``g' = h(r₀)⁻¹ g h(r₀)`` for a closed gait starting at ``r₀``.
+
+    Attributes
+    ----------
+    base : Connection
+        The connection in the model's own frame (``base.frame`` names it).
+    shift : FrameShift
+        The frame shift found on the grid
+        (:class:`~geomotion.locomotion.min_perturbation.FrameShift`).
+    pose : NdBSpline
+        Cubic interpolant of the derived frame's pose ``h(r) = (x, y, θ)`` (m, m, rad) relative
+        to the base frame, on the shift's grid.
+    """
+
+    base: Any
+    shift: Any
+    pose: NdBSpline
+
+    @property
+    def base_frame(self) -> str:
+        """Name of the model's own body frame."""
+        return str(self.base.frame)
+
+    def pose_at(self, r: ArrayLike) -> FloatArray:
+        """Pose ``h(r)`` of the derived frame in the base frame.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoids).
+
+        Returns
+        -------
+        ndarray, shape=(..., 3)
+            ``(x, y, θ)`` in m, m, rad.
+        """
+        pts = np.asarray(r, dtype=float)
+        flat = pts.reshape(-1, pts.shape[-1])
+        out = np.asarray(self.pose(flat))
+        return out.reshape(pts.shape[:-1] + out.shape[1:])
+
+
 class TabulatedConnection:
     """A connection and metric given on a uniform shape grid, cubic-spline interpolated.
 
     Derivatives are those of the interpolant (exact for it, approximate for the model it
     samples). Points outside the grid raise :class:`InvalidParameterError`.
+
+    Parameters
+    ----------
+    axes : sequence of array_like, each shape=(k_i,)
+        Uniform grid axes of the ``n`` shape variables (k_i ≥ 4).
+    connection : array_like, shape=(k_1, ..., k_n, 3, n)
+        A on the grid (rows x, y, θ; ``ξ = −A ṙ``).
+    metric : array_like, shape=(k_1, ..., k_n, n, n)
+        Reduced metric on the grid.
+    name, frame, kind : str
+        System name, body-frame name, ``"inertial"`` or ``"viscous"``.
+    shape_labels : sequence of str
+        Labels of the shape variables.
+    provenance : dict, optional
+        Descriptive metadata (how the table was made: tabulation grid, empirical fit summary);
+        read by people and reports, never by algorithms.
+    frame_change : FrameChange, optional
+        Set when the table is a derived frame of another connection.
     """
 
     def __init__(
@@ -200,7 +361,8 @@ class TabulatedConnection:
         frame: str,
         kind: str,
         shape_labels: Sequence[str],
-        extra: dict[str, Any] | None = None,
+        provenance: dict[str, Any] | None = None,
+        frame_change: FrameChange | None = None,
     ) -> None:
         self.axes = tuple(np.asarray(a, dtype=float) for a in axes)
         n = len(self.axes)
@@ -225,7 +387,8 @@ class TabulatedConnection:
         self.shape_range = (max(lows), min(highs))
         self.grid_connection = a
         self.grid_metric = m
-        self.extra = dict(extra or {})
+        self.provenance = dict(provenance or {})
+        self.frame_change = frame_change
         self._a = _tensor_spline(self.axes, a)
         self._m = _tensor_spline(self.axes, m)
 
@@ -255,7 +418,18 @@ class TabulatedConnection:
         return out.reshape(pts.shape[:-1] + out.shape[1:])
 
     def values(self, r: ArrayLike) -> ConnectionValues:
-        """A, ∂A, M, ∂M of the interpolant at ``r (..., n)``."""
+        """A, ∂A, M and ∂M at a batch of shapes of the interpolant.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ConnectionValues
+            ``A (..., 3, n)``, ``∂A (..., 3, n, n)``, ``M (..., n, n)``, ``∂M (..., n, n, n)``.
+        """
         pts = self._check(r)
         eye = np.eye(self.dim, dtype=int)
         a = self._eval(self._a, pts)
@@ -267,9 +441,31 @@ class TabulatedConnection:
         return ConnectionValues(a, da, m, dm)
 
     def metric(self, q: ArrayLike) -> FloatArray:
-        """Reduced metric, ``(..., n, n)``."""
+        """The reduced metric of the interpolant.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n)
+            ``M(r)`` (eq. 4.7): kg·m² per rad² (inertia) or W·s per rad² (power).
+        """
         return np.asarray(self._eval(self._m, self._check(q)))
 
     def metric_derivative(self, q: ArrayLike) -> FloatArray:
-        """``∂M_ij/∂r_k``, ``(..., n, n, n)``."""
+        """The reduced metric's derivative of the interpolant.
+
+        Parameters
+        ----------
+        q : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        ndarray, shape=(..., n, n, n)
+            ``[..., i, j, k] = ∂M_ij/∂r_k``.
+        """
         return self.values(q).metric_derivative

@@ -26,9 +26,10 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.geometry import MetricField, inverse_dynamics
 from geomotion.locomotion.paced_gait import PacedGait
+from geomotion.results import format_summary
+from geomotion.serialization import dataclass_dict
 
-__all__ = ["GaitCosts", "gait_costs", "trajectory_costs"]
-
+__all__ = ["GaitCosts", "gait_costs", "gait_trajectory_costs"]
 
 
 @dataclass(frozen=True)
@@ -43,22 +44,60 @@ class GaitCosts:
     cost_mean_effort: float
 
     def optimised(self, cost: str) -> float:
-        """The cost the gait optimizer uses for ``cost``: path length, or C_ii for ``inertial``."""
+        """The cost the gait optimizer uses.
+
+        Parameters
+        ----------
+        cost : {'pathlength', 'inertial'}
+            Which cost.
+
+        Returns
+        -------
+        float
+            The path length, or the mean-effort cost ``C_ii`` for ``inertial``.
+        """
         return self.path_length if cost == "pathlength" else self.cost_mean_effort
 
+    @property
+    def success(self) -> bool:
+        """Quadrature of a given gait: always True.
+
+        Returns
+        -------
+        bool
+        """
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the costs were obtained.
+
+        Returns
+        -------
+        str
+        """
+        return "quadrature of the reduced shape dynamics along the gait"
+
     def to_dict(self) -> dict[str, Any]:
-        """Plain numbers."""
-        return {
-            "period": self.period,
-            "path_length": self.path_length,
-            "torque_squared": self.torque_squared,
-            "covariant_acceleration": self.covariant_acceleration,
-            "cost_pointwise": self.cost_pointwise,
-            "cost_mean_effort": self.cost_mean_effort,
-        }
+        """Plain numbers, in field order.
+
+        Returns
+        -------
+        dict
+        """
+        return dataclass_dict(self)
+
+    def summary(self) -> str:
+        """The costs, one per line.
+
+        Returns
+        -------
+        str
+        """
+        return format_summary("GaitCosts", self.to_dict())
 
 
-def trajectory_costs(
+def gait_trajectory_costs(
     metric: MetricField,
     weights: FloatArray,
     r: FloatArray,
@@ -66,7 +105,24 @@ def trajectory_costs(
     rddot: FloatArray,
     period: float,
 ) -> GaitCosts:
-    """Costs from samples ``(r, ṙ, r̈)`` at quadrature nodes with ``weights`` summing to ``T``."""
+    """Gait costs from samples at quadrature nodes (module docstring).
+
+    Parameters
+    ----------
+    metric : MetricField
+        The reduced metric ``M(r)`` with its derivative (eq. 4.7).
+    weights : ndarray, shape=(T,)
+        Quadrature weights, s, summing to the period.
+    r, rdot, rddot : ndarray, each shape=(T, n)
+        Shapes (rad), velocities (rad/s), accelerations (rad/s²) at the nodes.
+    period : float
+        The period ``T``, s.
+
+    Returns
+    -------
+    GaitCosts
+        Path length, ``∫‖τ‖²``, ``∫AᵀMA``, ``C_i`` (eq. 4.14) and ``C_ii``.
+    """
     m = metric.metric(r)
     tau = inverse_dynamics(metric, r, rdot, rddot)
     tau2 = np.einsum("ti,ti->t", tau, tau)
@@ -84,8 +140,24 @@ def trajectory_costs(
 
 
 def gait_costs(metric: MetricField, gait: PacedGait, samples: int | None = None) -> GaitCosts:
-    """Costs of a paced gait (periodic trapezoid rule, spectrally accurate for it)."""
+    """Costs of a paced gait (periodic trapezoid rule, spectrally accurate for it).
+
+    Parameters
+    ----------
+    metric : MetricField
+        The reduced metric (a connection is one).
+    gait : PacedGait
+        Waypoints ``(N, n)`` over one period.
+    samples : int, optional
+        Quadrature nodes (default ``max(256, 8N)``).
+
+    Returns
+    -------
+    GaitCosts
+    """
     count = samples or max(256, 8 * gait.count)
     t = np.arange(count) * gait.period / count
     r, rd, rdd = gait.evaluate(t)
-    return trajectory_costs(metric, np.full(count, gait.period / count), r, rd, rdd, gait.period)
+    return gait_trajectory_costs(
+        metric, np.full(count, gait.period / count), r, rd, rdd, gait.period
+    )

@@ -36,7 +36,6 @@ from geomotion.locomotion.paced_gait import PacedGait
 __all__ = ["GaitPacing", "pace_gait"]
 
 
-
 @dataclass(frozen=True)
 class GaitPacing:
     """An optimal pacing of a fixed gait curve.
@@ -53,6 +52,14 @@ class GaitPacing:
         The paced gait, waypoints evenly spaced in time.
     costs, uniform_costs : GaitCosts
         Costs of the result and of the same curve at constant phase rate.
+    iterations : int
+        IPOPT iterations (0 for the closed-form path-length pacing).
+    solve_time_s : float
+        Wall time of the solve, s.
+    success : bool
+        Whether the solver converged (the path-length pacing is closed form).
+    gait_kind : str
+        Kind of the paced curve (``circle``, ``polygon``, …).
     """
 
     system: str
@@ -67,9 +74,49 @@ class GaitPacing:
     iterations: int
     solve_time_s: float
     success: bool
+    gait_kind: str = ""
+
+    @property
+    def message(self) -> str:
+        """How the pacing was obtained.
+
+        Returns
+        -------
+        str
+        """
+        if self.cost_name == "pathlength":
+            return "constant metric speed (closed form)"
+        return f"IPOPT with the exact Hessian: {'converged' if self.success else 'failed'}"
+
+    def summary(self) -> str:
+        """The text ``geomotion pacing`` prints.
+
+        Returns
+        -------
+        str
+        """
+        c, u = self.costs, self.uniform_costs
+        speed = self.metric_speed
+        return "\n".join(
+            [
+                f"{self.system}: {self.gait_kind} gait paced for the {self.cost_name} cost over "
+                f"T = {self.period:g} s",
+                f"  ∫‖τ‖² = {c.torque_squared:.6g} (constant phase rate: {u.torque_squared:.6g}), "
+                f"C_ii = {c.cost_mean_effort:.6g}, C_i = {c.cost_pointwise:.6g}",
+                f"  metric speed {speed.min():.4g} … {speed.max():.4g}",
+            ]
+        )
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain numbers for ``--json``."""
+        """Plain numbers for ``--json``.
+
+        Returns
+        -------
+        dict
+            ``system``, ``cost``, ``period``, ``phase``, ``rate``, ``metric_speed``,
+            ``waypoints``, ``times``, ``costs``, ``uniform_costs``, ``torque_squared_ratio``,
+            ``iterations``, ``solve_time_s``, ``success``.
+        """
         return {
             "system": self.system,
             "cost": self.cost_name,
@@ -126,7 +173,31 @@ def pace_gait(
     waypoints: int = 64,
     name: str = "",
 ) -> GaitPacing:
-    """The optimal pacing of ``gait``'s fixed curve for ``cost`` over ``period``."""
+    """The optimal pacing of ``gait``'s fixed curve for ``cost`` over ``period`` (fig. 4.11).
+
+    Parameters
+    ----------
+    metric : MetricField
+        The reduced metric (a connection is one).
+    gait : Gait
+        The fixed curve ``γ(φ)``, ``φ ∈ [0, 1)``.
+    cost : {'inertial', 'pathlength'}
+        ``inertial``: minimum ``∫‖τ‖²`` at fixed period (IPOPT, exact Hessian); ``pathlength``:
+        constant metric speed (closed form).
+    period : float
+        The period ``T``, s.
+    nodes : int
+        Pacing nodes ``K`` (≥ 8).
+    waypoints : int
+        Waypoints of the returned paced gait (≥ 3).
+    name : str
+        System name for the result.
+
+    Returns
+    -------
+    GaitPacing
+        Raises :class:`SolverError` when IPOPT fails.
+    """
     if cost not in ("pathlength", "inertial"):
         raise InvalidParameterError(f"cost must be pathlength or inertial, got {cost!r}")
     if not (np.isfinite(period) and period > 0):
@@ -185,4 +256,5 @@ def pace_gait(
         iterations=iterations,
         solve_time_s=solve_time,
         success=success,
+        gait_kind=gait.kind,
     )

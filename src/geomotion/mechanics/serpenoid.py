@@ -31,8 +31,8 @@ from numpy.polynomial import chebyshev as cheb
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
-from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
-from geomotion.mechanics.locomotor import Locomotor, check_range, undefined_shape
+from geomotion.errors import InvalidParameterError, SpecificationError
+from geomotion.mechanics.locomotor import Locomotor, check_range
 from geomotion.mechanics.media import Medium
 
 __all__ = ["CONTACT_MODES", "SERPENOID_FRAMES", "Serpenoid", "spectral_integration"]
@@ -50,6 +50,20 @@ def spectral_integration(count: int, length: float) -> tuple[FloatArray, FloatAr
     """Chebyshev–Lobatto points on ``[0, L]`` and the matrix ``Q`` with ``(Qf)_k ≈ ∫₀^{s_k} f``.
 
     The last row of ``Q`` is the Clenshaw–Curtis rule over the whole interval.
+
+    Parameters
+    ----------
+    count : int
+        Number ``K`` of points.
+    length : float
+        ``L``, m.
+
+    Returns
+    -------
+    s : ndarray, shape=(K,)
+        Points, m.
+    q : ndarray, shape=(K, K)
+        Cumulative integration matrix, m.
     """
     x = -np.cos(np.pi * np.arange(count) / (count - 1))
     vander = cheb.chebvander(x, count - 1)
@@ -89,6 +103,8 @@ class Serpenoid(Locomotor):
     nodes : int
         Chebyshev points ``K`` (odd, so that ``s = L/2`` is one of them).
     """
+
+    casadi_form = True
 
     def __init__(
         self,
@@ -236,7 +252,20 @@ class Serpenoid(Locomotor):
         return [np.asarray(out) for out in mapped(flat.T)]
 
     def pfaffian_ad(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``(𝓜, ∂𝓜/∂r)`` from the CasADi model by automatic differentiation (the reference)."""
+        """``(𝓜, ∂𝓜/∂r)`` from the CasADi model by automatic differentiation (the reference).
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        m : ndarray, shape=(..., 5, 5)
+            The Pfaffian ``𝓜`` (eqs. 4.2, A.6).
+        dm : ndarray, shape=(..., 5, 5, n)
+            ``∂𝓜/∂r_k`` in the last axis.
+        """
         pts = self.points(r)
         model, _ = self._functions
         flat, derivative = self._batched(model, pts)
@@ -284,9 +313,19 @@ class Serpenoid(Locomotor):
         return weight, slope[..., None] * dbig
 
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``(𝓜, ∂𝓜/∂r)``, exact, vectorised NumPy (hand-derived first and second derivatives).
+        """``(𝓜, ∂𝓜/∂r)``, exact, vectorised NumPy; equals :meth:`pfaffian_ad` to round-off.
 
-        Agrees with the automatic differentiation of :meth:`pfaffian_ad` to round-off (tested).
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        m : ndarray, shape=(..., 5, 5)
+            The Pfaffian ``𝓜`` (eqs. 4.2, A.6).
+        dm : ndarray, shape=(..., 5, 5, n)
+            ``∂𝓜/∂r_k`` in the last axis.
         """
         pts = self.points(r)
         batch = pts.shape[:-1]
@@ -394,7 +433,18 @@ class Serpenoid(Locomotor):
         return m.reshape(batch + (5, 5)), dm.reshape(batch + (5, 5, 2))
 
     def pfaffian_casadi(self, r: Any) -> Any:
-        """CasADi expression of 𝓜 for a symbolic shape ``r``."""
+        """The Pfaffian as a CasADi expression (for the gait optimizers).
+
+        Parameters
+        ----------
+        r : casadi.SX, shape=(n, 1)
+            Symbolic shape.
+
+        Returns
+        -------
+        casadi.SX, shape=(5, 5)
+            ``𝓜(r)``, the model of :meth:`pfaffian`.
+        """
         model, _ = self._functions
         return ca.reshape(model(r)[0], 5, 5).T
 
@@ -411,9 +461,21 @@ class Serpenoid(Locomotor):
     def drag_forces(self, r: ArrayLike, velocity: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Drag force per unit length on each backbone point, body frame, and its contact weight.
 
-        ``velocity`` is ``(ξ_x, ξ_y, ξ_θ, ṙ1, ṙ2)``; returns forces ``(K, 2)`` (N/m) at the
-        points of :meth:`element_poses` and the contact weights ``(K,)`` (eqs. A.3–A.4, A.12–A.13;
-        fig. A.6). With ``ξ = −A ṙ`` their integral and moment vanish (eq. A.7).
+        With ``ξ = −A ṙ`` their integral and moment vanish (eq. A.7; fig. A.6).
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+        velocity : array_like, shape=(5,)
+            ``(ξ_x, ξ_y, ξ_θ, ṙ1, ṙ2)`` (m/s, m/s, rad/s, rad/(m·s)).
+
+        Returns
+        -------
+        forces : ndarray, shape=(K, 2)
+            N/m at the points of :meth:`element_poses` (eqs. A.3–A.4, A.12–A.13).
+        contact : ndarray, shape=(K,)
+            Contact weights.
         """
         if self.medium.kind != "viscous":
             raise InvalidParameterError(f"{self.name} is not in a viscous medium; no drag forces")
@@ -423,16 +485,44 @@ class Serpenoid(Locomotor):
         return np.asarray(forces), np.asarray(contact).ravel()
 
     def element_poses(self, r: ArrayLike) -> FloatArray:
-        """Backbone points and tangent angles ``(x, y, θ)`` in the body frame, ``(K, 3)``."""
+        """Backbone points and tangent angles in the body frame.
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        ndarray, shape=(K, 3)
+            ``(x, y, θ)``, m, m, rad.
+        """
         _, poses = self._functions
         return np.asarray(poses(np.asarray(r, dtype=float).reshape(2)))
 
     def outlines(self, r: ArrayLike) -> list[FloatArray]:
-        """The backbone as one polyline (Chebyshev points)."""
+        """The backbone as one polyline (Chebyshev points).
+
+        Parameters
+        ----------
+        r : array_like, shape=(n,)
+            One shape (rad, or rad/m for serpenoid amplitudes).
+
+        Returns
+        -------
+        list of ndarray, each shape=(k, 2)
+            Polylines in the body frame, m.
+        """
         return [self.element_poses(r)[:, :2]]
 
     def parameters(self) -> dict[str, Any]:
-        """Model parameters, plain values."""
+        """Model parameters, plain values.
+
+        Returns
+        -------
+        dict
+            JSON-safe values, SI.
+        """
         out: dict[str, Any] = {
             "length": self.length,
             "wavelengths": self.wavelengths,
@@ -454,154 +544,3 @@ class Serpenoid(Locomotor):
                 out["medium"]["density"] = self.medium.density
                 out["half_depth"] = self.half_depth
         return out
-
-
-class CoupledSerpenoid(Serpenoid):
-    """A serpenoid body in a 2-D ideal fluid solved as one potential flow (§4.7.5).
-
-    The body is a slender planform of half-width ``w(s) = w₀ √(1 − (2s/L − 1)²)`` around the
-    backbone (rounded ends), of areal density ``ρ_b`` (mass ``2ρ_b w(s)`` per unit length). The
-    fluid's kinetic energy at each shape comes from the boundary-element solution of
-    :func:`~geomotion.mechanics.potential_flow.fluid_mass_matrix` with the outline's vertex
-    velocities for every generalised velocity ``(ξ, ṙ)`` — a deforming body, coupled along its
-    whole length. Like the coupled three-link swimmer it is tabulated on a shape grid.
-    """
-
-    tabulated = True
-
-    def __init__(
-        self,
-        name: str,
-        medium: Medium,
-        *,
-        half_width: float = 0.05,
-        body_density: float = 1.0,
-        **kwargs: Any,
-    ) -> None:
-        if medium.name != "ideal-fluid-coupled":
-            raise SpecificationError("CoupledSerpenoid needs the ideal-fluid-coupled medium")
-        super().__init__(name, Medium("vacuum"), **kwargs)
-        for key, value in (("half_width", half_width), ("body_density", body_density)):
-            if not np.isfinite(value) or value <= 0:
-                raise InvalidParameterError(f"serpenoid {key} must be > 0, got {value}")
-        self.medium = medium
-        self.half_width = float(half_width)
-        self.body_density = float(body_density)
-        s, _ = spectral_integration(self.nodes, self.length)
-        self._width = self.half_width * np.sqrt(
-            np.clip(1.0 - (2.0 * s / self.length - 1.0) ** 2, 0, 1)
-        )
-        # body mass per unit length of the planform replaces the uniform line density
-        self.line_density = 1.0
-
-    @cached_property
-    def _kinematics_function(self) -> ca.Function:
-        r = ca.SX.sym("r", 2)
-        qx, qy, th, _ = self._kinematics(r)
-        return ca.Function(
-            "serpenoid_kinematics",
-            [r],
-            [ca.horzcat(qx, qy, th), ca.jacobian(qx, r), ca.jacobian(qy, r), ca.jacobian(th, r)],
-        )
-
-    @cached_property
-    def _body_function(self) -> ca.Function:
-        r = ca.SX.sym("r", 2)
-        qx, qy, th, weights = self._kinematics(r)
-        dqx, dqy = ca.jacobian(qx, r), ca.jacobian(qy, r)
-        c, s = ca.cos(th), ca.sin(th)
-        row1 = ca.horzcat(
-            c, s, c * (-qy) + s * qx, ca.repmat(c, 1, 2) * dqx + ca.repmat(s, 1, 2) * dqy
-        )
-        row2 = ca.horzcat(
-            -s, c, s * qy + c * qx, -ca.repmat(s, 1, 2) * dqx + ca.repmat(c, 1, 2) * dqy
-        )
-        mass = ca.DM(weights * 2.0 * self.body_density * self._width)
-        body = ca.mtimes(row1.T, ca.repmat(mass, 1, 5) * row1)
-        body += ca.mtimes(row2.T, ca.repmat(mass, 1, 5) * row2)
-        return ca.Function("serpenoid_body", [r], [body])
-
-    def _outline(self, shape: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """Counter-clockwise outline ``(V, 2)`` and its vertex velocities ``(V, 2, 5)``."""
-        poses, dqx, dqy, dth = (np.asarray(v) for v in self._kinematics_function(shape))
-        q, th, w = poses[:, :2], poses[:, 2], self._width
-        tangent = np.column_stack([np.cos(th), np.sin(th)])
-        normal = np.column_stack([-np.sin(th), np.cos(th)])
-        dq = np.stack([dqx, dqy], axis=1)  # (K, 2, n)
-        sides = []
-        for sign, order in ((-1.0, slice(None)), (1.0, slice(None, None, -1))):
-            points = q + sign * w[:, None] * normal
-            dn = -tangent[:, :, None] * dth[:, None, :]
-            shape_velocity = dq + sign * w[:, None, None] * dn
-            velocity = np.zeros(points.shape + (5,))
-            velocity[:, 0, 0] = 1.0
-            velocity[:, 1, 1] = 1.0
-            velocity[:, 0, 2] = -points[:, 1]
-            velocity[:, 1, 2] = points[:, 0]
-            velocity[:, :, 3:] = shape_velocity
-            sides.append((points[order], velocity[order]))
-        (low, vlow), (high, vhigh) = sides
-        # the two sides meet at the tips (w = 0): keep each tip once
-        polygon = np.vstack([low, high[1:-1]])
-        velocity = np.concatenate([vlow, vhigh[1:-1]])
-        # The true planform area is invariant (the offsets ±w(s)n(s) integrate to 2∫w ds);
-        # the polygon's chords are not, to O(h²). Cancel that discretisation flux with a
-        # uniform dilation about the centroid so the fluid sees no net source.
-        x, y = polygon[:, 0], polygon[:, 1]
-        xn, yn = np.roll(x, -1), np.roll(y, -1)
-        area = 0.5 * np.sum(x * yn - xn * y)
-        vx, vy = velocity[:, 0, :], velocity[:, 1, :]
-        vxn, vyn = np.roll(vx, -1, axis=0), np.roll(vy, -1, axis=0)
-        rate = 0.5 * np.sum(
-            x[:, None] * vyn + vx * yn[:, None] - xn[:, None] * vy - vxn * y[:, None], axis=0
-        )
-        centred = polygon - polygon.mean(axis=0)
-        velocity = velocity - (rate / (2.0 * area))[None, None, :] * centred[:, :, None]
-        return polygon, velocity
-
-    def check_shape(self, r: ArrayLike) -> None:
-        """Raise :class:`SingularConfigurationError` where the outline folds onto itself."""
-        from geomotion.mechanics.potential_flow import check_separated
-
-        for shape in self.points(r).reshape(-1, 2):
-            polygon, _ = self._outline(shape)
-            try:
-                check_separated([polygon])
-            except SingularConfigurationError as exc:
-                raise undefined_shape(self.name, shape, exc, "the body folds onto itself") from None
-
-    def pfaffian_values(self, r: ArrayLike) -> FloatArray:
-        """``𝓜`` (body plus coupled fluid) at each shape, ``(..., 5, 5)``; no derivative."""
-        from geomotion.mechanics.potential_flow import fluid_mass_matrix
-
-        pts = self.points(r)
-        flat = pts.reshape(-1, 2)
-        out = np.empty((flat.shape[0], 5, 5))
-        for index, shape in enumerate(flat):
-            polygon, velocity = self._outline(shape)
-            fluid = fluid_mass_matrix([polygon], [velocity], self.medium.density)
-            out[index] = np.asarray(self._body_function(shape)) + fluid
-        return out.reshape(pts.shape[:-1] + (5, 5))
-
-    def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """Not available in closed form: use the tabulated connection."""
-        raise InvalidParameterError(
-            f"{self.name} has no closed-form Pfaffian derivative; build its connection with "
-            "geomotion.locomotion.build_connection (tabulated)"
-        )
-
-    def outlines(self, r: ArrayLike) -> list[FloatArray]:
-        """The body outline (closed)."""
-        polygon, _ = self._outline(np.asarray(r, dtype=float).reshape(2))
-        return [np.vstack([polygon, polygon[:1]])]
-
-    def parameters(self) -> dict[str, Any]:
-        """Model parameters, plain values."""
-        return {
-            "length": self.length,
-            "wavelengths": self.wavelengths,
-            "nodes": self.nodes,
-            "half_width": self.half_width,
-            "body_density": self.body_density,
-            "medium": {"name": self.medium.name, "density": self.medium.density},
-        }

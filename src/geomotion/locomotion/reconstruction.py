@@ -17,15 +17,17 @@ gait it weights each region by its winding number).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import SolverError
+from geomotion.locomotion._closed_form import ClosedForm
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.gaits import Gait
+from geomotion.serialization import jsonable
 
 __all__ = [
     "DisplacementResult",
@@ -38,9 +40,18 @@ __all__ = [
 ]
 
 
-
 def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:
-    """``a · b`` for poses ``(x, y, θ)``."""
+    """The SE(2) product ``a · b``.
+
+    Parameters
+    ----------
+    a, b : ndarray, shape=(..., 3)
+        Poses ``(x, y, θ)`` (m, m, rad).
+
+    Returns
+    -------
+    ndarray, shape=(..., 3)
+    """
     c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
     return np.stack(
         [
@@ -53,7 +64,17 @@ def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:
 
 
 def se2_inverse(a: FloatArray) -> FloatArray:
-    """``a⁻¹`` for poses ``(x, y, θ)``."""
+    """The SE(2) inverse ``a⁻¹``.
+
+    Parameters
+    ----------
+    a : ndarray, shape=(..., 3)
+        Poses ``(x, y, θ)`` (m, m, rad).
+
+    Returns
+    -------
+    ndarray, shape=(..., 3)
+    """
     c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
     return np.stack(
         [-c * a[..., 0] - s * a[..., 1], s * a[..., 0] - c * a[..., 1], -a[..., 2]], axis=-1
@@ -114,11 +135,25 @@ def _magnus_piece(
 def exact_displacement(
     connection: Connection, gait: Gait, *, rtol: float = 1e-10, atol: float = 1e-12
 ) -> FloatArray:
-    """Net ``(x, y, θ)`` after one cycle from the identity, in the connection's body frame.
+    """Net ``(x, y, θ)`` after one cycle from the identity, by SE(2) reconstruction (eq. 4.1).
 
     Each smooth piece of the gait is integrated by a 4th-order Magnus method (exact SE(2)
     exponentials) with step doubling until two successive results agree to
     ``atol + rtol·|g|`` after Richardson extrapolation; the pieces are composed on SE(2).
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    rtol, atol : float
+        Relative and absolute tolerance of the step doubling.
+
+    Returns
+    -------
+    ndarray, shape=(3,)
+        ``(x, y, θ)`` in m, m, rad, in the connection's body frame.
     """
     g = np.zeros(3)
     breaks = gait.breaks
@@ -144,7 +179,24 @@ def exact_displacement(
 def stokes_displacement(
     connection: Connection, gait: Gait, *, radial: int = 24, count: int = 256
 ) -> FloatArray:
-    """``∬ D`` over the cone on the gait (module docstring), ``(x, y, θ)``."""
+    """The Stokes approximation ``∬ D`` over the cone on the gait (module docstring; eq. A.2).
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    radial : int
+        Gauss–Legendre nodes along the cone's generators.
+    count : int
+        Quadrature nodes along the gait.
+
+    Returns
+    -------
+    ndarray, shape=(3,)
+        ``(x, y, θ)`` in m, m, rad.
+    """
     gait.require_area()
     t, wt = gait.quadrature(count)
     u, wu = np.polynomial.legendre.leggauss(radial)
@@ -163,7 +215,22 @@ def stokes_displacement(
 
 
 def gait_path_length(connection: Connection, gait: Gait, count: int = 256) -> float:
-    """Length of the gait in the reduced metric, ``∫ √(γ'ᵀ M γ') dt``."""
+    """Length of the gait in the reduced metric, ``∫ √(γ'ᵀ M γ') dt``.
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    count : int
+        Quadrature nodes.
+
+    Returns
+    -------
+    float
+        √J per unit phase (inertia) or √(J·s) (power).
+    """
     t, w = gait.quadrature(count)
     v = gait.velocity(t)
     m = connection.metric(gait.point(t))
@@ -172,18 +239,25 @@ def gait_path_length(connection: Connection, gait: Gait, count: int = 256) -> fl
 
 
 @dataclass(frozen=True)
-class DisplacementResult:
+class DisplacementResult(ClosedForm):
     """Exact and Stokes displacement of one gait cycle.
 
     Attributes
     ----------
+    system, frame, metric_name : str
+        Model name, body frame, ``inertia`` or ``power``.
+    gait : dict
+        The gait's definition (:meth:`Gait.to_dict`).
     exact, stokes : ndarray, shape=(3,)
-        Net ``(x, y, θ)`` (m, m, rad) in the body frame at the start of the cycle.
+        Net ``(x, y, θ)`` (m, m, rad) in the body frame at the start of the cycle: SE(2)
+        reconstruction (eq. 4.1) and the curvature integral ``∬ D`` (eqs. 4.4, A.2).
     path_length : float
         Gait length in the reduced metric (√J for inertia, √(J·s) for power, per unit time
         parametrisation of the cycle).
     area : float
         Signed area enclosed in the (first, second) shape plane, rad².
+    costs : dict or None
+        Gait costs at constant phase rate over a unit period (:class:`GaitCosts` entries).
     """
 
     system: str
@@ -196,34 +270,88 @@ class DisplacementResult:
     area: float
     costs: dict[str, float] | None = None
 
+    _how: ClassVar[str] = "4th-order Magnus reconstruction (rtol 1e-10) and Stokes cone quadrature"
+
     @property
     def stokes_error(self) -> FloatArray:
-        """``stokes − exact``."""
+        """The Stokes approximation's error.
+
+        Returns
+        -------
+        ndarray, shape=(3,)
+            ``stokes − exact`` (m, m, rad).
+        """
         return self.stokes - self.exact
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain numbers for ``--json``."""
+        """Plain numbers for ``--json``.
+
+        Returns
+        -------
+        dict
+            ``system``, ``frame``, ``gait``, ``exact``, ``stokes``, ``stokes_error``,
+            ``path_length``, ``metric``, ``area`` and, when computed, ``costs``.
+        """
         return {
             "system": self.system,
             "frame": self.frame,
             "gait": self.gait,
-            "exact": [float(v) for v in self.exact],
-            "stokes": [float(v) for v in self.stokes],
-            "stokes_error": [float(v) for v in self.stokes_error],
+            "exact": jsonable(self.exact),
+            "stokes": jsonable(self.stokes),
+            "stokes_error": jsonable(self.stokes_error),
             "path_length": self.path_length,
             "metric": self.metric_name,
             "area": self.area,
             **({"costs": self.costs} if self.costs is not None else {}),
         }
 
+    def summary(self) -> str:
+        """The text ``geomotion displacement`` prints.
+
+        Returns
+        -------
+        str
+        """
+
+        def row(v: FloatArray) -> str:
+            return "  ".join(f"{x: .6g}" for x in v)
+
+        lines = [
+            f"{self.system}, {self.gait.get('kind')} gait, frame {self.frame}",
+            "  exact  (x, y, θ) = " + row(self.exact),
+            "  stokes (x, y, θ) = " + row(self.stokes),
+            f"  {self.metric_name} path length = {self.path_length:.6g}",
+        ]
+        if self.costs is not None:
+            c = self.costs
+            lines.append(
+                f"  inertial costs (unit period): C_i = {c['cost_pointwise']:.6g}, "
+                f"C_ii = {c['cost_mean_effort']:.6g}, ∫‖τ‖² = {c['torque_squared']:.6g}"
+            )
+        return "\n".join(lines)
+
 
 def displacement(
     connection: Connection, gait: Gait, *, waypoints: int | None = None
 ) -> DisplacementResult:
-    """Exact and Stokes displacement and the metric length of ``gait``.
+    """Exact and Stokes displacement and the metric length of ``gait`` (the front door).
 
-    With ``waypoints``, the gait is also paced at constant phase rate over a unit period and its
-    gait costs (:func:`~geomotion.locomotion.gait_costs.gait_costs`) are added.
+    A connection in a derived frame (its ``frame_change``) is integrated in the model's own
+    frame and conjugated into the derived one.
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    waypoints : int, optional
+        With it, the gait is also paced at constant phase rate over a unit period and its
+        gait costs (:func:`~geomotion.locomotion.gait_costs.gait_costs`) are added.
+
+    Returns
+    -------
+    DisplacementResult
     """
     if gait.dim != connection.dim:
         from geomotion.errors import InvalidParameterError
@@ -232,12 +360,12 @@ def displacement(
             f"gait has {gait.dim} shape variables but {connection.name} has {connection.dim}"
         )
     stokes = stokes_displacement(connection, gait)
-    extra = getattr(connection, "extra", {})
-    if "base" in extra and "pose" in extra:
+    change = connection.frame_change
+    if change is not None:
         # a derived frame: integrate in the model's own frame, then conjugate by the frame's
         # pose at the start shape (exact for closed gaits: g' = h(r₀)⁻¹ g h(r₀))
-        start = extra["pose"](gait.point(np.array([0.0])))[0]
-        moved = exact_displacement(extra["base"], gait)
+        start = change.pose_at(gait.point(np.array([0.0])))[0]
+        moved = exact_displacement(change.base, gait)
         exact = se2_compose(se2_inverse(start), se2_compose(moved, start))
     else:
         exact = exact_displacement(connection, gait)
