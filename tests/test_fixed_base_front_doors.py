@@ -23,9 +23,9 @@ from geomotion.planning import (
     plan_with_baseline,
 )
 from geomotion.planning.track import Racetrack
-from geomotion.plots.ellipses import plot_ellipse_grid
-from geomotion.plots.plan import plot_plan
-from geomotion.plots.racetrack import plot_racetrack
+from geomotion.plots.fixed_base.ellipses import plot_ellipse_grid
+from geomotion.plots.fixed_base.plan import plot_plan
+from geomotion.plots.fixed_base.racetrack import plot_racetrack
 from geomotion.results import Result
 from geomotion.systems import get_system
 

@@ -11,15 +11,23 @@ from matplotlib.figure import Figure
 from matplotlib.quiver import Quiver
 
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion import CircleGait, build_connection, shape_grid
+from geomotion.locomotion import (
+    CircleGait,
+    LocomotionModel,
+    build_connection,
+    shape_field,
+    shape_grid,
+)
 from geomotion.plots.locomotion import (
     CCF_CMAP,
     field_figure,
+    locomotor_field_figure,
     locomotor_figure,
     plot_ccf,
     plot_connection_field,
     plot_metric_ellipses,
     plot_shapes,
+    shape_field_figure,
 )
 from geomotion.systems.locomotors import get_locomotor
 
@@ -33,6 +41,12 @@ def systems():
         locomotor = get_locomotor(name)
         out[name] = (locomotor, build_connection(locomotor))
     return out
+
+
+def _locomotor_figure(locomotor, connection, *, grid, gait_points=None, shapes=5):
+    model = LocomotionModel(locomotor, connection)
+    field = shape_field(model, "metric", "x", grid=grid, lattice=shapes)
+    return locomotor_field_figure(locomotor, field, gait_points=gait_points)
 
 
 def _axes():
@@ -156,7 +170,7 @@ def _panels(fig):
 def test_locomotor_figure_layout(systems, name, tmp_path):
     locomotor, connection = systems[name]
     gait = CircleGait((0.0, 0.0), 1.0).point(np.linspace(0.0, 1.0, 64, endpoint=False))
-    fig = locomotor_figure(locomotor, connection, grid=GRID, gait_points=gait)
+    fig = _locomotor_figure(locomotor, connection, grid=GRID, gait_points=gait)
     panels, bars = _panels(fig)
     assert len(panels) == 4 and len(bars) == 3
     for ax in panels:
@@ -180,7 +194,7 @@ def test_locomotor_figure_layout(systems, name, tmp_path):
 
 def test_serpenoid_axes_are_curvature_amplitudes(systems):
     locomotor, connection = systems["serpenoid-low-re"]
-    fig = locomotor_figure(locomotor, connection, grid=GRID, shapes=3)
+    fig = _locomotor_figure(locomotor, connection, grid=GRID, shapes=3)
     panels, bars = _panels(fig)
     assert panels[0].get_xlabel() == "α1 (rad/m)" and panels[0].get_ylabel() == "α2 (rad/m)"
     assert bars[0].get_ylabel().endswith("(m/(rad/m)²)")
@@ -190,7 +204,9 @@ def test_serpenoid_axes_are_curvature_amplitudes(systems):
 @pytest.mark.parametrize("kind", ["ccf", "connection", "metric"])
 def test_field_figure_kinds(systems, kind, tmp_path):
     locomotor, connection = systems["low-re-swimmer"]
-    fig = field_figure(locomotor, connection, kind, "y", grid=GRID, shape_range=(-1.5, 1.5))
+    model = LocomotionModel(locomotor, connection)
+    field = shape_field(model, kind, "y", grid=GRID, shape_range=(-1.5, 1.5))
+    fig = shape_field_figure(locomotor, field)
     ax = fig.axes[0]
     assert ax.get_xlabel() == "α1 (rad)" and ax.get_ylabel() == "α2 (rad)"
     assert ax.get_xlim() == (-1.5, 1.5)
@@ -202,6 +218,19 @@ def test_field_figure_kinds(systems, kind, tmp_path):
     assert path.stat().st_size > 5_000
 
 
+def test_former_conveniences_warn_and_draw_what_the_pure_path_draws(systems):
+    locomotor, connection = systems["low-re-swimmer"]
+    with pytest.warns(DeprecationWarning, match="shape_field"):
+        old = locomotor_figure(locomotor, connection, grid=GRID)
+    new = _locomotor_figure(locomotor, connection, grid=GRID)
+    assert [ax.get_title(loc="left") for ax in old.axes] == [
+        ax.get_title(loc="left") for ax in new.axes
+    ]
+    with pytest.warns(DeprecationWarning, match="shape_field_figure"):
+        field_figure(locomotor, connection, "ccf", "x", grid=GRID)
+
+
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")
 def test_field_figure_rejects_bad_arguments(systems):
     locomotor, connection = systems["floating-snake"]
     with pytest.raises(InvalidParameterError, match="kind"):
@@ -219,6 +248,7 @@ class _ThreeShapes:
     dim = 3
 
 
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")
 def test_figures_need_two_shape_variables(systems):
     locomotor, _ = systems["low-re-swimmer"]
     with pytest.raises(InvalidParameterError, match="two shape variables"):

@@ -397,7 +397,7 @@ def test_plot_racetrack(tmp_path, long_results: dict[str, PacingResult]) -> None
     matplotlib.use("Agg")
     from matplotlib.figure import Figure
 
-    from geomotion.plots.racetrack import plot_racetrack
+    from geomotion.plots.fixed_base.racetrack import plot_racetrack
 
     results = [long_results[c] for c in RACETRACK_COSTS]
     fig = plot_racetrack(results, LONG)

@@ -17,8 +17,8 @@ from matplotlib.figure import Figure
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import ellipse_field
 from geomotion.planning.ellipses import surface_everted_forms, task_everted_ellipses
-from geomotion.plots.ellipses import ellipse_scale
 from geomotion.plots.fixed_base import draw_minitaur, orthographic
+from geomotion.plots.fixed_base.ellipses import ellipse_scale
 from geomotion.studies import fixed_base as fb
 from geomotion.studies.section import Section
 from geomotion.systems import get_system

@@ -338,7 +338,7 @@ def test_to_dict_is_json(minitaur_default: dict[str, TrackingResult]) -> None:
 def test_plot_tracking(minitaur_default: dict[str, TrackingResult], tmp_path: Path) -> None:
     from matplotlib.figure import Figure
 
-    from geomotion.plots.tracking import plot_tracking
+    from geomotion.plots.fixed_base.tracking import plot_tracking
 
     runs = [minitaur_default["geodesic"], minitaur_default["torque"]]
     fig = plot_tracking(runs, labels=["geodesic", "biased geodesic"])

@@ -6,26 +6,33 @@ on first use, so ``import geomotion`` stays light.
 
 Systems
     ``get_system`` (fixed-base mechanisms), ``get_locomotor`` (moving-base locomotors),
+    ``locomotion_model`` (a locomotor name, TOML chain or saved fit with its connection),
     ``list_systems``, ``load_system_file``, ``Mechanism``, ``Body``, ``Link``,
-    ``planar_serial_chain``.
+    ``planar_serial_chain``, ``Locomotor`` (the base class a new locomotor subclasses).
 Geometry of inertia (ch. 2)
     ``geodesic_bvp``, ``geodesic_ivp``, ``decompose_trajectory``, ``everted_metric``,
-    ``ellipse_field``, ``christoffel``; costs of a trajectory: ``trajectory_costs``;
-    racetrack pacing: ``pace_racetrack``.
+    ``ellipse_field``, ``christoffel``; costs of a trajectory: ``trajectory_costs``,
+    ``sampled_trajectory_costs``; racetrack pacing (fig. 2.1): ``Racetrack``,
+    ``pace_racetrack``, ``compare_racetrack_costs``.
 Fixed-base planning (ch. 3)
-    ``plan`` (biased geodesics and splines, eq. 3.6), ``plan_full_dynamics`` (the independent
-    baseline), ``simulate_tracking`` (PD tracking).
+    ``plan`` (biased geodesics and splines, eq. 3.6; costs in ``PLAN_COSTS``), ``geodesic``,
+    ``ellipse_grid`` / ``plan_ellipses``, ``plan_full_dynamics`` and ``plan_with_baseline``
+    (the independent baseline), ``simulate_tracking`` / ``plan_and_track`` (PD tracking).
 Moving-base locomotion (ch. 4, app. A)
-    ``build_connection``, ``constraint_curvature``, ``displacement``, the gaits
-    (``CircleGait``, ``EllipseGait``, ``FourierGait``, ``PolygonGait``, ``SplineGait``,
-    ``gait_from_csv``), ``optimize_gait``, ``soap_bubble_flow``, ``pace_gait``,
-    ``metric_surface``.
+    ``build_connection``, ``connection_at``, ``shape_field``, ``constraint_curvature``,
+    ``minimum_perturbation_frame``, ``displacement``, the gaits (``CircleGait``,
+    ``EllipseGait``, ``FourierGait``, ``PolygonGait``, ``SplineGait``, ``gait_from_csv``),
+    ``gait_costs``, ``optimize_gait``, ``soap_bubble_flow``, ``pace_gait``,
+    ``metric_surface`` / ``metric_surface_field``.
 Impact (ch. 5)
-    ``Puck``, ``Tether``, ``bounce``, ``bounce_sweep``, ``simulate_bounce``, ``energy_ellipse``.
+    ``Puck``, ``Tether``, ``bounce`` / ``tether_bounce``, ``bounce_sweep`` / ``bounce_scan``,
+    ``simulate_bounce``, ``energy_ellipse``.
 Fast energy release (ch. 6)
-    ``Jumper``, ``simulate_jump``, ``classify_jump``.
+    ``Jumper``, ``simulate_jump`` / ``jump_report``, ``classify_jump``, ``start_regime``,
+    ``run_jump_sweep``.
 Empirical models (ch. 7)
-    ``fit_from_csv``, ``fit_samples``, ``cartographic_map``.
+    ``fit_dataset``, ``fit_from_csv``, ``fit_samples`` (each an ``EmpiricalFit``),
+    ``cartographic_map``.
 Sweeps
     ``run_sweep``, ``grid``: a study over a parameter grid on any executor.
 Results and errors
@@ -37,7 +44,7 @@ Example::
     import geomotion as gm
     leg = gm.get_system("minitaur")
     result = gm.plan(leg, start=[0.14, -0.24], goal=[-0.14, -0.24], duration=0.42)
-    print(result.costs.torque_squared)
+    print(result.summary())
 """
 
 from __future__ import annotations
@@ -45,6 +52,7 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
+from geomotion._deprecation import renamed
 from geomotion.errors import (
     GeomotionError,
     InvalidParameterError,
@@ -84,6 +92,8 @@ _EXPORTS: dict[str, str] = {
     "Link": "geomotion.mechanics",
     "Mechanism": "geomotion.mechanics",
     "planar_serial_chain": "geomotion.mechanics",
+    "Locomotor": "geomotion.mechanics",
+    "locomotion_model": "geomotion.locomotion",
     # geometry of inertia (ch. 2)
     "GeodesicPath": "geomotion.geometry",
     "geodesic_bvp": "geomotion.geometry",
@@ -96,15 +106,27 @@ _EXPORTS: dict[str, str] = {
     "PiecewiseTrajectory": "geomotion.trajectory",
     "TrajectoryCosts": "geomotion.costs",
     "trajectory_costs": "geomotion.costs",
-    "pace_racetrack": "geomotion.planning.racetrack",
+    "sampled_trajectory_costs": "geomotion.costs",
+    "Racetrack": "geomotion.planning",
+    "pace_racetrack": "geomotion.planning",
+    "compare_racetrack_costs": "geomotion.planning",
     # fixed-base planning (ch. 3)
+    "PLAN_COSTS": "geomotion.planning",
     "PlanResult": "geomotion.planning",
     "plan": "geomotion.planning",
-    "plan_full_dynamics": "geomotion.planning.baseline",
-    "simulate_tracking": "geomotion.planning.tracking",
+    "geodesic": "geomotion.planning",
+    "ellipse_grid": "geomotion.planning",
+    "plan_ellipses": "geomotion.planning",
+    "plan_full_dynamics": "geomotion.planning",
+    "plan_with_baseline": "geomotion.planning",
+    "simulate_tracking": "geomotion.planning",
+    "plan_and_track": "geomotion.planning",
     # moving-base locomotion (ch. 4, app. A)
     "build_connection": "geomotion.locomotion",
+    "connection_at": "geomotion.locomotion",
+    "shape_field": "geomotion.locomotion",
     "constraint_curvature": "geomotion.locomotion",
+    "minimum_perturbation_frame": "geomotion.locomotion",
     "displacement": "geomotion.locomotion",
     "DisplacementResult": "geomotion.locomotion",
     "CircleGait": "geomotion.locomotion",
@@ -113,25 +135,35 @@ _EXPORTS: dict[str, str] = {
     "PolygonGait": "geomotion.locomotion",
     "SplineGait": "geomotion.locomotion",
     "gait_from_csv": "geomotion.locomotion",
-    "optimize_gait": "geomotion.locomotion.gait_optimizer",
-    "soap_bubble_flow": "geomotion.locomotion.gait_optimizer",
-    "pace_gait": "geomotion.locomotion.pacing",
+    "gait_costs": "geomotion.locomotion",
+    "optimize_gait": "geomotion.locomotion",
+    "GaitResult": "geomotion.locomotion",
+    "soap_bubble_flow": "geomotion.locomotion",
+    "pace_gait": "geomotion.locomotion",
     "metric_surface": "geomotion.locomotion.embedding",
+    "metric_surface_field": "geomotion.locomotion",
     # impact (ch. 5)
     "Puck": "geomotion.impact",
     "Tether": "geomotion.impact",
     "bounce": "geomotion.impact",
+    "tether_bounce": "geomotion.impact",
     "bounce_sweep": "geomotion.impact",
+    "bounce_scan": "geomotion.impact",
     "simulate_bounce": "geomotion.impact",
     "energy_ellipse": "geomotion.impact",
     # fast energy release (ch. 6)
     "Jumper": "geomotion.jumping",
     "JumpResult": "geomotion.jumping",
     "simulate_jump": "geomotion.jumping",
+    "jump_report": "geomotion.jumping",
     "classify_jump": "geomotion.jumping",
+    "start_regime": "geomotion.jumping",
+    "run_jump_sweep": "geomotion.jumping",
     # empirical models (ch. 7)
+    "fit_dataset": "geomotion.empirical",
     "fit_from_csv": "geomotion.empirical",
     "fit_samples": "geomotion.empirical",
+    "EmpiricalFit": "geomotion.empirical",
     "cartographic_map": "geomotion.empirical",
     # sweeps
     "run_sweep": "geomotion.sweeps",
@@ -139,6 +171,8 @@ _EXPORTS: dict[str, str] = {
     # the result protocol
     "Result": "geomotion.results",
 }
+
+_renamed = renamed("geomotion", {"COSTS": ("geomotion.planning", "PLAN_COSTS")})
 
 __all__ = [
     *_SUBPACKAGES,
@@ -161,7 +195,7 @@ def __getattr__(name: str) -> Any:
     elif name in _EXPORTS:
         value = getattr(importlib.import_module(_EXPORTS[name]), name)
     else:
-        raise AttributeError(f"module 'geomotion' has no attribute {name!r}")
+        return _renamed(name)  # a former name (with a DeprecationWarning) or AttributeError
     globals()[name] = value
     return value
 
@@ -183,8 +217,14 @@ if TYPE_CHECKING:  # the static view of the lazy names, for mypy and editors
         sweeps,
         systems,
     )
-    from geomotion.costs import TrajectoryCosts, trajectory_costs
-    from geomotion.empirical import cartographic_map, fit_from_csv, fit_samples
+    from geomotion.costs import TrajectoryCosts, sampled_trajectory_costs, trajectory_costs
+    from geomotion.empirical import (
+        EmpiricalFit,
+        cartographic_map,
+        fit_dataset,
+        fit_from_csv,
+        fit_samples,
+    )
     from geomotion.geometry import (
         GeodesicPath,
         christoffel,
@@ -194,28 +234,64 @@ if TYPE_CHECKING:  # the static view of the lazy names, for mypy and editors
         geodesic_bvp,
         geodesic_ivp,
     )
-    from geomotion.impact import Puck, Tether, bounce, bounce_sweep, energy_ellipse, simulate_bounce
-    from geomotion.jumping import Jumper, JumpResult, classify_jump, simulate_jump
+    from geomotion.impact import (
+        Puck,
+        Tether,
+        bounce,
+        bounce_scan,
+        bounce_sweep,
+        energy_ellipse,
+        simulate_bounce,
+        tether_bounce,
+    )
+    from geomotion.jumping import (
+        Jumper,
+        JumpResult,
+        classify_jump,
+        jump_report,
+        run_jump_sweep,
+        simulate_jump,
+        start_regime,
+    )
     from geomotion.locomotion import (
         CircleGait,
         DisplacementResult,
         EllipseGait,
         FourierGait,
+        GaitResult,
         PolygonGait,
         SplineGait,
         build_connection,
+        connection_at,
         constraint_curvature,
         displacement,
+        gait_costs,
         gait_from_csv,
+        locomotion_model,
+        metric_surface_field,
+        minimum_perturbation_frame,
+        optimize_gait,
+        pace_gait,
+        shape_field,
+        soap_bubble_flow,
     )
     from geomotion.locomotion.embedding import metric_surface
-    from geomotion.locomotion.gait_optimizer import optimize_gait, soap_bubble_flow
-    from geomotion.locomotion.pacing import pace_gait
-    from geomotion.mechanics import Body, Link, Mechanism, planar_serial_chain
-    from geomotion.planning import PlanResult, plan
-    from geomotion.planning.baseline import plan_full_dynamics
-    from geomotion.planning.racetrack import pace_racetrack
-    from geomotion.planning.tracking import simulate_tracking
+    from geomotion.mechanics import Body, Link, Locomotor, Mechanism, planar_serial_chain
+    from geomotion.planning import (
+        PLAN_COSTS,
+        PlanResult,
+        Racetrack,
+        compare_racetrack_costs,
+        ellipse_grid,
+        geodesic,
+        pace_racetrack,
+        plan,
+        plan_and_track,
+        plan_ellipses,
+        plan_full_dynamics,
+        plan_with_baseline,
+        simulate_tracking,
+    )
     from geomotion.results import Result
     from geomotion.sweeps import grid, run_sweep
     from geomotion.systems import CATALOGUE, get_system, list_systems, load_system_file

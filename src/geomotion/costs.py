@@ -16,6 +16,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import decompose_trajectory, metric_speed
 from geomotion.mechanics import Mechanism
+from geomotion.results import ClosedForm
 from geomotion.serialization import dataclass_dict
 from geomotion.trajectory import AnyTrajectory as Trajectory
 from geomotion.trajectory import trajectory_from_samples
@@ -151,7 +152,7 @@ def _name_value_lines(data: dict[str, Any]) -> str:
 
 
 @dataclass(frozen=True)
-class TrajectoryCosts:
+class TrajectoryCosts(ClosedForm):
     """All costs of one trajectory (SI units).
 
     Attributes
@@ -173,11 +174,6 @@ class TrajectoryCosts:
     inertial_cost: float
     path_length: float
     joint_spline_energy: float
-
-    @property
-    def success(self) -> bool:
-        """Always True: the costs are quadratures of a given trajectory."""
-        return True
 
     @property
     def message(self) -> str:
@@ -204,7 +200,7 @@ class TrajectoryCosts:
 
 
 @dataclass(frozen=True)
-class SampledCosts:
+class SampledCosts(ClosedForm):
     """The costs of a sampled trajectory (the ``costs`` command).
 
     Attributes
@@ -220,11 +216,6 @@ class SampledCosts:
     system: str
     duration: float
     costs: TrajectoryCosts
-
-    @property
-    def success(self) -> bool:
-        """Always True: quadratures of the interpolated samples."""
-        return True
 
     @property
     def message(self) -> str:

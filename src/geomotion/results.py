@@ -17,7 +17,7 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 
 from geomotion.serialization import dataclass_dict
 
-__all__ = ["Result", "ResultMixin", "format_summary"]
+__all__ = ["ClosedForm", "Result", "ResultMixin", "format_summary"]
 
 
 @runtime_checkable
@@ -35,11 +35,21 @@ class Result(Protocol):
         ...
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON document of the CLI's ``--json``: plain floats in SI units."""
+        """The JSON document of the CLI's ``--json``: plain floats in SI units.
+
+        Returns
+        -------
+        dict
+        """
         ...
 
     def summary(self) -> str:
-        """The CLI's text output: a few lines, no trailing newline."""
+        """The CLI's text output: a few lines, no trailing newline.
+
+        Returns
+        -------
+        str
+        """
         ...
 
 
@@ -56,12 +66,51 @@ class ResultMixin:
         return {}
 
     def to_dict(self) -> dict[str, Any]:
-        """Every field (less ``_dict_exclude``) as JSON-safe data, then the derived entries."""
+        """Every field (less ``_dict_exclude``) as JSON-safe data, then the derived entries.
+
+        Returns
+        -------
+        dict
+        """
         return dataclass_dict(self, exclude=self._dict_exclude, extra=self._dict_extra())
 
     def summary(self) -> str:
-        """One line per scalar entry of :meth:`to_dict`."""
+        """One line per scalar entry of :meth:`to_dict`.
+
+        Returns
+        -------
+        str
+        """
         return format_summary(type(self).__name__, self.to_dict())
+
+
+class ClosedForm:
+    """A result computed in closed form (or one that raises on failure): always successful.
+
+    Subclasses set ``_how``, the sentence :attr:`message` returns.
+    """
+
+    _how: ClassVar[str] = "closed form"
+
+    @property
+    def success(self) -> bool:
+        """Always True: the computation raises instead of failing.
+
+        Returns
+        -------
+        bool
+        """
+        return True
+
+    @property
+    def message(self) -> str:
+        """How the result was obtained.
+
+        Returns
+        -------
+        str
+        """
+        return self._how
 
 
 def format_summary(title: str, data: Mapping[str, Any], digits: int = 6) -> str:

@@ -68,7 +68,18 @@ def hermite_basis(tau: ArrayLike, derivative: int = 0) -> FloatArray:
 
 @cache
 def gauss_legendre(points: int) -> tuple[FloatArray, FloatArray]:
-    """Gauss–Legendre nodes and weights on [0, 1]."""
+    """Gauss–Legendre nodes and weights on [0, 1].
+
+    Parameters
+    ----------
+    points : int
+        Number of nodes.
+
+    Returns
+    -------
+    (ndarray, ndarray), each shape=(points,)
+        Nodes in ``(0, 1)`` and weights summing to 1.
+    """
     x, w = np.polynomial.legendre.leggauss(points)
     return 0.5 * (x + 1.0), 0.5 * w
 

@@ -54,7 +54,27 @@ def as_float_array(value: ArrayLike, name: str) -> FloatArray:
 
 
 def positive(value: ArrayLike, name: str, unit: str = "") -> FloatArray:
-    """``value`` as a float array whose entries are all finite and ``> 0``."""
+    """``value`` as a float array whose entries are all finite and ``> 0``.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+    unit : str, optional
+        Unit named in the message (e.g. ``"m"``).
+
+    Returns
+    -------
+    ndarray
+        ``value`` as float64, same shape.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the value is outside the allowed range (the message names ``name``).
+    """
     arr = as_float_array(value, name)
     if np.any(arr <= 0.0):
         raise InvalidParameterError(
@@ -64,7 +84,27 @@ def positive(value: ArrayLike, name: str, unit: str = "") -> FloatArray:
 
 
 def non_negative(value: ArrayLike, name: str, unit: str = "") -> FloatArray:
-    """``value`` as a float array whose entries are all finite and ``>= 0``."""
+    """``value`` as a float array whose entries are all finite and ``>= 0``.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+    unit : str, optional
+        Unit named in the message (e.g. ``"m"``).
+
+    Returns
+    -------
+    ndarray
+        ``value`` as float64, same shape.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the value is outside the allowed range (the message names ``name``).
+    """
     arr = as_float_array(value, name)
     if np.any(arr < 0.0):
         raise InvalidParameterError(
@@ -74,7 +114,24 @@ def non_negative(value: ArrayLike, name: str, unit: str = "") -> FloatArray:
 
 
 def finite_scalar(value: Any, name: str) -> float:
-    """A finite real scalar (a bool is refused)."""
+    """A finite real scalar (a bool is refused).
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InvalidParameterError
+        If the value is outside the allowed range (the message names ``name``).
+    """
     arr = as_float_array(value, name)
     if arr.ndim != 0:
         raise InvalidParameterError(f"`{name}` must be a scalar (got shape {arr.shape})")
@@ -82,7 +139,26 @@ def finite_scalar(value: Any, name: str) -> float:
 
 
 def positive_scalar(value: Any, name: str, unit: str = "") -> float:
-    """A finite scalar ``> 0``; ``unit`` (e.g. ``"m"``) is named in the message."""
+    """A finite scalar ``> 0``.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+    unit : str, optional
+        Unit named in the message (e.g. ``"m"``).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InvalidParameterError
+        If the value is outside the allowed range (the message names ``name``).
+    """
     out = finite_scalar(value, name)
     if out <= 0.0:
         raise InvalidParameterError(f"`{name}` must be > 0{_unit(unit)} (got {out:g})")
@@ -90,7 +166,26 @@ def positive_scalar(value: Any, name: str, unit: str = "") -> float:
 
 
 def non_negative_scalar(value: Any, name: str, unit: str = "") -> float:
-    """A finite scalar ``>= 0``."""
+    """A finite scalar ``>= 0``.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+    unit : str, optional
+        Unit named in the message (e.g. ``"m"``).
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InvalidParameterError
+        If the value is outside the allowed range (the message names ``name``).
+    """
     out = finite_scalar(value, name)
     if out < 0.0:
         raise InvalidParameterError(f"`{name}` must be >= 0{_unit(unit)} (got {out:g})")
@@ -98,7 +193,27 @@ def non_negative_scalar(value: Any, name: str, unit: str = "") -> float:
 
 
 def open_angle(value: Any, name: str, low: float = 0.0, high: float = math.pi) -> float:
-    """A finite angle in the open interval ``(low, high)``, rad."""
+    """A finite angle in the open interval ``(low, high)``.
+
+    Parameters
+    ----------
+    value : array_like
+        The angle as given, rad.
+    name : str
+        The argument's name, used in the message.
+    low, high : float, optional
+        The open interval's ends, rad (default ``(0, π)``).
+
+    Returns
+    -------
+    float
+        The angle, rad.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the value is outside the allowed range (the message names ``name``).
+    """
     out = finite_scalar(value, name)
     if not low < out < high:
         raise InvalidParameterError(
@@ -109,7 +224,27 @@ def open_angle(value: Any, name: str, low: float = 0.0, high: float = math.pi) -
 
 
 def unit_interval(value: ArrayLike, name: str, *, allow_zero: bool = True) -> FloatArray:
-    """Entries in ``[0, 1]`` (``(0, 1]`` when ``allow_zero`` is false), e.g. a restitution."""
+    """Entries in ``[0, 1]`` (``(0, 1]`` when ``allow_zero`` is false), e.g. a restitution.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+    allow_zero : bool, optional
+        Whether 0 is allowed (default True).
+
+    Returns
+    -------
+    ndarray
+        ``value`` as float64, same shape.
+
+    Raises
+    ------
+    InvalidParameterError
+        If the value is outside the allowed range (the message names ``name``).
+    """
     arr = as_float_array(value, name)
     low_bad = arr < 0.0 if allow_zero else arr <= 0.0
     bad = np.logical_or(low_bad, arr > 1.0)

@@ -74,7 +74,7 @@ def test_command_defaults_are_the_library_defaults() -> None:
         "restitution": lib.DEFAULT_RESTITUTION,
         "tether_angle": math.degrees(lib.DEFAULT_TETHER_ANGLE),
         "offset": math.degrees(lib.DEFAULT_OFFSET_ANGLE),
-        "stiffness_ratio": lib.DEFAULT_STIFFNESS_RATIO,
+        "stiffness_ratio": lib.DEFAULT_TETHER_STIFFNESS_RATIO,
         "length": gi.DEFAULT_TETHER_LENGTH,
     }
     defaults = {p.name: p.default for p in cli_impact.bounce.params}

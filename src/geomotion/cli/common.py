@@ -88,6 +88,7 @@ def save_figure(fig: Any, path: str) -> None:
 
 def friendly(func: F) -> F:
     """Turn a :class:`GeomotionError` into one ``error: …`` line and exit status 2."""
+
     @wraps(func)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:

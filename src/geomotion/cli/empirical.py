@@ -12,6 +12,7 @@ from geomotion.cli.common import (
     parse_shape_box,
     save_figure,
 )
+from geomotion.empirical.fitted import FIT_GRID
 
 __all__ = ["fit"]
 
@@ -29,7 +30,9 @@ __all__ = ["fit"]
     help="CSV alpha1,alpha2,dalpha1,dalpha2,dt,power (default with the shipped data: its power "
     "samples)",
 )
-@click.option("--grid", type=int, default=15, show_default=True, help="fit grid points per axis")
+@click.option(
+    "--grid", type=int, default=FIT_GRID, show_default=True, help="fit grid points per axis"
+)
 @click.option("--range", "shape_range", help="fit box LO,HI (default: the samples' extent)")
 @click.option(
     "--out", type=click.Path(dir_okay=False), help="save the fit (.npz or .json) for reuse"

@@ -157,7 +157,7 @@ def plan_command(
     )
     if plot:
         from geomotion.planning.ellipses import plan_ellipses
-        from geomotion.plots.plan import plot_plan
+        from geomotion.plots.fixed_base.plan import plot_plan
 
         planned = result.plan if isinstance(result, PlanComparison) else result
         save_figure(plot_plan(planned, plan_ellipses(planned)), plot)
@@ -274,7 +274,7 @@ def ellipses(
         ranges=parse_vector(ranges, "--range"),
     )
     if plot:
-        from geomotion.plots.ellipses import plot_ellipse_grid
+        from geomotion.plots.fixed_base.ellipses import plot_ellipse_grid
 
         save_figure(plot_ellipse_grid(result).figure, plot)
     _print(result, as_json)
@@ -330,7 +330,7 @@ def racetrack(
         Racetrack(radius=radius, straight_length=straight), lap_time, cost, nodes=nodes
     )
     if plot:
-        from geomotion.plots.racetrack import plot_racetrack
+        from geomotion.plots.fixed_base.racetrack import plot_racetrack
 
         save_figure(plot_racetrack(result), plot)
     _print(result, as_json)
@@ -385,7 +385,7 @@ def track(
         **_plan_keywords(**options),
     )
     if plot:
-        from geomotion.plots.tracking import plot_tracking
+        from geomotion.plots.fixed_base.tracking import plot_tracking
 
         save_figure(plot_tracking([result.tracking]), plot)
     _print(result, as_json)

@@ -105,7 +105,7 @@ def _puck_options(func: F) -> F:
 @click.option(
     "--stiffness-ratio",
     type=float,
-    default=lib.DEFAULT_STIFFNESS_RATIO,
+    default=lib.DEFAULT_TETHER_STIFFNESS_RATIO,
     show_default=True,
     help="spring model: ρ = √(k/m)·L/v_θ (eq. 5.9; v = speed for an inline tether)",
 )

@@ -21,6 +21,10 @@ from geomotion.cli.common import (
     save_figure,
 )
 from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.locomotion.fields import FIELD_GRID
+from geomotion.locomotion.gait_optimizer import GAIT_WAYPOINTS
+from geomotion.locomotion.pacing import PACING_NODES, PACING_PERIOD, PACING_WAYPOINTS
+from geomotion.locomotion.reconstruction import COST_WAYPOINTS
 
 __all__ = ["connection", "displacement", "pacing", "gait", "field"]
 
@@ -174,7 +178,7 @@ def _gait(
 @click.option(
     "--waypoints",
     type=int,
-    default=64,
+    default=COST_WAYPOINTS,
     show_default=True,
     help="waypoints (evenly spaced in time) for the gait costs",
 )
@@ -213,10 +217,16 @@ def displacement(
     show_default=True,
     help="pathlength: constant metric speed; inertial: minimum ∫‖τ‖² at fixed period",
 )
-@click.option("--period", type=float, default=1.0, show_default=True, help="gait period T, s")
-@click.option("--nodes", type=int, default=128, show_default=True, help="pacing nodes")
 @click.option(
-    "--waypoints", type=int, default=64, show_default=True, help="waypoints evenly in time"
+    "--period", type=float, default=PACING_PERIOD, show_default=True, help="gait period T, s"
+)
+@click.option("--nodes", type=int, default=PACING_NODES, show_default=True, help="pacing nodes")
+@click.option(
+    "--waypoints",
+    type=int,
+    default=PACING_WAYPOINTS,
+    show_default=True,
+    help="waypoints evenly in time",
 )
 @click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
@@ -304,7 +314,9 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
     show_default=True,
     help="pathlength: metric length; inertial: mean-effort C_ii = T^¾(∫‖τ‖²)^¼",
 )
-@click.option("--waypoints", type=int, default=16, show_default=True, help="waypoints N")
+@click.option(
+    "--waypoints", type=int, default=GAIT_WAYPOINTS, show_default=True, help="waypoints N"
+)
 @click.option(
     "--initial",
     default="circle:-1",
@@ -405,7 +417,9 @@ def gait(
     show_default=True,
     help="body-velocity component (connection, ccf)",
 )
-@click.option("--grid", type=int, default=41, show_default=True, help="points per shape axis")
+@click.option(
+    "--grid", type=int, default=FIELD_GRID, show_default=True, help="points per shape axis"
+)
 @click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON (the grid values)")
 @friendly

@@ -39,6 +39,7 @@ from geomotion.empirical.fit import (
 )
 from geomotion.empirical.fitted import (
     FIT_FRAME,
+    FIT_GRID,
     FitRun,
     FittedBody,
     fit_dataset,
@@ -63,6 +64,7 @@ __all__ = [
     "CONNECTION_COLUMNS",
     "FIT_FORMAT",
     "FIT_FRAME",
+    "FIT_GRID",
     "FitRun",
     "FittedBody",
     "POWER_COLUMNS",

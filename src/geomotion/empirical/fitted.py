@@ -25,11 +25,12 @@ from geomotion._typing import FloatArray
 from geomotion.empirical.fit import fit_from_csv
 from geomotion.empirical.model import EmpiricalFit
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion._closed_form import ClosedForm
 from geomotion.locomotion.connection import TabulatedConnection
+from geomotion.results import ClosedForm
 
 __all__ = [
     "FIT_FRAME",
+    "FIT_GRID",
     "FitFigureData",
     "FitRun",
     "FittedBody",
@@ -40,6 +41,8 @@ __all__ = [
 
 #: body frame of a fitted model: the frame its body velocities were measured in
 FIT_FRAME = "empirical"
+#: fit grid points per shape axis (``geomotion fit``'s default)
+FIT_GRID = 15
 
 #: half-length of the bar drawn for a fitted body, in plot units of the body frame
 _BAR = 0.05
@@ -198,7 +201,7 @@ def fit_dataset(
     connection_data: str | Path | None = None,
     metric_data: str | Path | None = None,
     *,
-    grid: int = 15,
+    grid: int = FIT_GRID,
     shape_range: tuple[float, float] | None = None,
     out: str | Path | None = None,
 ) -> FitRun:

@@ -18,7 +18,7 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.errors import SpecificationError
 from geomotion.locomotion.connection import TabulatedConnection
-from geomotion.results import format_summary
+from geomotion.results import ClosedForm, format_summary
 
 __all__ = ["FIT_FORMAT", "EmpiricalFit"]
 
@@ -28,7 +28,7 @@ _VERSION = 1
 
 
 @dataclass(frozen=True, eq=False)
-class EmpiricalFit:
+class EmpiricalFit(ClosedForm):
     """A connection and power metric fitted on a shape grid from test motions.
 
     Attributes
@@ -107,16 +107,6 @@ class EmpiricalFit:
         )
 
     @property
-    def success(self) -> bool:
-        """A fit is a closed-form least-squares solve: always True.
-
-        Returns
-        -------
-        bool
-        """
-        return True
-
-    @property
     def message(self) -> str:
         """How the fit was obtained.
 
@@ -160,7 +150,12 @@ class EmpiricalFit:
         }
 
     def to_dict(self) -> dict[str, Any]:
-        """Everything as plain lists and numbers (the JSON file's content)."""
+        """Everything as plain lists and numbers (the JSON file's content).
+
+        Returns
+        -------
+        dict
+        """
         return {
             "format": FIT_FORMAT,
             "version": _VERSION,
@@ -203,7 +198,23 @@ class EmpiricalFit:
 
     @classmethod
     def load(cls, path: str | Path) -> EmpiricalFit:
-        """Read a file written by :meth:`save` (format by suffix, as there)."""
+        """Read a file written by :meth:`save` (format by suffix, as there).
+
+        Parameters
+        ----------
+        path : str or Path
+            A ``.npz`` or ``.json`` file written by :meth:`save`.
+
+        Returns
+        -------
+        EmpiricalFit
+            The fit as saved.
+
+        Raises
+        ------
+        SpecificationError
+            If the file is missing, unreadable or not an empirical fit.
+        """
         file = Path(path)
         if not file.is_file():
             raise SpecificationError(f"empirical fit file {str(file)!r} does not exist")

@@ -144,7 +144,12 @@ class ConnectionSamples:
         return int(self.shape.shape[1])
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain lists."""
+        """Plain lists.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "shape": self.shape.tolist(),
             "velocity": self.velocity.tolist(),
@@ -206,7 +211,12 @@ class PowerSamples:
         return np.asarray((self.power * self.dt) ** 2)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain lists."""
+        """Plain lists.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "shape": self.shape.tolist(),
             "change": self.change.tolist(),

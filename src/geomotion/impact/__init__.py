@@ -12,6 +12,7 @@ coefficient of restitution, ``u = v_r + ω ℓ sin α`` attachment velocity alon
 ``m_eff = (1/m + ℓ² sin²α / I)⁻¹``, ``ρ = √(k/m) L₀ / v_θ``.
 """
 
+from geomotion._deprecation import renamed
 from geomotion.impact import commands as _commands
 from geomotion.impact import convergence as _convergence
 from geomotion.impact import critical as _critical
@@ -54,3 +55,7 @@ __all__ = [
     *_trajectory.__all__,
     *_worked.__all__,
 ]
+
+__getattr__ = renamed(
+    "geomotion.impact", {"kinetic_energy": ("geomotion.impact", "puck_kinetic_energy")}
+)

@@ -2,28 +2,15 @@
 
 from __future__ import annotations
 
-from typing import ClassVar
-
-from geomotion.results import ResultMixin
+from geomotion.results import ClosedForm, ResultMixin
 
 __all__ = ["Evaluated"]
 
 
-class Evaluated(ResultMixin):
+class Evaluated(ClosedForm, ResultMixin):
     """A result computed by a closed form or a completed simulation (failures raise instead).
 
     ``success`` is always true; ``message`` is the class's ``_how`` (override the property for
-    a message that depends on the result).
+    a message that depends on the result); ``to_dict``/``summary`` come from
+    :class:`~geomotion.results.ResultMixin`.
     """
-
-    _how: ClassVar[str] = "closed form"
-
-    @property
-    def success(self) -> bool:
-        """Always true: a failure raises instead of returning."""
-        return True
-
-    @property
-    def message(self) -> str:
-        """How the result was obtained."""
-        return self._how

@@ -23,13 +23,14 @@ from geomotion.impact.ellipse import EllipsePrediction, ellipse_of_bounce
 from geomotion.impact.hybrid import BounceRecord, HybridResult, simulate_bounce
 from geomotion.impact.outcomes import BounceResult, BounceSweep, bounce, bounce_sweep
 from geomotion.impact.puck import DEFAULT_TETHER_LENGTH, Puck, Tether
+from geomotion.results import ClosedForm
 
 __all__ = [
     "DEFAULT_OFFSET_ANGLE",
     "DEFAULT_RESTITUTION",
     "DEFAULT_SPEED",
     "DEFAULT_SPIN",
-    "DEFAULT_STIFFNESS_RATIO",
+    "DEFAULT_TETHER_STIFFNESS_RATIO",
     "DEFAULT_SWEEP_POINTS",
     "DEFAULT_TETHER_ANGLE",
     "MIN_SPRING_RESTITUTION",
@@ -56,7 +57,7 @@ DEFAULT_SPIN = 0.0
 DEFAULT_RESTITUTION = 1.0
 """Coefficient of restitution of the commands (elastic)."""
 
-DEFAULT_STIFFNESS_RATIO = 1000.0
+DEFAULT_TETHER_STIFFNESS_RATIO = 1000.0
 """``ρ = √(k/m)·L/v_θ`` of the spring model (eq. 5.9), inside the converged ``ρ > 100``."""
 
 DEFAULT_SWEEP_POINTS = 181
@@ -189,7 +190,7 @@ def tether_bounce(
     spin: float = DEFAULT_SPIN,
     restitution_coefficient: float = DEFAULT_RESTITUTION,
     model: Model = "impulse",
-    stiffness_ratio: float = DEFAULT_STIFFNESS_RATIO,
+    stiffness_ratio: float = DEFAULT_TETHER_STIFFNESS_RATIO,
     length: float = DEFAULT_TETHER_LENGTH,
 ) -> TetherBounce:
     """A bounce by the impulse model, or by the full spring tether beside it.
@@ -253,7 +254,7 @@ def tether_bounce(
 
 
 @dataclass(frozen=True)
-class BounceScan:
+class BounceScan(ClosedForm):
     """Impulse-model bounces over a range of one quantity (``geomotion bounce-sweep``).
 
     Attributes
@@ -269,11 +270,6 @@ class BounceScan:
     vary: Varied
     values: FloatArray
     sweep: BounceSweep
-
-    @property
-    def success(self) -> bool:
-        """Always true: closed-form bounces."""
-        return True
 
     @property
     def message(self) -> str:

@@ -106,12 +106,36 @@ class Puck:
 
     @classmethod
     def disk(cls, radius: float = DEFAULT_PUCK_RADIUS, mass: float = DEFAULT_PUCK_MASS) -> Puck:
-        """A solid disk, ``I = ½ m R²``, tethered at its rim."""
+        """A solid disk, ``I = ½ m R²``, tethered at its rim.
+
+        Parameters
+        ----------
+        radius : float, optional
+            Puck radius ``R``, m (> 0).
+        mass : float, optional
+            Puck mass ``m``, kg (> 0).
+
+        Returns
+        -------
+        Puck
+        """
         return cls(radius=radius, mass=mass, inertia_ratio=DISK_INERTIA_RATIO)
 
     @classmethod
     def ring(cls, radius: float = DEFAULT_PUCK_RADIUS, mass: float = DEFAULT_PUCK_MASS) -> Puck:
-        """A thin ring, ``I = m R²``, tethered at its rim."""
+        """A thin ring, ``I = m R²``, tethered at its rim.
+
+        Parameters
+        ----------
+        radius : float, optional
+            Puck radius ``R``, m (> 0).
+        mass : float, optional
+            Puck mass ``m``, kg (> 0).
+
+        Returns
+        -------
+        Puck
+        """
         return cls(radius=radius, mass=mass, inertia_ratio=RING_INERTIA_RATIO)
 
     def at_center(self) -> Puck:
@@ -154,7 +178,12 @@ class Puck:
         return float(self.radius * math.sqrt(self.inertia_ratio))
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe description."""
+        """JSON-safe description.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "radius": float(self.radius),
             "mass": float(self.mass),
@@ -210,7 +239,12 @@ class Tether:
                 raise InvalidParameterError(f"`damping` must be >= 0 N·s/m (got {c:g})")
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe description (``damping`` is ``None`` when set from ``restitution``)."""
+        """JSON-safe description (``damping`` is ``None`` when set from ``restitution``).
+
+        Returns
+        -------
+        dict
+        """
         return {
             "length": float(self.length),
             "stiffness": float(self.stiffness),

@@ -47,6 +47,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.jumping.dynamics import vaulting_dynamics
 from geomotion.jumping.model import Jumper
+from geomotion.results import ClosedForm
 from geomotion.serialization import dataclass_dict
 from geomotion.validation import finite_scalar, non_negative_scalar, positive_scalar
 
@@ -285,7 +286,7 @@ def classify_jump(
 
 
 @dataclass(frozen=True)
-class StartRegime:
+class StartRegime(ClosedForm):
     """The initial-reaction test of one start (§6.5.4, fig. 6.8): vault or not, and the division.
 
     Attributes
@@ -310,11 +311,6 @@ class StartRegime:
     initial_front_reaction: float
     starts_with_vault: bool
     vaulting_boundary: float
-
-    @property
-    def success(self) -> bool:
-        """Always true: the test is in closed form and the boundary is bracketed."""
-        return True
 
     @property
     def message(self) -> str:

@@ -15,6 +15,7 @@ A new locomotor subclasses :class:`~geomotion.mechanics.locomotor.Locomotor` (se
 for what it must declare); everything here works from its Pfaffian.
 """
 
+from geomotion._deprecation import renamed
 from geomotion.locomotion.build import MINIMUM_PERTURBATION, build_connection, tabulate
 from geomotion.locomotion.connection import (
     Connection,
@@ -27,6 +28,7 @@ from geomotion.locomotion.connection import (
 )
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.fields import (
+    FIELD_GRID,
     ConnectionAtShape,
     MetricSurfaceField,
     ShapeField,
@@ -36,12 +38,14 @@ from geomotion.locomotion.fields import (
     shape_field,
 )
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs, gait_trajectory_costs
+from geomotion.locomotion.gait_files import gait_from_csv
 from geomotion.locomotion.gait_optimizer import (
     GAIT_COSTS,
     GAIT_DIRECTIONS,
     GAIT_FRAME,
     GAIT_METHODS,
     GAIT_OBJECTIVES,
+    GAIT_WAYPOINTS,
     GaitResult,
     optimize_gait,
 )
@@ -53,13 +57,19 @@ from geomotion.locomotion.gaits import (
     Gait,
     PolygonGait,
     SplineGait,
-    gait_from_csv,
 )
 from geomotion.locomotion.min_perturbation import FrameShift, minimum_perturbation_frame
-from geomotion.locomotion.models import Body, LocomotionModel, locomotion_model
+from geomotion.locomotion.models import LocomotionModel, LocomotorBody, locomotion_model
 from geomotion.locomotion.paced_gait import PacedGait, circle_start, trig_matrices
-from geomotion.locomotion.pacing import GaitPacing, pace_gait
+from geomotion.locomotion.pacing import (
+    PACING_NODES,
+    PACING_PERIOD,
+    PACING_WAYPOINTS,
+    GaitPacing,
+    pace_gait,
+)
 from geomotion.locomotion.reconstruction import (
+    COST_WAYPOINTS,
     DisplacementResult,
     displacement,
     exact_displacement,
@@ -74,10 +84,16 @@ __all__ = [
     "GAIT_COSTS",
     "GAIT_DIRECTIONS",
     "GAIT_FRAME",
+    "GAIT_WAYPOINTS",
+    "PACING_NODES",
+    "PACING_PERIOD",
+    "PACING_WAYPOINTS",
+    "COST_WAYPOINTS",
+    "FIELD_GRID",
     "GAIT_METHODS",
     "GAIT_OBJECTIVES",
     "MINIMUM_PERTURBATION",
-    "Body",
+    "LocomotorBody",
     "CircleGait",
     "Connection",
     "ConnectionAtShape",
@@ -130,3 +146,8 @@ __all__ = [
     "tabulate",
     "trig_matrices",
 ]
+
+__getattr__ = renamed(
+    "geomotion.locomotion",
+    {"trajectory_costs": ("geomotion.locomotion", "gait_trajectory_costs")},
+)

@@ -22,15 +22,16 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion._closed_form import ClosedForm
 from geomotion.locomotion.connection import ConnectionValues, shape_grid
 from geomotion.locomotion.curvature import constraint_curvature, shape_pairs
 from geomotion.locomotion.embedding import MetricSurface, metric_surface
 from geomotion.locomotion.models import LocomotionModel
+from geomotion.results import ClosedForm
 from geomotion.serialization import jsonable
 
 __all__ = [
     "COMPONENTS",
+    "FIELD_GRID",
     "FIELD_KINDS",
     "ConnectionAtShape",
     "MetricSurfaceField",
@@ -43,6 +44,8 @@ __all__ = [
 
 #: row of ``A`` (and of ``D``) for each body-velocity component
 COMPONENTS: dict[str, int] = {"x": 0, "y": 1, "theta": 2}
+#: grid points per shape axis of a field (``geomotion field``'s default)
+FIELD_GRID = 41
 #: what :func:`shape_field` evaluates
 FIELD_KINDS = ("connection", "ccf", "metric")
 #: ellipses per axis drawn for a metric field: 7 × 7 from a 21-point grid, else 5 × 5
@@ -163,7 +166,7 @@ def connection_at(model: LocomotionModel, shape: ArrayLike) -> ConnectionAtShape
 
 
 @dataclass(frozen=True)
-class ShapeField:
+class ShapeField(ClosedForm):
     """One field on a uniform grid over shape space (``geomotion field``).
 
     Attributes
@@ -207,16 +210,6 @@ class ShapeField:
     shape_labels: tuple[str, ...] = ("α1", "α2")
     medium_kind: str = ""
     plot: str | None = None
-
-    @property
-    def success(self) -> bool:
-        """Grid evaluation: always True.
-
-        Returns
-        -------
-        bool
-        """
-        return True
 
     @property
     def message(self) -> str:
@@ -326,7 +319,7 @@ def shape_field(
     kind: str,
     component: str,
     *,
-    grid: int,
+    grid: int = FIELD_GRID,
     shape_range: tuple[float, float] | None = None,
     lattice: int | None = None,
 ) -> ShapeField:
@@ -471,7 +464,10 @@ class MetricSurfaceField:
 
 
 def metric_surface_field(
-    model: LocomotionModel, *, grid: int, shape_range: tuple[float, float] | None = None
+    model: LocomotionModel,
+    *,
+    grid: int = FIELD_GRID,
+    shape_range: tuple[float, float] | None = None,
 ) -> MetricSurfaceField:
     """Relax the metric of a two-shape ``model`` into a surface in ℝ³ (fig. 4.12b).
 

@@ -26,14 +26,14 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.geometry import MetricField, inverse_dynamics
 from geomotion.locomotion.paced_gait import PacedGait
-from geomotion.results import format_summary
+from geomotion.results import ClosedForm, format_summary
 from geomotion.serialization import dataclass_dict
 
 __all__ = ["GaitCosts", "gait_costs", "gait_trajectory_costs"]
 
 
 @dataclass(frozen=True)
-class GaitCosts:
+class GaitCosts(ClosedForm):
     """Costs of one gait cycle (module docstring); SI units of the metric."""
 
     period: float
@@ -57,16 +57,6 @@ class GaitCosts:
             The path length, or the mean-effort cost ``C_ii`` for ``inertial``.
         """
         return self.path_length if cost == "pathlength" else self.cost_mean_effort
-
-    @property
-    def success(self) -> bool:
-        """Quadrature of a given gait: always True.
-
-        Returns
-        -------
-        bool
-        """
-        return True
 
     @property
     def message(self) -> str:

@@ -43,6 +43,7 @@ __all__ = [
     "GAIT_DIRECTIONS",
     "GAIT_METHODS",
     "GAIT_OBJECTIVES",
+    "GAIT_WAYPOINTS",
     "GaitResult",
     "optimize_gait",
 ]
@@ -57,6 +58,8 @@ GAIT_COSTS = ("pathlength", "inertial")
 GAIT_METHODS = ("nlp", "soap-bubble")
 #: the body frame gaits are optimised in by default (the dissertation's, §4.6)
 GAIT_FRAME = "minimum-perturbation"
+#: waypoints of the optimizer's starting gait (``geomotion gait``'s default)
+GAIT_WAYPOINTS = 16
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,6 @@ unless ``clockwise``.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -26,7 +25,6 @@ __all__ = [
     "Gait",
     "PolygonGait",
     "SplineGait",
-    "gait_from_csv",
 ]
 
 
@@ -140,7 +138,12 @@ class Gait(ABC):
             raise InvalidParameterError("the gait encloses zero area; it produces no net motion")
 
     def to_dict(self) -> dict[str, Any]:
-        """The gait's definition, plain numbers."""
+        """The gait's definition, plain numbers.
+
+        Returns
+        -------
+        dict
+        """
         return {"kind": self.kind}
 
 
@@ -241,7 +244,12 @@ class EllipseGait(Gait):
         return -((2.0 * np.pi) ** 2) * (self.point(t) - self.center)
 
     def to_dict(self) -> dict[str, Any]:
-        """Definition."""
+        """Definition.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "kind": self.kind,
             "center": self.center.tolist(),
@@ -267,7 +275,12 @@ class CircleGait(EllipseGait):
         self.radius = float(radius)
 
     def to_dict(self) -> dict[str, Any]:
-        """Definition."""
+        """Definition.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "kind": self.kind,
             "center": self.center.tolist(),
@@ -363,7 +376,12 @@ class FourierGait(Gait):
         return super().quadrature(max(count, 16 * int(self._k[-1])))
 
     def to_dict(self) -> dict[str, Any]:
-        """Definition."""
+        """Definition.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "kind": self.kind,
             "mean": self.mean.tolist(),
@@ -478,7 +496,12 @@ class PolygonGait(Gait):
         return t, weights
 
     def to_dict(self) -> dict[str, Any]:
-        """Definition."""
+        """Definition.
+
+        Returns
+        -------
+        dict
+        """
         return {"kind": self.kind, "vertices": self.vertices.tolist()}
 
 
@@ -563,37 +586,11 @@ class SplineGait(Gait):
         return t, (0.5 * w * span[:, None]).ravel()
 
     def to_dict(self) -> dict[str, Any]:
-        """Definition."""
+        """Definition.
+
+        Returns
+        -------
+        dict
+        """
         return {"kind": self.kind, "samples": self.samples.tolist()}
 
-
-def gait_from_csv(path: str | Path) -> SplineGait:
-    """A gait from a CSV file of shape samples, one row per sample (a header row is allowed).
-
-    The last row must repeat the first (that is how the file says the gait is closed).
-
-    Parameters
-    ----------
-    path : str or Path
-        The CSV file: ``n`` comma-separated shape values per row (rad, or rad/m).
-
-    Returns
-    -------
-    SplineGait
-        The periodic cubic spline through the samples, evenly spaced in phase.
-    """
-    file = Path(path)
-    if not file.is_file():
-        raise InvalidParameterError(f"gait file {str(file)!r} does not exist")
-    try:
-        rows = np.genfromtxt(file, delimiter=",", dtype=float)
-    except ValueError as exc:
-        raise InvalidParameterError(f"gait file {file.name}: {exc}") from None
-    rows = np.atleast_2d(rows)
-    if rows.size and np.all(np.isnan(rows[0])):
-        rows = rows[1:]
-    if rows.size == 0 or not np.all(np.isfinite(rows)):
-        raise InvalidParameterError(
-            f"gait file {file.name} must hold numbers only, one sample a row"
-        )
-    return SplineGait(rows, require_closed=True)

@@ -56,6 +56,7 @@ from scipy.sparse.linalg import splu
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.results import ClosedForm
 from geomotion.serialization import dataclass_dict
 
 __all__ = ["FrameShift", "transform_connection", "minimum_perturbation_frame"]
@@ -66,7 +67,7 @@ _ANCHOR = 1e-9  # relative weight of the tie-break ‖p(r_c)‖² of the transla
 
 
 @dataclass(frozen=True)
-class FrameShift:
+class FrameShift(ClosedForm):
     """A change of body frame over a shape grid and the connection it produces.
 
     Attributes
@@ -86,16 +87,6 @@ class FrameShift:
     pose: FloatArray
     pose_jacobian: FloatArray
     connection: FloatArray
-
-    @property
-    def success(self) -> bool:
-        """A sparse least-squares solve: always True (it raises on failure).
-
-        Returns
-        -------
-        bool
-        """
-        return True
 
     @property
     def message(self) -> str:

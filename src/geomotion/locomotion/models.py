@@ -18,14 +18,14 @@ from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.build import MINIMUM_PERTURBATION, build_connection
 from geomotion.locomotion.connection import Connection
 
-__all__ = ["Body", "LocomotionModel", "locomotion_model"]
+__all__ = ["LocomotorBody", "LocomotionModel", "locomotion_model"]
 
 #: suffixes of files written by :meth:`geomotion.empirical.EmpiricalFit.save`
 FIT_SUFFIXES = (".npz", ".json")
 
 
 @runtime_checkable
-class Body(Protocol):
+class LocomotorBody(Protocol):
     """What figures and reports need of a body: a name, its metric's name, outlines, parameters.
 
     Every :class:`~geomotion.mechanics.locomotor.Locomotor` is one, and so is
@@ -71,7 +71,7 @@ class LocomotionModel:
 
     Attributes
     ----------
-    body : Body
+    body : LocomotorBody
         The locomotor (or the stand-in of a fitted model).
     connection : Connection
         Its local connection and reduced metric, in the chosen body frame.

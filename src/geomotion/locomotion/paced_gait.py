@@ -140,18 +140,51 @@ class PacedGait:
 
     @classmethod
     def from_fourier(cls, gait: FourierGait, count: int, period: float = 1.0) -> PacedGait:
-        """Waypoints of a Fourier gait; exact when ``count`` exceeds twice its top harmonic."""
+        """Waypoints of a Fourier gait; exact when ``count`` exceeds twice its top harmonic.
+
+        Parameters
+        ----------
+        gait : FourierGait
+            The gait curve.
+        count : int
+            Number of waypoints (evenly spaced in phase).
+        period : float, optional
+            Cycle duration ``T``, s.
+
+        Returns
+        -------
+        PacedGait
+        """
         return cls(gait.point(np.arange(count) / count), period)
 
     @classmethod
     def from_gait(cls, gait: Gait, count: int, period: float = 1.0) -> PacedGait:
-        """Samples of any gait at evenly spaced phases (its own pacing)."""
+        """Samples of any gait at evenly spaced phases (its own pacing).
+
+        Parameters
+        ----------
+        gait : Gait
+            The gait curve.
+        count : int
+            Number of waypoints (an integer ≥ 3).
+        period : float, optional
+            Cycle duration ``T``, s.
+
+        Returns
+        -------
+        PacedGait
+        """
         if int(count) != count or count < 3:
             raise InvalidParameterError(f"waypoints must be an integer ≥ 3, got {count}")
         return cls(gait.point(np.arange(int(count)) / count), period)
 
     def to_dict(self) -> dict[str, Any]:
-        """Waypoints, times and period."""
+        """Waypoints, times and period.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "waypoints": self.waypoints.tolist(),
             "times": self.times.tolist(),

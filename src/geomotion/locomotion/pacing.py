@@ -33,7 +33,14 @@ from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gaits import Gait
 from geomotion.locomotion.paced_gait import PacedGait
 
-__all__ = ["GaitPacing", "pace_gait"]
+__all__ = ["PACING_NODES", "PACING_PERIOD", "PACING_WAYPOINTS", "GaitPacing", "pace_gait"]
+
+#: cycle duration ``T`` of a pacing, s
+PACING_PERIOD = 1.0
+#: collocation nodes of the pacing problem
+PACING_NODES = 128
+#: waypoints, evenly spaced in time, at which the paced gait is reported
+PACING_WAYPOINTS = 64
 
 
 @dataclass(frozen=True)
@@ -168,9 +175,9 @@ def pace_gait(
     gait: Gait,
     *,
     cost: str = "inertial",
-    period: float = 1.0,
-    nodes: int = 128,
-    waypoints: int = 64,
+    period: float = PACING_PERIOD,
+    nodes: int = PACING_NODES,
+    waypoints: int = PACING_WAYPOINTS,
     name: str = "",
 ) -> GaitPacing:
     """The optimal pacing of ``gait``'s fixed curve for ``cost`` over ``period`` (fig. 4.11).

@@ -23,13 +23,14 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import SolverError
-from geomotion.locomotion._closed_form import ClosedForm
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.gaits import Gait
+from geomotion.results import ClosedForm
 from geomotion.serialization import jsonable
 
 __all__ = [
+    "COST_WAYPOINTS",
     "DisplacementResult",
     "displacement",
     "exact_displacement",
@@ -38,6 +39,9 @@ __all__ = [
     "se2_inverse",
     "stokes_displacement",
 ]
+
+#: waypoints (evenly spaced in time) of the gait costs ``geomotion displacement`` reports
+COST_WAYPOINTS = 64
 
 
 def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -87,7 +91,18 @@ def _body_velocity(connection: Connection, gait: Gait, t: FloatArray) -> FloatAr
 
 
 def se2_exp(v: FloatArray) -> FloatArray:
-    """Group exponential of ``(..., 3)`` twists ``(v_x, v_y, ω)`` as poses ``(x, y, θ)``."""
+    """Group exponential of SE(2) twists as poses.
+
+    Parameters
+    ----------
+    v : ndarray, shape=(..., 3)
+        Twists ``(v_x, v_y, ω)`` (body-frame velocity times time: m, m, rad).
+
+    Returns
+    -------
+    ndarray, shape=(..., 3)
+        Poses ``(x, y, θ)``, m and rad (series expansions for ``|ω| < 1e-6``).
+    """
     w = v[..., 2]
     small = np.abs(w) < 1e-6
     safe = np.where(small, 1.0, w)
@@ -106,14 +121,40 @@ def _product(poses: FloatArray) -> FloatArray:
 
 
 def magnus_nodes(start: float, stop: float, steps: int) -> tuple[FloatArray, FloatArray]:
-    """The two Gauss nodes ``t∓`` of each of ``steps`` equal Magnus steps on ``[start, stop]``."""
+    """The two Gauss nodes ``t∓`` of each of ``steps`` equal Magnus steps on ``[start, stop]``.
+
+    Parameters
+    ----------
+    start, stop : float
+        The phase interval.
+    steps : int
+        Number of equal steps.
+
+    Returns
+    -------
+    (ndarray, ndarray), each shape=(steps,)
+        The left and right nodes ``c ∓ h √3/6`` of each step (centre ``c``, width ``h``).
+    """
     h = (stop - start) / steps
     centres = start + h * (np.arange(steps) + 0.5)
     return centres - h * np.sqrt(3.0) / 6.0, centres + h * np.sqrt(3.0) / 6.0
 
 
 def magnus_twists(left: FloatArray, right: FloatArray, h: float) -> FloatArray:
-    """4th-order Magnus step ``Ω = h/2 (ξ₋ + ξ₊) + (√3/12) h² [ξ₋, ξ₊]``, ``(S, 3)``."""
+    """4th-order Magnus step ``Ω = h/2 (ξ₋ + ξ₊) + (√3/12) h² [ξ₋, ξ₊]``.
+
+    Parameters
+    ----------
+    left, right : ndarray, shape=(S, 3)
+        Body velocities ``ξ₋, ξ₊`` at the two Gauss nodes of each step.
+    h : float
+        Step width in phase.
+
+    Returns
+    -------
+    ndarray, shape=(S, 3)
+        The step twists ``Ω`` (for :func:`se2_exp`).
+    """
     return 0.5 * h * (left + right) + (np.sqrt(3.0) / 12.0) * h**2 * lie_bracket(left, right)
 
 

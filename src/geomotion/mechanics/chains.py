@@ -38,7 +38,19 @@ class Link:
 
     @classmethod
     def uniform(cls, length: float, mass: float) -> Link:
-        """A slender uniform rod: ``com = L/2``, ``I = m L²/12``."""
+        """A slender uniform rod: ``com = L/2``, ``I = m L²/12``.
+
+        Parameters
+        ----------
+        length : float
+            Rod length ``L``, m.
+        mass : float
+            Rod mass ``m``, kg.
+
+        Returns
+        -------
+        Link
+        """
         return cls(length, mass, length / 2.0, mass * length**2 / 12.0)
 
     def check(self, index: int) -> None:

@@ -565,7 +565,12 @@ class Mechanism:
         check_spd(self.metric(pts), f"mass matrix of {self.name} at {what}")
 
     def summary(self) -> dict[str, Any]:
-        """JSON-safe description: name, description, coordinates, parameters."""
+        """JSON-safe description: name, description, coordinates, parameters.
+
+        Returns
+        -------
+        dict
+        """
         return {
             "name": self.name,
             "description": self.description,

@@ -7,6 +7,7 @@ Front doors: :func:`plan` (start–stop and via-point optimisation), :func:`plan
 ``to_dict()`` and ``summary()``.
 """
 
+from geomotion._deprecation import renamed
 from geomotion.planning.baseline import (
     BaselineResult,
     PlanComparison,
@@ -31,11 +32,9 @@ from geomotion.planning.tracking import (
     simulate_tracking,
 )
 
-COSTS = PLAN_COSTS
-"""Former name of :data:`PLAN_COSTS`, kept while ``geomotion/__init__`` imports it."""
+__getattr__ = renamed("geomotion.planning", {"COSTS": ("geomotion.planning", "PLAN_COSTS")})
 
 __all__ = [
-    "COSTS",
     "PLAN_COSTS",
     "PlanResult",
     "plan",

@@ -8,7 +8,8 @@ at the end effector ∝ the dissertation's ``J Jᵀ`` ellipses); on a sphere, in
 (east, north) surface coordinates with ``S = diag(R cos lat, R)``, ``S⁻ᵀ M W M S⁻¹``. Major axes
 are the cheap directions.
 
-The figures draw the fields computed here (:mod:`geomotion.plots.ellipses`); nothing here draws.
+The figures draw the fields computed here (:mod:`geomotion.plots.fixed_base.ellipses`); nothing
+here draws.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError
 from geomotion.geometry import EllipseField, ellipse_field
 from geomotion.mechanics import Mechanism
+from geomotion.results import ClosedForm
 
 if TYPE_CHECKING:
     from geomotion.planning.optimal import PlanResult
@@ -233,7 +235,7 @@ def task_lattice_configurations(
 
 
 @dataclass(frozen=True)
-class EllipseGrid:
+class EllipseGrid(ClosedForm):
     """An ellipse field of a mechanism on a lattice (the ``ellipses`` command).
 
     Attributes
@@ -256,11 +258,6 @@ class EllipseGrid:
     field: EllipseField
     axis_labels: tuple[str, str]
     spacing: float
-
-    @property
-    def success(self) -> bool:
-        """Always True: the forms are evaluated in closed form."""
-        return True
 
     @property
     def message(self) -> str:

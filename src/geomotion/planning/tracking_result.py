@@ -10,13 +10,14 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.planning.result import PlanResult
+from geomotion.results import ClosedForm
 from geomotion.serialization import jsonable
 
 __all__ = ["TrackingResult", "TrackedPlan"]
 
 
 @dataclass(frozen=True)
-class TrackingResult:
+class TrackingResult(ClosedForm):
     """A simulated PD tracking run.
 
     Samples are taken ``samples_per_command`` times per hold interval, starting at each command
@@ -114,11 +115,6 @@ class TrackingResult:
         if self.planned_torque_squared == 0.0:
             return math.nan
         return self.torque_squared / self.planned_torque_squared
-
-    @property
-    def success(self) -> bool:
-        """Always True: a failed integration raises :class:`~geomotion.errors.SolverError`."""
-        return True
 
     @property
     def message(self) -> str:

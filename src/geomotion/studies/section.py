@@ -171,7 +171,12 @@ class Claim:
         return cls(statement, source, dissertation, ours, verdict, note)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-safe record (the report's scorecard row)."""
+        """JSON-safe record (the report's scorecard row).
+
+        Returns
+        -------
+        dict
+        """
         return {
             "statement": self.statement,
             "source": self.source,
@@ -209,7 +214,19 @@ class Section:
 
 
 def rounded(x: float, digits: int = 4) -> float:
-    """``x`` to ``digits`` significant figures, for tables."""
+    """``x`` to ``digits`` significant figures, for tables.
+
+    Parameters
+    ----------
+    x : float
+        The number.
+    digits : int, optional
+        Significant figures.
+
+    Returns
+    -------
+    float
+    """
     return float(f"{x:.{digits}g}")
 
 

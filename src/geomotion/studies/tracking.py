@@ -6,7 +6,7 @@ from typing import Any
 
 import geomotion as gm
 from geomotion.planning.tracking import TrackingResult, simulate_tracking
-from geomotion.plots.tracking import plot_tracking
+from geomotion.plots.fixed_base.tracking import plot_tracking
 from geomotion.studies.section import CHAPTERS, Claim, FigureItem, Section, Study, Table
 
 __all__ = ["tracking_study", "tracking_claims"]

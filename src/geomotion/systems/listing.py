@@ -24,7 +24,12 @@ class SystemInfo:
     frame: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON row of ``geomotion systems --json`` (``locomotor``/``frame`` for locomotors)."""
+        """JSON row of ``geomotion systems --json`` (``locomotor``/``frame`` for locomotors).
+
+        Returns
+        -------
+        dict
+        """
         row: dict[str, Any] = {
             "name": self.name,
             "description": self.description,
@@ -45,11 +50,21 @@ class SystemListing:
     message: str = "catalogue"
 
     def to_dict(self) -> dict[str, Any]:
-        """``{"systems": [row, …]}``, the document of ``geomotion systems --json``."""
+        """``{"systems": [row, …]}``, the document of ``geomotion systems --json``.
+
+        Returns
+        -------
+        dict
+        """
         return {"systems": [s.to_dict() for s in self.systems]}
 
     def summary(self) -> str:
-        """One line per system with its parameters."""
+        """One line per system with its parameters.
+
+        Returns
+        -------
+        str
+        """
         lines = []
         for s in self.systems:
             params = ", ".join(

@@ -4,8 +4,14 @@ Building blocks draw on a given :class:`~matplotlib.axes.Axes`; the ``*_figure``
 complete :class:`~matplotlib.figure.Figure`. Nothing is shown or saved.
 
 The figures evaluate ellipse fields through :mod:`geomotion.planning.ellipses` and draw plan
-results; none solves or optimises anything. Fig. 2.1 is
-:func:`geomotion.plots.racetrack.plot_racetrack`.
+results; none solves or optimises anything. Topic modules:
+
+* :mod:`~geomotion.plots.fixed_base.planar` and :mod:`~geomotion.plots.fixed_base.sphere` — the
+  study figures of planar arms/legs and of the sphere and gimbal (figs. 2.2, 3.1–3.5);
+* :mod:`~geomotion.plots.fixed_base.plan` — one plan (``geomotion plan --plot``);
+* :mod:`~geomotion.plots.fixed_base.ellipses` — ellipse fields (``geomotion ellipses --plot``);
+* :mod:`~geomotion.plots.fixed_base.racetrack` — fig. 2.1 (``geomotion racetrack --plot``);
+* :mod:`~geomotion.plots.fixed_base.tracking` — PD tracking (§3.4.3, ``geomotion track --plot``).
 
 Ellipse conventions
 -------------------

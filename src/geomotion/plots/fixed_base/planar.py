@@ -22,7 +22,7 @@ from geomotion.planning.ellipses import (
     task_lattice_configurations,
 )
 from geomotion.planning.result import PlanResult
-from geomotion.plots.ellipses import ellipse_scale, plot_ellipse_field
+from geomotion.plots.fixed_base.ellipses import ellipse_scale, plot_ellipse_field
 
 __all__ = [
     "draw_minitaur",

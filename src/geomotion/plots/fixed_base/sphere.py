@@ -22,8 +22,8 @@ from geomotion.planning.ellipses import (
     embedded_points,
     surface_everted_forms,
 )
-from geomotion.plots.ellipses import ellipse_scale, plot_ellipse_field
 from geomotion.plots.fixed_base._curve import Curve
+from geomotion.plots.fixed_base.ellipses import ellipse_scale, plot_ellipse_field
 
 __all__ = [
     "orthographic",

@@ -1,14 +1,15 @@
 """Figures of shape-space fields (figs. 4.4, 4.11, 7.1, A.4; ``geomotion field``).
 
 :func:`shape_field_figure` and :func:`locomotor_field_figure` draw a computed
-:class:`~geomotion.locomotion.fields.ShapeField`; :func:`field_figure` and
-:func:`locomotor_figure` are conveniences that evaluate a given connection on a grid
-(:func:`~geomotion.locomotion.fields.shape_field`) and draw the result. Nothing here solves
-or integrates anything.
+:class:`~geomotion.locomotion.fields.ShapeField` (from
+:func:`~geomotion.locomotion.fields.shape_field`). The former conveniences :func:`field_figure`
+and :func:`locomotor_figure`, which evaluated the connection inside the figure, are deprecated:
+they warn and will go.
 """
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import numpy as np
@@ -112,6 +113,15 @@ def locomotor_field_figure(
     return fig
 
 
+def _deprecated(name: str, instead: str) -> None:
+    warnings.warn(
+        f"{name} evaluates the connection inside a figure and is deprecated: compute "
+        f"field = geomotion.locomotion.shape_field(...) and draw {instead}",
+        DeprecationWarning,
+        stacklevel=3,
+    )
+
+
 def locomotor_figure(
     locomotor: Any,
     connection: Connection,
@@ -120,7 +130,7 @@ def locomotor_figure(
     gait_points: ArrayLike | None = None,
     shapes: int = 5,
 ) -> Figure:
-    """Evaluate ``connection`` on a grid and draw :func:`locomotor_field_figure`.
+    """Deprecated: evaluate ``connection`` on a grid and draw :func:`locomotor_field_figure`.
 
     Parameters
     ----------
@@ -139,6 +149,7 @@ def locomotor_figure(
     -------
     Figure
     """
+    _deprecated("locomotor_figure", "locomotor_field_figure(locomotor, field)")
     _check_two(connection)
     if not 3 <= shapes <= 7:
         raise InvalidParameterError(f"shapes must be between 3 and 7, got {shapes}")
@@ -208,7 +219,7 @@ def field_figure(
     grid: int = 41,
     shape_range: tuple[float, float] | None = None,
 ) -> Figure:
-    """Evaluate ``connection`` on a grid and draw :func:`shape_field_figure`.
+    """Deprecated: evaluate ``connection`` on a grid and draw :func:`shape_field_figure`.
 
     Parameters
     ----------
@@ -229,6 +240,7 @@ def field_figure(
     -------
     Figure
     """
+    _deprecated("field_figure", "shape_field_figure(locomotor, field)")
     if kind not in FIELD_KINDS:
         raise InvalidParameterError(f"kind must be one of {', '.join(FIELD_KINDS)}, got {kind!r}")
     if component not in COMPONENTS:

@@ -29,8 +29,9 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import ellipse_field
 from geomotion.locomotion.connection import Connection
+from geomotion.locomotion.fields import COMPONENTS, FIELD_KINDS
 from geomotion.mechanics.locomotor import Locomotor
-from geomotion.plots.ellipses import ellipse_scale, plot_ellipse_field
+from geomotion.plots.fixed_base.ellipses import ellipse_scale, plot_ellipse_field
 
 __all__ = [
     "CCF_CMAP",
@@ -52,12 +53,6 @@ CCF_CMAP = LinearSegmentedColormap.from_list(
 As in figs. 4.4, 7.1 and A.4. It has an odd number of colours so that the centre of a norm
 symmetric about zero maps exactly to white.
 """
-
-COMPONENTS: dict[str, int] = {"x": 0, "y": 1, "theta": 2}
-"""Row of ``A`` (and of ``D``) for each body-velocity component."""
-
-FIELD_KINDS = ("connection", "ccf", "metric")
-"""What :func:`field_figure` can draw."""
 
 _SYMBOL = {"x": "x", "y": "y", "theta": r"\theta"}
 _GAIT_COLOR = "#1f5fbf"

@@ -17,7 +17,7 @@ from geomotion.planning.racetrack import (
     RacetrackComparison,
     compare_racetrack_costs,
 )
-from geomotion.plots.racetrack import plot_racetrack
+from geomotion.plots.fixed_base.racetrack import plot_racetrack
 from geomotion.studies.fixed_base._common import percent
 from geomotion.studies.section import Claim, FigureItem, Section, Table
 

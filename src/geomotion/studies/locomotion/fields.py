@@ -20,14 +20,16 @@ from matplotlib.ticker import NullFormatter, ScalarFormatter
 from geomotion.locomotion import (
     MINIMUM_PERTURBATION,
     CircleGait,
+    LocomotionModel,
     build_connection,
     constraint_curvature,
     displacement,
     exact_displacement,
+    shape_field,
     shape_grid,
     stokes_displacement,
 )
-from geomotion.plots.locomotion import locomotor_figure
+from geomotion.plots.locomotion import locomotor_field_figure
 from geomotion.studies.section import Claim, FigureItem, Section, Table, rounded
 from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
 
@@ -103,8 +105,9 @@ def _reference_rows(grid: int) -> tuple[list[list[Any]], list[FigureItem], dict[
         _, mesh = shape_grid([conn.shape_range] * 2, grid)
         ccf = constraint_curvature(conn.values(mesh))[..., 0]
         peaks = np.max(np.abs(ccf), axis=(0, 1))
-        fig = locomotor_figure(
-            locomotor, conn, grid=grid, gait_points=gait.point(np.linspace(0, 1, 200))
+        field = shape_field(LocomotionModel(locomotor, conn), "metric", "x", grid=grid, lattice=5)
+        fig = locomotor_field_figure(
+            locomotor, field, gait_points=gait.point(np.linspace(0, 1, 200))
         )
         figures.append(
             FigureItem(

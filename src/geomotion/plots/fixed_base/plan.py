@@ -7,7 +7,7 @@ from matplotlib.figure import Figure
 
 from geomotion.planning.ellipses import EllipseGrid, chart_axis_labels, plan_space
 from geomotion.planning.optimal import PlanResult
-from geomotion.plots.ellipses import ellipse_scale, plot_ellipse_field
+from geomotion.plots.fixed_base.ellipses import ellipse_scale, plot_ellipse_field
 
 __all__ = ["plot_plan"]
 
