@@ -205,6 +205,15 @@ def test_task_everted_ellipses_prismatic_leg() -> None:
         )
 
 
+def test_minitaur_reduction_factor_matches_the_60_percent_statement(minitaur: Section) -> None:
+    """Erratum '§3.4, torque reduction factor': ours is 1/0.60, not the printed 1.6."""
+    factor = minitaur.numbers["cost_reduction_factor"]
+    assert factor == pytest.approx(1.0 / minitaur.numbers["torque_ratio"], rel=1e-12)
+    assert abs(factor - 1.0 / 0.60) < 0.05 < abs(factor - 1.6)
+    (claim,) = [c for c in minitaur.claims if "factor" in c.statement]
+    assert claim.verdict == "reproduced with correction" and "1.66667" in claim.note
+
+
 def test_orthographic_and_draw_minitaur() -> None:
     xy, depth = orthographic(
         np.array([[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]), 0.0, 0.0

@@ -69,7 +69,7 @@ def test_numeric_verdicts_follow_from_the_numbers(name: str, sections: dict[str,
     for claim in sections[name].claims:
         if not isinstance(claim.ours, float):
             continue
-        atol = float(re.match(r"within atol ([0-9.e+-]+)", claim.note).group(1))  # type: ignore[union-attr]
+        atol = float(re.match(r"tolerance atol ([0-9.e+-]+)", claim.note).group(1))  # type: ignore[union-attr]
         close = abs(claim.ours - float(claim.dissertation)) <= atol
         assert (claim.verdict == REPRODUCED) == close, claim
         if claim.verdict == REPRODUCED_WITH_CORRECTION:

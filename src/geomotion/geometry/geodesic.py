@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -13,13 +12,13 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry._metric import MetricField, as_points, check_spd
 from geomotion.geometry.christoffel import christoffel
-from geomotion.serialization import dataclass_dict
+from geomotion.results import ResultMixin
 
 __all__ = ["GeodesicPath", "geodesic_ivp", "geodesic_bvp", "kinetic_energy", "metric_speed"]
 
 
 @dataclass(frozen=True)
-class GeodesicPath:
+class GeodesicPath(ResultMixin):
     """A geodesic sampled at parameter values ``t``.
 
     Attributes
@@ -43,16 +42,6 @@ class GeodesicPath:
     length: float
     success: bool
     message: str
-
-    def to_dict(self) -> dict[str, Any]:
-        """Every field as JSON-safe data, in field order.
-
-        Returns
-        -------
-        dict
-            ``t``, ``q``, ``qdot``, ``energy`` as lists, ``length``, ``success``, ``message``.
-        """
-        return dataclass_dict(self)
 
     def summary(self) -> str:
         """One line: the metric length and the samples.

@@ -52,7 +52,7 @@ from geomotion.impact._hybrid_model import (
 from geomotion.impact._validation import require_stretching
 from geomotion.impact.outcomes import turn_angle
 from geomotion.impact.puck import Puck, Tether
-from geomotion.serialization import dataclass_dict
+from geomotion.results import ResultMixin
 from geomotion.validation import as_float_array, finite_scalar, positive_scalar
 
 __all__ = [
@@ -65,7 +65,7 @@ __all__ = [
 
 
 @dataclass(frozen=True)
-class BounceRecord:
+class BounceRecord(ResultMixin):
     """One slack→taut→slack bounce of the full model.
 
     Velocities are resolved in the tether-aligned frame at the slack→taut instant (fig. 5.4), so
@@ -130,15 +130,6 @@ class BounceRecord:
     deflection_deg: float
     rotational_energy_fraction: float
     kinetic_energy_ratio: float
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document: every field, arrays as lists.
-
-        Returns
-        -------
-        dict
-        """
-        return dataclass_dict(self)
 
 
 @dataclass(frozen=True)

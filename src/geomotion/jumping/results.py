@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from geomotion._typing import FloatArray
 from geomotion.jumping.model import Jumper
+from geomotion.results import ResultMixin
 from geomotion.serialization import dataclass_dict
 
 __all__ = [
@@ -37,7 +38,7 @@ _TRANSITIONS = ("front_liftoff", "rear_extension")
 
 
 @dataclass(frozen=True)
-class Phase:
+class Phase(ResultMixin):
     """One stance phase of a jump.
 
     Attributes
@@ -72,16 +73,6 @@ class Phase:
     def message(self) -> str:
         """How the phase ended, in words."""
         return f"{self.name} ended by {self.exit_event} at t = {self.end:.6g} s"
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe document, the fields in order.
-
-        Returns
-        -------
-        dict
-            ``name``, ``start``, ``end``, ``duration`` (s), ``exit_event``, ``exit_residual``.
-        """
-        return dataclass_dict(self)
 
     def summary(self) -> str:
         """One line: name, duration in ms and the exit event.

@@ -56,7 +56,6 @@ import logging
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -68,7 +67,7 @@ from scipy.sparse.csgraph import shortest_path
 from geomotion._typing import FloatArray
 from geomotion.empirical.cartographic import check_grid_metric, spring_network
 from geomotion.errors import InvalidParameterError
-from geomotion.serialization import dataclass_dict
+from geomotion.results import ResultMixin
 
 __all__ = ["MetricSurface", "metric_surface"]
 
@@ -83,7 +82,7 @@ _COARSEST = 12
 
 
 @dataclass(frozen=True, eq=False)
-class MetricSurface:
+class MetricSurface(ResultMixin):
     """Relaxed node positions of a metric surface in ℝ³ and how well it fits the metric.
 
     Attributes
@@ -154,15 +153,6 @@ class MetricSurface:
             Points of the surface; the node positions exactly at the nodes.
         """
         return _bilinear(self.axes, self.positions, points)
-
-    def to_dict(self) -> dict[str, Any]:
-        """Every field as plain lists and numbers (field order).
-
-        Returns
-        -------
-        dict
-        """
-        return dataclass_dict(self)
 
     def summary(self) -> str:
         """Extent of the surface and the spring distortion, flat and relaxed.

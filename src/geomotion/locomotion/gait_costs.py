@@ -19,21 +19,19 @@ Efficiency is ``η = |g| / cost`` (§4.3.3).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.geometry import MetricField, inverse_dynamics
 from geomotion.locomotion.paced_gait import PacedGait
-from geomotion.results import ClosedForm, format_summary
-from geomotion.serialization import dataclass_dict
+from geomotion.results import ClosedForm, ResultMixin, format_summary
 
 __all__ = ["GaitCosts", "gait_costs", "gait_trajectory_costs"]
 
 
 @dataclass(frozen=True)
-class GaitCosts(ClosedForm):
+class GaitCosts(ClosedForm, ResultMixin):
     """Costs of one gait cycle (module docstring); SI units of the metric."""
 
     period: float
@@ -67,15 +65,6 @@ class GaitCosts(ClosedForm):
         str
         """
         return "quadrature of the reduced shape dynamics along the gait"
-
-    def to_dict(self) -> dict[str, Any]:
-        """Plain numbers, in field order.
-
-        Returns
-        -------
-        dict
-        """
-        return dataclass_dict(self)
 
     def summary(self) -> str:
         """The costs, one per line.

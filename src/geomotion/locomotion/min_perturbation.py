@@ -56,8 +56,7 @@ from scipy.sparse.linalg import splu
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.results import ClosedForm
-from geomotion.serialization import dataclass_dict
+from geomotion.results import ClosedForm, ResultMixin
 
 __all__ = ["FrameShift", "transform_connection", "minimum_perturbation_frame"]
 
@@ -67,7 +66,7 @@ _ANCHOR = 1e-9  # relative weight of the tie-break ‖p(r_c)‖² of the transla
 
 
 @dataclass(frozen=True)
-class FrameShift(ClosedForm):
+class FrameShift(ClosedForm, ResultMixin):
     """A change of body frame over a shape grid and the connection it produces.
 
     Attributes
@@ -97,15 +96,6 @@ class FrameShift(ClosedForm):
         str
         """
         return "weighted least squares for min ∫‖A‖² over the grid (Hodge–Helmholtz, app. A.3)"
-
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-safe dictionary of plain (nested) lists, in field order.
-
-        Returns
-        -------
-        dict
-        """
-        return dataclass_dict(self)
 
     def summary(self) -> str:
         """Grid and the size of the frame shift.

@@ -27,13 +27,13 @@ from geomotion.planning.result import (
     PlanResult,
     check_duration_and_knots,
 )
-from geomotion.serialization import dataclass_dict
+from geomotion.results import ResultMixin
 
 __all__ = ["BaselineResult", "PlanComparison", "plan_full_dynamics", "plan_with_baseline"]
 
 
 @dataclass(frozen=True)
-class BaselineResult:
+class BaselineResult(ResultMixin):
     """Optimum of the full-dynamics transcription.
 
     Attributes
@@ -58,15 +58,6 @@ class BaselineResult:
     iterations: int
     success: bool
     message: str
-
-    def to_dict(self) -> dict[str, Any]:
-        """Every field as JSON-safe data, in field order.
-
-        Returns
-        -------
-        dict
-        """
-        return dataclass_dict(self)
 
     def summary(self) -> str:
         """One line: the baseline's ``∫‖u‖² dt`` and solve time.

@@ -316,6 +316,13 @@ ERRATA: list[tuple[str, str]] = [
         "effort form is J W Jᵀ with W = (BᵀB)⁻¹ (the sphere's tangential thrusters).",
     ),
     (
+        "§3.4, torque reduction factor",
+        "'Reduces the overall torque squared requirement by 1.6' and, in the same section, "
+        "'about 60 %' disagree at the printed precision: 60 % is a factor 1/0.60 = 1.67. "
+        "Ours is 1.66 (a ratio of 0.603), so the factor should read 1.7 (1.6 is 1.66 truncated). "
+        "Test: test_minitaur_reduction_factor_matches_the_60_percent_statement.",
+    ),
+    (
         "Figure references in ch. 2–3",
         "'Fig. 4.2 (a)–(d)' in §2.3 and §3.3 refers to Fig. 3.1 (a)–(d).",
     ),

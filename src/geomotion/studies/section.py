@@ -193,7 +193,7 @@ def _close(a: float, b: float, rtol: float, atol: float) -> bool:
 
 def _tolerance_text(rtol: float, atol: float) -> str:
     parts = [f"rtol {rtol:g}" if rtol else "", f"atol {atol:g}" if atol else ""]
-    return "within " + ", ".join(p for p in parts if p) if rtol or atol else "exact"
+    return "tolerance " + ", ".join(p for p in parts if p) if rtol or atol else "exact"
 
 
 @dataclass

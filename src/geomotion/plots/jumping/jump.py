@@ -240,6 +240,7 @@ def stance_axes(result: JumpResult, ax: Axes, *, instants: int = 5) -> Axes:
     pad = 0.15 * jumper.max_leg_length
     ax.set_xlim(float(pts[:, 0].min()) - pad, float(pts[:, 0].max()) + pad)
     ax.set_ylim(-0.3 * pad, float(pts[:, 1].max()) + 2.0 * pad)
+    ax.set_aspect("equal", adjustable="box")  # keep both limits; the panel's box adapts
     return ax
 
 

@@ -184,7 +184,8 @@ def minitaur_claims(numbers: dict[str, Any]) -> list[Claim]:
             dissertation=DISSERTATION_REDUCTION_FACTOR,
             ours=numbers["cost_reduction_factor"],
             atol=0.05,
-            note="the printed 60 % would give 1/0.60 = 1.67",
+            corrected=1.0 / DISSERTATION_TORQUE_RATIO,
+            erratum="§3.4, torque reduction factor",
         ),
         Claim.holds(
             "the geodesic of the point-mass-dominated leg is the straight line",
