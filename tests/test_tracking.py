@@ -351,6 +351,8 @@ def test_plot_tracking(minitaur_default: dict[str, TrackingResult], tmp_path: Pa
     assert len(axes[-1].get_lines()) == 4
     fig.savefig(tmp_path / "tracking.png", dpi=60)
     assert (tmp_path / "tracking.png").stat().st_size > 10_000
+    single = plot_tracking(runs[:1]).get_axes()  # one run: no all-runs panel repeating (b)
+    assert len(single) == 2 and single[-1].get_xlabel() == "time [s]"
     with pytest.raises(InvalidParameterError, match="labels"):
         plot_tracking(runs, labels=["only one"])
     with pytest.raises(InvalidParameterError, match="at least one"):

@@ -86,8 +86,8 @@ def _title(results: Sequence[TrackingResult]) -> str:
         kp = ", ".join(f"{g:.3g}" for g in sorted(set(p["kp"])))
         kd = ", ".join(f"{g:.3g}" for g in sorted(set(p["kd"])))
         line = (
-            f"{p['commands']} held angle commands over T = {first.duration:.3g} s;  "
-            f"$K_P$ = {kp}{kp_unit},  $K_D$ = {kd}{kd_unit};  "
+            f"{p['commands']} held angle commands over T = {first.duration:.3g} s\n"
+            f"$K_P$ = {kp}{kp_unit},  $K_D$ = {kd}{kd_unit}\n"
             f"velocity command: {p['velocity_command']}"
         )
         if any(p["viscous_friction"]) or any(p["coulomb_friction"]):
@@ -213,7 +213,8 @@ def plot_tracking(
     labels : sequence of str, optional
         Column titles and legend names; default each run's ``label``.
     figsize : (float, float), optional
-        Figure size in inches; default ``(4.6 k + 0.6, 8.6)`` for ``k`` runs.
+        Figure size in inches; default ``(4.6 k + 0.6, 8.6)`` for ``k > 1`` runs, ``(5.2, 6.4)``
+        for one.
     fig : Figure, optional
         Figure to draw into; default a new one of ``figsize``.
 
@@ -221,8 +222,8 @@ def plot_tracking(
     -------
     matplotlib.figure.Figure
         Rows: (1) torque of each motor, achieved solid and planned dashed, N·m; (2) ``‖u‖²``
-        achieved and planned, (N·m)²; (3) across all columns, the achieved ``‖u‖²`` of every run
-        with its ``∫‖u‖² dt`` in the legend. Time in s on shared axes.
+        achieved and planned, (N·m)²; (3) for more than one run, across all columns, the achieved
+        ``‖u‖²`` of every run with its ``∫‖u‖² dt`` in the legend. Time in s on shared axes.
 
     Raises
     ------
@@ -243,16 +244,20 @@ def plot_tracking(
                 f"labels must give one name per result ({len(runs)}), got {len(names)}"
             )
     k = len(runs)
+    compare = k > 1  # the all-runs panel only compares; for one run it would repeat (b)
     if fig is None:
-        fig = Figure(figsize=figsize or (4.6 * k + 0.6, 8.6), layout="constrained")
-    grid = fig.add_gridspec(3, k, height_ratios=(1.0, 1.0, 1.1))
+        height = 8.6 if compare else 6.4
+        fig = Figure(figsize=figsize or (4.6 * k + 0.6, height), layout="constrained")
+    grid = fig.add_gridspec(
+        3 if compare else 2, k, height_ratios=(1.0, 1.0, 1.1) if compare else (1.0, 1.0)
+    )
     top: list[Axes] = []
     mid: list[Axes] = []
     for j in range(k):
         share_x = top[0] if top else None
         top.append(fig.add_subplot(grid[0, j], sharex=share_x, sharey=top[0] if top else None))
         mid.append(fig.add_subplot(grid[1, j], sharex=top[0], sharey=mid[0] if mid else None))
-    bottom = fig.add_subplot(grid[2, :], sharex=top[0])
+    bottom = fig.add_subplot(grid[2, :], sharex=top[0]) if compare else mid[0]
 
     unit, squared_unit, integral_unit = _units(runs[0])
     effort = runs[0].effort_label or "effort"
@@ -261,9 +266,12 @@ def plot_tracking(
         _letter(top[j], 2 * j)
         _squared_panel(mid[j], run, j == 0, squared_unit, integral_unit)
         _letter(mid[j], 2 * j + 1)
-    _all_runs_panel(bottom, runs, names, unit, squared_unit, integral_unit)
-    _letter(bottom, 2 * k)
-    for ax in top + mid:
+    if compare:
+        _all_runs_panel(bottom, runs, names, unit, squared_unit, integral_unit)
+        _letter(bottom, 2 * k)
+    else:
+        bottom.set_xlabel("time [s]")
+    for ax in top + (mid if compare else []):
         ax.tick_params(labelbottom=False)
     for ax in top[1:] + mid[1:]:
         ax.tick_params(labelleft=False)
