@@ -18,7 +18,12 @@ from geomotion.studies.fixed_base.minitaur import (
     DISSERTATION_REDUCTION_FACTOR,
     DISSERTATION_TORQUE_RATIO,
 )
-from geomotion.studies.section import NOT_REPRODUCED, REPRODUCED, Section
+from geomotion.studies.section import (
+    NOT_REPRODUCED,
+    REPRODUCED,
+    REPRODUCED_WITH_CORRECTION,
+    Section,
+)
 from geomotion.studies.tracking import tracking_claims
 
 
@@ -111,7 +116,12 @@ def test_minitaur_claims_use_the_printed_numbers(minitaur: Section) -> None:
     assert ratio.ours == n["torque_ratio"]
     assert ratio.verdict == _verdict(abs(n["torque_ratio"] - 0.60) <= 0.005)
     assert factor.dissertation == DISSERTATION_REDUCTION_FACTOR
-    assert factor.verdict == _verdict(abs(n["cost_reduction_factor"] - 1.6) <= 0.05)
+    printed = abs(n["cost_reduction_factor"] - 1.6) <= 0.05
+    corrected = abs(n["cost_reduction_factor"] - 1.0 / 0.60) <= 0.05  # '§3.4, torque reduction'
+    expected = NOT_REPRODUCED
+    if printed or corrected:
+        expected = REPRODUCED if printed else REPRODUCED_WITH_CORRECTION
+    assert factor.verdict == expected
     assert any("full-dynamics" in k for k in claims)
     assert ratio.verdict in minitaur.paragraphs[1]
     # a different ratio flips the verdict: the comparison is computed, not written
