@@ -14,12 +14,13 @@ from pathlib import Path
 import click
 
 from geomotion.cli import empirical, fixed_base, impact, jumping, locomotion
-from geomotion.cli.common import emit, friendly
+from geomotion.cli.common import OutputFolder, emit, friendly
+from geomotion.cli.errors import CommandGroup
 
 __all__ = ["main"]
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(cls=CommandGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="geomotion")
 def main() -> None:
     """Geometric motion planning of inertial robots."""
@@ -42,7 +43,7 @@ def systems(as_json: bool) -> None:
 @main.command()
 @click.option(
     "--out",
-    type=click.Path(file_okay=False),
+    type=OutputFolder(),
     default="report",
     show_default=True,
     help="output folder (index.html, figures, report.json)",

@@ -16,6 +16,9 @@ import numpy as np
 from geomotion.errors import GeomotionError, InvalidParameterError
 
 __all__ = [
+    "FIGURE_FILE",
+    "OutputFile",
+    "OutputFolder",
     "parse_vector",
     "parse_required",
     "parse_params",
@@ -30,6 +33,79 @@ __all__ = [
 
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+
+class OutputFile(click.ParamType):
+    """An output file option, checked when the command line is parsed (before any work).
+
+    ``figure=True`` allows the suffixes matplotlib can write; ``suffixes`` restricts others.
+    A bad path is a :class:`~geomotion.errors.InvalidParameterError` naming the option.
+    """
+
+    name = "file"
+
+    def __init__(self, *, figure: bool = False, suffixes: Sequence[str] | None = None) -> None:
+        self.figure = figure
+        self.suffixes = tuple(suffixes) if suffixes is not None else None
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> str:
+        """Check ``value`` as an output path (see :func:`geomotion.outputs.check_output_path`).
+
+        Parameters
+        ----------
+        value : str
+            The path as typed.
+        param, ctx
+            Click's option and context (the option's name goes into the message).
+
+        Returns
+        -------
+        str
+            ``value``, unchanged.
+        """
+        from geomotion.outputs import check_output_path, figure_formats
+
+        what = param.opts[0] if param is not None and param.opts else "output"
+        suffixes = figure_formats() if self.figure else self.suffixes
+        check_output_path(str(value), what, suffixes=suffixes)
+        return str(value)
+
+
+class OutputFolder(click.ParamType):
+    """An output folder option (created later); refused if it is a file or not writable."""
+
+    name = "folder"
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> str:
+        """Check ``value`` as a folder that can be created or written into.
+
+        Parameters
+        ----------
+        value : str
+            The folder as typed.
+        param, ctx
+            Click's option and context.
+
+        Returns
+        -------
+        str
+            ``value``, unchanged.
+        """
+        from geomotion.outputs import check_output_path
+
+        what = param.opts[0] if param is not None and param.opts else "output"
+        text = str(value)
+        if Path(text).is_dir():
+            check_output_path(str(Path(text) / "index.html"), what)
+        elif Path(text).exists():
+            raise InvalidParameterError(f"{what} {text} is a file, not a folder")
+        else:
+            check_output_path(text, what)
+        return text
+
+
+#: the ``--plot`` option's type: a figure file in a format matplotlib writes
+FIGURE_FILE = OutputFile(figure=True)
 
 
 def parse_vector(text: str | None, what: str) -> np.ndarray | None:
@@ -79,11 +155,10 @@ def emit(data: dict[str, Any]) -> None:
 
 
 def save_figure(fig: Any, path: str) -> None:
-    """Write ``fig`` to ``path`` (parent folders created)."""
-    target = Path(path)
-    if target.parent and not target.parent.exists():
-        target.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(target, dpi=150, bbox_inches="tight")
+    """Write ``fig`` to ``path`` atomically (parent folders created; format from the suffix)."""
+    from geomotion.outputs import write_figure
+
+    write_figure(fig, path, dpi=150)
 
 
 def friendly(func: F) -> F:

@@ -7,12 +7,18 @@ from dataclasses import replace
 import click
 
 from geomotion.cli.common import (
+    FIGURE_FILE,
+    OutputFile,
     emit,
     friendly,
     parse_shape_box,
     save_figure,
 )
 from geomotion.empirical.fitted import FIT_GRID
+from geomotion.locomotion.models import FIT_SUFFIXES
+
+#: ``--out`` of ``fit``: a NumPy archive or a JSON file
+FIT_FILE = OutputFile(suffixes=FIT_SUFFIXES)
 
 __all__ = ["fit"]
 
@@ -34,10 +40,8 @@ __all__ = ["fit"]
     "--grid", type=int, default=FIT_GRID, show_default=True, help="fit grid points per axis"
 )
 @click.option("--range", "shape_range", help="fit box LO,HI (default: the samples' extent)")
-@click.option(
-    "--out", type=click.Path(dir_okay=False), help="save the fit (.npz or .json) for reuse"
-)
-@click.option("--plot", type=click.Path(dir_okay=False), help="write figs. 7.1–7.2")
+@click.option("--out", type=FIT_FILE, help="save the fit (.npz or .json) for reuse")
+@click.option("--plot", type=FIGURE_FILE, help="write figs. 7.1–7.2")
 @click.option("--json", "as_json", is_flag=True, help="print JSON (the fit's summary)")
 @friendly
 def fit(

@@ -9,6 +9,7 @@ import click
 import numpy as np
 
 from geomotion.cli.common import (
+    FIGURE_FILE,
     F,
     apply_options,
     emit,
@@ -136,7 +137,7 @@ def _plan_keywords(
     is_flag=True,
     help="also solve the independent full-dynamics baseline (torque cost, no vias)",
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure (PNG/PDF/SVG)")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure (PNG/PDF/SVG)")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def plan_command(
@@ -250,7 +251,7 @@ def costs(
 )
 @click.option("--range", "ranges", help="X0,X1,Y0,Y1 of the grid (default: around the system)")
 @click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)")
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def ellipses(
@@ -311,7 +312,7 @@ def ellipses(
     show_default=True,
     help="nodes along the lap",
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def racetrack(
@@ -357,7 +358,7 @@ def racetrack(
 @click.option(
     "--coulomb", type=float, default=0.0, show_default=True, help="Coulomb joint friction, N·m"
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def track(

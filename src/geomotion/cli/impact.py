@@ -12,7 +12,7 @@ from collections.abc import Callable
 
 import click
 
-from geomotion.cli.common import F, apply_options, emit, friendly, save_figure
+from geomotion.cli.common import FIGURE_FILE, F, apply_options, emit, friendly, save_figure
 from geomotion.impact import commands as lib
 from geomotion.impact.puck import (
     DEFAULT_PUCK_MASS,
@@ -116,7 +116,7 @@ def _puck_options(func: F) -> F:
     show_default=True,
     help="spring model: tether length L, m",
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def bounce(
@@ -181,7 +181,7 @@ def bounce(
     help="fixed offset angle when not swept, DEGREES",
 )
 @_puck_options
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def bounce_sweep(

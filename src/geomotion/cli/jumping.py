@@ -13,7 +13,9 @@ from typing import Any
 import click
 
 from geomotion.cli.common import (
+    FIGURE_FILE,
     F,
+    OutputFile,
     apply_options,
     emit,
     friendly,
@@ -78,7 +80,7 @@ def _jumper_options(func: F) -> F:
 @click.option(
     "--no-front-leg", is_flag=True, help="the hypothetical unsupported jump (front leg removed)"
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def jump(
@@ -146,10 +148,10 @@ def jump(
 @click.option(
     "--out",
     "out_csv",
-    type=click.Path(dir_okay=False),
+    type=OutputFile(),
     help="tidy CSV table; re-running with it skips finished points",
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a region map")
+@click.option("--plot", type=FIGURE_FILE, help="write a region map")
 @click.option("--no-progress", is_flag=True, help="hide the progress bar")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly

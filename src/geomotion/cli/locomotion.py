@@ -11,6 +11,7 @@ import click
 import numpy as np
 
 from geomotion.cli.common import (
+    FIGURE_FILE,
     F,
     apply_options,
     emit,
@@ -228,7 +229,7 @@ def displacement(
     show_default=True,
     help="waypoints evenly in time",
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def pacing(
@@ -335,7 +336,7 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
     type=int,
     help="iteration limit (default 500 for nlp, 3000 flow steps for soap-bubble)",
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def gait(
@@ -420,7 +421,7 @@ def gait(
 @click.option(
     "--grid", type=int, default=FIELD_GRID, show_default=True, help="points per shape axis"
 )
-@click.option("--plot", type=click.Path(dir_okay=False), help="write a figure")
+@click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON (the grid values)")
 @friendly
 def field(
