@@ -9,12 +9,13 @@ status 2, as click does for usage errors.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import click
 
 from geomotion.cli import empirical, fixed_base, impact, jumping, locomotion
-from geomotion.cli.common import OutputFolder, emit, friendly
+from geomotion.cli.common import OutputFolder, echo_summary, emit, friendly
 from geomotion.cli.errors import CommandGroup
 
 __all__ = ["main"]
@@ -22,8 +23,17 @@ __all__ = ["main"]
 
 @click.group(cls=CommandGroup, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="geomotion")
-def main() -> None:
+@click.option(
+    "--verbose",
+    is_flag=True,
+    help="show the solvers' own output (IPOPT, CasADi) on stderr; also GEOMOTION_SOLVER_LOG=1",
+)
+def main(verbose: bool) -> None:
     """Geometric motion planning of inertial robots."""
+    if verbose:
+        from geomotion.native_output import SOLVER_LOG_VARIABLE
+
+        os.environ[SOLVER_LOG_VARIABLE] = "1"
 
 
 @main.command()
@@ -37,7 +47,7 @@ def systems(as_json: bool) -> None:
     if as_json:
         emit(listing.to_dict())
         return
-    click.echo(listing.summary())
+    echo_summary(listing)
 
 
 @main.command()

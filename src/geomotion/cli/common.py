@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import sys
 from collections.abc import Callable, Sequence
 from functools import wraps
@@ -23,6 +24,7 @@ __all__ = [
     "parse_required",
     "parse_params",
     "emit",
+    "echo_summary",
     "save_figure",
     "friendly",
     "load_system",
@@ -112,8 +114,11 @@ def parse_vector(text: str | None, what: str) -> np.ndarray | None:
     """``--opt X,Y,…`` as a float vector (None when absent); refuses non-finite numbers."""
     if text is None:
         return None
+    parts = text.replace(" ", "").split(",")
+    if any(part == "" for part in parts):
+        raise InvalidParameterError(f"{what} has an empty field: {text!r}")
     try:
-        values = [float(part) for part in text.replace(" ", "").split(",") if part != ""]
+        values = [float(part) for part in parts]
     except ValueError as exc:
         raise InvalidParameterError(
             f"{what} must be comma-separated numbers, got {text!r}"
@@ -152,6 +157,27 @@ def emit(data: dict[str, Any]) -> None:
     except ValueError as exc:  # a NaN must never leave silently
         raise GeomotionError(f"result contains non-finite numbers: {exc}") from exc
     click.echo(text)
+
+
+def echo_summary(result: Any) -> None:
+    """Print ``result.summary()``; a result with a non-finite number is an error, never printed.
+
+    Parameters
+    ----------
+    result : Result
+        Any front door's result (``to_dict`` and ``summary``).
+    """
+    from geomotion.serialization import non_finite_paths
+
+    bad = non_finite_paths(result.to_dict())
+    text = result.summary()
+    if bad or _NON_FINITE_WORD.search(text):
+        where = ", ".join(bad[:3]) if bad else "the summary"
+        raise GeomotionError(f"the result contains non-finite numbers ({where})")
+    click.echo(text)
+
+
+_NON_FINITE_WORD = re.compile(r"(?<![\w.])(nan|inf|-inf)(?![\w])", re.IGNORECASE)
 
 
 def save_figure(fig: Any, path: str) -> None:

@@ -9,6 +9,7 @@ import click
 from geomotion.cli.common import (
     FIGURE_FILE,
     OutputFile,
+    echo_summary,
     emit,
     friendly,
     parse_shape_box,
@@ -70,6 +71,6 @@ def fit(
     if as_json:
         emit(run.to_dict())
         return
-    click.echo(run.summary())
+    echo_summary(run)
     if plot:
         click.echo(f"figure written to {plot}")

@@ -12,6 +12,7 @@ from geomotion.cli.common import (
     FIGURE_FILE,
     F,
     apply_options,
+    echo_summary,
     emit,
     friendly,
     load_system,
@@ -94,7 +95,7 @@ def _print(result: Result, as_json: bool) -> None:
     if as_json:
         emit(result.to_dict())
     else:
-        click.echo(result.summary())
+        echo_summary(result)
 
 
 def _plan_keywords(

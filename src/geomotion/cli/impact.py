@@ -12,7 +12,15 @@ from collections.abc import Callable
 
 import click
 
-from geomotion.cli.common import FIGURE_FILE, F, apply_options, emit, friendly, save_figure
+from geomotion.cli.common import (
+    FIGURE_FILE,
+    F,
+    apply_options,
+    echo_summary,
+    emit,
+    friendly,
+    save_figure,
+)
 from geomotion.impact import commands as lib
 from geomotion.impact.puck import (
     DEFAULT_PUCK_MASS,
@@ -50,7 +58,7 @@ def _output(result: lib.TetherBounce | lib.BounceScan, plot: str | None, as_json
     if as_json:
         emit(result.to_dict())
     else:
-        click.echo(result.summary())
+        echo_summary(result)
 
 
 def _number(name: str, default: float, text: str) -> Callable[[F], F]:

@@ -17,6 +17,7 @@ from geomotion.cli.common import (
     F,
     OutputFile,
     apply_options,
+    echo_summary,
     emit,
     friendly,
     save_figure,
@@ -115,7 +116,7 @@ def jump(
     if as_json:
         emit(report.to_dict())
     else:
-        click.echo(report.summary())
+        echo_summary(report)
 
 
 @click.command("jump-sweep")
@@ -197,4 +198,4 @@ def jump_sweep(
     if as_json:
         emit(result.to_dict())
     else:
-        click.echo(result.summary())
+        echo_summary(result)

@@ -14,6 +14,7 @@ from geomotion.cli.common import (
     FIGURE_FILE,
     F,
     apply_options,
+    echo_summary,
     emit,
     friendly,
     parse_locomotor_params,
@@ -90,7 +91,7 @@ def connection(
     if as_json:
         emit(result.to_dict())
         return
-    click.echo(result.summary())
+    echo_summary(result)
 
 
 def _gait_options(func: F) -> F:
@@ -205,7 +206,7 @@ def displacement(
     if as_json:
         emit(result.to_dict())
         return
-    click.echo(result.summary())
+    echo_summary(result)
 
 
 @click.command()
@@ -281,7 +282,7 @@ def pacing(
     if as_json:
         emit(result.to_dict())
         return
-    click.echo(result.summary())
+    echo_summary(result)
     if plot:
         click.echo(f"figure written to {plot}")
 
@@ -396,7 +397,7 @@ def gait(
     if as_json:
         emit(result.to_dict())
         return
-    click.echo(result.summary())
+    echo_summary(result)
     if plot:
         click.echo(f"figure written to {plot}")
 
@@ -453,7 +454,7 @@ def field(
     if as_json:
         emit(result.to_dict())
         return
-    click.echo(result.summary())
+    echo_summary(result)
     if plot:
         click.echo(f"figure written to {plot}")
 
