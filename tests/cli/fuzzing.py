@@ -11,8 +11,9 @@ command did:
 * ``refused`` — exit 2 with exactly one ``error: …`` line on stderr and nothing on stdout;
 
 and everything else is a failure (``traceback``, ``exit-N``, ``noisy-error``, ``non-finite``,
-``hang``). ``python tests/cli/fuzzing.py --examples 500`` prints the totals by outcome and every
-failing case (the inventory); ``tests/cli/test_fuzz.py`` runs the same strategy in CI.
+``hang``). ``python tests/cli/fuzzing.py --examples 500 [--commands plan,gait]`` prints the
+totals by outcome (``--out`` writes every failing case as JSON); ``tests/cli/test_fuzz.py`` runs
+the same strategy in CI (``GEOMOTION_FUZZ_COMMANDS`` restricts both to some commands).
 """
 
 from __future__ import annotations
@@ -271,7 +272,9 @@ def cases() -> st.SearchStrategy[tuple[str, tuple[tuple[str, str], ...], bool]]:
         )
         return st.tuples(st.just(command), changes, st.booleans())
 
-    fuzzable = [c for c in BASE if options(c)]
+    chosen = os.environ.get("GEOMOTION_FUZZ_COMMANDS", "")
+    wanted = {c.strip() for c in chosen.split(",") if c.strip()} or set(BASE)
+    fuzzable = [c for c in BASE if c in wanted and options(c)]
     return st.sampled_from(fuzzable).flatmap(for_command)
 
 
@@ -404,7 +407,10 @@ if __name__ == "__main__":
     parser.add_argument("--examples", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", help="write the inventory as JSON")
+    parser.add_argument("--commands", default="", help="only these commands (comma-separated)")
     ns = parser.parse_args()
+    if ns.commands:
+        os.environ["GEOMOTION_FUZZ_COMMANDS"] = ns.commands
     report = _inventory(ns.examples, ns.seed)
     text = json.dumps(report, indent=1)
     if ns.out:
