@@ -23,6 +23,7 @@ import matplotlib
 import numpy as np
 from tqdm import tqdm
 
+from geomotion.outputs import atomic_write
 from geomotion.studies import all_studies
 from geomotion.studies.notes import ERRATA, MODELLING_CHOICES
 from geomotion.studies.section import Claim, Section, Study
@@ -65,13 +66,19 @@ th { background: #eef2f6; } td:first-child, th:first-child { text-align: left; }
 figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
 figcaption { font-size: 0.9em; color: #444; margin-top: .4em; }
 .toc li { margin: .15em 0; } .meta { color: #666; font-size: 0.9em; }
+.incomplete { background: #fff3cd; border: 1px solid #e0b84c; padding: .5em .8em; }
 .note { background: #f7f7f2; border-left: 4px solid #bb9; padding: .5em 1em; }
 .reproduced { color: #1a7f37; } .reproduced-with-correction { color: #9a6700; }
 .not-reproduced { color: #cf222e; font-weight: bold; }
 """
 
 
-def render_html(sections: list[tuple[str, Section, float]], figures: dict[str, bytes]) -> str:
+def render_html(
+    sections: list[tuple[str, Section, float]],
+    figures: dict[str, bytes],
+    *,
+    incomplete: str = "",
+) -> str:
     """The report page.
 
     Parameters
@@ -80,6 +87,8 @@ def render_html(sections: list[tuple[str, Section, float]], figures: dict[str, b
         ``(chapter, section, seconds)`` in report order.
     figures : dict of str to bytes
         PNG data of every figure, keyed by its file stem.
+    incomplete : str, optional
+        Why the report stops early (e.g. it was interrupted); shown at the top of the page.
 
     Returns
     -------
@@ -94,6 +103,11 @@ def render_html(sections: list[tuple[str, Section, float]], figures: dict[str, b
         "<h1>geomotion — reproduction of the dissertation's analyses</h1>",
         f"<p class='meta'>Generated {time.strftime('%Y-%m-%d %H:%M')} by geomotion. All numbers "
         "are SI (angles in rad unless marked).</p>",
+        *(
+            [f"<p class='incomplete'><b>Incomplete:</b> {html.escape(incomplete)}</p>"]
+            if incomplete
+            else []
+        ),
         "<h2>Contents</h2><ol class='toc'>",
         "<li><a href='#scorecard'>Scorecard</a></li>",
     ]
@@ -216,24 +230,33 @@ def build_report(
     figures: dict[str, bytes] = {}
     numbers: dict[str, Any] = {}
     bar = tqdm(entries, desc="geomotion report", unit="study", disable=not progress)
-    for entry in bar:
-        bar.set_postfix_str(entry.name)
-        start = time.perf_counter()
-        section = entry.run(quick=quick)
-        seconds = time.perf_counter() - start
-        for item in section.figures:
-            data = _png(item.figure)
-            figures[item.name] = data
-            (fig_dir / f"{item.name}.png").write_bytes(data)
-            plt.close(item.figure)
-        done.append((entry.chapter, section, seconds))
-        numbers[section.title] = {
-            **section.numbers,
-            "claims": [c.to_dict() for c in section.claims],
-            "seconds": seconds,
-        }
-        log.info("%s done in %.1f s", section.title, seconds)
+    incomplete = ""
+    try:
+        for entry in bar:
+            bar.set_postfix_str(entry.name)
+            start = time.perf_counter()
+            section = entry.run(quick=quick)
+            seconds = time.perf_counter() - start
+            for item in section.figures:
+                data = _png(item.figure)
+                figures[item.name] = data
+                with atomic_write(fig_dir / f"{item.name}.png", "wb") as handle:
+                    handle.write(data)
+                plt.close(item.figure)
+            done.append((entry.chapter, section, seconds))
+            numbers[section.title] = {
+                **section.numbers,
+                "claims": [c.to_dict() for c in section.claims],
+                "seconds": seconds,
+            }
+            log.info("%s done in %.1f s", section.title, seconds)
+    except KeyboardInterrupt:  # keep what is done: write the report of the finished studies
+        incomplete = f"interrupted after {len(done)} of {len(entries)} studies"
     index = out_dir / "index.html"
-    index.write_text(render_html(done, figures), encoding="utf-8")
-    (out_dir / "report.json").write_text(json.dumps(numbers, indent=2, allow_nan=False))
+    with atomic_write(index) as handle:
+        handle.write(render_html(done, figures, incomplete=incomplete))
+    with atomic_write(out_dir / "report.json") as handle:
+        handle.write(json.dumps(numbers, indent=2, allow_nan=False))
+    if incomplete:
+        raise KeyboardInterrupt(incomplete)
     return index, numbers

@@ -10,6 +10,7 @@ status 2, as click does for usage errors.
 from __future__ import annotations
 
 import os
+import sys
 from pathlib import Path
 
 import click
@@ -66,7 +67,11 @@ def report(out: str, quick: bool, no_progress: bool, as_json: bool) -> None:
     """Run the dissertation's studies and write a self-contained HTML report."""
     from geomotion.report import build_report
 
-    path, numbers = build_report(Path(out), quick=quick, progress=not no_progress)
+    try:
+        path, numbers = build_report(Path(out), quick=quick, progress=not no_progress)
+    except KeyboardInterrupt as exc:  # the finished studies are written; say where
+        click.echo(f"error: {exc or 'interrupted'}; the finished ones are in {out}", err=True)
+        sys.exit(130)
     if as_json:
         emit({"index": str(path), "sections": numbers})
         return
