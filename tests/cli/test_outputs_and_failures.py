@@ -177,3 +177,27 @@ def test_warnings_of_a_successful_run_are_one_line_each():
     result = CliRunner().invoke(_group_with(succeed), ["run"])
     assert result.exit_code == 0 and result.stdout == "done\n"
     assert result.stderr == "warning: UserWarning: the same warning\n"
+
+
+def test_a_figure_that_cannot_be_written_still_lets_the_result_through(monkeypatch, tmp_path):
+    import geomotion.outputs as outputs
+
+    def disk_full(*args, **kwargs):
+        raise OSError(28, "No space left on device", str(tmp_path / "fig.png"))
+
+    monkeypatch.setattr(outputs, "write_figure", disk_full)
+    code, out, err = _run(
+        [
+            "bounce",
+            "--tether-angle",
+            "0",
+            "--offset",
+            "-90",
+            "--json",
+            "--plot",
+            str(tmp_path / "fig.png"),
+        ]
+    )
+    assert code == 2 and '"v_r"' in out  # the result was printed first
+    assert err.strip().startswith("error: No space left on device")
+    assert err.count("\n") == 1

@@ -181,10 +181,28 @@ _NON_FINITE_WORD = re.compile(r"(?<![\w.])(nan|inf|-inf)(?![\w])", re.IGNORECASE
 
 
 def save_figure(fig: Any, path: str) -> None:
-    """Write ``fig`` to ``path`` atomically (parent folders created; format from the suffix)."""
+    """Write ``fig`` to ``path`` atomically (parent folders created; format from the suffix).
+
+    Inside a command the file is written when the command has printed its result, so a figure
+    that cannot be written (a full disk) never costs the result: the result is printed, then
+    one error line follows.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The drawn figure.
+    path : str
+        Its file (already checked by :data:`FIGURE_FILE`).
+    """
+    from functools import partial
+
     from geomotion.outputs import write_figure
 
-    write_figure(fig, path, dpi=150)
+    ctx = click.get_current_context(silent=True)
+    if ctx is None:
+        write_figure(fig, path, dpi=150)
+    else:
+        ctx.call_on_close(partial(write_figure, fig, path, dpi=150))
 
 
 def friendly(func: F) -> F:
