@@ -8,6 +8,7 @@ or ``summary()``. Every default is the library's.
 
 from __future__ import annotations
 
+import sys
 from typing import Any
 
 import click
@@ -150,10 +151,12 @@ def jump(
     "--out",
     "out_csv",
     type=OutputFile(),
-    help="tidy CSV table; re-running with it skips finished points",
+    help="tidy CSV table, kept as points finish; re-running with it resumes",
 )
 @click.option("--plot", type=FIGURE_FILE, help="write a region map")
-@click.option("--no-progress", is_flag=True, help="hide the progress bar")
+@click.option(
+    "--no-progress", is_flag=True, help="hide the progress bar (shown only on a terminal)"
+)
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def jump_sweep(
@@ -173,24 +176,41 @@ def jump_sweep(
     no_progress: bool,
     as_json: bool,
 ) -> None:
-    """Sweep α1 × ρ: jump type and launch angle of the vault and the hypothetical jump."""
-    from geomotion.jumping import run_jump_sweep
-    from geomotion.sweeps import parse_range
+    """Sweep α1 × ρ: jump type and launch angle of the vault and the hypothetical jump.
 
-    executor: Any = "serial" if serial else (scheduler or "process")
-    result = run_jump_sweep(
-        parse_range(angles, "--front-leg-angle"),
-        parse_range(stiffnesses, "--stiffness", log=log),
-        front_leg_length=front_leg_length,
-        knee_angle=knee_angle,
-        mass=mass,
-        segment_length=segment,
-        executor=executor,
-        workers=workers,
-        out=out_csv,
-        progress=not no_progress,
-        connect_timeout=connect_timeout,
-    )
+    With --out every finished point is kept as it completes: Ctrl-C, SIGTERM or a failure
+    leaves the rows done, and the same command resumes from them.
+    """
+    from geomotion.jumping import run_jump_sweep
+    from geomotion.sweeps import SweepInterrupted, parse_range
+
+    if serial and scheduler is not None:
+        raise GeomotionError("give --serial or --scheduler, not both")
+    if workers is not None and (serial or scheduler is not None):
+        raise GeomotionError("--workers sizes the local pool: not with --serial or --scheduler")
+    executor: Any = "serial" if serial else ("process" if scheduler is None else scheduler)
+
+    def resuming(done: int, total: int) -> None:
+        click.echo(f"resuming: {done} of {total} done in {out_csv}", err=True)
+
+    try:
+        result = run_jump_sweep(
+            parse_range(angles, "--front-leg-angle"),
+            parse_range(stiffnesses, "--stiffness", log=log),
+            front_leg_length=front_leg_length,
+            knee_angle=knee_angle,
+            mass=mass,
+            segment_length=segment,
+            executor=executor,
+            workers=workers,
+            out=out_csv,
+            progress=not no_progress and sys.stderr.isatty(),
+            connect_timeout=connect_timeout,
+            on_resume=resuming,
+        )
+    except SweepInterrupted as exc:
+        click.echo(f"error: {exc}", err=True)
+        sys.exit(130)
     if plot:
         from geomotion.plots.jumping import sweep_region_figure
 

@@ -7,8 +7,9 @@
 
 from __future__ import annotations
 
+import functools
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,9 +25,10 @@ from geomotion.jumping.model import (
     DEFAULT_SEGMENT_LENGTH,
     Jumper,
 )
-from geomotion.jumping.regimes import DEFAULT_AIMING_TOLERANCE
+from geomotion.jumping.regimes import DEFAULT_AIMING_TOLERANCE, JUMP_TYPES
 from geomotion.jumping.results import PHASE_NAMES, JumpResult
 from geomotion.jumping.simulate import simulate_jump
+from geomotion.limits import check_size
 from geomotion.serialization import dataclass_dict
 from geomotion.sweeps import DEFAULT_CONNECT_TIMEOUT, grid, run_sweep
 from geomotion.validation import finite_scalar
@@ -34,7 +36,9 @@ from geomotion.validation import finite_scalar
 __all__ = [
     "DEFAULT_ANGLE_RANGE",
     "DEFAULT_STIFFNESS_RANGE",
+    "MAX_JUMP_SWEEP_POINTS",
     "JumpSweepResult",
+    "check_jump_row",
     "jump_sweep_point",
     "run_jump_sweep",
 ]
@@ -44,6 +48,18 @@ DEFAULT_ANGLE_RANGE = "30:120:19"
 
 DEFAULT_STIFFNESS_RANGE = "0.5:50:12"
 """Default ``ρ`` axis of ``geomotion jump-sweep``, ``START:STOP:N`` (log-spaced by default)."""
+
+MAX_JUMP_SWEEP_POINTS = 100_000
+"""Ceiling of a jump sweep's grid, ``m n`` points (``GEOMOTION_MAX_JUMP_SWEEP_POINTS``).
+
+Measured: a point (the jump and its hypothetical twin) takes 19 ms on average over the README's
+grid (45 ms at most) and 26 ms over the studies' wider one, and its row holds about 4 kB in
+memory and 1.8 kB of JSON. At the ceiling a sweep is about 40 CPU-minutes, 0.4 GB of rows and
+180 MB of ``--json``: a mistyped ``N`` (``30:120:99999``) is refused instead of running for days.
+"""
+
+_POINT_SECONDS = 0.025
+_ROW_BYTES = 4000
 
 _FIELDS = (
     "mass",
@@ -122,6 +138,71 @@ def _outputs(result: JumpResult, prefix: str = "") -> dict[str, Any]:
     }
     row.update({f"{name}_duration": d for name, d in durations.items()})
     return {f"{prefix}{k}": v for k, v in row.items()}
+
+
+_TEXT_COLUMNS = ("jump_type", "phase_sequence")
+_BOOL_COLUMNS = ("front_leg", "success")
+
+
+def _output_names() -> list[str]:
+    names = ["jump_type", "success", "launch_angle_deg", "takeoff_speed", "takeoff_vx"]
+    names += ["takeoff_vy", "apex_height", "distance", "takeoff_time", "flight_time"]
+    return [*names, "phase_sequence", *(f"{name}_duration" for name in PHASE_NAMES[:-1])]
+
+
+@functools.cache
+def _row_columns() -> list[str]:
+    """The columns of a :func:`jump_sweep_point` row (front leg, and the hypothetical jump)."""
+    described = [k for k, v in Jumper().to_dict().items() if not isinstance(v, list)]
+    start = ["front_foot_x", "initial_body_x", "initial_body_y", "front_leg"]
+    outputs = _output_names()
+    return [*described, *start, "initial_front_reaction", *outputs,
+            *(f"hypothetical_{name}" for name in outputs)]  # fmt: skip
+
+
+def _value_problem(name: str, value: Any) -> str | None:
+    base = name.removeprefix("hypothetical_")
+    if base == "jump_type":
+        return None if value in JUMP_TYPES else f"unknown jump type {value!r} in {name}"
+    if base == "phase_sequence":
+        phases = str(value).split(">") if isinstance(value, str) else [None]
+        if all(p in PHASE_NAMES for p in phases):
+            return None
+        return f"{name} {value!r} is not a sequence of the phases {', '.join(PHASE_NAMES)}"
+    if base in _BOOL_COLUMNS:
+        return None if isinstance(value, bool) else f"{name} must be True or False, got {value!r}"
+    number = isinstance(value, int | float) and not isinstance(value, bool)
+    if not number or not math.isfinite(value):
+        return f"{name} must be a finite number, got {value!r}"
+    return None
+
+
+def check_jump_row(row: Mapping[str, Any]) -> None:
+    """Refuse a row read back from a jump sweep's table that :func:`jump_sweep_point` cannot give.
+
+    Parameters
+    ----------
+    row : mapping
+        A table row, values parsed (:func:`geomotion.sweep_table.parse_cell`), with the sweep's
+        ``key`` and ``seed``.
+
+    Raises
+    ------
+    InvalidParameterError
+        On a missing or unknown column, an unknown jump type or phase, a flag that is not a
+        boolean, or a number that is not a finite number (``abc``, ``nan``).
+    """
+    columns = _row_columns()
+    names = [name for name in row if name not in ("key", "seed")]
+    missing = [name for name in columns if name not in row]
+    extra = [name for name in names if name not in columns]
+    if missing or extra:
+        what = f"no column {missing[0]!r}" if missing else f"an unknown column {extra[0]!r}"
+        raise InvalidParameterError(f"not a jump sweep table: {what}")
+    for name in columns:
+        problem = _value_problem(name, row[name])
+        if problem is not None:
+            raise InvalidParameterError(problem)
 
 
 def jump_sweep_point(config: dict[str, Any], seed: int) -> dict[str, Any]:
@@ -278,6 +359,31 @@ class JumpSweepResult:
         return "\n".join(lines)
 
 
+def _axis(values: ArrayLike, name: str) -> FloatArray:
+    try:
+        axis = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidParameterError(f"`{name}` must be numbers, got {values!r}") from None
+    if axis.ndim != 1 or axis.size == 0 or not np.all(np.isfinite(axis)):
+        raise InvalidParameterError(f"`{name}` must be a non-empty 1-D array of finite numbers")
+    return axis
+
+
+def _check_grid(base: Mapping[str, Any], alpha: FloatArray, rho: FloatArray) -> None:
+    """Refuse a grid that is too large, or one of whose values no jumper can have, up front."""
+    points = alpha.size * rho.size
+    why = (
+        f"about {points * _POINT_SECONDS / 60:.0f} CPU-minutes at ~25 ms a point, and "
+        f"{points * _ROW_BYTES / 1e9:.1f} GB of rows"
+    )
+    check_size(points, "jump sweep points (angles × stiffnesses)", "JUMP_SWEEP_POINTS",
+               MAX_JUMP_SWEEP_POINTS, why)  # fmt: skip
+    for a in alpha.tolist():  # the placement does not depend on ρ, nor the spring on α₁
+        _jumper({**base, "stiffness_ratio": float(rho[0]), "front_leg_angle_deg": a})
+    for r in rho.tolist():
+        _jumper({**base, "stiffness_ratio": r, "front_leg_angle_deg": float(alpha[0])})
+
+
 def run_jump_sweep(
     front_leg_angles_deg: ArrayLike,
     stiffness_ratios: ArrayLike,
@@ -291,8 +397,14 @@ def run_jump_sweep(
     out: str | Path | None = None,
     progress: bool = True,
     connect_timeout: float = DEFAULT_CONNECT_TIMEOUT,
+    on_resume: Callable[[int, int], None] | None = None,
 ) -> JumpSweepResult:
     """Simulate every ``(ρ, α₁)`` of a grid, with and without the front leg (figs. 6.5–6.8).
+
+    Every value is checked and the grid's size refused above :data:`MAX_JUMP_SWEEP_POINTS`
+    before any point is simulated. With ``out`` the sweep loses no finished point (see
+    :mod:`geomotion.sweeps`): re-running it resumes, and a table that is damaged, holds other
+    points, or rows no jump sweep writes (:func:`check_jump_row`) is refused naming the row.
 
     Parameters
     ----------
@@ -308,16 +420,23 @@ def run_jump_sweep(
         ``m``, kg.
     segment_length : float
         Rear-leg segments ``L₁ = L₂``, m.
-    executor, workers, out, progress, connect_timeout
+    executor, workers, out, progress, connect_timeout, on_resume
         As in :func:`geomotion.sweeps.run_sweep`.
 
     Returns
     -------
     JumpSweepResult
         ``m n`` rows, ``ρ``-major (``α₁`` fastest).
+
+    Raises
+    ------
+    InvalidParameterError
+        On a bad value or option, a grid above the ceiling, or an unusable ``out`` table.
+    geomotion.sweeps.SweepError
+        When a point fails or a worker or the scheduler dies (the finished rows are kept).
     """
-    alpha = np.asarray(front_leg_angles_deg, dtype=float)
-    rho = np.asarray(stiffness_ratios, dtype=float)
+    alpha = _axis(front_leg_angles_deg, "front_leg_angles_deg")
+    rho = _axis(stiffness_ratios, "stiffness_ratios")
     base: dict[str, Any] = {
         "knee_angle": knee_angle,
         "mass": mass,
@@ -326,6 +445,7 @@ def run_jump_sweep(
     }
     if front_leg_length is not None:
         base["front_leg_length"] = front_leg_length
+    _check_grid(base, alpha, rho)
     configs = [
         {**base, **c}
         for c in grid(stiffness_ratio=rho.tolist(), front_leg_angle_deg=alpha.tolist())
@@ -339,5 +459,7 @@ def run_jump_sweep(
         progress=progress,
         desc="jump sweep",
         connect_timeout=connect_timeout,
+        check_row=check_jump_row,
+        on_resume=on_resume,
     )
     return JumpSweepResult(alpha, rho, rows, None if out is None else str(out))
