@@ -34,7 +34,13 @@ from typing import Any
 
 from geomotion.errors import GeomotionError, InvalidParameterError
 
-__all__ = ["SweepError", "check_scheduler_address", "evaluate_point", "stream_points"]
+__all__ = [
+    "SweepError",
+    "check_scheduler_address",
+    "evaluate_point",
+    "silence_dask_logs",
+    "stream_points",
+]
 
 Point = Callable[[dict[str, Any], int], dict[str, Any]]
 
@@ -148,15 +154,37 @@ def _stop_pool(pool: ProcessPoolExecutor) -> None:
     pool.shutdown(wait=True, cancel_futures=True)
 
 
+def silence_dask_logs() -> Callable[[], None]:
+    """Keep Dask's log records (its tracebacks when a scheduler goes away) off the terminal.
+
+    Returns
+    -------
+    callable
+        ``restore()`` puts the previous levels back (the command line never calls it: the
+        client's background threads still log while the process exits).
+    """
+    with contextlib.suppress(ImportError):
+        import distributed  # noqa: F401  # its logging is configured on import: do that first
+    logger = logging.getLogger("distributed")
+    saved = [(logger, logger.level)] + [(h, h.level) for h in logger.handlers]
+    logger.setLevel(logging.CRITICAL + 1)
+    for handler in logger.handlers:  # records of child loggers with their own level end here
+        handler.setLevel(logging.CRITICAL + 1)
+
+    def restore() -> None:
+        for item, level in saved:
+            item.setLevel(level)
+
+    return restore
+
+
 @contextlib.contextmanager
 def _quiet_dask() -> Iterator[None]:
-    logger = logging.getLogger("distributed")
-    level = logger.level
-    logger.setLevel(logging.CRITICAL + 1)
+    restore = silence_dask_logs()
     try:
         yield
     finally:
-        logger.setLevel(level)
+        restore()
 
 
 def _dask_executor(target: Any, timeout: float) -> tuple[Executor, Any]:

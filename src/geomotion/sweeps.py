@@ -203,10 +203,11 @@ def _check_options(executor: Any, workers: Any, connect_timeout: Any, out: Any) 
     if workers is not None:
         if isinstance(workers, bool) or not isinstance(workers, int | np.integer) or workers < 1:
             raise InvalidParameterError(f"`workers` must be a positive integer, got {workers!r}")
-        why = "4 per CPU; each worker process takes about 100 MB, and more add no speed"
+        why = "4 per CPU: each worker process takes up to 60 MB, and more add no speed"
         check_size(int(workers), "workers", "WORKERS", _max_workers(), why)
-    number = isinstance(connect_timeout, int | float | np.number)
-    if isinstance(connect_timeout, bool) or not number or not 0 < connect_timeout <= 86400:
+    timeout = connect_timeout
+    number = isinstance(timeout, int | float | np.integer | np.floating)
+    if isinstance(timeout, bool) or not number or not 0 < timeout <= MAX_CONNECT_TIMEOUT:
         raise InvalidParameterError(
             f"`connect_timeout` must be a number of seconds in (0, {MAX_CONNECT_TIMEOUT:g}], "
             f"got {connect_timeout!r}"

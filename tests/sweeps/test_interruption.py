@@ -112,3 +112,18 @@ def test_a_second_writer_is_refused_naming_the_first(tmp_path, reference):
     kept = _interrupted(table, reference)
     assert err.splitlines() == [f"error: interrupted: {_kept_line(kept, table)}"]
     _resume(table, reference, kept, ["--serial"])
+
+
+def test_a_dask_run_and_its_resume_write_the_same_table(tmp_path, reference):
+    distributed = pytest.importorskip("distributed")
+    table = tmp_path / "sweep.csv"
+    table.write_bytes(b"\r\n".join(reference[0].split(b"\r\n")[:6]) + b"\r\n")  # 5 rows done
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None
+    ) as cluster:
+        args = [*JUMP, "--scheduler", cluster.scheduler_address, "--out", str(table), "--json"]
+        result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.stderr
+    assert result.stderr == f"resuming: 5 of {POINTS} done in {table}\n"
+    assert table.read_bytes() == reference[0]
+    assert json.loads(result.stdout) == reference[1]

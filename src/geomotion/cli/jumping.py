@@ -189,6 +189,10 @@ def jump_sweep(
     if workers is not None and (serial or scheduler is not None):
         raise GeomotionError("--workers sizes the local pool: not with --serial or --scheduler")
     executor: Any = "serial" if serial else ("process" if scheduler is None else scheduler)
+    if scheduler is not None:  # a lost scheduler is one error line, not Dask's log tracebacks
+        from geomotion.sweep_executors import silence_dask_logs
+
+        silence_dask_logs()
 
     def resuming(done: int, total: int) -> None:
         click.echo(f"resuming: {done} of {total} done in {out_csv}", err=True)
