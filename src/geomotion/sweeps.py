@@ -393,7 +393,9 @@ def run_sweep(
     out : path, optional
         CSV table kept while the sweep runs (see the module docstring): checked before any
         work, appended as points finish, rewritten in grid order at the end; the rows already
-        in it are checked and reused.
+        in it are checked and reused. Rows are identified by their configuration; a reused row
+        keeps the seed it was computed with (its ``seed`` column), so a sweep whose points use
+        their seed resumes with the same grid and root seed.
     progress : bool
         Show a tqdm progress bar.
     desc : str
@@ -425,7 +427,14 @@ def run_sweep(
         On Ctrl-C (a :class:`KeyboardInterrupt`); the message says how many points are kept.
     """
     path = _check_options(executor, workers, connect_timeout, out)
-    items = [dict(c) for c in configs]
+    if not callable(point):
+        raise InvalidParameterError(f"`point` must be a function, got {type(point).__name__}")
+    if isinstance(configs, str | bytes | Mapping) or not isinstance(configs, Iterable):
+        raise InvalidParameterError("`configs` must be a sequence of mappings")
+    given = list(configs)
+    items = [dict(c) for c in given if isinstance(c, Mapping)]
+    if len(items) != len(given):
+        raise InvalidParameterError("`configs` must be a sequence of mappings")
     if not items:
         raise InvalidParameterError("a sweep needs at least one configuration")
     keys = [point_key(c) for c in items]

@@ -95,11 +95,16 @@ def test_a_sweep_prints_no_progress_bar_when_stderr_is_not_a_terminal():
         ({"connect_timeout": -1.0}, "`connect_timeout` must be"),
         ({"connect_timeout": "10"}, "`connect_timeout` must be"),
         ({"executor": 3}, "`executor` must be 'serial', 'process'"),
+        ({"configs": [{"a": 1}, 5]}, "`configs` must be a sequence of mappings"),
+        ({"configs": "abc"}, "`configs` must be a sequence of mappings"),
+        ({"configs": []}, "at least one configuration"),
+        ({"point": None}, "`point` must be a function"),
     ],
 )
 def test_run_sweep_checks_its_options_before_any_point(kwargs, needle):
     with pytest.raises(InvalidParameterError, match=needle):
-        run_sweep(noisy_square, grid(a=[1]), progress=False, **{"executor": "serial", **kwargs})
+        arguments = {"point": noisy_square, "configs": grid(a=[1]), "executor": "serial"}
+        run_sweep(progress=False, **{**arguments, **kwargs})
 
 
 @pytest.mark.parametrize(
