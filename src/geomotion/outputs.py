@@ -131,6 +131,7 @@ def atomic_write(
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, temp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=target.parent)
     try:
+        os.chmod(temp, _file_mode(target))  # mkstemp makes 0600; give the usual permissions
         kwargs: dict[str, Any] = {} if mode == "wb" else {"encoding": encoding, "newline": ""}
         with os.fdopen(fd, mode, **kwargs) as handle:
             yield handle
@@ -141,6 +142,16 @@ def atomic_write(
         with contextlib.suppress(OSError):
             os.unlink(temp)
         raise
+
+
+def _file_mode(target: Path) -> int:
+    """The existing file's permissions, or those a new file gets (0666 less the umask)."""
+    try:
+        return target.stat().st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return 0o666 & ~umask
 
 
 def write_figure(fig: Any, path: str | os.PathLike[str], *, dpi: int = 150) -> Path:

@@ -7,7 +7,8 @@ SYSTEM argument) replaced by a hostile value drawn from a pool for the option's 
 truncated archives, non-UTF-8 TOML …) and system names. :func:`run_case` classifies what the
 command did:
 
-* ``ok`` — exit 0, no non-finite number in its output, nothing but ``warning:`` lines on stderr;
+* ``ok`` — exit 0, no non-finite number in its output, nothing but ``warning:`` (and a sweep's
+  ``resuming:``) lines on stderr;
 * ``refused`` — exit 2 with exactly one ``error: …`` line on stderr and nothing on stdout;
 
 and everything else is a failure (``traceback``, ``exit-N``, ``noisy-error``, ``non-finite``,
@@ -357,7 +358,7 @@ def run_case(args: list[str]) -> Outcome:
         return Outcome("traceback", tuple(args), repr(result.exception)[:300])
     lines = [line for line in err.strip("\n").split("\n") if line]
     if code == 0:
-        if any(not line.startswith("warning: ") for line in lines):
+        if any(not line.startswith(("warning: ", "resuming: ")) for line in lines):
             return Outcome("noisy-success", tuple(args), err[-300:])
         if _NON_FINITE.search(out):
             return Outcome("non-finite", tuple(args), out[:300])

@@ -201,3 +201,17 @@ def test_a_figure_that_cannot_be_written_still_lets_the_result_through(monkeypat
     assert code == 2 and '"v_r"' in out  # the result was printed first
     assert err.strip().startswith("error: No space left on device")
     assert err.count("\n") == 1
+
+
+def test_atomic_write_gives_new_files_the_usual_permissions_and_keeps_existing_ones(tmp_path):
+    umask = os.umask(0o022)
+    try:
+        with atomic_write(tmp_path / "new.csv") as handle:
+            handle.write("x\n")
+        assert (tmp_path / "new.csv").stat().st_mode & 0o777 == 0o644
+        (tmp_path / "new.csv").chmod(0o640)
+        with atomic_write(tmp_path / "new.csv") as handle:
+            handle.write("y\n")
+        assert (tmp_path / "new.csv").stat().st_mode & 0o777 == 0o640
+    finally:
+        os.umask(umask)
