@@ -336,7 +336,9 @@ def test_jump_sweep_serial_csv_and_resume(tmp_path):
     assert first.exit_code == 0, first.output
     rows = json.loads(first.output)["rows"]
     assert len(rows) == 6 and out.exists()
-    again = json.loads(run(*args).output)["rows"]
+    resumed = run(*args)
+    assert resumed.stderr.startswith("resuming: 6 of 6 done")
+    again = json.loads(resumed.stdout)["rows"]
     assert [r["launch_angle_deg"] for r in again] == pytest.approx(
         [r["launch_angle_deg"] for r in rows]
     )
