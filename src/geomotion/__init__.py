@@ -34,7 +34,8 @@ Empirical models (ch. 7)
     ``fit_dataset``, ``fit_from_csv``, ``fit_samples`` (each an ``EmpiricalFit``),
     ``cartographic_map``.
 Sweeps
-    ``run_sweep``, ``grid``: a study over a parameter grid on any executor.
+    ``run_sweep``, ``grid``: a study over a parameter grid on any executor, kept row by row
+    in a resumable table (``SweepError``, ``SweepInterrupted``).
 Results and errors
     every front door returns a :class:`Result` (``success``, ``message``, ``to_dict()``,
     ``summary()``); bad input raises a :class:`GeomotionError` subclass naming the argument.
@@ -168,6 +169,8 @@ _EXPORTS: dict[str, str] = {
     # sweeps
     "run_sweep": "geomotion.sweeps",
     "grid": "geomotion.sweeps",
+    "SweepError": "geomotion.sweeps",
+    "SweepInterrupted": "geomotion.sweeps",
     # the result protocol
     "Result": "geomotion.results",
 }
@@ -293,7 +296,7 @@ if TYPE_CHECKING:  # the static view of the lazy names, for mypy and editors
         simulate_tracking,
     )
     from geomotion.results import Result
-    from geomotion.sweeps import grid, run_sweep
+    from geomotion.sweeps import SweepError, SweepInterrupted, grid, run_sweep
     from geomotion.systems import CATALOGUE, get_system, list_systems, load_system_file
     from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
     from geomotion.trajectory import PiecewiseTrajectory, Trajectory
