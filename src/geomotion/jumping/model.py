@@ -47,6 +47,16 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.jumping._checks import (
+    FRONT_LEG_ANGLE_MARGIN,
+    JUMPER_LENGTH_RATIO_RANGE,
+    JUMPER_SCALE_RANGE,
+    KNEE_ANGLE_MIN,
+    STIFFNESS_RATIO_RANGE,
+    bounded,
+    check_jumper,
+    stiffness_ratio_value,
+)
 from geomotion.validation import open_angle, positive_scalar
 
 __all__ = [
@@ -57,7 +67,12 @@ __all__ = [
     "DEFAULT_MASS",
     "DEFAULT_SEGMENT_LENGTH",
     "DEFAULT_STIFFNESS_RATIO",
+    "FRONT_LEG_ANGLE_MARGIN",
+    "JUMPER_LENGTH_RATIO_RANGE",
+    "JUMPER_SCALE_RANGE",
+    "KNEE_ANGLE_MIN",
     "OPTION_FRONT_LEG_ANGLE_DEG",
+    "STIFFNESS_RATIO_RANGE",
     "Jumper",
     "knee_position",
     "knee_stiffness_for_ratio",
@@ -196,17 +211,14 @@ class Jumper:
     front_leg_angle: float = DEFAULT_FRONT_LEG_ANGLE
 
     def __post_init__(self) -> None:
-        positive_scalar(self.mass, "mass", "kg")
-        positive_scalar(self.gravity, "gravity", "m/s²")
-        l1 = positive_scalar(self.rear_lower_length, "rear_lower_length", "m")
-        l2 = positive_scalar(self.rear_upper_length, "rear_upper_length", "m")
-        if self.front_leg_length is None:
-            object.__setattr__(self, "front_leg_length", l1 + l2)
-        else:
-            positive_scalar(self.front_leg_length, "front_leg_length", "m")
-        positive_scalar(self.knee_stiffness, "knee_stiffness", "N·m/rad")
-        open_angle(self.knee_angle, "knee_angle")
-        open_angle(self.front_leg_angle, "front_leg_angle")
+        l3 = check_jumper(
+            self.mass,
+            self.gravity,
+            (self.rear_lower_length, self.rear_upper_length, self.front_leg_length),
+            self.knee_stiffness,
+            (self.knee_angle, self.front_leg_angle),
+        )
+        object.__setattr__(self, "front_leg_length", l3)
 
     # ------------------------------------------------------------------ constructors
 
@@ -229,8 +241,16 @@ class Jumper:
             raise InvalidParameterError(
                 "give either `stiffness_ratio` or `knee_stiffness`, not both"
             )
-        base = cls(**fields)
-        return base.with_stiffness_ratio(rho)
+        r = stiffness_ratio_value(rho)
+        low, high = JUMPER_SCALE_RANGE
+        mass = bounded(fields.get("mass", DEFAULT_MASS), "mass", low, high, "kg")
+        gravity = bounded(fields.get("gravity", DEFAULT_GRAVITY), "gravity", low, high, "m/s²")
+        legs = [
+            bounded(fields.get(key, DEFAULT_SEGMENT_LENGTH), key, low, high, "m")
+            for key in ("rear_lower_length", "rear_upper_length")
+        ]
+        k = knee_stiffness_for_ratio(r, mass, gravity, sum(legs))
+        return cls(**fields, knee_stiffness=k)
 
     @classmethod
     def from_options(
@@ -265,9 +285,11 @@ class Jumper:
         Jumper
             With ``g`` = :data:`DEFAULT_GRAVITY` and the knee stiffness that gives ``ρ``.
         """
+        margin = math.degrees(FRONT_LEG_ANGLE_MARGIN)
+        degrees = bounded(front_leg_angle_deg, "front_leg_angle_deg", margin, 180 - margin, "deg")
         return cls.from_stiffness_ratio(
             stiffness_ratio,
-            front_leg_angle=math.radians(front_leg_angle_deg),
+            front_leg_angle=math.radians(degrees),
             front_leg_length=front_leg_length,
             knee_angle=knee_angle,
             mass=mass,
@@ -375,7 +397,8 @@ class Jumper:
         Jumper
             With ``knee_stiffness = ρ m g (L₁ + L₂)``, N·m/rad.
         """
-        k = knee_stiffness_for_ratio(rho, self.mass, self.gravity, self.max_leg_length)
+        r = stiffness_ratio_value(rho)
+        k = knee_stiffness_for_ratio(r, self.mass, self.gravity, self.max_leg_length)
         return replace(self, knee_stiffness=k)
 
     def with_front_leg_angle(self, front_leg_angle: float) -> Jumper:

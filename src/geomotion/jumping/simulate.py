@@ -36,6 +36,7 @@ from scipy.integrate import solve_ivp
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.jumping import dynamics as dyn
+from geomotion.jumping._checks import bounded
 from geomotion.jumping.model import Jumper
 from geomotion.jumping.regimes import (
     DEFAULT_AIMING_TOLERANCE,
@@ -50,7 +51,7 @@ from geomotion.jumping.results import (
     JumpTrajectory,
     Phase,
 )
-from geomotion.validation import non_negative_scalar, positive_scalar
+from geomotion.limits import check_size
 
 __all__ = ["jump_report", "simulate_jump"]
 
@@ -438,15 +439,12 @@ def simulate_jump(
     SolverError
         If the integrator fails or a phase does not end within ``200 √((L₁ + L₂)/g)``.
     """
-    jumper = Jumper() if jumper is None else jumper
-    if not isinstance(jumper, Jumper):
-        raise InvalidParameterError(f"`jumper` must be a Jumper (got {type(jumper).__name__})")
-    rtol_ = positive_scalar(rtol, "rtol")
-    if rtol_ > 1e-6:
-        raise InvalidParameterError(f"`rtol` must be in (0, 1e-6] (got {rtol_:g})")
+    jumper = _jumper(jumper)
+    front_leg = _flag(front_leg, "front_leg")
+    rtol_ = bounded(rtol, "rtol", 0.0, 1e-6, open_low=True)
     n_stance = _count(samples_per_phase, "samples_per_phase")
     n_flight = _count(flight_samples, "flight_samples")
-    tol = non_negative_scalar(aiming_tolerance, "aiming_tolerance", "rad")
+    tol = bounded(aiming_tolerance, "aiming_tolerance", 0.0, math.pi, "rad")
 
     t_ref, lmax = jumper.time_scale, jumper.max_leg_length
     v_ref = math.sqrt(2.0 * jumper.spring_energy / jumper.mass)
@@ -462,6 +460,7 @@ def simulate_jump(
     trajectory = stance.samples.trajectory(jumper)
     apex = _apex(stance, trajectory.position, jumper.gravity)
     velocity = stance.velocity
+    _check_finite(stance, flight_time, landing, apex)
     launch = math.atan2(float(velocity[1]), float(velocity[0]))
     speed = math.hypot(float(velocity[0]), float(velocity[1]))
     start = jumper.initial_body_position
@@ -514,7 +513,48 @@ def jump_report(jumper: Jumper | None = None, *, front_leg: bool = True) -> Jump
     return JumpReport(simulate_jump(jumper, front_leg=front_leg))
 
 
+#: trajectory samples per phase at most (``GEOMOTION_MAX_JUMP_SAMPLES`` raises it)
+MAX_JUMP_SAMPLES = 1_000_000
+
+
 def _count(value: Any, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 2:
         raise InvalidParameterError(f"`{name}` must be an integer >= 2 (got {value!r})")
-    return int(value)
+    return check_size(
+        int(value),
+        f"`{name}`",
+        "JUMP_SAMPLES",
+        MAX_JUMP_SAMPLES,
+        "each sample holds about 200 bytes per phase of trajectory",
+    )
+
+
+def _jumper(value: Any) -> Jumper:
+    """``value`` as a :class:`Jumper` (``None``: the default one)."""
+    if value is None:
+        return Jumper()
+    if not isinstance(value, Jumper):
+        raise InvalidParameterError(
+            f"`jumper` must be a Jumper, e.g. Jumper.from_options(...) (got {type(value).__name__})"
+        )
+    return value
+
+
+def _flag(value: Any, name: str) -> bool:
+    if not isinstance(value, bool | np.bool_):
+        raise InvalidParameterError(f"`{name}` must be True or False (got {value!r})")
+    return bool(value)
+
+
+def _check_finite(
+    stance: _Stance, flight_time: float, landing: FloatArray, apex: FloatArray
+) -> None:
+    """A take-off state, flight or apex that is not finite is a failure, never a result."""
+    values = np.concatenate(
+        [stance.position, stance.velocity, landing, apex, [stance.t, flight_time]]
+    )
+    if not np.all(np.isfinite(values)):
+        raise SolverError(
+            "the jump produced non-finite numbers (the parameters are beyond what double "
+            "precision can simulate)"
+        )
