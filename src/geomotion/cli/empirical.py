@@ -16,6 +16,7 @@ from geomotion.cli.common import (
     save_figure,
 )
 from geomotion.empirical.fitted import FIT_GRID
+from geomotion.errors import GeomotionError
 from geomotion.locomotion.models import FIT_SUFFIXES
 
 #: ``--out`` of ``fit``: a NumPy archive or a JSON file
@@ -62,15 +63,21 @@ def fit(
 
     bounds = parse_shape_box(shape_range)
     run = fit_dataset(connection_data, metric_data, grid=grid, shape_range=bounds, out=out)
+    failures = [f"--out {out}: {run.save_error}"] if run.save_error else []
     if plot:
         from geomotion.empirical.fitted import fit_figure_data
         from geomotion.plots.empirical import empirical_figure
 
-        save_figure(empirical_figure(fit_figure_data(run.fit)), plot)
-        run = replace(run, plot=plot)
+        try:
+            save_figure(empirical_figure(fit_figure_data(run.fit)), plot)
+            run = replace(run, plot=plot)
+        except OSError as exc:  # the fit is still reported below
+            failures.append(f"--plot {plot}: {exc.strerror or exc}")
     if as_json:
         emit(run.to_dict())
-        return
-    echo_summary(run)
-    if plot:
-        click.echo(f"figure written to {plot}")
+    else:
+        echo_summary(run)
+        if run.plot:
+            click.echo(f"figure written to {plot}")
+    if failures:
+        raise GeomotionError(f"the fit was computed but not written: {'; '.join(failures)}")

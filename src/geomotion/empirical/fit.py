@@ -36,6 +36,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from geomotion._typing import FloatArray
+from geomotion.empirical._fit_checks import (
+    check_fit_arguments,
+    check_fit_coverage,
+    check_fit_size,
+    fit_bandwidth_spec,
+    fit_grid_spec,
+    fit_range_spec,
+)
 from geomotion.empirical.model import FIT_FORMAT, EmpiricalFit
 from geomotion.empirical.synthetic import (
     ConnectionSamples,
@@ -44,6 +52,7 @@ from geomotion.empirical.synthetic import (
     read_power_csv,
 )
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._arguments import checked_path
 from geomotion.locomotion.connection import TabulatedConnection
 
 __all__ = [
@@ -286,7 +295,7 @@ def fit_power_metric(
 def _grid_axes(
     points: FloatArray,
     grid: int | Sequence[int],
-    shape_range: tuple[float, float] | Sequence[tuple[float, float]] | None,
+    shape_range: tuple[float, float] | Sequence[tuple[float, float]] | FloatArray | None,
 ) -> tuple[FloatArray, ...]:
     n = points.shape[1]
     counts = [int(grid)] * n if isinstance(grid, int | np.integer) else [int(g) for g in grid]
@@ -359,13 +368,18 @@ def fit_samples(
     -------
     EmpiricalFit
     """
+    check_fit_arguments(connection, power, degree, spd_floor)
     if axes is None:
-        grid_axes = _grid_axes(connection.shape, grid, shape_range)
+        grid_axes = _grid_axes(connection.shape, fit_grid_spec(grid), fit_range_spec(shape_range))
     else:
         grid_axes = _axes(axes, connection.dim)
     if any(len(a) < 4 for a in grid_axes):
         raise InvalidParameterError("a fitted grid needs at least 4 points per axis")
-    h = _bandwidth(bandwidth, grid_axes)
+    check_fit_size(grid_axes, len(connection) + (0 if power is None else len(power)))
+    h = _bandwidth(fit_bandwidth_spec(bandwidth), grid_axes)
+    check_fit_coverage(connection.shape, grid_axes, h, "connection")
+    if power is not None:
+        check_fit_coverage(power.shape, grid_axes, h, "power")
     a = fit_connection(connection, grid_axes, h, degree=degree)
     n = connection.dim
     comments = list(connection.comments)
@@ -399,8 +413,8 @@ def fit_samples(
         )
         residual = connection.body_velocity[inside] - predicted
         rms = tuple(float(v) for v in np.sqrt(np.mean(residual**2, axis=0)))
-    else:
-        rms = (math.nan,) * 3
+    else:  # check_fit_coverage refuses a box without samples
+        raise InvalidParameterError("no connection sample lies inside the fit box")
     power_rms: float | None = None
     if power is not None:
         inside = _inside(power.shape, grid_axes)
@@ -411,7 +425,7 @@ def fit_samples(
             predicted_power = np.sqrt(energy) / power.dt[inside]
             power_rms = float(np.sqrt(np.mean((power.power[inside] - predicted_power) ** 2)))
         else:
-            power_rms = math.nan
+            raise InvalidParameterError("no power sample lies inside the fit box")
     return EmpiricalFit(
         axes=grid_axes,
         connection=a,
@@ -461,8 +475,12 @@ def fit_from_csv(
     -------
     EmpiricalFit
     """
-    samples = read_connection_csv(connection_csv)
-    power = None if power_csv is None else read_power_csv(power_csv)
+    connection_file = checked_path(connection_csv, "connection_csv")
+    if connection_file is None:
+        raise InvalidParameterError("`connection_csv` is required (a CSV file of samples)")
+    power_file = checked_path(power_csv, "power_csv")
+    samples = read_connection_csv(connection_file)
+    power = None if power_file is None else read_power_csv(power_file)
     return fit_samples(
         samples,
         power,

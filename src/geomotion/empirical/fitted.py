@@ -25,6 +25,7 @@ from geomotion._typing import FloatArray
 from geomotion.empirical.fit import fit_from_csv
 from geomotion.empirical.model import EmpiricalFit
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._arguments import checked_path
 from geomotion.locomotion.connection import TabulatedConnection
 from geomotion.results import ClosedForm
 
@@ -159,11 +160,15 @@ class FitRun(ClosedForm):
         File the fit was written to.
     plot : str or None
         Figure path (set by the caller that draws it).
+    save_error : str or None
+        Why the fit could not be written to ``out`` (then ``saved`` is None); the fit itself
+        is complete.
     """
 
     fit: EmpiricalFit
     saved: str | None = None
     plot: str | None = None
+    save_error: str | None = None
 
     _how: ClassVar[str] = "kernel-weighted local polynomial least squares (§7.1)"
 
@@ -173,8 +178,12 @@ class FitRun(ClosedForm):
         Returns
         -------
         dict
+            With ``save_error`` last when the fit could not be written.
         """
-        return {**self.fit.scalars(), "saved": self.saved, "plot": self.plot}
+        out = {**self.fit.scalars(), "saved": self.saved, "plot": self.plot}
+        if self.save_error is not None:
+            out["save_error"] = self.save_error
+        return out
 
     def summary(self) -> str:
         """The text ``geomotion fit`` prints.
@@ -226,12 +235,25 @@ def fit_dataset(
     FitRun
     """
     from geomotion.empirical.synthetic import shipped_dataset
+    from geomotion.outputs import check_output_path
 
+    connection_data = checked_path(connection_data, "connection_data")
+    metric_data = checked_path(metric_data, "metric_data")
+    target = checked_path(out, "out")
+    if target is not None:  # before the work: a path that cannot be written is refused now
+        from geomotion.locomotion.models import FIT_SUFFIXES
+
+        check_output_path(target, "out", suffixes=FIT_SUFFIXES)
     if connection_data is None:
         connection_data = shipped_dataset("connection")
         metric_data = metric_data or shipped_dataset("power")
     fit = fit_from_csv(connection_data, metric_data, grid=grid, shape_range=shape_range)
-    saved = str(fit.save(out)) if out else None
+    if target is None:
+        return FitRun(fit, None)
+    try:
+        saved = str(fit.save(target))
+    except OSError as exc:  # the fit is kept: the caller reports it and the failure
+        return FitRun(fit, None, save_error=f"{exc.strerror or exc}: {exc.filename or target}")
     return FitRun(fit, saved)
 
 

@@ -9,6 +9,8 @@
 from __future__ import annotations
 
 import json
+import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -16,14 +18,18 @@ from typing import Any
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.errors import SpecificationError
+from geomotion.errors import InvalidParameterError, SpecificationError
+from geomotion.limits import check_size
 from geomotion.locomotion.connection import TabulatedConnection
 from geomotion.results import ClosedForm, format_summary
 
-__all__ = ["FIT_FORMAT", "EmpiricalFit"]
+__all__ = ["FIT_FORMAT", "MAX_FIT_FILE_BYTES", "EmpiricalFit"]
 
 #: the ``format`` tag of a saved fit
 FIT_FORMAT = "geomotion-empirical-fit"
+#: largest fit file :meth:`EmpiricalFit.load` reads (``GEOMOTION_MAX_FIT_FILE_BYTES``): 512 MiB,
+#: far above the 1000 × 1000 grid of ``--grid 1000`` (about 100 MB as JSON)
+MAX_FIT_FILE_BYTES = 512 * 2**20
 _VERSION = 1
 
 
@@ -182,7 +188,22 @@ class EmpiricalFit(ClosedForm):
         -------
         Path
             ``path``.
+
+        Raises
+        ------
+        InvalidParameterError
+            If the fit holds a non-finite number (nothing is written).
+        OSError
+            If the file cannot be written; an existing file is then left as it was (the fit is
+            written to a temporary file in the same folder and renamed over ``path``).
         """
+        from geomotion.outputs import atomic_write
+
+        where = self.non_finite()
+        if where:
+            raise InvalidParameterError(
+                f"the fit contains non-finite numbers ({', '.join(where)}); it was not saved"
+            )
         file = Path(path)
         if file.suffix.lower() == ".npz":
             meta = {"format": FIT_FORMAT, "version": _VERSION, **self.scalars()}
@@ -190,11 +211,36 @@ class EmpiricalFit(ClosedForm):
             arrays.update(
                 connection=self.connection, metric=self.metric, meta=np.array(json.dumps(meta))
             )
-            with file.open("wb") as handle:
+            with atomic_write(file, "wb") as handle:
                 np.savez_compressed(handle, **arrays)
         else:
-            file.write_text(json.dumps(self.to_dict()), encoding="utf-8")
+            with atomic_write(file) as handle:
+                handle.write(json.dumps(self.to_dict()))
         return file
+
+    def non_finite(self) -> list[str]:
+        """The parts of the fit that hold a NaN or an infinity (none for a usable fit).
+
+        Returns
+        -------
+        list of str
+            Names among ``axes``, ``connection``, ``metric``, ``bandwidth`` and the residuals.
+        """
+        parts: dict[str, Any] = {
+            "axes": np.concatenate([np.ravel(a) for a in self.axes]) if self.axes else [],
+            "connection": self.connection,
+            "metric": self.metric,
+            "bandwidth": self.bandwidth,
+            "connection_residual_rms": self.connection_residual_rms,
+            "power_residual_rms": []
+            if self.power_residual_rms is None
+            else [self.power_residual_rms],
+        }
+        return [
+            name
+            for name, values in parts.items()
+            if not np.all(np.isfinite(np.asarray(values, dtype=float)))
+        ]
 
     @classmethod
     def load(cls, path: str | Path) -> EmpiricalFit:
@@ -218,6 +264,13 @@ class EmpiricalFit(ClosedForm):
         file = Path(path)
         if not file.is_file():
             raise SpecificationError(f"empirical fit file {str(file)!r} does not exist")
+        check_size(
+            file.stat().st_size,
+            f"the size of {file.name} (bytes)",
+            "FIT_FILE_BYTES",
+            MAX_FIT_FILE_BYTES,
+            "a fit file is read into memory whole",
+        )
         try:
             if file.suffix.lower() == ".npz":
                 with np.load(file, allow_pickle=False) as data:
@@ -228,9 +281,10 @@ class EmpiricalFit(ClosedForm):
                         connection, metric = data["connection"], data["metric"]
             else:
                 meta = json.loads(file.read_text(encoding="utf-8"))
-        except (OSError, ValueError, KeyError, TypeError) as exc:
+        except _UNREADABLE as exc:
             raise SpecificationError(
-                f"empirical fit file {file.name} is not readable: {type(exc).__name__} {exc}"
+                f"empirical fit file {file.name} is not readable "
+                f"({_why_unreadable(exc)}): {type(exc).__name__} {exc}"
             ) from None
         if not isinstance(meta, dict) or meta.get("format") != FIT_FORMAT:
             raise SpecificationError(f"{file.name} is not a geomotion empirical fit file")
@@ -260,9 +314,40 @@ class EmpiricalFit(ClosedForm):
                 metric_source=str(meta["metric_source"]),
                 comments=tuple(str(c) for c in meta["comments"]),
             )
-            fit.connection_field()
-        except (KeyError, TypeError, ValueError) as exc:
+            where = fit.non_finite()
+            if not where:
+                fit.connection_field()
+        except (KeyError, TypeError, ValueError, IndexError, OverflowError) as exc:
             raise SpecificationError(
                 f"empirical fit file {file.name} is malformed: {type(exc).__name__} {exc}"
             ) from None
+        if where:
+            raise SpecificationError(
+                f"empirical fit file {file.name} contains non-finite numbers "
+                f"({', '.join(where)}); refit the data"
+            )
         return fit
+
+
+#: what reading a damaged file raises: an empty archive is an ``EOFError``, a truncated one a
+#: ``BadZipFile`` or ``zlib.error``, text that is not UTF-8 or JSON a ``ValueError``
+_UNREADABLE = (
+    OSError,
+    ValueError,
+    KeyError,
+    TypeError,
+    IndexError,
+    EOFError,
+    zipfile.BadZipFile,
+    zlib.error,
+)
+
+
+def _why_unreadable(exc: BaseException) -> str:
+    if isinstance(exc, EOFError):
+        return "empty or truncated"
+    if isinstance(exc, zipfile.BadZipFile | zlib.error):
+        return "not a complete NumPy archive"
+    if isinstance(exc, UnicodeDecodeError):
+        return "not UTF-8 text"
+    return "damaged or not a fit"

@@ -52,10 +52,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
+from geomotion.empirical._limits import MAX_CSV_BYTES, MAX_FIT_DIM, check_sample_file
 from geomotion.errors import InvalidParameterError
+from geomotion.limits import check_size
 
 __all__ = [
     "CONNECTION_COLUMNS",
+    "MAX_CSV_BYTES",
+    "MAX_FIT_DIM",
     "POWER_COLUMNS",
     "SHIPPED_CONNECTION_CSV",
     "SHIPPED_POWER_CSV",
@@ -235,6 +239,7 @@ def _read_csv(path: str | Path, kind: str) -> tuple[dict[str, FloatArray], int, 
     file = Path(path)
     if not file.is_file():
         raise InvalidParameterError(f"{kind} file {str(file)!r} does not exist")
+    check_sample_file(file, kind)
     try:
         text = file.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
@@ -248,7 +253,10 @@ def _read_csv(path: str | Path, kind: str) -> tuple[dict[str, FloatArray], int, 
         if stripped.startswith("#"):
             comments.append(stripped[1:].strip())
             continue
-        rows.append((number, next(csv.reader([stripped]))))
+        try:
+            rows.append((number, next(csv.reader([stripped]))))
+        except csv.Error as exc:
+            raise InvalidParameterError(f"{kind} file {file.name} line {number}: {exc}") from None
     if not rows:
         raise InvalidParameterError(f"{kind} file {file.name} has no header row and no data")
     header = [name.strip().lower() for name in rows[0][1]]
@@ -263,6 +271,13 @@ def _read_csv(path: str | Path, kind: str) -> tuple[dict[str, FloatArray], int, 
     for name in header:
         if name.startswith("alpha") and name[5:].isdigit():
             n = max(n, int(name[5:]))
+    check_size(
+        n,
+        f"shape variables of the {kind} file",
+        "FIT_DIM",
+        MAX_FIT_DIM,
+        "a fit grid has ≥ 4ⁿ nodes",
+    )
     body = _BODY if kind == "connection" else ("dt", "power")
     needed = [f"alpha{k}" for k in range(1, n + 1)]
     needed += [f"dalpha{k}" for k in range(1, n + 1)] + list(body)

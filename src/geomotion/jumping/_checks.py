@@ -1,9 +1,9 @@
 """Argument checks of the jumping package: real numbers in documented ranges, named in messages.
 
-:func:`bounded` refuses what :func:`geomotion.validation.finite_scalar` would quietly convert
-(a string such as ``"0.1"``, ``None``) and values outside a closed range; the ranges themselves
-are in :mod:`geomotion.jumping.model` (``*_RANGE``), chosen where the simulation is still
-accurate and fast (see there).
+:func:`bounded_jump_value` refuses what :func:`geomotion.validation.finite_scalar` would
+quietly convert (a string such as ``"0.1"``, ``None``) and values outside a closed range; the
+ranges (``*_RANGE`` and the other constants below) are where the simulation is still accurate
+and fast.
 """
 
 from __future__ import annotations
@@ -21,14 +21,14 @@ __all__ = [
     "JUMPER_SCALE_RANGE",
     "KNEE_ANGLE_MIN",
     "STIFFNESS_RATIO_RANGE",
-    "bounded",
+    "bounded_jump_value",
     "check_jumper",
-    "real",
+    "real_jump_value",
     "stiffness_ratio_value",
 ]
 
 
-def real(value: Any, name: str) -> float:
+def real_jump_value(value: Any, name: str) -> float:
     """A finite real number; strings, bytes, ``None`` and bools are refused (not converted)."""
     if value is None or isinstance(value, str | bytes | bytearray):
         shown = "None" if value is None else f"{type(value).__name__} {value!r}"
@@ -36,7 +36,7 @@ def real(value: Any, name: str) -> float:
     return finite_scalar(value, name)
 
 
-def bounded(
+def bounded_jump_value(
     value: Any,
     name: str,
     low: float,
@@ -46,8 +46,8 @@ def bounded(
     open_low: bool = False,
     open_high: bool = False,
 ) -> float:
-    """:func:`real` inside ``[low, high]`` (either end open on request); the message says why."""
-    out = real(value, name)
+    """:func:`real_jump_value` inside ``[low, high]`` (either end open on request)."""
+    out = real_jump_value(value, name)
     below = out <= low if open_low else out < low
     above = out >= high if open_high else out > high
     if below or above or math.isnan(out):
@@ -94,7 +94,7 @@ _ROUNDING = 1e-9
 def stiffness_ratio_value(rho: Any) -> float:
     """``rho`` checked against :data:`STIFFNESS_RATIO_RANGE` (named ``stiffness_ratio``)."""
     low, high = STIFFNESS_RATIO_RANGE
-    return bounded(rho, "stiffness_ratio", low, high)
+    return bounded_jump_value(rho, "stiffness_ratio", low, high)
 
 
 def _check_spacing(l0: float, l3: float, alpha1: float) -> None:
@@ -118,15 +118,23 @@ def check_jumper(
 ) -> float:
     """Check a jumper's fields (ranges above); return ``L₃`` (``None`` resolved to ``L₁ + L₂``)."""
     low, high = JUMPER_SCALE_RANGE
-    m = bounded(mass, "mass", low, high, "kg")
-    g = bounded(gravity, "gravity", low, high, "m/s²")
-    l1 = bounded(lengths[0], "rear_lower_length", low, high, "m")
-    l2 = bounded(lengths[1], "rear_upper_length", low, high, "m")
-    l3 = l1 + l2 if lengths[2] is None else bounded(lengths[2], "front_leg_length", low, high, "m")
-    k = bounded(knee_stiffness, "knee_stiffness", 0.0, math.inf, "N·m/rad", open_low=True)
-    knee = bounded(angles[0], "knee_angle", KNEE_ANGLE_MIN, math.pi, "rad", open_high=True)
+    m = bounded_jump_value(mass, "mass", low, high, "kg")
+    g = bounded_jump_value(gravity, "gravity", low, high, "m/s²")
+    l1 = bounded_jump_value(lengths[0], "rear_lower_length", low, high, "m")
+    l2 = bounded_jump_value(lengths[1], "rear_upper_length", low, high, "m")
+    l3 = (
+        l1 + l2
+        if lengths[2] is None
+        else bounded_jump_value(lengths[2], "front_leg_length", low, high, "m")
+    )
+    k = bounded_jump_value(
+        knee_stiffness, "knee_stiffness", 0.0, math.inf, "N·m/rad", open_low=True
+    )
+    knee = bounded_jump_value(
+        angles[0], "knee_angle", KNEE_ANGLE_MIN, math.pi, "rad", open_high=True
+    )
     margin = FRONT_LEG_ANGLE_MARGIN * (1.0 - _ROUNDING)
-    alpha1 = bounded(angles[1], "front_leg_angle", margin, math.pi - margin, "rad")
+    alpha1 = bounded_jump_value(angles[1], "front_leg_angle", margin, math.pi - margin, "rad")
     _check_spacing(math.sqrt(l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * math.cos(knee)), l3, alpha1)
     low, high = JUMPER_LENGTH_RATIO_RANGE
     for name, ratio in (

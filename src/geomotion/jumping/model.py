@@ -53,7 +53,7 @@ from geomotion.jumping._checks import (
     JUMPER_SCALE_RANGE,
     KNEE_ANGLE_MIN,
     STIFFNESS_RATIO_RANGE,
-    bounded,
+    bounded_jump_value,
     check_jumper,
     stiffness_ratio_value,
 )
@@ -243,10 +243,12 @@ class Jumper:
             )
         r = stiffness_ratio_value(rho)
         low, high = JUMPER_SCALE_RANGE
-        mass = bounded(fields.get("mass", DEFAULT_MASS), "mass", low, high, "kg")
-        gravity = bounded(fields.get("gravity", DEFAULT_GRAVITY), "gravity", low, high, "m/s²")
+        mass = bounded_jump_value(fields.get("mass", DEFAULT_MASS), "mass", low, high, "kg")
+        gravity = bounded_jump_value(
+            fields.get("gravity", DEFAULT_GRAVITY), "gravity", low, high, "m/s²"
+        )
         legs = [
-            bounded(fields.get(key, DEFAULT_SEGMENT_LENGTH), key, low, high, "m")
+            bounded_jump_value(fields.get(key, DEFAULT_SEGMENT_LENGTH), key, low, high, "m")
             for key in ("rear_lower_length", "rear_upper_length")
         ]
         k = knee_stiffness_for_ratio(r, mass, gravity, sum(legs))
@@ -286,7 +288,9 @@ class Jumper:
             With ``g`` = :data:`DEFAULT_GRAVITY` and the knee stiffness that gives ``ρ``.
         """
         margin = math.degrees(FRONT_LEG_ANGLE_MARGIN)
-        degrees = bounded(front_leg_angle_deg, "front_leg_angle_deg", margin, 180 - margin, "deg")
+        degrees = bounded_jump_value(
+            front_leg_angle_deg, "front_leg_angle_deg", margin, 180 - margin, "deg"
+        )
         return cls.from_stiffness_ratio(
             stiffness_ratio,
             front_leg_angle=math.radians(degrees),

@@ -1,0 +1,144 @@
+"""Argument checks of the locomotion and empirical front doors (issue 12).
+
+Each check takes the value as the caller gave it and the argument's name, and either returns it
+converted or raises :class:`~geomotion.errors.InvalidParameterError` naming the argument. Unlike
+``float()`` they never convert text (``"1.0"`` for a number is refused, as is ``None`` where a
+value is required) and never accept a bool as a number.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from geomotion.errors import InvalidParameterError
+
+__all__ = [
+    "checked_choice",
+    "checked_flag",
+    "checked_instance",
+    "checked_integer",
+    "checked_number",
+    "checked_path",
+    "checked_array",
+    "checked_span",
+]
+
+
+def _shown(value: Any) -> str:
+    text = repr(value)
+    return f"{type(value).__name__} {text[:60]}{'…' if len(text) > 60 else ''}"
+
+
+def _is_real(value: Any) -> bool:
+    return isinstance(value, int | float | np.integer | np.floating) and not isinstance(
+        value, bool | np.bool_
+    )
+
+
+def checked_number(
+    value: Any,
+    name: str,
+    *,
+    low: float | None = None,
+    high: float | None = None,
+    unit: str = "",
+    open_low: bool = False,
+) -> float:
+    """A finite real number in ``[low, high]`` (``(low, high]`` with ``open_low``)."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if not _is_real(value):
+        raise InvalidParameterError(f"`{name}` must be a number, got {_shown(value)}")
+    out = float(value)
+    if not math.isfinite(out):
+        raise InvalidParameterError(f"`{name}` must be finite, got {out}")
+    too_low = low is not None and (out <= low if open_low else out < low)
+    if too_low or (high is not None and out > high):
+        left = "(" if open_low else "["
+        lo = "-inf" if low is None else f"{low:g}"
+        hi = "inf" if high is None else f"{high:g}"
+        where = f"{left}{lo}, {hi}]" + (f" {unit}" if unit else "")
+        raise InvalidParameterError(f"`{name}` must be in {where}, got {out:g}")
+    return out
+
+
+def checked_integer(value: Any, name: str, *, low: int | None = None) -> int:
+    """An integer (not a bool, float or text) of at least ``low``."""
+    if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer):
+        raise InvalidParameterError(f"`{name}` must be an integer, got {_shown(value)}")
+    out = int(value)
+    if low is not None and out < low:
+        raise InvalidParameterError(f"`{name}` must be at least {low}, got {out}")
+    return out
+
+
+def checked_flag(value: Any, name: str) -> bool:
+    """True or False (not a word or a number)."""
+    if not isinstance(value, bool | np.bool_):
+        raise InvalidParameterError(f"`{name}` must be True or False, got {_shown(value)}")
+    return bool(value)
+
+
+def checked_choice(value: Any, name: str, options: Sequence[str]) -> str:
+    """One of ``options`` (strings)."""
+    if not isinstance(value, str) or value not in options:
+        raise InvalidParameterError(
+            f"`{name}` must be one of {', '.join(options)}, got {_shown(value)}"
+        )
+    return value
+
+
+def checked_instance(value: Any, name: str, kind: type | tuple[type, ...], hint: str = "") -> Any:
+    """``value`` if it is a ``kind``; the message says what to pass instead."""
+    if not isinstance(value, kind):
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        wanted = " or ".join(k.__name__ for k in kinds)
+        raise InvalidParameterError(
+            f"`{name}` must be a {wanted}{f' ({hint})' if hint else ''}, got {_shown(value)}"
+        )
+    return value
+
+
+def checked_array(value: Any, name: str) -> np.ndarray:
+    """A float array of finite entries (text and bools refused, also inside sequences)."""
+    if isinstance(value, str | bytes) or value is None:
+        raise InvalidParameterError(f"`{name}` must be numbers, got {_shown(value)}")
+    try:
+        raw = np.asarray(value)
+    except (TypeError, ValueError) as exc:
+        raise InvalidParameterError(f"`{name}` must be an array of numbers ({exc})") from None
+    if raw.dtype.kind not in "iuf":
+        raise InvalidParameterError(f"`{name}` must be real numbers, got {_shown(value)}")
+    arr = raw.astype(float)
+    if not np.all(np.isfinite(arr)):
+        raise InvalidParameterError(f"all entries of `{name}` must be finite")
+    return arr
+
+
+def checked_span(value: Any, name: str) -> tuple[float, float]:
+    """A pair ``(lo, hi)`` of finite numbers with ``lo < hi``."""
+    if isinstance(value, str | bytes) or not isinstance(value, Sequence | np.ndarray):
+        raise InvalidParameterError(f"`{name}` must be a pair (lo, hi), got {_shown(value)}")
+    if len(value) != 2:
+        raise InvalidParameterError(f"`{name}` must be a pair (lo, hi), got {len(value)} values")
+    lo, hi = (checked_number(v, name) for v in value)
+    if not lo < hi:
+        raise InvalidParameterError(f"`{name}` must have lo < hi, got ({lo:g}, {hi:g})")
+    return lo, hi
+
+
+def checked_path(value: Any, name: str) -> str | None:
+    """``None`` or a file name (``str`` or path-like), as a string."""
+    if value is None:
+        return None
+    if not isinstance(value, str | os.PathLike):
+        raise InvalidParameterError(f"`{name}` must be a file name, got {_shown(value)}")
+    text = os.fspath(value)
+    if not isinstance(text, str) or not text.strip():
+        raise InvalidParameterError(f"`{name}` must be a file name, got {value!r}")
+    return text
