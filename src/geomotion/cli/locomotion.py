@@ -23,6 +23,7 @@ from geomotion.cli.common import (
     save_figure,
 )
 from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.locomotion._limits import check_optimizer_waypoints
 from geomotion.locomotion.fields import FIELD_GRID
 from geomotion.locomotion.gait_optimizer import GAIT_WAYPOINTS
 from geomotion.locomotion.pacing import PACING_NODES, PACING_PERIOD, PACING_WAYPOINTS
@@ -44,9 +45,17 @@ def _model(
         system,
         params=parse_locomotor_params(params) if params else None,
         frame=frame,
-        shape_range=parse_shape_box(shape_range),
+        shape_range=_shape_box(shape_range),
         progress=sys.stderr.isatty(),
     )
+
+
+def _shape_box(shape_range: str | None) -> tuple[float, float] | None:
+    """``--range LO,HI`` with ``LO < HI`` (the message names the option)."""
+    span = parse_shape_box(shape_range)
+    if span is not None and not span[0] < span[1]:
+        raise InvalidParameterError(f"--range needs LO < HI, got {shape_range!r}")
+    return span
 
 
 _FRAME_HELP = (
@@ -131,7 +140,51 @@ def _gait(
     sin: str | None = None,
     clockwise: bool = False,
 ) -> Any:
-    """A gait from the ``displacement`` command's options."""
+    """A gait from the ``displacement`` command's options (errors name the options)."""
+    try:
+        return _build_gait(
+            gait_kind,
+            center,
+            amplitude,
+            semi_axes,
+            angle_deg,
+            points,
+            csv_path,
+            mean,
+            cos,
+            sin,
+            clockwise,
+        )
+    except InvalidParameterError as exc:
+        options = _GAIT_OPTIONS.get(gait_kind, "")
+        if options and not str(exc).startswith("--"):
+            raise InvalidParameterError(f"{options}: {exc}") from None
+        raise
+
+
+#: the options that define each gait, named in its errors
+_GAIT_OPTIONS = {
+    "circle": "--center/--amplitude",
+    "ellipse": "--center/--semi-axes/--angle-deg",
+    "polygon": "--points",
+    "fourier": "--mean/--cos/--sin",
+    "csv": "--csv",
+}
+
+
+def _build_gait(
+    gait_kind: str,
+    center: str | None,
+    amplitude: float | None,
+    semi_axes: str | None,
+    angle_deg: float,
+    points: str | None,
+    csv_path: str | None,
+    mean: str | None,
+    cos: str | None,
+    sin: str | None,
+    clockwise: bool,
+) -> Any:
     kind = gait_kind
     from geomotion.locomotion import (
         CircleGait,
@@ -294,10 +347,17 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
     if not text.startswith("circle:"):
         raise InvalidParameterError(f"--initial must be circle:R or circle:R@C1,C2, got {text!r}")
     body = text[len("circle:") :]
-    radius_text, _, centre_text = body.partition("@")
-    radius = parse_required(radius_text, "--initial radius")[0]
-    centre = parse_required(centre_text, "--initial centre") if centre_text else None
-    return circle_start(radius, count, shape_range=shape_range, centre=centre)
+    radius_text, at, centre_text = body.partition("@")
+    radius_values = parse_required(radius_text, "--initial radius")
+    if radius_values.size != 1:
+        raise InvalidParameterError(f"--initial needs one radius R, got {radius_text!r}")
+    centre = parse_required(centre_text, "--initial centre") if at else None
+    if centre is not None and centre.size != 2:
+        raise InvalidParameterError(f"--initial needs a centre C1,C2, got {centre_text!r}")
+    try:
+        return circle_start(radius_values[0], count, shape_range=shape_range, centre=centre)
+    except InvalidParameterError as exc:
+        raise InvalidParameterError(f"--initial {text}: {exc}") from None
 
 
 @click.command()
@@ -363,6 +423,7 @@ def gait(
 
     if waypoints < 5:
         raise InvalidParameterError(f"--waypoints must be at least 5, got {waypoints}")
+    check_optimizer_waypoints(waypoints, "--waypoints")
     model = _model(system, params, frame or GAIT_FRAME, shape_range)
     conn = model.connection
     start = _initial_gait(initial, conn.shape_range, waypoints)
@@ -442,7 +503,7 @@ def field(
     if grid < 2:
         raise InvalidParameterError(f"--grid must be at least 2, got {grid}")
     model = _model(system, params, frame, shape_range)
-    span = parse_shape_box(shape_range)
+    span = _shape_box(shape_range)
     result: Any
     if kind == "surface":
         result = metric_surface_field(model, grid=grid, shape_range=span)

@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 import json
+import os
 import zipfile
 import zlib
 from dataclasses import dataclass, field
@@ -261,6 +262,8 @@ class EmpiricalFit(ClosedForm):
         SpecificationError
             If the file is missing, unreadable or not an empirical fit.
         """
+        if not isinstance(path, str | os.PathLike):
+            raise InvalidParameterError(f"`path` must be a file name, got {type(path).__name__}")
         file = Path(path)
         if not file.is_file():
             raise SpecificationError(f"empirical fit file {str(file)!r} does not exist")

@@ -18,6 +18,10 @@ import numpy as np
 from geomotion.errors import InvalidParameterError
 
 __all__ = [
+    "checked_connection",
+    "checked_gait",
+    "checked_metric_field",
+    "checked_model",
     "checked_choice",
     "checked_flag",
     "checked_instance",
@@ -26,6 +30,7 @@ __all__ = [
     "checked_path",
     "checked_array",
     "checked_span",
+    "refuse_non_finite",
 ]
 
 
@@ -142,3 +147,78 @@ def checked_path(value: Any, name: str) -> str | None:
     if not isinstance(text, str) or not text.strip():
         raise InvalidParameterError(f"`{name}` must be a file name, got {value!r}")
     return text
+
+
+_CONNECTION_PARTS = ("values", "metric", "metric_derivative", "dim", "name", "frame", "kind")
+
+
+def checked_model(value: Any, name: str = "model") -> Any:
+    """A :class:`~geomotion.locomotion.models.LocomotionModel`; a system name is resolved.
+
+    A name (catalogue, ``.toml`` or saved fit) becomes ``locomotion_model(name)``, the system in
+    its own body frame; anything else that is not a model is refused.
+    """
+    from geomotion.locomotion.models import LocomotionModel, locomotion_model
+
+    if isinstance(value, str | os.PathLike):
+        return locomotion_model(os.fspath(value))
+    return checked_instance(
+        value, name, LocomotionModel, "locomotion_model(system), or a system name"
+    )
+
+
+def checked_connection(value: Any, name: str = "connection") -> Any:
+    """A connection (``A``, the metric and their derivatives); a model gives its connection.
+
+    A name is refused with the call that builds the connection: which body frame is meant is
+    the caller's choice.
+    """
+    from geomotion.locomotion.models import LocomotionModel
+
+    if isinstance(value, LocomotionModel):
+        return value.connection
+    missing = [part for part in _CONNECTION_PARTS if not hasattr(value, part)]
+    if missing:
+        hint = (
+            f"e.g. locomotion_model({os.fspath(value)!r}).connection"
+            if isinstance(value, str | os.PathLike)
+            else "e.g. locomotion_model(system).connection"
+        )
+        raise InvalidParameterError(f"`{name}` must be a Connection ({hint}), got {_shown(value)}")
+    return value
+
+
+def checked_metric_field(value: Any, name: str = "metric") -> Any:
+    """A metric field (``metric`` and ``metric_derivative``); a model gives its connection."""
+    from geomotion.locomotion.models import LocomotionModel
+
+    if isinstance(value, LocomotionModel):
+        return value.connection
+    parts = ("metric", "metric_derivative")
+    if not hasattr(value, "dim") or not all(callable(getattr(value, p, None)) for p in parts):
+        raise InvalidParameterError(
+            f"`{name}` must be a metric field such as a Connection "
+            f"(locomotion_model(system).connection), got {_shown(value)}"
+        )
+    return value
+
+
+def checked_gait(value: Any, name: str = "gait") -> Any:
+    """A :class:`~geomotion.locomotion.gaits.Gait`."""
+    from geomotion.locomotion.gaits import Gait
+
+    return checked_instance(value, name, Gait, "e.g. CircleGait(centre, radius)")
+
+
+def refuse_non_finite(result: Any, what: str) -> Any:
+    """``result`` if its ``to_dict()`` holds only finite numbers, else a :class:`SolverError`.
+
+    A NaN or an infinity is never returned as a success: it names the first few places.
+    """
+    from geomotion.errors import SolverError
+    from geomotion.serialization import non_finite_paths
+
+    bad = non_finite_paths(result.to_dict())
+    if bad:
+        raise SolverError(f"{what} produced non-finite numbers ({', '.join(bad[:3])})")
+    return result

@@ -18,6 +18,8 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._arguments import checked_flag, checked_integer, checked_span
+from geomotion.locomotion._limits import check_grid_nodes
 from geomotion.locomotion.connection import (
     Connection,
     FrameChange,
@@ -102,6 +104,7 @@ def tabulate(
     """
     from geomotion.locomotion.connection import connection_from_pfaffian
 
+    check_grid_nodes([len(a) for a in axes], len(axes), "the tabulation grid", "TABULATION_SHAPES")
     file = cache_folder() / f"{_key(locomotor, axes)}.npz"
     if cache and file.is_file():
         data = np.load(file)
@@ -174,6 +177,14 @@ def build_connection(
         A :class:`LocalConnection` (closed form) or a :class:`TabulatedConnection` (tabulated or
         derived frame, with its ``frame_change``).
     """
+    locomotor = _checked_locomotor(locomotor)
+    if frame is not None and not isinstance(frame, str):
+        raise InvalidParameterError(f"`frame` must be a frame name, got {type(frame).__name__}")
+    if shape_range is not None:
+        shape_range = checked_span(shape_range, "shape_range")
+    if grid is not None and checked_integer(grid, "grid") < 4:
+        raise InvalidParameterError(f"`grid` must be at least 4 points per axis, got {grid}")
+    cache, progress = checked_flag(cache, "cache"), checked_flag(progress, "progress")
     span = check_range(shape_range or locomotor.shape_range)
     n = locomotor.shape_dim
     if frame not in (None, locomotor.frame, MINIMUM_PERTURBATION):
@@ -191,6 +202,22 @@ def build_connection(
     if frame != MINIMUM_PERTURBATION:
         return base
     return minimum_perturbation_connection(base, span, grid or FRAME_GRID)
+
+
+def _checked_locomotor(value: object) -> Locomotor:
+    """A :class:`Locomotor`; a catalogue name or ``.toml`` file is built with its defaults."""
+    import os
+
+    if isinstance(value, str | os.PathLike):
+        from geomotion.systems.locomotors import get_locomotor
+
+        return get_locomotor(os.fspath(value))
+    if not isinstance(value, Locomotor):
+        raise InvalidParameterError(
+            f"`locomotor` must be a Locomotor (get_locomotor(name)) or a system name, got "
+            f"{type(value).__name__}"
+        )
+    return value
 
 
 def minimum_perturbation_connection(
@@ -215,6 +242,7 @@ def minimum_perturbation_connection(
     """
     from geomotion.locomotion.min_perturbation import minimum_perturbation_frame
 
+    check_grid_nodes(grid, base.dim, "the minimum-perturbation frame's grid", "FRAME_NODES")
     axes, mesh = shape_grid([span] * base.dim, grid)
     values = base.values(mesh)
     shift = minimum_perturbation_frame(axes, values.connection)

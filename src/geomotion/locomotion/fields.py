@@ -22,6 +22,14 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._arguments import (
+    checked_array,
+    checked_integer,
+    checked_model,
+    checked_span,
+    refuse_non_finite,
+)
+from geomotion.locomotion._limits import check_grid_nodes
 from geomotion.locomotion.connection import ConnectionValues, shape_grid
 from geomotion.locomotion.curvature import constraint_curvature, shape_pairs
 from geomotion.locomotion.embedding import MetricSurface, metric_surface
@@ -50,6 +58,8 @@ FIELD_GRID = 41
 FIELD_KINDS = ("connection", "ccf", "metric")
 #: ellipses per axis drawn for a metric field: 7 × 7 from a 21-point grid, else 5 × 5
 _LATTICE_FINE, _LATTICE_COARSE, _LATTICE_GRID = 7, 5, 21
+#: most ellipses per axis a caller may ask for
+_LATTICE_MAX = 200
 
 
 def _ccf_dict(values: ConnectionValues) -> dict[str, Any]:
@@ -146,14 +156,15 @@ def connection_at(model: LocomotionModel, shape: ArrayLike) -> ConnectionAtShape
     -------
     ConnectionAtShape
     """
+    model = checked_model(model)
     conn = model.connection
-    point = np.asarray(shape, dtype=float).ravel()
+    point = checked_array(shape, "shape").ravel()
     if point.size != conn.dim:
         raise InvalidParameterError(
             f"{conn.name} has {conn.dim} shape variables; --shape gave {point.size}"
         )
     values = conn.values(point)
-    return ConnectionAtShape(
+    result = ConnectionAtShape(
         system=conn.name,
         frame=conn.frame,
         kind=conn.kind,
@@ -163,6 +174,7 @@ def connection_at(model: LocomotionModel, shape: ArrayLike) -> ConnectionAtShape
         ccf=_ccf_dict(values),
         parameters=model.body.parameters(),
     )
+    return refuse_non_finite(result, "the connection")
 
 
 @dataclass(frozen=True)
@@ -352,10 +364,14 @@ def shape_field(
         raise InvalidParameterError(
             f"component must be one of {', '.join(COMPONENTS)}, got {component!r}"
         )
-    if grid < 2:
+    model = checked_model(model)
+    if checked_integer(grid, "grid") < 2:
         raise InvalidParameterError(f"--grid must be at least 2, got {grid}")
     conn = model.connection
-    span = shape_range or conn.shape_range
+    check_grid_nodes(grid, conn.dim, "--grid", "FIELD_NODES")
+    span = conn.shape_range if shape_range is None else checked_span(shape_range, "shape_range")
+    if lattice is not None and not 1 <= checked_integer(lattice, "lattice") <= _LATTICE_MAX:
+        raise InvalidParameterError(f"`lattice` must be in [1, {_LATTICE_MAX}], got {lattice}")
     axes, mesh = shape_grid([span] * conn.dim, grid)
     values = conn.values(mesh)
     index = COMPONENTS[component]
@@ -371,7 +387,7 @@ def shape_field(
             count = lattice or (_LATTICE_FINE if grid >= _LATTICE_GRID else _LATTICE_COARSE)
             centres = _lattice((float(span[0]), float(span[1])), count)
             lattice_metric = conn.values(centres).metric
-    return ShapeField(
+    result = ShapeField(
         system=conn.name,
         frame=conn.frame,
         kind=kind,
@@ -386,6 +402,7 @@ def shape_field(
         shape_labels=tuple(conn.shape_labels),
         medium_kind=conn.kind,
     )
+    return refuse_non_finite(result, "the field")
 
 
 @dataclass(frozen=True)
@@ -484,14 +501,19 @@ def metric_surface_field(
     -------
     MetricSurfaceField
     """
+    model = checked_model(model)
     conn = model.connection
     if conn.dim != 2:
         raise InvalidParameterError(
             f"--kind surface needs 2 shape variables, {conn.name} has {conn.dim}"
         )
-    if grid < 3:
+    if checked_integer(grid, "grid") < 3:
         raise InvalidParameterError(f"--kind surface needs --grid ≥ 3, got {grid}")
-    span = shape_range or conn.shape_range
+    check_grid_nodes(grid, 2, "--grid", "SURFACE_NODES")
+    span = conn.shape_range if shape_range is None else checked_span(shape_range, "shape_range")
     axes, mesh = shape_grid([span] * 2, grid)
     surface = metric_surface(axes, conn.metric(mesh))
-    return MetricSurfaceField(conn.name, model.body.metric_name, surface, tuple(conn.shape_labels))
+    result = MetricSurfaceField(
+        conn.name, model.body.metric_name, surface, tuple(conn.shape_labels)
+    )
+    return refuse_non_finite(result, "the metric surface")

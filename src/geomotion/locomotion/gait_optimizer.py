@@ -30,12 +30,21 @@ from scipy.optimize import minimize
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.limits import check_size
+from geomotion.locomotion._arguments import (
+    checked_connection,
+    checked_integer,
+    checked_span,
+    refuse_non_finite,
+)
+from geomotion.locomotion._limits import MAX_GAIT_ITERATIONS, check_optimizer_waypoints
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gait_problem import REPORT_RTOL, GaitProblem, self_intersects
 from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.locomotion.reconstruction import exact_displacement
 from geomotion.locomotion.soap_bubble import soap_bubble_flow
+from geomotion.native_output import captured_native_output
 
 __all__ = [
     "GAIT_FRAME",
@@ -204,6 +213,20 @@ def _check_choices(**chosen: str) -> None:
             raise InvalidParameterError(f"{name} must be one of {', '.join(_CHOICES[name])}")
 
 
+def _checked_start(initial: Any) -> PacedGait:
+    """The optimiser's start: a :class:`PacedGait`; a :class:`Gait` is sampled at 16 waypoints."""
+    from geomotion.locomotion.gaits import Gait
+
+    if isinstance(initial, PacedGait):
+        return initial
+    if isinstance(initial, Gait):
+        return PacedGait.from_gait(initial, GAIT_WAYPOINTS)
+    raise InvalidParameterError(
+        f"`initial` must be a PacedGait (e.g. circle_start(-1, 16, shape_range=(-2, 2))) or a "
+        f"Gait, got {type(initial).__name__}"
+    )
+
+
 def _active_bounds(curve: FloatArray, lo: float, hi: float) -> list[dict[str, Any]]:
     """The shape bounds a gait ``(Q, n)`` touches (within 1e-6 of the range)."""
     tol = 1e-6 * (hi - lo)
@@ -261,11 +284,48 @@ def optimize_gait(
         Raises :class:`SolverError` when the solver returns non-finite waypoints.
     """
     _check_choices(objective=objective, direction=direction, cost=cost, method=method)
+    connection = checked_connection(connection)
+    initial = _checked_start(initial)
+    if shape_range is not None:
+        shape_range = checked_span(shape_range, "shape_range")
+    check_optimizer_waypoints(initial.count)
+    if max_iterations is None:
+        max_iterations = 500 if method == "nlp" else 3000
+    if checked_integer(max_iterations, "max_iterations") < 1:
+        raise InvalidParameterError(f"max_iterations must be at least 1, got {max_iterations}")
+    check_size(
+        int(max_iterations),
+        "max_iterations",
+        "GAIT_ITERATIONS",
+        MAX_GAIT_ITERATIONS,
+        "an iteration takes up to a second",
+    )
     if initial.dim != connection.dim:
         raise InvalidParameterError(
             f"initial gait has {initial.dim} shape variables, {connection.name} has "
             f"{connection.dim}"
         )
+    # everything numerical runs with the native output captured: CasADi's warnings (the
+    # compiled models, the inertial cost) never reach the terminal
+    with captured_native_output():
+        return _optimize(
+            connection,
+            initial,
+            (objective, direction, cost, method),
+            shape_range,
+            int(max_iterations),
+        )
+
+
+def _optimize(
+    connection: Connection,
+    initial: PacedGait,
+    choices: tuple[str, str, str, str],
+    shape_range: tuple[float, float] | None,
+    max_iterations: int,
+) -> GaitResult:
+    """The optimisation proper, on checked arguments (see :func:`optimize_gait`)."""
+    objective, direction, cost, method = choices
     problem = GaitProblem(connection, initial.count, shape_range=shape_range)
     lo, hi = problem.bounds
     w0 = initial.waypoints
@@ -284,10 +344,6 @@ def optimize_gait(
             "(move or enlarge it)"
         )
     cost0, _ = problem.cost(cost, w0)
-    if max_iterations is None:
-        max_iterations = 500 if method == "nlp" else 3000
-    if max_iterations < 1:
-        raise InvalidParameterError(f"max_iterations must be at least 1, got {max_iterations}")
     t0 = time.perf_counter()
     if method == "nlp":
         waypoints, iterations, success, status = _solve_nlp(
@@ -318,7 +374,7 @@ def optimize_gait(
     if crossing and success:
         success, status = False, "the optimised gait crosses itself"
     active = _active_bounds(curve, lo, hi)
-    return GaitResult(
+    result = GaitResult(
         system=connection.name,
         frame=connection.frame,
         objective=objective,
@@ -339,6 +395,7 @@ def optimize_gait(
         initial_displacement=initial_g,
         method=method,
     )
+    return refuse_non_finite(result, "the gait optimiser")
 
 
 def _solve_nlp(

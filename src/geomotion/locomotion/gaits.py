@@ -17,6 +17,7 @@ from scipy.interpolate import CubicSpline
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._gait_checks import gait_angle, gait_array, gait_flag, gait_vector
 
 __all__ = [
     "CircleGait",
@@ -148,13 +149,7 @@ class Gait(ABC):
 
 
 def _vector(value: ArrayLike, name: str, dim: int | None = None) -> FloatArray:
-    arr = np.atleast_1d(np.asarray(value, dtype=float))
-    if arr.ndim != 1 or (dim is not None and arr.size != dim) or arr.size < 2:
-        want = f"{dim} numbers" if dim else "at least two numbers"
-        raise InvalidParameterError(f"{name} needs {want}, got {np.asarray(value).tolist()}")
-    if not np.all(np.isfinite(arr)):
-        raise InvalidParameterError(f"{name} must be finite")
-    return arr
+    return gait_vector(value, name, dim)
 
 
 class EllipseGait(Gait):
@@ -183,8 +178,8 @@ class EllipseGait(Gait):
         if not (0 <= i < self.dim and 0 <= j < self.dim and i != j):
             raise InvalidParameterError(f"gait plane {plane} is not a pair of shape variables")
         self.semi_axes = (a, b)
-        self.angle = float(angle)
-        self.clockwise = bool(clockwise)
+        self.angle = gait_angle(angle)
+        self.clockwise = gait_flag(clockwise)
         self.plane = (i, j)
         self._u = np.zeros(self.dim)
         self._v = np.zeros(self.dim)
@@ -297,8 +292,8 @@ class FourierGait(Gait):
     def __init__(self, mean: ArrayLike, cos: ArrayLike, sin: ArrayLike) -> None:
         self.mean = _vector(mean, "mean")
         self.dim = self.mean.size
-        self.cos = np.atleast_2d(np.asarray(cos, dtype=float))
-        self.sin = np.atleast_2d(np.asarray(sin, dtype=float))
+        self.cos = np.atleast_2d(gait_array(cos, "Fourier cos coefficients"))
+        self.sin = np.atleast_2d(gait_array(sin, "Fourier sin coefficients"))
         if self.cos.shape != self.sin.shape or self.cos.shape[-1] != self.dim:
             raise InvalidParameterError(
                 f"Fourier coefficients must both be (K, {self.dim}); got "
@@ -391,7 +386,7 @@ class FourierGait(Gait):
 
 
 def _closed_points(points: ArrayLike, what: str, require_closed: bool) -> FloatArray:
-    pts = np.asarray(points, dtype=float)
+    pts = gait_array(points, f"{what} points")
     if pts.ndim != 2 or pts.shape[1] < 2 or pts.shape[0] < 3:
         raise InvalidParameterError(f"{what} needs at least 3 points of ≥ 2 shape variables")
     if not np.all(np.isfinite(pts)):
@@ -593,4 +588,3 @@ class SplineGait(Gait):
         dict
         """
         return {"kind": self.kind, "samples": self.samples.tolist()}
-

@@ -7,6 +7,7 @@ in its own body frame or in minimum-perturbation coordinates derived from it.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
@@ -112,6 +113,17 @@ def locomotion_model(
     -------
     LocomotionModel
     """
+    if isinstance(system, os.PathLike):
+        system = os.fspath(system)
+    if not isinstance(system, str):
+        raise InvalidParameterError(
+            f"`system` must be a system name, a .toml file or a saved fit, got "
+            f"{type(system).__name__}"
+        )
+    if shape_range is not None:
+        from geomotion.locomotion._arguments import checked_span
+
+        shape_range = checked_span(shape_range, "shape_range")
     if system.endswith(FIT_SUFFIXES):
         from geomotion.empirical.fitted import FittedBody, fitted_connection
 

@@ -18,6 +18,8 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.locomotion._arguments import checked_array, checked_gait, checked_number
+from geomotion.locomotion._limits import check_waypoints
 from geomotion.locomotion.gaits import FourierGait, Gait
 
 __all__ = ["PacedGait", "circle_start", "trig_matrices"]
@@ -68,14 +70,14 @@ class PacedGait:
     period: float = 1.0
 
     def __post_init__(self) -> None:
-        w = np.asarray(self.waypoints, dtype=float)
+        w = checked_array(self.waypoints, "waypoints")
         if w.ndim != 2 or w.shape[0] < 3 or w.shape[1] < 2:
             raise InvalidParameterError(
                 f"a paced gait needs at least 3 waypoints of ≥ 2 shape variables, got {w.shape}"
             )
-        if not np.all(np.isfinite(w)):
-            raise InvalidParameterError("gait waypoints must be finite")
-        if not (np.isfinite(self.period) and self.period > 0):
+        check_waypoints(w.shape[0])
+        period = checked_number(self.period, "period")
+        if not period > 0:
             raise InvalidParameterError(f"gait period must be > 0, got {self.period}")
         object.__setattr__(self, "waypoints", w)
 
@@ -174,9 +176,11 @@ class PacedGait:
         -------
         PacedGait
         """
-        if int(count) != count or count < 3:
-            raise InvalidParameterError(f"waypoints must be an integer ≥ 3, got {count}")
-        return cls(gait.point(np.arange(int(count)) / count), period)
+        integral = isinstance(count, int | np.integer | float) and float(count).is_integer()
+        if isinstance(count, bool) or not integral or count < 3:
+            raise InvalidParameterError(f"waypoints must be an integer ≥ 3, got {count!r}")
+        check_waypoints(int(count))
+        return cls(checked_gait(gait).point(np.arange(int(count)) / count), period)
 
     def to_dict(self) -> dict[str, Any]:
         """Waypoints, times and period.

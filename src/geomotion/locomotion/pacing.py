@@ -29,14 +29,35 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry import MetricField
 from geomotion.geometry.christoffel import quadratic_christoffel
+from geomotion.limits import check_size
+from geomotion.locomotion._arguments import (
+    checked_gait,
+    checked_integer,
+    checked_metric_field,
+    checked_number,
+    refuse_non_finite,
+)
+from geomotion.locomotion._limits import MAX_PACING_NODES, check_waypoints
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gaits import Gait
 from geomotion.locomotion.paced_gait import PacedGait
+from geomotion.native_output import captured_native_output
 
-__all__ = ["PACING_NODES", "PACING_PERIOD", "PACING_WAYPOINTS", "GaitPacing", "pace_gait"]
+__all__ = [
+    "PACING_NODES",
+    "PACING_PERIOD",
+    "PACING_PERIOD_RANGE",
+    "PACING_WAYPOINTS",
+    "GaitPacing",
+    "pace_gait",
+]
 
 #: cycle duration ``T`` of a pacing, s
 PACING_PERIOD = 1.0
+#: admissible periods, s: the pacing scales exactly with ``T`` (rates ``∝ 1/T``, ``∫‖τ‖² ∝ T⁻³``),
+#: so beyond this range only the floating-point range is exercised (``T = 1e308`` underflowed
+#: the rates to zero and IPOPT's bounds to NaN)
+PACING_PERIOD_RANGE = (1e-6, 1e6)
 #: collocation nodes of the pacing problem
 PACING_NODES = 128
 #: waypoints, evenly spaced in time, at which the paced gait is reported
@@ -205,12 +226,38 @@ def pace_gait(
     GaitPacing
         Raises :class:`SolverError` when IPOPT fails.
     """
+    metric, gait = checked_metric_field(metric), checked_gait(gait)
+    if gait.dim != metric.dim:
+        raise InvalidParameterError(
+            f"gait has {gait.dim} shape variables but the metric has {metric.dim}"
+        )
     if cost not in ("pathlength", "inertial"):
         raise InvalidParameterError(f"cost must be pathlength or inertial, got {cost!r}")
-    if not (np.isfinite(period) and period > 0):
-        raise InvalidParameterError(f"period must be > 0, got {period}")
-    if nodes < 8 or waypoints < 3:
+    low, high = PACING_PERIOD_RANGE
+    if not low <= checked_number(period, "period") <= high:
+        raise InvalidParameterError(f"period must be in [{low:g}, {high:g}] s, got {period:g}")
+    if checked_integer(nodes, "nodes") < 8 or checked_integer(waypoints, "waypoints") < 3:
         raise InvalidParameterError("pacing needs ≥ 8 nodes and ≥ 3 waypoints")
+    check_size(
+        nodes, "nodes", "PACING_NODES", MAX_PACING_NODES, "IPOPT's problem grows with the nodes"
+    )
+    check_waypoints(waypoints)
+    if not isinstance(name, str):
+        raise InvalidParameterError(f"`name` must be a string, got {type(name).__name__}")
+    with captured_native_output():  # CasADi (compiled models) and IPOPT print natively
+        return _pace(metric, gait, cost, float(period), int(nodes), int(waypoints), name)
+
+
+def _pace(
+    metric: MetricField,
+    gait: Gait,
+    cost: str,
+    period: float,
+    nodes: int,
+    waypoints: int,
+    name: str,
+) -> GaitPacing:
+    """The pacing proper, on checked arguments (see :func:`pace_gait`)."""
     phase = np.arange(nodes) / nodes
     mid = phase + 0.5 / nodes
     speed_nodes = _along(metric, gait, phase)[0]
@@ -239,7 +286,10 @@ def pace_gait(
             {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes", "ipopt.tol": 1e-10},
         )
         t0 = time.perf_counter()
-        sol = solver(x0=constant, lbx=1e-6 * constant.min(), lbg=period, ubg=period)
+        try:
+            sol = solver(x0=constant, lbx=1e-6 * constant.min(), lbg=period, ubg=period)
+        except RuntimeError as exc:  # CasADi refuses an ill-posed problem
+            raise SolverError(f"pacing failed: {' '.join(str(exc).split())[:300]}") from None
         solve_time = time.perf_counter() - t0
         stats = solver.stats()
         iterations = int(stats.get("iter_count", 0))
@@ -250,7 +300,7 @@ def pace_gait(
     samples = _resample(phase, rate, period, waypoints)
     paced = PacedGait(gait.point(samples), period)
     uniform = PacedGait(gait.point(np.arange(waypoints) / waypoints), period)
-    return GaitPacing(
+    result = GaitPacing(
         system=name,
         cost_name=cost,
         period=period,
@@ -265,3 +315,4 @@ def pace_gait(
         success=success,
         gait_kind=gait.kind,
     )
+    return refuse_non_finite(result, "the pacing")

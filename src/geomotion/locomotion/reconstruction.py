@@ -394,9 +394,19 @@ def displacement(
     -------
     DisplacementResult
     """
-    if gait.dim != connection.dim:
-        from geomotion.errors import InvalidParameterError
+    from geomotion.errors import InvalidParameterError
+    from geomotion.locomotion._arguments import (
+        checked_connection,
+        checked_gait,
+        checked_integer,
+        refuse_non_finite,
+    )
+    from geomotion.locomotion._limits import check_waypoints
 
+    connection, gait = checked_connection(connection), checked_gait(gait)
+    if waypoints is not None:
+        check_waypoints(checked_integer(waypoints, "waypoints", low=3))
+    if gait.dim != connection.dim:
         raise InvalidParameterError(
             f"gait has {gait.dim} shape variables but {connection.name} has {connection.dim}"
         )
@@ -416,7 +426,7 @@ def displacement(
         from geomotion.locomotion.paced_gait import PacedGait
 
         costs = gait_costs(connection, PacedGait.from_gait(gait, waypoints)).to_dict()
-    return DisplacementResult(
+    result = DisplacementResult(
         costs=costs,
         system=connection.name,
         frame=connection.frame,
@@ -427,3 +437,4 @@ def displacement(
         path_length=gait_path_length(connection, gait),
         area=gait.signed_area(),
     )
+    return refuse_non_finite(result, "the displacement")

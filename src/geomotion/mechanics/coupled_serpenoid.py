@@ -50,8 +50,12 @@ class CoupledSerpenoid(Serpenoid):
             raise SpecificationError("CoupledSerpenoid needs the ideal-fluid-coupled medium")
         super().__init__(name, Medium("vacuum"), **kwargs)
         for key, value in (("half_width", half_width), ("body_density", body_density)):
-            if not np.isfinite(value) or value <= 0:
-                raise InvalidParameterError(f"serpenoid {key} must be > 0, got {value}")
+            if isinstance(value, bool) or not isinstance(value, int | float | np.number):
+                raise InvalidParameterError(f"serpenoid {key} must be a number, got {value!r}")
+            if not np.isfinite(value) or not 1e-12 <= value <= 1e12:
+                raise InvalidParameterError(
+                    f"serpenoid {key} must be > 0, within [1e-12, 1e12] (SI), got {value}"
+                )
         self.medium = medium
         self.half_width = float(half_width)
         self.body_density = float(body_density)

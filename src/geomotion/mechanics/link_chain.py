@@ -28,7 +28,15 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
-from geomotion.mechanics.locomotor import Locomotor, check_range, undefined_shape
+from geomotion.mechanics.locomotor import (
+    MAX_CHAIN_LINKS,
+    MAX_PANELS,
+    Locomotor,
+    check_link_scale,
+    check_model_size,
+    check_range,
+    undefined_shape,
+)
 from geomotion.mechanics.media import Medium, ellipse_added_mass_diagonal, link_tensor
 from geomotion.mechanics.symbolic import CompiledArray
 
@@ -75,8 +83,11 @@ class ChainLink:
         """
         values = [self.length, self.mass, self.inertia]
         values += list(self.semi_axes or ()) + list(self.added_mass or ())
-        if not all(np.isfinite(v) for v in values):
-            raise SpecificationError(f"link {index}: values must be finite")
+        check_link_scale(
+            f"link {index}",
+            [self.length, *(self.semi_axes or ())],
+            [self.mass, self.inertia, *(self.added_mass or ())],
+        )
         if self.length <= 0:
             raise SpecificationError(f"link {index}: length must be > 0, got {self.length}")
         if self.mass < 0 or self.inertia < 0:
@@ -180,6 +191,13 @@ class LinkChain(Locomotor):
     ) -> None:
         if len(links) < 2:
             raise SpecificationError("a locomotor chain needs at least two links")
+        check_model_size(
+            len(links),
+            "the chain's links",
+            "CHAIN_LINKS",
+            MAX_CHAIN_LINKS,
+            "its symbolic model takes about 30 s to build at 8 links and 80 s at 10",
+        )
         for index, link in enumerate(links, start=1):
             link.check(index)
         if medium.name == "ideal-fluid":
@@ -471,8 +489,18 @@ class CoupledFluidChain(LinkChain):
         for index, link in enumerate(self.links, start=1):
             if link.semi_axes is None:
                 raise SpecificationError(f"link {index}: a coupled-fluid link needs semi_axes")
-        if int(panels) != panels or panels < 16:
+        if isinstance(panels, bool) or not isinstance(panels, int | float | np.integer):
+            raise InvalidParameterError(f"panels must be an integer ≥ 16, got {panels!r}")
+        if not np.isfinite(panels) or int(panels) != panels or panels < 16:
             raise InvalidParameterError(f"panels must be an integer ≥ 16, got {panels}")
+        check_model_size(
+            int(panels),
+            "panels",
+            "PANELS",
+            MAX_PANELS,
+            "each shape of the coupled flow costs about 0.4 s at 400 panels per link, and a "
+            "tabulation has 625 shapes",
+        )
         self.panels = int(panels)
 
     def _fluid(self, shape: FloatArray) -> FloatArray:

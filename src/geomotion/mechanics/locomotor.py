@@ -29,9 +29,87 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError
+from geomotion.limits import check_size
 from geomotion.mechanics.media import Medium
 
-__all__ = ["Locomotor", "check_range", "pfaffian_blocks", "undefined_shape"]
+__all__ = [
+    "LINK_SCALE_RANGE",
+    "MAX_CHAIN_LINKS",
+    "MAX_PANELS",
+    "MAX_SERPENOID_NODES",
+    "SHAPE_RANGE_FACTOR",
+    "Locomotor",
+    "check_link_scale",
+    "check_model_size",
+    "check_range",
+    "pfaffian_blocks",
+    "undefined_shape",
+]
+
+#: most links of a locomotor chain (``GEOMOTION_MAX_CHAIN_LINKS``): the symbolic build and the
+#: first connection take about 1 s for 3 links, 12 s for 6, 30 s for 8 and 80 s for 10
+MAX_CHAIN_LINKS = 8
+#: most boundary panels per link of the coupled flow (``GEOMOTION_MAX_PANELS``): one shape costs
+#: about 0.06 s at 96 panels and 0.4 s at 400, times the 625 shapes of a tabulation
+MAX_PANELS = 400
+#: most Chebyshev nodes of a serpenoid (``GEOMOTION_MAX_SERPENOID_NODES``): a displacement takes
+#: about 17 s at 513 nodes; 4097 nodes took 144 s for one connection
+MAX_SERPENOID_NODES = 513
+#: shapes beyond this many times the model's shape range (its largest bound, at least 1) are
+#: refused: hundreds of turns of a joint, where sines have lost their digits
+SHAPE_RANGE_FACTOR = 1000.0
+
+
+#: link lengths and semi-axes (m) lie in this range; masses, inertias and added masses are 0 or
+#: within its cube (SI): beyond it the Pfaffian's products overflow or lose their digits
+LINK_SCALE_RANGE = (1e-12, 1e12)
+
+
+def check_link_scale(where: str, lengths: Sequence[Any], inertias: Sequence[Any]) -> None:
+    """Refuse a link whose numbers are not finite reals in :data:`LINK_SCALE_RANGE`.
+
+    Parameters
+    ----------
+    where : str
+        The link, for the message (``"link 2"``).
+    lengths : sequence
+        Its length and semi-axes, m.
+    inertias : sequence
+        Its mass, inertia and added masses (SI).
+    """
+    from geomotion.errors import SpecificationError
+
+    values = [*lengths, *inertias]
+    if any(isinstance(v, bool) or not isinstance(v, int | float | np.number) for v in values):
+        raise SpecificationError(f"{where}: values must be numbers, got {values}")
+    if not all(np.isfinite(v) for v in values):
+        raise SpecificationError(f"{where}: values must be finite")
+    lo, hi = LINK_SCALE_RANGE
+    if any(not lo <= abs(v) <= hi for v in lengths) or any(
+        v != 0 and not lo**3 <= abs(v) <= hi**3 for v in inertias
+    ):
+        raise SpecificationError(
+            f"{where}: lengths must be within [{lo:g}, {hi:g}] m and masses, inertias 0 or "
+            f"within [{lo**3:g}, {hi**3:g}] (SI), got {values}"
+        )
+
+
+def check_model_size(value: int, what: str, name: str, default: int, why: str) -> int:
+    """:func:`geomotion.limits.check_size` for a model's size (links, panels, nodes).
+
+    Parameters
+    ----------
+    value : int
+        The requested size.
+    what, name, default, why
+        As :func:`~geomotion.limits.check_size`.
+
+    Returns
+    -------
+    int
+        ``value``.
+    """
+    return check_size(int(value), what, name, default, why)
 
 
 class Locomotor(ABC):
@@ -123,6 +201,12 @@ class Locomotor(ABC):
             )
         if not np.all(np.isfinite(arr)):
             raise InvalidParameterError("shape values must be finite")
+        bound = SHAPE_RANGE_FACTOR * max(1.0, *(abs(float(v)) for v in self.shape_range))
+        if arr.size and float(np.max(np.abs(arr))) > bound:
+            raise InvalidParameterError(
+                f"shape values of {self.name} must be within ±{bound:g} ({SHAPE_RANGE_FACTOR:g} "
+                f"times its shape range), got {float(np.max(np.abs(arr))):g}"
+            )
         return arr
 
     def check_shape(self, r: ArrayLike) -> None:  # noqa: B027 - optional hook

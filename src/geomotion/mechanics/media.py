@@ -18,6 +18,7 @@ from geomotion.errors import InvalidParameterError
 
 __all__ = [
     "MEDIA",
+    "MEDIUM_SCALE_RANGE",
     "Medium",
     "ellipse_added_mass_diagonal",
     "link_tensor",
@@ -26,6 +27,9 @@ __all__ = [
 
 
 #: medium name → "inertial" or "viscous"
+#: a medium's density, drag and drag ratio lie in this range (SI): twelve decades either side
+MEDIUM_SCALE_RANGE = (1e-12, 1e12)
+
 MEDIA: dict[str, str] = {
     "vacuum": "inertial",
     "ideal-fluid": "inertial",
@@ -61,10 +65,17 @@ class Medium:
         if self.name not in MEDIA:
             known = ", ".join(MEDIA)
             raise InvalidParameterError(f"unknown medium {self.name!r}; known media: {known}")
+        lo, hi = MEDIUM_SCALE_RANGE
         for key in ("density", "drag", "drag_ratio"):
             value = getattr(self, key)
+            if isinstance(value, bool) or not isinstance(value, int | float | np.number):
+                raise InvalidParameterError(f"medium {key} must be a number, got {value!r}")
             if not np.isfinite(value) or value <= 0:
                 raise InvalidParameterError(f"medium {key} must be > 0, got {value}")
+            if not lo <= value <= hi:
+                raise InvalidParameterError(
+                    f"medium {key} must be within [{lo:g}, {hi:g}] (SI), got {value:g}"
+                )
 
     @property
     def kind(self) -> str:

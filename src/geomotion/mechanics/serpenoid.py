@@ -32,7 +32,12 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError
-from geomotion.mechanics.locomotor import Locomotor, check_range
+from geomotion.mechanics.locomotor import (
+    MAX_SERPENOID_NODES,
+    Locomotor,
+    check_model_size,
+    check_range,
+)
 from geomotion.mechanics.media import Medium
 
 __all__ = ["CONTACT_MODES", "SERPENOID_FRAMES", "Serpenoid", "spectral_integration"]
@@ -134,8 +139,12 @@ class Serpenoid(Locomotor):
             ("sharpness", sharpness),
             ("contact_scale", contact_scale),
         ):
-            if not np.isfinite(value) or value <= 0:
-                raise InvalidParameterError(f"serpenoid {key} must be > 0, got {value}")
+            if isinstance(value, bool) or not isinstance(value, int | float | np.number):
+                raise InvalidParameterError(f"serpenoid {key} must be a number, got {value!r}")
+            if not np.isfinite(value) or not 1e-12 <= value <= 1e12:
+                raise InvalidParameterError(
+                    f"serpenoid {key} must be > 0, within [1e-12, 1e12] (SI), got {value}"
+                )
         if contact not in CONTACT_MODES:
             raise InvalidParameterError(f"contact must be one of {', '.join(CONTACT_MODES)}")
         if not (np.isfinite(smoothing) and 0.0 <= smoothing < 1.0):
@@ -145,8 +154,17 @@ class Serpenoid(Locomotor):
                 f"unknown body frame {frame!r} for {name}; choose "
                 f"{', '.join(SERPENOID_FRAMES)} or minimum-perturbation"
             )
-        if int(nodes) != nodes or nodes < 5 or nodes % 2 == 0:
+        if isinstance(nodes, bool) or not isinstance(nodes, int | float | np.integer):
+            raise InvalidParameterError(f"nodes must be an odd integer ≥ 5, got {nodes!r}")
+        if not np.isfinite(nodes) or int(nodes) != nodes or nodes < 5 or nodes % 2 == 0:
             raise InvalidParameterError(f"nodes must be an odd integer ≥ 5, got {nodes}")
+        check_model_size(
+            int(nodes),
+            "nodes",
+            "SERPENOID_NODES",
+            MAX_SERPENOID_NODES,
+            "a displacement takes about 17 s at 513 nodes and one connection 144 s at 4097",
+        )
         self.name = name
         self.medium = medium
         self.length = float(length)

@@ -9,6 +9,7 @@ length with lateral/longitudinal ratio 2.
 
 from __future__ import annotations
 
+import os
 import tomllib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -19,9 +20,10 @@ from typing import Any
 import numpy as np
 
 from geomotion.errors import InvalidParameterError, SpecificationError, UnknownSystemError
+from geomotion.limits import check_size
 from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
 from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkChain
-from geomotion.mechanics.locomotor import Locomotor
+from geomotion.mechanics.locomotor import LINK_SCALE_RANGE, Locomotor
 from geomotion.mechanics.media import MEDIA, Medium
 from geomotion.mechanics.serpenoid import (
     CONTACT_MODES,
@@ -33,13 +35,21 @@ from geomotion.systems.spec import number_field as _number
 
 __all__ = [
     "LOCOMOTORS",
+    "MAX_TOML_BYTES",
+    "PARAMETER_MAGNITUDE",
     "LocomotorEntry",
     "build_locomotor",
     "get_locomotor",
     "locomotor_from_spec",
+    "read_locomotor_file",
 ]
 
 Param = float | str
+
+#: largest locomotor file read (``GEOMOTION_MAX_TOML_BYTES``): 1 MiB holds thousands of links
+MAX_TOML_BYTES = 2**20
+#: a catalogue parameter's magnitude at most (SI); the models check tighter ranges of their own
+PARAMETER_MAGNITUDE = 1e12
 
 
 @dataclass(frozen=True)
@@ -296,6 +306,7 @@ def build_locomotor(
     -------
     Locomotor
     """
+    _check_request(name, params, frame)
     if name not in LOCOMOTORS:
         known = ", ".join(LOCOMOTORS)
         raise UnknownSystemError(f"unknown locomotor {name!r}; known locomotors: {known}")
@@ -309,14 +320,15 @@ def build_locomotor(
         if isinstance(merged[key], str):
             merged[key] = str(value)
             continue
-        try:
-            number = float(value)
-        except (TypeError, ValueError):
-            raise InvalidParameterError(
-                f"parameter {key} must be a number, got {value!r}"
-            ) from None
+        if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+            raise InvalidParameterError(f"parameter {key} must be a number, got {value!r}")
+        number = float(value)
         if not np.isfinite(number):
             raise InvalidParameterError(f"parameter {key} must be finite")
+        if abs(number) > PARAMETER_MAGNITUDE:
+            raise InvalidParameterError(
+                f"parameter {key} = {number:g} is beyond ±{PARAMETER_MAGNITUDE:g} (SI)"
+            )
         merged[key] = number
     for key in entry.positive:
         if not float(merged[key]) > 0:
@@ -324,7 +336,57 @@ def build_locomotor(
     return _build_cached(name, tuple(sorted(merged.items())), frame or entry.frame)
 
 
+def _check_request(name: Any, params: Any, frame: Any) -> None:
+    """Refuse a name, parameters or frame of the wrong type (one message naming the argument)."""
+    if not isinstance(name, str):
+        raise InvalidParameterError(
+            f"`name` must be a locomotor name or a .toml file, got {type(name).__name__}"
+        )
+    if params is not None and not isinstance(params, Mapping):
+        raise InvalidParameterError(
+            f"`params` must be a mapping NAME → value, got {type(params).__name__}"
+        )
+    if frame is not None and not isinstance(frame, str):
+        raise InvalidParameterError(f"`frame` must be a frame name, got {type(frame).__name__}")
+
+
 # --- user chains in TOML ----------------------------------------------------------------------
+
+
+def read_locomotor_file(name: str) -> dict[str, Any]:
+    """The parsed TOML document of a locomotor file; every reading failure is one message.
+
+    Parameters
+    ----------
+    name : str
+        The file's path.
+
+    Returns
+    -------
+    dict
+        The document.
+    """
+    path = Path(name)
+    if not path.is_file():
+        raise SpecificationError(f"system file {name!r} does not exist")
+    check_size(
+        path.stat().st_size,
+        f"the size of {path.name} (bytes)",
+        "TOML_BYTES",
+        MAX_TOML_BYTES,
+        "a locomotor file is a few tables; it is read into memory whole",
+    )
+    try:
+        text = path.read_bytes().decode("utf-8")
+        return tomllib.loads(text)
+    except UnicodeDecodeError as exc:
+        raise SpecificationError(
+            f"{path.name}: not UTF-8 text (byte {exc.start}); save it as UTF-8"
+        ) from None
+    except tomllib.TOMLDecodeError as exc:
+        raise SpecificationError(f"{path.name}: malformed TOML ({exc})") from None
+    except OSError as exc:
+        raise SpecificationError(f"{path.name}: cannot read ({exc.strerror or exc})") from None
 
 
 def _pair(table: Mapping[str, Any], key: str, where: str, size: int) -> tuple[float, ...] | None:
@@ -378,7 +440,15 @@ def locomotor_from_spec(
     if not isinstance(table, dict):
         raise SpecificationError(f"{source}: missing [locomotor] table")
     medium_name = table.get("medium", "vacuum")
-    if medium_name not in MEDIA or medium_name in ("viscous-contact", "empirical"):
+    if (
+        not isinstance(medium_name, str)
+        or medium_name not in MEDIA
+        or medium_name
+        in (
+            "viscous-contact",
+            "empirical",
+        )
+    ):
         raise SpecificationError(
             f"{source}: medium must be vacuum, ideal-fluid, ideal-fluid-coupled or viscous"
         )
@@ -401,6 +471,12 @@ def locomotor_from_spec(
             raise SpecificationError(f"{where}: unknown keys {sorted(unknown)}")
         length = _number(raw, "length", where)
         mass = _number(raw, "mass", where, 0.0)
+        lo, hi = LINK_SCALE_RANGE
+        if not (lo <= abs(length) <= hi and abs(mass) <= hi**3):  # before m L² can overflow
+            raise SpecificationError(
+                f"{where}: length must be within [{lo:g}, {hi:g}] m and mass at most "
+                f"{hi**3:g} kg, got {length:g} and {mass:g}"
+            )
         inertia = _number(raw, "inertia", where, mass * length**2 / 12.0)
         links.append(
             ChainLink(
@@ -445,19 +521,15 @@ def get_locomotor(
     Locomotor
         Raises :class:`UnknownSystemError` for an unknown name.
     """
+    if isinstance(name, os.PathLike):
+        name = os.fspath(name)
+    _check_request(name, params, frame)
     if name in LOCOMOTORS:
         return build_locomotor(name, params, frame)
     if name.endswith(".toml") or Path(name).is_file():
         if params:
             raise InvalidParameterError("parameters of a TOML locomotor are set in its file")
-        path = Path(name)
-        if not path.is_file():
-            raise SpecificationError(f"system file {name!r} does not exist")
-        try:
-            spec = tomllib.loads(path.read_text())
-        except tomllib.TOMLDecodeError as exc:
-            raise SpecificationError(f"{path.name}: malformed TOML ({exc})") from None
-        return locomotor_from_spec(spec, str(path), frame)
+        return locomotor_from_spec(read_locomotor_file(name), str(Path(name)), frame)
     known = ", ".join(LOCOMOTORS)
     raise UnknownSystemError(
         f"unknown locomotor {name!r}; known locomotors: {known} (or a .toml file)"
