@@ -52,7 +52,7 @@ from geomotion.empirical.synthetic import (
     read_power_csv,
 )
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion._arguments import checked_path
+from geomotion.locomotion._arguments import checked_array, checked_path
 from geomotion.locomotion.connection import TabulatedConnection
 
 __all__ = [
@@ -76,7 +76,9 @@ _CHUNK = 4_000_000
 
 
 def _axes(axes: Sequence[ArrayLike], n: int) -> tuple[FloatArray, ...]:
-    out = tuple(np.asarray(a, dtype=float) for a in axes)
+    if isinstance(axes, str | bytes) or not isinstance(axes, Sequence | np.ndarray):
+        raise InvalidParameterError(f"`axes` must be one array per shape variable, got {axes!r}")
+    out = tuple(checked_array(a, f"axes[{k}]") for k, a in enumerate(axes))
     if len(out) != n:
         raise InvalidParameterError(f"need one grid axis per shape variable ({n}), got {len(out)}")
     for k, a in enumerate(out):
@@ -90,7 +92,12 @@ def _axes(axes: Sequence[ArrayLike], n: int) -> tuple[FloatArray, ...]:
 def _bandwidth(bandwidth: Bandwidth, axes: Sequence[FloatArray]) -> FloatArray:
     if bandwidth is None:
         return np.array([(a[-1] - a[0]) / (len(a) - 1) for a in axes])
-    h = np.broadcast_to(np.asarray(bandwidth, dtype=float), (len(axes),)).copy()
+    spec = np.asarray(bandwidth, dtype=float)
+    if spec.ndim > 1 or spec.size not in (1, len(axes)):
+        raise InvalidParameterError(
+            f"bandwidth must be one value or one per axis ({len(axes)}), got {spec.shape}"
+        )
+    h = np.broadcast_to(spec.ravel() if spec.ndim else spec, (len(axes),)).copy()
     if not np.all(np.isfinite(h)) or np.any(h <= 0):
         raise InvalidParameterError(f"bandwidth must be > 0 (one or one per axis), got {bandwidth}")
     return h

@@ -358,9 +358,9 @@ def shape_field(
     -------
     ShapeField
     """
-    if kind not in FIELD_KINDS:
+    if not isinstance(kind, str) or kind not in FIELD_KINDS:
         raise InvalidParameterError(f"kind must be one of {', '.join(FIELD_KINDS)}, got {kind!r}")
-    if component not in COMPONENTS:
+    if not isinstance(component, str) or component not in COMPONENTS:
         raise InvalidParameterError(
             f"component must be one of {', '.join(COMPONENTS)}, got {component!r}"
         )
