@@ -220,3 +220,10 @@ def test_fit_out_creates_missing_folders(tmp_path):
 def test_wrong_types_are_refused_by_name(samples, call, needle):
     with pytest.raises(InvalidParameterError, match=needle):
         call(samples)
+
+
+@pytest.mark.parametrize("span", ["2,1", "1,1", "1", "1,2,3", "a,b", "1,,2"])
+def test_a_bad_range_names_the_option(span):
+    code, stdout, stderr = _run("fit", "--grid", "5", "--range", span)
+    assert _one_error_line(code, stdout, stderr), stderr
+    assert "--range" in stderr

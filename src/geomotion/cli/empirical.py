@@ -62,6 +62,8 @@ def fit(
     from geomotion.empirical.fitted import fit_dataset
 
     bounds = parse_shape_box(shape_range)
+    if bounds is not None and not bounds[0] < bounds[1]:
+        raise GeomotionError(f"--range needs LO < HI, got {shape_range!r}")
     run = fit_dataset(connection_data, metric_data, grid=grid, shape_range=bounds, out=out)
     failures = [f"--out {out}: {run.save_error}"] if run.save_error else []
     if plot:

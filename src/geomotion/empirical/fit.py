@@ -51,7 +51,7 @@ from geomotion.empirical.synthetic import (
     read_connection_csv,
     read_power_csv,
 )
-from geomotion.errors import InvalidParameterError
+from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.locomotion._arguments import checked_array, checked_path
 from geomotion.locomotion.connection import TabulatedConnection
 
@@ -433,7 +433,7 @@ def fit_samples(
             power_rms = float(np.sqrt(np.mean((power.power[inside] - predicted_power) ** 2)))
         else:
             raise InvalidParameterError("no power sample lies inside the fit box")
-    return EmpiricalFit(
+    fit = EmpiricalFit(
         axes=grid_axes,
         connection=a,
         metric=metric,
@@ -447,6 +447,10 @@ def fit_samples(
         metric_source=source,
         comments=tuple(comments),
     )
+    where = fit.non_finite()
+    if where:  # never returned as a success
+        raise SolverError(f"the fit produced non-finite numbers ({', '.join(where)})")
+    return fit
 
 
 def fit_from_csv(
