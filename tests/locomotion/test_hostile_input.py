@@ -279,3 +279,9 @@ def test_valid_commands_still_print_the_same_json():
 def test_a_long_chain_builds_from_a_spec_below_the_ceiling():
     spec = {"locomotor": {"medium": "vacuum"}, "links": [{"length": 1.0, "mass": 1.0}] * 3}
     assert locomotor_from_spec(spec).shape_dim == 2
+
+
+def test_a_gait_of_a_thousand_radians_is_refused_before_the_reconstruction():
+    start = time.perf_counter()
+    _refused(["displacement", *SWIM, "--center", "0,0", "--amplitude", "1000"], "within ±20")
+    assert time.perf_counter() - start < 10.0  # it took 14 s and 1.4 GB before

@@ -56,8 +56,9 @@ MAX_PANELS = 400
 #: about 17 s at 513 nodes; 4097 nodes took 144 s for one connection
 MAX_SERPENOID_NODES = 513
 #: shapes beyond this many times the model's shape range (its largest bound, at least 1) are
-#: refused: hundreds of turns of a joint, where sines have lost their digits
-SHAPE_RANGE_FACTOR = 1000.0
+#: refused: ±20 rad (three turns of a joint) for the chains, ±80 rad/m for the serpenoids. A
+#: gait of 1000 rad took 14 s and 1.4 GB to reconstruct, and one of 2000 rad did not converge
+SHAPE_RANGE_FACTOR = 10.0
 
 
 #: link lengths and semi-axes (m) lie in this range; masses, inertias and added masses are 0 or
