@@ -285,3 +285,23 @@ def test_a_gait_of_a_thousand_radians_is_refused_before_the_reconstruction():
     start = time.perf_counter()
     _refused(["displacement", *SWIM, "--center", "0,0", "--amplitude", "1000"], "within ±20")
     assert time.perf_counter() - start < 10.0  # it took 14 s and 1.4 GB before
+
+
+def _small_coupled():
+    from geomotion.systems.locomotors import build_locomotor
+
+    return build_locomotor("high-re-swimmer-coupled", {"panels": 16.0})
+
+
+def test_a_damaged_or_unwritable_tabulation_cache_only_costs_time(tmp_path, monkeypatch):
+    monkeypatch.setenv("GEOMOTION_CACHE", str(tmp_path / "cache"))
+    first = build_connection(_small_coupled(), grid=4)
+    (cached,) = (tmp_path / "cache").iterdir()
+    cached.write_bytes(cached.read_bytes()[:100])  # truncated, as an interrupted copy leaves it
+    again = build_connection(_small_coupled(), grid=4)
+    np.testing.assert_array_equal(again.grid_connection, first.grid_connection)
+    blocked = tmp_path / "a_file"
+    blocked.write_text("")
+    monkeypatch.setenv("GEOMOTION_CACHE", str(blocked / "cache"))  # its parent is a file
+    third = build_connection(_small_coupled(), grid=4)
+    np.testing.assert_array_equal(third.grid_connection, first.grid_connection)

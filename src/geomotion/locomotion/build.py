@@ -106,9 +106,9 @@ def tabulate(
 
     check_grid_nodes([len(a) for a in axes], len(axes), "the tabulation grid", "TABULATION_SHAPES")
     file = cache_folder() / f"{_key(locomotor, axes)}.npz"
-    if cache and file.is_file():
-        data = np.load(file)
-        a, m = data["connection"], data["metric"]
+    cached = _read_cache(file, axes, locomotor.shape_dim) if cache else None
+    if cached is not None:
+        a, m = cached
     else:
         mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
         locomotor.check_shape(mesh)
@@ -124,10 +124,7 @@ def tabulate(
         a = values.connection.reshape(mesh.shape[:-1] + values.connection.shape[-2:])
         m = values.metric.reshape(mesh.shape[:-1] + values.metric.shape[-2:])
         if cache:
-            file.parent.mkdir(parents=True, exist_ok=True)
-            temporary = file.with_suffix(".tmp.npz")
-            np.savez(temporary, connection=a, metric=m)
-            temporary.replace(file)
+            _write_cache(file, a, m)
     return TabulatedConnection(
         axes,
         a,
@@ -143,6 +140,38 @@ def tabulate(
             }
         },
     )
+
+
+def _read_cache(
+    file: Path, axes: tuple[FloatArray, ...], n: int
+) -> tuple[FloatArray, FloatArray] | None:
+    """A cached tabulation, or None when there is none or it is damaged (then recomputed)."""
+    import zipfile
+    import zlib
+
+    if not file.is_file():
+        return None
+    grid = tuple(len(x) for x in axes)
+    try:
+        with np.load(file, allow_pickle=False) as data:
+            a, m = np.asarray(data["connection"]), np.asarray(data["metric"])
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error):
+        return None
+    shapes_ok = a.shape == grid + (3, n) and m.shape == grid + (n, n)
+    if not shapes_ok or not (np.all(np.isfinite(a)) and np.all(np.isfinite(m))):
+        return None
+    return a, m
+
+
+def _write_cache(file: Path, a: FloatArray, m: FloatArray) -> None:
+    """Keep a tabulation for next time; a cache that cannot be written is skipped."""
+    from geomotion.outputs import atomic_write
+
+    try:
+        with atomic_write(file, "wb") as handle:
+            np.savez(handle, connection=a, metric=m)
+    except OSError:
+        pass  # the cache is an optimisation: a read-only or full disk only costs time later
 
 
 def build_connection(
