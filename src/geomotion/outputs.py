@@ -90,11 +90,23 @@ def check_output_path(
     folder = _first_existing_ancestor(target.parent)
     if not folder.is_dir():
         raise InvalidParameterError(f"{what} {text}: {folder} is a file, not a folder")
-    if not os.access(folder, os.W_OK | os.X_OK):
+    if not os.access(folder, os.W_OK | os.X_OK) or not _can_create_in(folder):
         raise InvalidParameterError(f"{what} {text}: cannot write in folder {folder}")
     if target.exists() and not os.access(target, os.W_OK):
         raise InvalidParameterError(f"{what} {text}: the file exists and is read-only")
     return target
+
+
+def _can_create_in(folder: Path) -> bool:
+    """Whether a file can really be created in ``folder`` (``os.access`` trusts root and /proc)."""
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".geomotion-probe-", dir=folder)
+    except OSError:
+        return False
+    os.close(fd)
+    with contextlib.suppress(OSError):
+        os.unlink(probe)
+    return True
 
 
 def _first_existing_ancestor(folder: Path) -> Path:

@@ -215,3 +215,11 @@ def test_atomic_write_gives_new_files_the_usual_permissions_and_keeps_existing_o
         assert (tmp_path / "new.csv").stat().st_mode & 0o777 == 0o640
     finally:
         os.umask(umask)
+
+
+def test_a_folder_that_only_claims_to_be_writable_is_refused():
+    # root's os.access says /proc is writable; creating a file there fails
+    if not os.access("/proc", os.W_OK):
+        pytest.skip("needs a folder that os.access calls writable but is not")
+    with pytest.raises(InvalidParameterError, match="cannot write in folder /proc"):
+        check_output_path("/proc/geomotion-x.png", "--plot", suffixes=figure_formats())
