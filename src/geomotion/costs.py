@@ -7,6 +7,7 @@ quadrature on each knot interval, from the exact ``q, q̇, q̈`` of the trajecto
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -18,6 +19,7 @@ from geomotion.geometry import decompose_trajectory, metric_speed
 from geomotion.mechanics import Mechanism
 from geomotion.results import ClosedForm
 from geomotion.serialization import dataclass_dict
+from geomotion.systems import as_mechanism
 from geomotion.trajectory import AnyTrajectory as Trajectory
 from geomotion.trajectory import trajectory_from_samples
 
@@ -26,6 +28,7 @@ __all__ = [
     "SampledCosts",
     "trajectory_costs",
     "sampled_trajectory_costs",
+    "read_samples_csv",
     "path_length",
     "joint_spline_energy",
     "inertial_cost",
@@ -259,13 +262,15 @@ def trajectory_costs(system: Mechanism, traj: Trajectory, points: int = 6) -> Tr
     TrajectoryCosts
         ∫‖u‖² dt, IC_τ, IC_F, metric path length and ∫‖q̈‖² dt (SI units).
     """
-    return TrajectoryCosts(
-        torque_squared=torque_squared(system, traj, points),
-        ic_tau=ic_tau(system, traj, points),
-        inertial_cost=inertial_cost(system, traj, points),
-        path_length=path_length(system, traj, points),
-        joint_spline_energy=joint_spline_energy(traj, points),
-    )
+    # a singular metric gives infinite costs, refused by the front doors: no warning spray
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        return TrajectoryCosts(
+            torque_squared=torque_squared(system, traj, points),
+            ic_tau=ic_tau(system, traj, points),
+            inertial_cost=inertial_cost(system, traj, points),
+            path_length=path_length(system, traj, points),
+            joint_spline_energy=joint_spline_energy(traj, points),
+        )
 
 
 def sampled_trajectory_costs(
@@ -298,7 +303,12 @@ def sampled_trajectory_costs(
         Wrong number of columns, too few or unordered samples, or a path outside the
         mechanism's constraints.
     """
-    raw = np.asarray(samples, dtype=float)
+    system = as_mechanism(system)
+    if not isinstance(source, str):
+        raise InvalidParameterError(f"`source` must be a string, got {type(source).__name__}")
+    if not isinstance(at_rest_ends, bool | np.bool_):
+        raise InvalidParameterError(f"`at_rest_ends` must be True or False, got {at_rest_ends!r}")
+    raw = _sample_table(samples)
     if raw.ndim != 2 or raw.shape[1] != system.dim + 1:
         raise InvalidParameterError(
             f"{source} must have {system.dim + 1} columns (t and {system.dim} coordinates)"
@@ -306,4 +316,97 @@ def sampled_trajectory_costs(
     raw = raw[~np.all(np.isnan(raw), axis=1)]
     traj = trajectory_from_samples(raw[:, 0], raw[:, 1:], at_rest_ends=at_rest_ends)
     system.validate(traj.evaluate(traj.sample(401))[0], what="the sampled trajectory", tol=1e-3)
-    return SampledCosts(system.name, traj.duration, trajectory_costs(system, traj))
+    result = SampledCosts(system.name, traj.duration, trajectory_costs(system, traj))
+    from geomotion.planning._arguments import require_finite_result
+
+    return require_finite_result(result, f"the costs of {source}")
+
+
+def _sample_table(samples: ArrayLike) -> FloatArray:
+    """The samples as floats; NaN allowed (blank rows are dropped), strings and infinities not."""
+    if isinstance(samples, str | bytes) or samples is None:
+        raise InvalidParameterError(
+            "`samples` must be an array of numbers (read a CSV file with read_samples_csv)"
+        )
+    try:
+        raw = np.asarray(samples)
+        if raw.dtype.kind not in "biuf":
+            raise TypeError(raw.dtype)
+        table = np.asarray(raw, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InvalidParameterError(
+            f"`samples` must be a 2-D array of numbers, got {type(samples).__name__}"
+        ) from exc
+    if np.any(np.isinf(table)):
+        raise InvalidParameterError("all entries of `samples` must be finite")
+    return table
+
+
+def read_samples_csv(path: str | Path) -> FloatArray:
+    """Read samples ``t, q1, …, qn`` from a CSV file, strictly, without numpy warnings.
+
+    One optional header line (any non-numeric first row), ``#`` comments and blank lines are
+    allowed; every other field must be a finite number and every row the same width.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file (UTF-8).
+
+    Returns
+    -------
+    ndarray, shape=(m, k)
+        One row per sample.
+
+    Raises
+    ------
+    InvalidParameterError
+        An unreadable or non-UTF-8 file, an empty one, or a bad row (the message gives its line).
+    """
+    name = str(path)
+    try:
+        text = Path(path).read_bytes().decode("utf-8-sig")
+    except OSError as exc:
+        raise InvalidParameterError(f"cannot read {name}: {exc.strerror or exc}") from exc
+    except UnicodeDecodeError as exc:
+        raise InvalidParameterError(
+            f"{name} is not a UTF-8 text file (byte {exc.start}): a CSV file is expected"
+        ) from exc
+    rows: list[list[float]] = []
+    header = False
+    for number, line in enumerate(text.splitlines(), start=1):
+        content = line.split("#", 1)[0].strip()
+        if not content:
+            continue
+        fields = [field.strip() for field in content.split(",")]
+        values = _csv_numbers(fields)
+        if isinstance(values, str):
+            if rows or header:
+                raise InvalidParameterError(f"{name}, line {number}: {values}")
+            header = True  # a first row of names
+            continue
+        if rows and len(values) != len(rows[0]):
+            raise InvalidParameterError(
+                f"{name}, line {number}: {len(values)} fields where the rows above have "
+                f"{len(rows[0])}"
+            )
+        rows.append(values)
+    if not rows:
+        raise InvalidParameterError(f"{name} holds no samples (columns t, q1, …, qn expected)")
+    return np.array(rows, dtype=float)
+
+
+def _csv_numbers(fields: list[str]) -> list[float] | str:
+    """The fields as finite floats, or why not (a message)."""
+    out = []
+    for column, field in enumerate(fields, start=1):
+        if not field:
+            return f"field {column} is empty"
+        try:
+            value = float(field)
+        except ValueError:
+            return f"field {column} ({field[:20]!r}) is not a number"
+        if not np.isfinite(value):
+            return f"field {column} ({field[:20]!r}) is not a finite number"
+        out.append(value)
+    return out

@@ -7,6 +7,7 @@ Every check raises :class:`~geomotion.errors.InvalidParameterError` (a ``ValueEr
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -24,6 +25,10 @@ __all__ = [
     "non_negative_scalar",
     "open_angle",
     "unit_interval",
+    "real_array",
+    "real_scalar",
+    "bounded_scalar",
+    "whole_number",
 ]
 
 
@@ -258,3 +263,156 @@ def unit_interval(value: ArrayLike, name: str, *, allow_zero: bool = True) -> Fl
 
 def _unit(unit: str) -> str:
     return f" {unit}" if unit else ""
+
+
+def _not_numbers(value: Any) -> str | None:
+    """Why ``value`` cannot be read as real numbers (None when it can be tried)."""
+    if value is None:
+        return "None"
+    if isinstance(value, str | bytes):
+        return f"a string ({value!r:.40})"
+    if isinstance(value, Mapping | set | frozenset):
+        return f"a {type(value).__name__}"
+    return None
+
+
+def real_array(value: Any, name: str, shape: tuple[int, ...] | None = None) -> FloatArray:
+    """Finite real numbers, strictly: strings, None, mappings and complex numbers are refused.
+
+    Unlike :func:`as_float_array` nothing is parsed: ``"0.5"`` is not an angle.
+
+    Parameters
+    ----------
+    value : array_like
+        The argument as given (a number, a sequence of numbers or an array).
+    name : str
+        The argument's name, used in the message.
+    shape : tuple of int, optional
+        The required shape.
+
+    Returns
+    -------
+    ndarray
+        ``value`` as float64.
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming ``name``: not real numbers, non-finite entries or the wrong shape.
+    """
+    why = _not_numbers(value)
+    if why is None and isinstance(value, list | tuple):
+        why = next((_not_numbers(v) for v in value if _not_numbers(v)), None)
+    if why is not None:
+        raise InvalidParameterError(f"`{name}` must be real numbers, got {why}")
+    if isinstance(value, bool | np.bool_):
+        raise InvalidParameterError(f"`{name}` must be a real number, got a bool")
+    try:
+        raw = np.asarray(value)
+        if raw.dtype.kind not in "biuf":
+            if raw.dtype.kind != "O" or any(
+                isinstance(v, str | bytes | complex) or v is None for v in raw.ravel()
+            ):
+                raise TypeError(raw.dtype)
+        arr = np.asarray(raw, dtype=float)
+    except (TypeError, ValueError, OverflowError) as exc:
+        raise InvalidParameterError(
+            f"`{name}` must be a real number or an array of them, got {type(value).__name__}"
+        ) from exc
+    if not np.all(np.isfinite(arr)):
+        raise InvalidParameterError(f"all entries of `{name}` must be finite")
+    if shape is not None and arr.shape != tuple(shape):
+        raise InvalidParameterError(
+            f"`{name}` must have shape {tuple(shape)} ({int(np.prod(shape))} numbers), "
+            f"got shape {arr.shape}"
+        )
+    return arr
+
+
+def real_scalar(value: Any, name: str) -> float:
+    """One finite real number; strings, bools, None and arrays are refused.
+
+    Parameters
+    ----------
+    value : Any
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming ``name``.
+    """
+    arr = real_array(value, name)
+    if arr.ndim != 0:
+        raise InvalidParameterError(f"`{name}` must be a single number (got shape {arr.shape})")
+    return float(arr)
+
+
+def bounded_scalar(value: Any, name: str, low: float, high: float, unit: str = "") -> float:
+    """A finite real number in the closed range ``[low, high]``.
+
+    Used for magnitudes whose extremes would overflow, underflow or lose all precision in the
+    computation that follows (the ranges are documented where each is used).
+
+    Parameters
+    ----------
+    value : Any
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+    low, high : float
+        The allowed range.
+    unit : str, optional
+        Unit named in the message.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming ``name`` and the range.
+    """
+    out = real_scalar(value, name)
+    if not low <= out <= high:
+        raise InvalidParameterError(
+            f"`{name}` must be between {low:g} and {high:g}{_unit(unit)} (got {out:g})"
+        )
+    return out
+
+
+def whole_number(value: Any, name: str, minimum: int = 0) -> int:
+    """An integer ``>= minimum`` (an integral float is accepted; bools and strings are not).
+
+    Parameters
+    ----------
+    value : Any
+        The argument as given.
+    name : str
+        The argument's name, used in the message.
+    minimum : int, optional
+        The smallest allowed value.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming ``name``.
+    """
+    ok = isinstance(value, int | np.integer) and not isinstance(value, bool | np.bool_)
+    if isinstance(value, float | np.floating) and math.isfinite(value):
+        if float(value).is_integer():
+            value, ok = int(value), True
+    if not ok or int(value) < minimum:
+        raise InvalidParameterError(f"`{name}` must be an integer >= {minimum}, got {value!r:.40}")
+    return int(value)

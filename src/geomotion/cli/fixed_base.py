@@ -6,7 +6,6 @@ from collections.abc import Sequence
 from typing import Any
 
 import click
-import numpy as np
 
 from geomotion.cli.common import (
     FIGURE_FILE,
@@ -20,7 +19,6 @@ from geomotion.cli.common import (
     parse_vector,
     save_figure,
 )
-from geomotion.errors import InvalidParameterError
 from geomotion.planning.ellipses import DEFAULT_ELLIPSE_GRID, ELLIPSE_KINDS, ELLIPSE_SPACES
 from geomotion.planning.geodesics import DEFAULT_GEODESIC_DURATION
 from geomotion.planning.racetrack import (
@@ -220,13 +218,10 @@ def costs(
     system: str, csv_path: str, at_rest: bool, params: tuple[str, ...], as_json: bool
 ) -> None:
     """Costs (∫‖τ‖², IC_τ, IC_F, path length, ∫‖q̈‖²) of a sampled trajectory of SYSTEM."""
-    from geomotion.costs import sampled_trajectory_costs
+    from geomotion.costs import read_samples_csv, sampled_trajectory_costs
 
     mech = load_system(system, params)
-    try:
-        raw = np.genfromtxt(csv_path, delimiter=",", comments="#")
-    except ValueError as exc:
-        raise InvalidParameterError(f"cannot read {csv_path}: {exc}") from exc
+    raw = read_samples_csv(csv_path)
     result = sampled_trajectory_costs(mech, raw, at_rest_ends=at_rest, source=csv_path)
     _print(result, as_json)
 

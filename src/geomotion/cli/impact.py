@@ -147,6 +147,8 @@ def bounce(
     """Post-bounce state of a tethered puck (ch. 5). Angles are typed in degrees."""
     from geomotion.impact import make_puck
 
+    _degrees_in_range(tether_angle, "--tether-angle")
+    _degrees_in_range(offset, "--offset")
     puck = make_puck(shape, inertia_ratio, radius=radius, mass=mass, at_center=centre)
     result = lib.tether_bounce(
         puck,
@@ -160,6 +162,18 @@ def bounce(
         length=length,
     )
     _output(result, plot, as_json)
+
+
+def _degrees_in_range(value: float, option: str) -> None:
+    """Refuse an angle beyond a thousand turns (its sine would mean nothing), in degrees."""
+    from geomotion.errors import InvalidParameterError
+    from geomotion.impact._validation import ANGLE_LIMIT
+
+    limit = math.degrees(ANGLE_LIMIT)
+    if not abs(value) <= limit:
+        raise InvalidParameterError(
+            f"{option} must be within ±{limit:g} degrees (a thousand turns), got {value:g}"
+        )
 
 
 @click.command("bounce-sweep")

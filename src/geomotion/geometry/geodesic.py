@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -9,12 +10,21 @@ from numpy.typing import ArrayLike
 from scipy.integrate import solve_bvp, solve_ivp
 
 from geomotion._typing import FloatArray
-from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.errors import InvalidParameterError, SingularConfigurationError, SolverError
 from geomotion.geometry._metric import MetricField, as_points, check_spd
 from geomotion.geometry.christoffel import christoffel
+from geomotion.limits import check_size, size_limit
 from geomotion.results import ResultMixin
+from geomotion.validation import bounded_scalar, real_scalar, whole_number
 
-__all__ = ["GeodesicPath", "geodesic_ivp", "geodesic_bvp", "kinetic_energy", "metric_speed"]
+__all__ = [
+    "GEODESIC_EVALUATIONS_LIMIT",
+    "GeodesicPath",
+    "geodesic_ivp",
+    "geodesic_bvp",
+    "kinetic_energy",
+    "metric_speed",
+]
 
 
 @dataclass(frozen=True)
@@ -113,6 +123,17 @@ def _trapezoid_length(t: FloatArray, speed: FloatArray) -> float:
     return float(np.sum(0.5 * (speed[1:] + speed[:-1]) * np.diff(t)))
 
 
+GEODESIC_EVALUATIONS_LIMIT = 100_000
+"""Most right-hand-side evaluations of one initial-value integration
+(``GEOMOTION_MAX_GEODESIC_EVALUATIONS``): about 16 s on one core for a two-coordinate metric
+(160 µs each; the two-link arm needs 22 000 for 100 s of motion); a duration far longer than
+the motion's time scale would otherwise integrate for hours."""
+
+
+class _Budget(Exception):
+    """The integration used up its right-hand-side evaluations."""
+
+
 def geodesic_ivp(
     field: MetricField,
     q0: ArrayLike,
@@ -121,6 +142,9 @@ def geodesic_ivp(
     samples: int = 201,
     rtol: float = 1e-10,
     atol: float = 1e-12,
+    *,
+    boundary: Callable[[FloatArray], float] | None = None,
+    boundary_label: str = "the valid region of the chart",
 ) -> GeodesicPath:
     """Integrate the geodesic equation ``q̈ + Γ(q̇, q̇) = 0`` (eq. 2.6, sign corrected).
 
@@ -135,34 +159,82 @@ def geodesic_ivp(
         Number of output samples (≥ 2).
     rtol, atol : float
         Tolerances of the DOP853 integrator; energy is conserved to about ``rtol``.
+    boundary : callable, optional
+        ``q -> margin``, positive inside the chart's valid region and zero on its edge (a
+        pole, a singular linkage pose): the integration stops there and the request is refused.
+    boundary_label : str
+        What the edge is, for the message.
 
     Returns
     -------
     GeodesicPath
+
+    Raises
+    ------
+    SingularConfigurationError
+        The geodesic reaches ``boundary`` within ``duration``.
+    InvalidParameterError
+        A bad argument, or an integration longer than ``GEOMOTION_MAX_GEODESIC_EVALUATIONS``
+        right-hand-side evaluations (default 100 000).
     """
     n = field.dim
     q_start = _single_point(q0, n, "q0")
     v_start = _single_point(qdot0, n, "qdot0")
+    duration = real_scalar(duration, "duration")
     if not (np.isfinite(duration) and duration > 0):
         raise InvalidParameterError(f"duration must be finite and > 0, got {duration}")
-    if samples < 2:
-        raise InvalidParameterError(f"samples must be at least 2, got {samples}")
+    samples = whole_number(samples, "samples", 2)
+    rtol = bounded_scalar(rtol, "rtol", 1e-14, 0.1)
+    atol = bounded_scalar(atol, "atol", 1e-300, 1.0)
     check_spd(field.metric(q_start))
+    budget = size_limit("GEODESIC_EVALUATIONS", GEODESIC_EVALUATIONS_LIMIT)
+    used = [0]
 
     def rhs(_t: float, y: FloatArray) -> FloatArray:
+        used[0] += 1
+        if used[0] > budget:
+            raise _Budget
         return np.concatenate([y[n:], _geodesic_rhs(field, y[:n], y[n:])])
 
+    events = None
+    if boundary is not None:
+        edge = boundary
+
+        def leaves(_t: float, y: FloatArray) -> float:
+            return float(edge(y[:n]))
+
+        leaves.terminal = True  # type: ignore[attr-defined]
+        leaves.direction = -1  # type: ignore[attr-defined]
+        events = [leaves]
     t_eval = np.linspace(0.0, duration, samples)
-    sol = solve_ivp(
-        rhs,
-        (0.0, duration),
-        np.concatenate([q_start, v_start]),
-        method="DOP853",
-        t_eval=t_eval,
-        rtol=rtol,
-        atol=atol,
-    )
-    if not sol.success:
+    try:
+        with np.errstate(over="ignore", invalid="ignore"):
+            sol = solve_ivp(
+                rhs,
+                (0.0, duration),
+                np.concatenate([q_start, v_start]),
+                method="DOP853",
+                t_eval=t_eval,
+                rtol=rtol,
+                atol=atol,
+                events=events,
+            )
+    except _Budget:
+        check_size(
+            used[0],
+            "right-hand-side evaluations of the geodesic integration",
+            "GEODESIC_EVALUATIONS",
+            GEODESIC_EVALUATIONS_LIMIT,
+            f"duration {duration:g} s is too long for this velocity; shorten it",
+        )
+        raise  # pragma: no cover - check_size raised
+    if sol.status == 1:
+        hit = float(sol.t_events[0][0])
+        raise SingularConfigurationError(
+            f"the geodesic reaches the edge of {boundary_label} at t = {hit:.6g} s "
+            f"(q = {np.round(sol.y_events[0][0][:n], 6).tolist()}); shorten the duration"
+        )
+    if not sol.success or not np.all(np.isfinite(sol.y)):
         raise SolverError(f"geodesic integration failed: {sol.message}")
     q = sol.y[:n].T
     qdot = sol.y[n:].T
@@ -210,8 +282,8 @@ def geodesic_bvp(
     n = field.dim
     qa = _single_point(q_start, n, "q_start")
     qb = _single_point(q_end, n, "q_end")
-    if nodes < 3:
-        raise InvalidParameterError(f"nodes must be at least 3, got {nodes}")
+    nodes = whole_number(nodes, "nodes", 3)
+    tol = bounded_scalar(tol, "tol", 1e-14, 0.1)
     s = np.linspace(0.0, 1.0, nodes)
     if initial_guess is None:
         q_guess = qa + s[:, None] * (qb - qa)
@@ -223,6 +295,13 @@ def geodesic_bvp(
             )
     v_guess = np.gradient(q_guess, s, axis=0)
     check_spd(field.metric(q_guess), "mass matrix along the initial guess")
+    s_out = np.linspace(0.0, 1.0, 101) if at is None else np.asarray(at, dtype=float)
+    if np.array_equal(qa, qb):  # the zero-length request: the constant curve, exactly
+        zeros = np.zeros((s_out.size, n))
+        return GeodesicPath(
+            s_out, np.tile(qa, (s_out.size, 1)), zeros, np.zeros(s_out.size), 0.0, True,
+            "start and end coincide: the constant curve",
+        )  # fmt: skip
 
     def rhs(_s: FloatArray, y: FloatArray) -> FloatArray:
         q = y[:n].T
@@ -238,7 +317,6 @@ def geodesic_bvp(
     fine = np.linspace(0.0, 1.0, 1001)
     y_fine = sol.sol(fine)
     length = _trapezoid_length(fine, metric_speed(field, y_fine[:n].T, y_fine[n:].T))
-    s_out = np.linspace(0.0, 1.0, 101) if at is None else np.asarray(at, dtype=float)
     y = sol.sol(s_out)
     q = y[:n].T
     qdot = y[n:].T

@@ -9,7 +9,28 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.validation import as_float_array, non_negative, positive, unit_interval
 
-__all__ = ["require_stretching", "restitution", "tether_geometry"]
+__all__ = [
+    "ANGLE_LIMIT",
+    "SPEED_RANGE",
+    "SPIN_RATIO_LIMIT",
+    "check_magnitudes",
+    "require_stretching",
+    "restitution",
+    "tether_geometry",
+]
+
+ANGLE_LIMIT = 2000.0 * np.pi
+"""Largest |angle| (offset, tether), rad: a thousand turns; beyond it the angle's rounding
+error exceeds 1e-12 rad and its sine means nothing."""
+
+SPEED_RANGE = (1e-9, 1e9)
+"""Allowed pre-impact speed, m/s."""
+
+SPIN_RATIO_LIMIT = 1e9
+"""Largest rim speed ``|ω| R`` relative to the pre-impact speed (the scale-aware spin bound)."""
+
+INERTIA_RATIO_RANGE = (1e-6, 1e6)
+"""Allowed ``I/(mR²)``."""
 
 
 def restitution(
@@ -87,3 +108,57 @@ def tether_geometry(
         positive(inertia, "inertia"),
         non_negative(attachment_radius, "attachment_radius"),
     )
+
+
+def check_magnitudes(
+    offset_angle: FloatArray,
+    tether_angle: FloatArray,
+    inertia_ratio: FloatArray,
+    speed: FloatArray,
+    spin: FloatArray,
+    radius: float,
+) -> None:
+    """Refuse magnitudes whose bounce would overflow or lose all precision (finite arrays).
+
+    Parameters
+    ----------
+    offset_angle, tether_angle : ndarray, shape=(...)
+        ``α`` and ``ψ``, rad: ``|·| <=`` :data:`ANGLE_LIMIT`.
+    inertia_ratio : ndarray, shape=(...)
+        ``I/(mR²)`` in :data:`INERTIA_RATIO_RANGE`.
+    speed : ndarray, shape=(...)
+        m/s, in :data:`SPEED_RANGE`.
+    spin : ndarray, shape=(...)
+        rad/s, with ``|ω| R <=`` :data:`SPIN_RATIO_LIMIT` ``· speed``.
+    radius : float
+        Puck radius ``R``, m.
+
+    Raises
+    ------
+    InvalidParameterError
+        Naming the argument and its range.
+    """
+    for value, name in ((offset_angle, "offset_angle"), (tether_angle, "tether_angle")):
+        if np.any(np.abs(value) > ANGLE_LIMIT):
+            raise InvalidParameterError(
+                f"`{name}` must be within ±{ANGLE_LIMIT:.6g} rad (a thousand turns), got "
+                f"{float(np.max(np.abs(value))):g}"
+            )
+    for value, name, (low, high), unit in (
+        (inertia_ratio, "inertia_ratio", INERTIA_RATIO_RANGE, ""),
+        (speed, "speed", SPEED_RANGE, " m/s"),
+    ):
+        if np.any((value < low) | (value > high)):
+            raise InvalidParameterError(
+                f"`{name}` must be between {low:g} and {high:g}{unit}, got "
+                f"{float(np.asarray(value)[(value < low) | (value > high)].flat[0]):g}"
+            )
+    try:
+        too_fast = np.any(np.abs(spin) * radius > SPIN_RATIO_LIMIT * speed)
+    except ValueError:  # shapes that do not broadcast: refused by the caller
+        return
+    if too_fast:
+        raise InvalidParameterError(
+            f"`spin` is too large for the speed: the rim speed |ω| R must be at most "
+            f"{SPIN_RATIO_LIMIT:g} times the pre-impact speed"
+        )

@@ -17,13 +17,15 @@ from typing import Any, Literal
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.errors import InvalidParameterError
+from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.impact.convergence import tether_stiffness
 from geomotion.impact.ellipse import EllipsePrediction, ellipse_of_bounce
 from geomotion.impact.hybrid import BounceRecord, HybridResult, simulate_bounce
 from geomotion.impact.outcomes import BounceResult, BounceSweep, bounce, bounce_sweep
-from geomotion.impact.puck import DEFAULT_TETHER_LENGTH, Puck, Tether
+from geomotion.impact.puck import DEFAULT_TETHER_LENGTH, TETHER_LENGTH_RANGE, Puck, Tether
 from geomotion.results import ClosedForm
+from geomotion.serialization import jsonable, non_finite_paths
+from geomotion.validation import bounded_scalar, real_scalar
 
 __all__ = [
     "DEFAULT_OFFSET_ANGLE",
@@ -34,6 +36,7 @@ __all__ = [
     "DEFAULT_SWEEP_POINTS",
     "DEFAULT_TETHER_ANGLE",
     "MIN_SPRING_RESTITUTION",
+    "STIFFNESS_RATIO_RANGE",
     "MODELS",
     "SWEEP_SPANS",
     "BounceScan",
@@ -69,6 +72,10 @@ SWEEP_SPANS: dict[str, tuple[float, float]] = {
     "inertia-ratio": (0.05, 2.0),
 }
 """Default range of each swept quantity, in its unit (degrees for the angles)."""
+
+STIFFNESS_RATIO_RANGE = (1e-3, 1e6)
+"""Allowed ``ρ`` of the spring model: below it the puck is captured, above it the tether's
+stiffness (∝ ρ²) makes the contact too short for the integrator."""
 
 MIN_SPRING_RESTITUTION = 1e-6
 """Smallest ``e`` of a spring–dashpot tether (``e = 0`` needs infinite damping)."""
@@ -229,17 +236,31 @@ def tether_bounce(
     InvalidParameterError
         On a bad parameter, or a pre-impact state that slackens the tether.
     """
-    if model not in MODELS:
-        raise InvalidParameterError(f"`model` must be 'impulse' or 'spring' (got {model!r})")
+    if not isinstance(model, str) or model not in MODELS:
+        raise InvalidParameterError(f"`model` must be 'impulse' or 'spring' (got {model!r:.40})")
+    if not isinstance(puck, Puck):
+        raise InvalidParameterError(f"`puck` must be a Puck, got {type(puck).__name__}")
+    tether_angle = real_scalar(tether_angle, "tether_angle")
+    offset_angle = real_scalar(offset_angle, "offset_angle")
+    speed, spin = real_scalar(speed, "speed"), real_scalar(spin, "spin")
+    restitution_coefficient = real_scalar(restitution_coefficient, "restitution_coefficient")
     result = bounce(
         puck, tether_angle, offset_angle, speed=speed, spin=spin,
         restitution_coefficient=restitution_coefficient,
     )  # fmt: skip
     ellipse = ellipse_of_bounce(result)
     if model == "impulse":
-        return TetherBounce("impulse", result, ellipse)
-    if not (math.isfinite(stiffness_ratio) and stiffness_ratio > 0):
+        return _finite(TetherBounce("impulse", result, ellipse))
+    rho = real_scalar(stiffness_ratio, "stiffness_ratio")
+    if not (math.isfinite(rho) and rho > 0):
         raise InvalidParameterError(f"--stiffness-ratio must be > 0, got {stiffness_ratio}")
+    low, high = STIFFNESS_RATIO_RANGE
+    if not low <= rho <= high:
+        raise InvalidParameterError(
+            f"--stiffness-ratio (`stiffness_ratio`) must be between {low:g} and {high:g}, "
+            f"got {rho:g}"
+        )
+    length = bounded_scalar(length, "length", *TETHER_LENGTH_RANGE, "m")
     v_theta = abs(speed * math.sin(tether_angle)) or abs(speed)
     stiffness = float(
         tether_stiffness(stiffness_ratio, mass=puck.mass, length=length, v_theta=v_theta)
@@ -250,7 +271,18 @@ def tether_bounce(
         restitution=max(restitution_coefficient, MIN_SPRING_RESTITUTION),
     )
     run = simulate_bounce(puck, tether, tether_angle, offset_angle, speed=speed, spin=spin)
-    return TetherBounce("spring", result, ellipse, run, stiffness, stiffness_ratio)
+    return _finite(TetherBounce("spring", result, ellipse, run, stiffness, rho))
+
+
+def _finite(result: TetherBounce) -> TetherBounce:
+    """``result`` unless its document holds a NaN or an infinity (then a SolverError)."""
+    bad = non_finite_paths(jsonable(result.to_dict()))
+    if bad:
+        raise SolverError(
+            f"the bounce produced non-finite numbers ({', '.join(bad[:3])}): an input is too "
+            "large or too small for the computation"
+        )
+    return result
 
 
 @dataclass(frozen=True)

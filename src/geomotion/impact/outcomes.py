@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.impact._results import Evaluated
-from geomotion.impact._validation import restitution
+from geomotion.impact._validation import check_magnitudes, restitution
 from geomotion.impact.impulse import tether_impulse
 from geomotion.impact.puck import Puck
 from geomotion.serialization import dataclass_dict
@@ -102,6 +102,10 @@ def _outcomes(
     v_r, v_theta = pre_impact_velocity(tether_angle, speed)
     w = as_float_array(spin, "spin")
     e = restitution(restitution_coefficient, "restitution")
+    check_magnitudes(
+        alpha, as_float_array(tether_angle, "tether_angle"), kappa, positive(speed, "speed"), w,
+        puck.radius,
+    )  # fmt: skip
     alpha, kappa, v_r, v_theta, w, e = np.broadcast_arrays(alpha, kappa, v_r, v_theta, w, e)
     inertia = kappa * puck.mass * puck.radius**2
     response = tether_impulse(

@@ -33,7 +33,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from geomotion.errors import InvalidParameterError
-from geomotion.validation import finite_scalar, positive_scalar
+from geomotion.validation import bounded_scalar, finite_scalar, positive_scalar, real_scalar
 
 __all__ = [
     "DEFAULT_PUCK_MASS",
@@ -41,8 +41,10 @@ __all__ = [
     "DEFAULT_TETHER_LENGTH",
     "DEFAULT_TETHER_STIFFNESS",
     "DISK_INERTIA_RATIO",
+    "PUCK_RANGES",
     "PUCK_SHAPES",
     "RING_INERTIA_RATIO",
+    "TETHER_LENGTH_RANGE",
     "Puck",
     "Tether",
     "make_puck",
@@ -68,6 +70,17 @@ RING_INERTIA_RATIO = 1.0
 
 PUCK_SHAPES: dict[str, float] = {"disk": DISK_INERTIA_RATIO, "ring": RING_INERTIA_RATIO}
 """Named shapes and their ``I / (m R²)``; ``"disk"`` is the default shape."""
+
+PUCK_RANGES: dict[str, tuple[float, float, str]] = {
+    "radius": (1e-6, 1e6, "m"),
+    "mass": (1e-9, 1e9, "kg"),
+    "inertia_ratio": (1e-6, 1e6, ""),
+}
+"""Allowed ``(low, high, unit)`` of a puck's radius, mass and ``I/(mR²)``: energies
+``m v²`` and ``κ m R² ω²`` then stay far inside the floating-point range."""
+
+TETHER_LENGTH_RANGE = (1e-6, 1e6)
+"""Allowed unstretched tether length ``L₀``, m."""
 
 
 @dataclass(frozen=True)
@@ -97,12 +110,16 @@ class Puck:
     attachment_ratio: float = 1.0
 
     def __post_init__(self) -> None:
-        positive_scalar(self.radius, "radius")
-        positive_scalar(self.mass, "mass")
-        positive_scalar(self.inertia_ratio, "inertia_ratio")
-        ratio = finite_scalar(self.attachment_ratio, "attachment_ratio")
+        for name, (low, high, unit) in PUCK_RANGES.items():
+            value = positive_scalar(real_scalar(getattr(self, name), name), name)
+            object.__setattr__(self, name, bounded_scalar(value, name, low, high, unit))
+        ratio = finite_scalar(real_scalar(self.attachment_ratio, "attachment_ratio"),
+                              "attachment_ratio")  # fmt: skip
         if ratio < 0.0:
             raise InvalidParameterError(f"`attachment_ratio` must be >= 0 (got {ratio:g})")
+        object.__setattr__(
+            self, "attachment_ratio", bounded_scalar(ratio, "attachment_ratio", 0.0, 1e3)
+        )
 
     @classmethod
     def disk(cls, radius: float = DEFAULT_PUCK_RADIUS, mass: float = DEFAULT_PUCK_MASS) -> Puck:
@@ -225,8 +242,11 @@ class Tether:
     damping: float | None = None
 
     def __post_init__(self) -> None:
-        positive_scalar(self.length, "length")
-        positive_scalar(self.stiffness, "stiffness")
+        length = positive_scalar(real_scalar(self.length, "length"), "length")
+        object.__setattr__(
+            self, "length", bounded_scalar(length, "length", *TETHER_LENGTH_RANGE, "m")
+        )
+        positive_scalar(real_scalar(self.stiffness, "stiffness"), "stiffness")
         e = finite_scalar(self.restitution, "restitution")
         if not 0.0 < e <= 1.0:
             raise InvalidParameterError(

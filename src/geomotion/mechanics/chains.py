@@ -4,15 +4,39 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import sympy as sp
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError, UnreachableError
+from geomotion.limits import check_size
 from geomotion.mechanics.mechanism import Body, Mechanism, PathConstraint, mass_matrix_of_bodies
+from geomotion.validation import bounded_scalar
 
-__all__ = ["Link", "check_link_values", "planar_serial_chain", "two_link_inverse_kinematics"]
+__all__ = [
+    "CHAIN_LINKS_LIMIT",
+    "LINK_LENGTH_RANGE",
+    "LINK_MASS_LIMIT",
+    "Link",
+    "check_link_values",
+    "planar_serial_chain",
+    "two_link_inverse_kinematics",
+]
+
+CHAIN_LINKS_LIMIT = 8
+"""Most links of a planar chain (``GEOMOTION_MAX_CHAIN_LINKS`` raises it): the symbolic mass
+matrix, its derivative and their compiled evaluators take about 30 s to build at 8 links on one
+core and the time grows like n⁴ (1 link 0.3 s, 5 links 5 s, 12 links 170 s)."""
+
+LINK_LENGTH_RANGE = (1e-6, 1e6)
+"""Allowed link lengths, m: beyond them the costs (∝ m² L⁴ / T³) leave the float range or the
+mass matrix loses its precision."""
+
+LINK_MASS_LIMIT = 1e6
+"""Largest link (or tip) mass, kg; a link's inertia may be at most this times the largest
+length squared (kg·m²)."""
 
 
 @dataclass(frozen=True)
@@ -36,6 +60,19 @@ class Link:
     com: float
     inertia: float
 
+    def __post_init__(self) -> None:
+        low, high = LINK_LENGTH_RANGE
+        values = {
+            "length": bounded_scalar(self.length, "length", low, high, "m"),
+            "mass": bounded_scalar(self.mass, "mass", 0.0, LINK_MASS_LIMIT, "kg"),
+            "com": bounded_scalar(self.com, "com", -high, high, "m"),
+            "inertia": bounded_scalar(
+                self.inertia, "inertia", 0.0, LINK_MASS_LIMIT * high**2, "kg·m²"
+            ),
+        }
+        for key, value in values.items():
+            object.__setattr__(self, key, value)
+
     @classmethod
     def uniform(cls, length: float, mass: float) -> Link:
         """A slender uniform rod: ``com = L/2``, ``I = m L²/12``.
@@ -51,6 +88,8 @@ class Link:
         -------
         Link
         """
+        length = bounded_scalar(length, "length", *LINK_LENGTH_RANGE, "m")
+        mass = bounded_scalar(mass, "mass", 0.0, LINK_MASS_LIMIT, "kg")
         return cls(length, mass, length / 2.0, mass * length**2 / 12.0)
 
     def check(self, index: int) -> None:
@@ -95,13 +134,7 @@ def planar_serial_chain(
     Mechanism
         With the tip as task point and, for two links, analytic inverse kinematics.
     """
-    if len(links) < 1:
-        raise SpecificationError("a chain needs at least one link")
-    for i, link in enumerate(links, start=1):
-        link.check(i)
-    if tip_mass < 0 or not np.isfinite(tip_mass):
-        raise SpecificationError(f"tip_mass must be ≥ 0, got {tip_mass}")
-    n = len(links)
+    links, tip_mass, n = _checked_chain(name, links, tip_mass, description)
     q = sp.symbols(f"q1:{n + 1}", real=True)
     absolute = [sum(q[: i + 1]) for i in range(n)]
     joint = sp.Matrix([0, 0])
@@ -117,10 +150,8 @@ def planar_serial_chain(
         mass_matrix = mass_matrix.applyfunc(lambda e: sp.simplify(sp.expand_trig(e)))
     constraints = []
     if lower is not None or upper is not None:
-        lo = list(lower) if lower is not None else [-np.inf] * n
-        hi = list(upper) if upper is not None else [np.inf] * n
-        if len(lo) != n or len(hi) != n:
-            raise SpecificationError(f"joint bounds need {n} values each")
+        lo = _joint_bounds(lower, "lower", n, -np.inf)
+        hi = _joint_bounds(upper, "upper", n, np.inf)
         for i in range(n):
             if not lo[i] < hi[i]:
                 raise SpecificationError(f"joint {i + 1}: lower bound must be below upper bound")
@@ -157,6 +188,56 @@ def planar_serial_chain(
         chart_range=(-np.pi, np.pi, -np.pi, np.pi),
         task_range=(-reach, reach, -reach, reach),
     )
+
+
+def _checked_chain(
+    name: Any, links: Any, tip_mass: Any, description: Any
+) -> tuple[list[Link], float, int]:
+    """The chain's links (checked, within the size limit), its tip mass and link count."""
+    for value, what in ((name, "name"), (description, "description")):
+        if not isinstance(value, str):
+            raise InvalidParameterError(f"`{what}` must be a string, got {type(value).__name__}")
+    if isinstance(links, str | bytes) or not isinstance(links, Sequence):
+        raise InvalidParameterError(
+            f"`links` must be a sequence of Link, got {type(links).__name__}"
+        )
+    if len(links) < 1:
+        raise SpecificationError("a chain needs at least one link")
+    check_size(
+        len(links),
+        "links",
+        "CHAIN_LINKS",
+        CHAIN_LINKS_LIMIT,
+        "the symbolic build takes about 30 s at 8 links and grows like n⁴",
+    )
+    for i, link in enumerate(links, start=1):
+        if not isinstance(link, Link):
+            raise InvalidParameterError(
+                f"`links[{i - 1}]` must be a Link, got {type(link).__name__}"
+            )
+        link.check(i)
+    tip = bounded_scalar(tip_mass, "tip_mass", 0.0, LINK_MASS_LIMIT, "kg")
+    if all(link.mass == 0 and link.inertia == 0 for link in links) and tip == 0:
+        raise SpecificationError(f"{name}: a chain with no mass has no mass matrix")
+    return list(links), tip, len(links)
+
+
+def _joint_bounds(value: Any, name: str, n: int, default: float) -> list[float]:
+    """Joint bounds ``shape=(n,)`` (±inf allowed, NaN and strings not); default when None."""
+    if value is None:
+        return [default] * n
+    if isinstance(value, str | bytes) or not isinstance(value, Sequence | np.ndarray):
+        raise SpecificationError(f"joint bounds `{name}` must be {n} numbers, got {value!r:.40}")
+    words = [v for v in value if isinstance(v, str | bytes | bool) or v is None]
+    try:
+        if words:
+            raise TypeError(f"got {words[0]!r:.20}")
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise SpecificationError(f"joint bounds `{name}` must be {n} numbers ({exc})") from exc
+    if arr.shape != (n,) or np.any(np.isnan(arr)):
+        raise SpecificationError(f"joint bounds need {n} values each (`{name}`: {value!r:.40})")
+    return [float(v) for v in arr]
 
 
 def two_link_inverse_kinematics(

@@ -22,6 +22,7 @@ from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.geometry import as_points, check_spd
 from geomotion.geometry.christoffel import inverse_dynamics
 from geomotion.mechanics.symbolic import CompiledArray
+from geomotion.validation import non_negative_scalar, real_scalar
 
 __all__ = ["Body", "Mechanism", "PathConstraint", "mass_matrix_of_bodies"]
 
@@ -66,6 +67,18 @@ class Body:
     position: sp.Matrix
     inertia: float = 0.0
     angle: sp.Expr | None = None
+
+    def __post_init__(self) -> None:
+        for name, unit in (("mass", "kg"), ("inertia", "kg·m²")):
+            value = non_negative_scalar(real_scalar(getattr(self, name), name), name, unit)
+            object.__setattr__(self, name, value)
+        if not isinstance(self.position, sp.MatrixBase) or self.position.shape[1:] != (1,):
+            raise InvalidParameterError(
+                "`position` of a Body must be a sympy column Matrix of the coordinates, got "
+                f"{type(self.position).__name__}"
+            )
+        if self.inertia and self.angle is None:
+            raise InvalidParameterError("a Body with `inertia` > 0 needs its `angle`")
 
 
 def mass_matrix_of_bodies(bodies: Sequence[Body], coordinates: Sequence[sp.Symbol]) -> sp.Matrix:
@@ -579,3 +592,4 @@ class Mechanism:
             "parameters": {k: float(v) for k, v in self.params.items()},
             "task_space": self.has_task_space,
         }
+

@@ -10,6 +10,7 @@ optimum checks the geometric planner's (the biased geodesic).
 from __future__ import annotations
 
 import time
+from collections.abc import Sized
 from dataclasses import dataclass
 from typing import Any
 
@@ -20,6 +21,8 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.mechanics import Mechanism
+from geomotion.native_output import captured_native_output
+from geomotion.planning._arguments import require_finite_result
 from geomotion.planning.optimal import min_jerk_guess, plan, resolve_waypoints
 from geomotion.planning.result import (
     DEFAULT_DURATION,
@@ -28,6 +31,8 @@ from geomotion.planning.result import (
     check_duration_and_knots,
 )
 from geomotion.results import ResultMixin
+from geomotion.systems import as_mechanism
+from geomotion.validation import bounded_scalar
 
 __all__ = ["BaselineResult", "PlanComparison", "plan_full_dynamics", "plan_with_baseline"]
 
@@ -129,8 +134,8 @@ def plan_full_dynamics(
 
     Parameters
     ----------
-    system : Mechanism
-        The mechanism.
+    system : Mechanism or str
+        The mechanism, or its name (:func:`~geomotion.systems.get_system`).
     start, goal : array_like, shape=(d,), optional
         Task-space endpoints, m; or give ``start_q``/``goal_q``.
     start_q, goal_q : array_like, shape=(n,), optional
@@ -151,8 +156,19 @@ def plan_full_dynamics(
     ------
     InvalidParameterError, SolverError
     """
+    system = as_mechanism(system)
     waypoints = resolve_waypoints(system, start, goal, start_q, goal_q)
-    check_duration_and_knots(duration, knots)
+    duration, knots = check_duration_and_knots(duration, knots)
+    tol = bounded_scalar(tol, "tol", 1e-14, 1e-2)
+    with captured_native_output():
+        result = _solve_baseline(system, waypoints, duration, knots, tol)
+    return require_finite_result(result, f"the full-dynamics baseline of {system.name}")
+
+
+def _solve_baseline(
+    system: Mechanism, waypoints: FloatArray, duration: float, knots: int, tol: float
+) -> BaselineResult:
+    """Build and solve the Hermite–Simpson NLP of :func:`plan_full_dynamics`."""
     n = system.dim
     big_n = knots - 1
     h = duration / big_n
@@ -283,8 +299,8 @@ def plan_with_baseline(system: Mechanism, **options: Any) -> PlanComparison:
 
     Parameters
     ----------
-    system : Mechanism
-        The mechanism.
+    system : Mechanism or str
+        The mechanism, or its name (:func:`~geomotion.systems.get_system`).
     **options
         Keywords of :func:`geomotion.planning.plan` (no via points). The baseline uses the
         plan's endpoints, ``duration`` and ``knots`` (torque cost whatever ``cost`` is).
@@ -298,7 +314,8 @@ def plan_with_baseline(system: Mechanism, **options: Any) -> PlanComparison:
     InvalidParameterError
         Via points were given.
     """
-    if options.get("via") or options.get("via_q"):
+    vias = [options.get(key) for key in ("via", "via_q")]
+    if any(isinstance(v, Sized) and not isinstance(v, str) and len(v) > 0 for v in vias):
         raise InvalidParameterError("--baseline handles start–stop plans without via points")
     result = plan(system, **options)
     base = plan_full_dynamics(

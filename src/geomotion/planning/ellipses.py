@@ -23,8 +23,12 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError
 from geomotion.geometry import EllipseField, ellipse_field
+from geomotion.limits import check_size
 from geomotion.mechanics import Mechanism
+from geomotion.planning._arguments import COORDINATE_LIMIT, require_finite_result
 from geomotion.results import ClosedForm
+from geomotion.systems import as_mechanism
+from geomotion.validation import real_array, whole_number
 
 if TYPE_CHECKING:
     from geomotion.planning.optimal import PlanResult
@@ -33,6 +37,8 @@ __all__ = [
     "ELLIPSE_KINDS",
     "ELLIPSE_SPACES",
     "DEFAULT_ELLIPSE_GRID",
+    "ELLIPSE_GRID_LIMIT",
+    "TASK_GRID_LIMIT",
     "EllipseGrid",
     "ellipse_forms",
     "ellipse_grid",
@@ -52,6 +58,12 @@ ELLIPSE_SPACES = ("joint", "task")
 """Charts an ellipse field is computed in: the joint chart or the end-effector plane."""
 DEFAULT_ELLIPSE_GRID = 9
 """Lattice points per axis of :func:`ellipse_grid`."""
+ELLIPSE_GRID_LIMIT = 1000
+"""Most lattice points per axis in the joint chart (``GEOMOTION_MAX_GRID``): 10⁶ points take
+about 5 s and 0.5 GB; 5000 per axis would need 25 times that."""
+TASK_GRID_LIMIT = 200
+"""Most lattice points per axis in the task plane (``GEOMOTION_MAX_TASK_GRID``): each point
+is solved by inverse kinematics (about 0.2 ms), so 200 × 200 take about 7 s."""
 
 
 def ellipse_forms(system: Mechanism, q: ArrayLike, kind: str, space: str) -> FloatArray:
@@ -322,9 +334,13 @@ def chart_axis_labels(system: Mechanism, space: str) -> tuple[str, str]:
 def _lattice_box(system: Mechanism, space: str, ranges: ArrayLike | None) -> FloatArray:
     window = system.chart_range if space == "joint" else system.task_range
     source = ranges if ranges is not None else window
-    box = None if source is None else np.asarray(source, dtype=float)
+    box = None if source is None else real_array(source, "ranges")
     if box is None or box.shape != (4,) or not (box[0] < box[1] and box[2] < box[3]):
         raise InvalidParameterError("--range needs X0,X1,Y0,Y1 with X0 < X1 and Y0 < Y1")
+    if np.any(np.abs(box) > COORDINATE_LIMIT):
+        raise InvalidParameterError(
+            f"--range (`ranges`) must lie within ±{COORDINATE_LIMIT:g} (the chart's units)"
+        )
     return box
 
 
@@ -342,14 +358,15 @@ def ellipse_grid(
 
     Parameters
     ----------
-    system : Mechanism
-        A two-coordinate mechanism (with a planar task space for ``space="task"``).
+    system : Mechanism or str
+        A two-coordinate mechanism (with a planar task space for ``space="task"``), or its name.
     kind : {"metric", "everted"}
         See :func:`ellipse_forms`.
     space : {"joint", "task"}
         Chart of the lattice and of the ellipses.
     grid : int
-        Lattice points per axis, at least 2.
+        Lattice points per axis, at least 2 (at most :data:`ELLIPSE_GRID_LIMIT` in the joint
+        chart and :data:`TASK_GRID_LIMIT` in the task plane).
     ranges : array_like, shape=(4,), optional
         ``(x0, x1, y0, y1)`` of the lattice in the chart's units; default the system's
         ``chart_range`` or ``task_range``.
@@ -359,10 +376,20 @@ def ellipse_grid(
     EllipseGrid
         The field and its labels.
     """
+    system = as_mechanism(system)
     if system.dim != 2:
         raise InvalidParameterError("ellipse fields are drawn for two-coordinate systems")
-    if grid < 2:
-        raise InvalidParameterError(f"grid must be at least 2, got {grid}")
+    for word, what, choices in ((kind, "kind", ELLIPSE_KINDS), (space, "space", ELLIPSE_SPACES)):
+        if not isinstance(word, str) or word not in choices:
+            raise InvalidParameterError(
+                f"`{what}` must be one of {', '.join(choices)}, got {word!r:.40}"
+            )
+    grid = whole_number(grid, "grid", 2)
+    if space == "joint":
+        check_size(grid, "grid", "GRID", ELLIPSE_GRID_LIMIT, "grid² configurations in memory")
+    else:
+        why = "one inverse-kinematics solve per lattice point"
+        check_size(grid, "grid", "TASK_GRID", TASK_GRID_LIMIT, why)
     if space == "task" and not (system.has_task_space and system.task_dim == 2):
         raise InvalidParameterError(f"system {system.name!r} has no planar task space")
     box = _lattice_box(system, space, ranges)
@@ -379,7 +406,8 @@ def ellipse_grid(
         raise InvalidParameterError("no valid configuration in the requested range")
     field = ellipse_field(centers[keep], ellipse_forms(system, q[keep], kind, space))
     labels = chart_axis_labels(system, space)
-    return EllipseGrid(system.name, kind, space, field, labels, (box[1] - box[0]) / (grid - 1))
+    result = EllipseGrid(system.name, kind, space, field, labels, (box[1] - box[0]) / (grid - 1))
+    return require_finite_result(result, f"the {kind} ellipses of {system.name}")
 
 
 def plan_space(result: PlanResult) -> str:

@@ -6,15 +6,20 @@ knows metric fields only; this names the mechanism and checks energy conservatio
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import GeodesicPath, geodesic_bvp, geodesic_ivp
 from geomotion.mechanics import Mechanism
+from geomotion.planning._arguments import joint_point, require_finite_result
+from geomotion.systems import as_mechanism
+from geomotion.validation import positive_scalar
 
 __all__ = ["DEFAULT_GEODESIC_DURATION", "GeodesicResult", "geodesic"]
 
@@ -91,8 +96,8 @@ def geodesic(
 
     Parameters
     ----------
-    system : Mechanism
-        The mechanism whose mass matrix is the metric.
+    system : Mechanism or str
+        The mechanism whose mass matrix is the metric, or its name.
     start_q : array_like, shape=(n,)
         Start configuration.
     goal_q : array_like, shape=(n,), optional
@@ -109,17 +114,52 @@ def geodesic(
     Raises
     ------
     InvalidParameterError
-        Neither or both of ``goal_q`` and ``velocity`` given.
+        Neither or both of ``goal_q`` and ``velocity`` given, or a bad argument.
+    SingularConfigurationError
+        An endpoint or the geodesic itself leaves the chart where the mechanism is valid (the
+        path constraints :func:`~geomotion.planning.plan` enforces, e.g. the sphere's poles).
     SolverError
         The integration or collocation failed.
     """
+    system = as_mechanism(system)
     if (goal_q is None) == (velocity is None):
         raise InvalidParameterError(
             "give either --goal-q (two-point) or --velocity (initial value)"
         )
+    start = joint_point(start_q, "start_q", system.dim)
+    system.validate(start, what="the start configuration")
     if goal_q is not None:
-        path = geodesic_bvp(system, start_q, goal_q)
+        goal = joint_point(goal_q, "goal_q", system.dim)
+        system.validate(goal, what="the goal configuration")
+        path = geodesic_bvp(system, start, goal)
+        system.validate(path.q, what="the geodesic", tol=1e-3)
     else:
-        assert velocity is not None
-        path = geodesic_ivp(system, start_q, velocity, duration=duration)
-    return GeodesicResult(system.name, path)
+        v0 = joint_point(velocity, "velocity", system.dim)
+        seconds = positive_scalar(duration, "duration", "s")
+        path = geodesic_ivp(
+            system, start, v0, duration=seconds,
+            boundary=_chart_margin(system), boundary_label=_chart_label(system),
+        )  # fmt: skip
+        system.validate(path.q, what="the geodesic", tol=1e-3)
+    return require_finite_result(GeodesicResult(system.name, path), "the geodesic")
+
+
+def _chart_margin(system: Mechanism) -> Callable[[FloatArray], float] | None:
+    """``q ->`` the smallest distance to a path-constraint bound (None without constraints).
+
+    The same constraints :func:`~geomotion.planning.plan` enforces (the sphere's poles, the
+    Minitaur's convex kite), so an initial-value geodesic obeys the same chart rules.
+    """
+    if not system.constraints:
+        return None
+
+    def margin(q: FloatArray) -> float:
+        values = system.constraint_values(q)
+        return min(min(v - c.lower, c.upper - v) for c, v in ((c, float(v)) for c, v in values))
+
+    return margin
+
+
+def _chart_label(system: Mechanism) -> str:
+    names = ", ".join(f"'{c.name}'" for c in system.constraints)
+    return f"the chart of {system.name} ({names})" if names else f"the chart of {system.name}"

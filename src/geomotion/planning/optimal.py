@@ -50,6 +50,13 @@ from geomotion.costs import trajectory_costs
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry import christoffel, geodesic_bvp
 from geomotion.mechanics import Mechanism
+from geomotion.native_output import captured_native_output
+from geomotion.planning._arguments import (
+    joint_limits,
+    joint_point,
+    point_list,
+    require_finite_result,
+)
 from geomotion.planning._transcription import (
     NodeModel,
     Transcription,
@@ -65,7 +72,9 @@ from geomotion.planning.result import (
     PlanResult,
     check_duration_and_knots,
 )
+from geomotion.systems import as_mechanism
 from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
+from geomotion.validation import bounded_scalar, real_array, whole_number
 
 __all__ = ["PLAN_COSTS", "PlanResult", "plan", "resolve_waypoints"]
 
@@ -86,8 +95,8 @@ def resolve_waypoints(
 
     Parameters
     ----------
-    system : Mechanism
-        The mechanism.
+    system : Mechanism or str
+        The mechanism, or its name.
     start, goal : array_like, shape=(d,) or None
         Task-space endpoints, m (solved by inverse kinematics).
     start_q, goal_q : array_like, shape=(n,) or None
@@ -102,26 +111,30 @@ def resolve_waypoints(
     ndarray, shape=(S+1, n)
         Start, via points and goal in joint coordinates.
     """
+    system = as_mechanism(system)
+    task_size = system.task_dim or 2
 
-    def one(task: ArrayLike | None, joint: ArrayLike | None, what: str) -> FloatArray:
+    def one(task: Any, joint: Any, what: str, names: tuple[str, str]) -> FloatArray:
         if (task is None) == (joint is None):
             raise InvalidParameterError(f"give the {what} either in task space or in joint space")
         if joint is not None:
-            qv = np.asarray(joint, dtype=float).reshape(-1)
-            if qv.shape != (system.dim,) or not np.all(np.isfinite(qv)):
-                raise InvalidParameterError(
-                    f"{what} needs {system.dim} finite joint coordinates, got {qv.tolist()}"
-                )
+            qv = joint_point(joint, names[1], system.dim)
             system.validate(qv, what=f"the {what}")
             return qv
-        return system.solve_inverse_kinematics(np.asarray(task, dtype=float))
+        point = joint_point(task, names[0], task_size)
+        q = system.solve_inverse_kinematics(point)
+        return joint_point(q, f"{names[0]} (its inverse kinematics)", system.dim)
 
-    if via and via_q:
+    via_task = point_list(via, "via", task_size)
+    via_joint = point_list(via_q, "via_q", system.dim)
+    if via_task and via_joint:
         raise InvalidParameterError("give via points either in task space or in joint space")
-    points = [one(start, start_q, "start")]
-    points += [one(v, None, f"via point {i + 1}") for i, v in enumerate(via)]
-    points += [one(None, v, f"via point {i + 1}") for i, v in enumerate(via_q)]
-    points.append(one(goal, goal_q, "goal"))
+    points = [one(start, start_q, "start", ("start", "start_q"))]
+    for i, v in enumerate(via_task):
+        points.append(one(v, None, f"via point {i + 1}", (f"via[{i}]", "")))
+    for i, v in enumerate(via_joint):
+        points.append(one(None, v, f"via point {i + 1}", ("", f"via_q[{i}]")))
+    points.append(one(goal, goal_q, "goal", ("goal", "goal_q")))
     wp = np.array(points)
     steps = np.linalg.norm(np.diff(wp, axis=0), axis=1)
     if np.any(steps < 1e-9):
@@ -191,17 +204,24 @@ def min_jerk_guess(
 def _check_inputs(
     duration: float, knots: int, cost: str, segments: int, via_times: Sequence[float] | None
 ) -> FloatArray | None:
-    if cost not in PLAN_COSTS:
+    if not isinstance(cost, str) or cost not in PLAN_COSTS:
         raise InvalidParameterError(f"unknown cost {cost!r}; choose one of {', '.join(PLAN_COSTS)}")
-    check_duration_and_knots(duration, knots)
+    duration, knots = check_duration_and_knots(duration, knots)
+    if via_times is not None and (
+        isinstance(via_times, str | bytes) or not isinstance(via_times, Sequence | np.ndarray)
+    ):
+        raise InvalidParameterError(
+            f"`via_times` must be a sequence of passage times (s), got {type(via_times).__name__}"
+        )
     if via_times is None or len(via_times) == 0:
         if segments > 1 and via_times is not None and len(via_times) == 0:
             return None
         return None if segments > 1 else np.array([duration])
-    times = np.asarray(via_times, dtype=float)
+    times = real_array(via_times, "via_times").reshape(-1)
     if times.size != segments - 1:
         raise InvalidParameterError(
-            f"{times.size} via time(s) given for {segments - 1} via point(s)"
+            f"`via_times`: {times.size} via time(s) given for {segments - 1} via point(s) "
+            "(one passage time per via point)"
         )
     full = np.concatenate([[0.0], times, [duration]])
     if not np.all(np.isfinite(full)) or np.any(np.diff(full) <= 0):
@@ -235,7 +255,8 @@ def plan(
 
     Parameters
     ----------
-    system : Mechanism
+    system : Mechanism or str
+        The mechanism, or its name (:func:`~geomotion.systems.get_system`).
     start, goal : array_like, shape=(d,), optional
         Task-space endpoints, m (solved by inverse kinematics); or give ``start_q``/``goal_q``.
     start_q, goal_q : array_like, shape=(n,), optional
@@ -248,7 +269,8 @@ def plan(
         Total time T, s.
     cost : {'torque', 'geodesic', 'joint-spline', 'pathlength'}
     knots : int
-        Number of time knots (≥ 2 intervals per segment).
+        Number of time knots (≥ 2 intervals per segment; at most ``GEOMOTION_MAX_KNOTS``,
+        default 2000).
     lower, upper : array_like, shape=(n,), optional
         Joint bounds enforced at every knot.
     quadrature_points : int
@@ -273,34 +295,44 @@ def plan(
     ------
     InvalidParameterError, UnreachableError, SingularConfigurationError, SolverError
     """
+    system = as_mechanism(system)
     waypoints = resolve_waypoints(system, start, goal, start_q, goal_q, via, via_q)
     segments = len(waypoints) - 1
-    seg_fixed = _check_inputs(float(duration), knots, cost, segments, via_times)
+    seg_fixed = _check_inputs(duration, knots, cost, segments, via_times)
+    duration, knots = check_duration_and_knots(duration, knots)
+    quadrature_points, tol, max_iter, jit = _solver_options(quadrature_points, tol, max_iter, jit)
     n = system.dim
-    lo = np.full(n, -np.inf) if lower is None else np.asarray(lower, dtype=float).reshape(n)
-    hi = np.full(n, np.inf) if upper is None else np.asarray(upper, dtype=float).reshape(n)
+    lo = joint_limits(lower, "lower", n, -np.inf)
+    hi = joint_limits(upper, "upper", n, np.inf)
     if np.any(lo >= hi):
         raise InvalidParameterError("every lower joint bound must be below its upper bound")
     if np.any(waypoints < lo - 1e-12) or np.any(waypoints > hi + 1e-12):
         raise InvalidParameterError("a waypoint lies outside the joint bounds")
     if cost == "pathlength":
-        return _pathlength_plan(system, waypoints, float(duration), int(knots), seg_fixed)
-    if jit is None:
-        jit = os.environ.get("GEOMOTION_JIT", "").strip().lower() in ("1", "true", "yes", "on")
-    return _optimal_plan(
-        system,
-        waypoints,
-        float(duration),
-        int(knots),
-        cost,
-        seg_fixed,
-        lo,
-        hi,
-        quadrature_points,
-        tol,
-        max_iter,
-        bool(jit),
-    )
+        result = _pathlength_plan(system, waypoints, duration, knots, seg_fixed)
+    else:
+        if jit is None:
+            jit = os.environ.get("GEOMOTION_JIT", "").strip().lower() in ("1", "true", "yes", "on")
+        with captured_native_output():
+            result = _optimal_plan(
+                system, waypoints, duration, knots, cost, seg_fixed, lo, hi,
+                quadrature_points, tol, max_iter, bool(jit),
+            )  # fmt: skip
+    return require_finite_result(result, f"the {cost} plan of {system.name}")
+
+
+def _solver_options(
+    quadrature_points: Any, tol: Any, max_iter: Any, jit: Any
+) -> tuple[int, float, int, bool | None]:
+    """The transcription's and IPOPT's settings, checked (each message names its argument)."""
+    points = whole_number(quadrature_points, "quadrature_points", 1)
+    if points > 20:
+        raise InvalidParameterError(f"`quadrature_points` must be at most 20, got {points}")
+    tolerance = bounded_scalar(tol, "tol", 1e-14, 1e-2)
+    iterations = whole_number(max_iter, "max_iter", 1)
+    if jit is not None and not isinstance(jit, bool | np.bool_):
+        raise InvalidParameterError(f"`jit` must be True, False or None, got {jit!r:.40}")
+    return points, tolerance, iterations, None if jit is None else bool(jit)
 
 
 def _bounds_and_guess(

@@ -53,12 +53,16 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.limits import check_size
+from geomotion.native_output import captured_native_output
 from geomotion.planning.track import FIGURE_TRACK, Racetrack
-from geomotion.validation import positive_scalar
+from geomotion.validation import bounded_scalar, positive_scalar, real_scalar
 
 __all__ = [
     "RACETRACK_COSTS",
     "MIN_NODES",
+    "PACING_NODES_LIMIT",
+    "MEAN_SPEED_RANGE",
     "DEFAULT_LAP_TIME",
     "DEFAULT_PACING_NODES",
     "FIGURE_TRACK",
@@ -84,6 +88,14 @@ DEFAULT_PACING_NODES = 400
 
 MIN_NODES = 12
 """The fewest grid nodes :func:`pace_racetrack` accepts."""
+
+PACING_NODES_LIMIT = 20_000
+"""Most grid nodes (``GEOMOTION_MAX_NODES``): 10 000 nodes solve in about 2 s per cost; at
+100 000 IPOPT runs for minutes."""
+
+MEAN_SPEED_RANGE = (1e-3, 1e4)
+"""Allowed mean speed ``length / lap_time``, m/s: the scale-aware bound on the lap time (the
+NLP is posed in absolute units, and outside it the speeds leave IPOPT's tolerances)."""
 
 
 def _as_list(a: FloatArray) -> list[float]:
@@ -346,10 +358,13 @@ def _solve_speed_nlp(
         x0, lbx, ubg = v0, v_lb, np.zeros(1)
     else:  # pragma: no cover - guarded by pace_racetrack
         raise InvalidParameterError(f"cost must be 'linear', 'squared' or 'energy', got {cost!r}")
-    solver = casadi.nlpsol("racetrack", "ipopt", {"x": x, "f": objective, "g": g}, _IPOPT_OPTIONS)
-    start = time.perf_counter()
-    sol = solver(x0=x0, lbx=lbx, ubx=np.inf, lbg=ubg, ubg=ubg)
-    elapsed = time.perf_counter() - start
+    with captured_native_output():
+        solver = casadi.nlpsol(
+            "racetrack", "ipopt", {"x": x, "f": objective, "g": g}, _IPOPT_OPTIONS
+        )
+        start = time.perf_counter()
+        sol = solver(x0=x0, lbx=lbx, ubx=np.inf, lbg=ubg, ubg=ubg)
+        elapsed = time.perf_counter() - start
     stats: dict[str, Any] = solver.stats()
     status = str(stats.get("return_status", "unknown"))
     success = bool(stats.get("success", False))
@@ -372,7 +387,8 @@ def pace_racetrack(
     track : Racetrack, optional
         The track; default ``Racetrack()`` (R = 1 m, L = 2 m).
     lap_time : float, default 10.0
-        Lap time ``T``, s; must be > 0.
+        Lap time ``T``, s; must be > 0 with a mean speed ``length / T`` in
+        :data:`MEAN_SPEED_RANGE`.
     cost : {'pathlength', 'linear', 'squared'}, default 'squared'
         The cost to minimise (see the module docstring). ``'pathlength'`` is profile-independent;
         its answer is the constant speed ``length / T``, the minimiser of ``∫ v² dt`` (the
@@ -381,10 +397,11 @@ def pace_racetrack(
         ``m² ∫ (a_t² + κ² v⁴) dt``, both with IPOPT.
     nodes : int, default 400
         Number of grid nodes ``N`` around the closed lap (= number of intervals); ≥
-        :data:`MIN_NODES`. Nodes lie on the four transitions; an even ``N`` keeps the grid
-        symmetric under the half-lap shift.
+        :data:`MIN_NODES`, ≤ :data:`PACING_NODES_LIMIT` (``GEOMOTION_MAX_NODES``). Nodes lie
+        on the four transitions; an even ``N`` keeps the grid symmetric under the half-lap
+        shift.
     mass : float, default 1.0
-        Mass of the point, kg; must be > 0. It scales the costs but not the optimal profile.
+        Mass of the point, kg; in ``[1e-6, 1e6]``. It scales the costs but not the optimal profile.
 
     Returns
     -------
@@ -409,8 +426,9 @@ def pace_racetrack(
         track = Racetrack()
     if not isinstance(track, Racetrack):
         raise InvalidParameterError(f"track must be a Racetrack, got {type(track).__name__}")
-    lap_time = positive_scalar(lap_time, "lap_time", "s")
-    mass = positive_scalar(mass, "mass", "kg")
+    lap_time = _checked_lap_time(track, lap_time)
+    mass = positive_scalar(real_scalar(mass, "mass"), "mass", "kg")
+    mass = bounded_scalar(mass, "mass", 1e-6, 1e6, "kg")
     if not isinstance(cost, str) or cost not in RACETRACK_COSTS:
         choices = ", ".join(RACETRACK_COSTS)
         raise InvalidParameterError(f"cost must be one of {choices}; got {cost!r}")
@@ -418,6 +436,8 @@ def pace_racetrack(
         raise InvalidParameterError(f"nodes must be an integer, got {nodes!r}")
     if nodes < MIN_NODES:
         raise InvalidParameterError(f"nodes must be ≥ {MIN_NODES}, got {nodes}")
+    why = "the NLP has 3 variables per node and IPOPT's work grows faster than linearly"
+    check_size(int(nodes), "nodes", "NODES", PACING_NODES_LIMIT, why)
     s, ds = track.grid(int(nodes))
     if cost == "pathlength":
         start = time.perf_counter()
@@ -431,7 +451,7 @@ def pace_racetrack(
                 f"IPOPT failed on the {cost!r} racetrack pacing problem: {status} "
                 f"(after {iterations} iterations)"
             )
-    return _build_result(
+    result = _build_result(
         track,
         lap_time,
         cost,
@@ -444,6 +464,23 @@ def pace_racetrack(
         solve_time_s=elapsed,
         iterations=iterations,
     )
+    from geomotion.planning._arguments import require_finite_result
+
+    return require_finite_result(result, f"the {cost} pacing")
+
+
+def _checked_lap_time(track: Racetrack, lap_time: object) -> float:
+    """``lap_time`` > 0 whose mean speed ``length / lap_time`` is in :data:`MEAN_SPEED_RANGE`."""
+    seconds = positive_scalar(real_scalar(lap_time, "lap_time"), "lap_time", "s")
+    low, high = MEAN_SPEED_RANGE
+    speed = track.length / seconds
+    if not low <= speed <= high:
+        raise InvalidParameterError(
+            f"`lap_time` = {seconds:g} s gives a mean speed of {speed:.3g} m/s on this "
+            f"{track.length:.4g} m track; it must be between {low:g} and {high:g} m/s "
+            f"(lap_time between {track.length / high:.3g} and {track.length / low:.3g} s)"
+        )
+    return seconds
 
 
 @dataclass(frozen=True, eq=False)
@@ -540,6 +577,10 @@ def compare_racetrack_costs(
     -------
     RacetrackComparison
     """
+    if isinstance(costs, str | bytes) or not isinstance(costs, tuple | list):
+        raise InvalidParameterError(
+            f"`costs` must be a tuple or list of cost names, got {type(costs).__name__}"
+        )
     chosen = tuple(costs) or RACETRACK_COSTS
     results = tuple(pace_racetrack(track, lap_time, c, nodes=nodes) for c in chosen)
     return RacetrackComparison(track, float(lap_time), results)

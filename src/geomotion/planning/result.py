@@ -12,6 +12,7 @@ from geomotion.costs import TrajectoryCosts
 from geomotion.errors import InvalidParameterError
 from geomotion.mechanics import Mechanism
 from geomotion.trajectory import AnyTrajectory
+from geomotion.validation import real_array
 
 __all__ = [
     "PLAN_COSTS",
@@ -32,27 +33,37 @@ DEFAULT_KNOTS = 100
 """Time knots of the transcription."""
 
 
-def check_duration_and_knots(duration: float, knots: int) -> None:
-    """Refuse a start–stop time that is not a positive number, or fewer than 3 knots.
+def check_duration_and_knots(duration: float, knots: int) -> tuple[float, int]:
+    """Refuse a time that is not a positive number in range, or fewer than 3 knots.
 
     Parameters
     ----------
     duration : float
-        Total time T, s.
+        Total time T, s (inside :data:`~geomotion.planning._arguments.DURATION_RANGE`).
     knots : int
-        Time knots of a transcription.
+        Time knots of a transcription (3 … ``GEOMOTION_MAX_KNOTS``, default 2000).
+
+    Returns
+    -------
+    duration : float
+    knots : int
 
     Raises
     ------
     InvalidParameterError
         Naming the bad argument.
     """
-    if not (np.isfinite(duration) and duration > 0):
+    from geomotion.planning._arguments import check_knots, check_plan_duration
+
+    value = real_array(duration, "duration")
+    if value.ndim != 0 or not float(value) > 0:
         raise InvalidParameterError(
             f"duration must be a positive number of seconds, got {duration}"
         )
-    if int(knots) != knots or knots < 3:
-        raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
+    if isinstance(knots, int | np.integer | float) and not isinstance(knots, bool):
+        if not (np.isfinite(knots) and int(knots) == knots and knots >= 3):
+            raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
+    return check_plan_duration(value), check_knots(knots)
 
 
 @dataclass(frozen=True)

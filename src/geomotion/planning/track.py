@@ -10,9 +10,18 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.validation import non_negative_scalar, positive_scalar
+from geomotion.validation import (
+    bounded_scalar,
+    non_negative_scalar,
+    positive_scalar,
+    real_scalar,
+)
 
-__all__ = ["Racetrack", "FIGURE_TRACK"]
+__all__ = ["Racetrack", "FIGURE_TRACK", "TRACK_SIZE_RANGE"]
+
+TRACK_SIZE_RANGE = (1e-3, 1e4)
+"""Allowed curve radius, m (and largest straight length): the pacing NLP works in absolute
+units, and beyond these its speeds and costs leave IPOPT's tolerances (1e-10)."""
 
 
 @dataclass(frozen=True)
@@ -33,18 +42,24 @@ class Racetrack:
     Raises
     ------
     InvalidParameterError
-        If ``radius`` is not > 0 or ``straight_length`` is not ≥ 0 (or either is not finite).
+        If ``radius`` is not > 0 or ``straight_length`` is not ≥ 0 (or either is not finite),
+        or either lies outside :data:`TRACK_SIZE_RANGE`.
     """
 
     radius: float = 1.0
     straight_length: float = 2.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "radius", positive_scalar(self.radius, "radius", "m"))
+        radius = positive_scalar(real_scalar(self.radius, "radius"), "radius", "m")
+        straight = non_negative_scalar(
+            real_scalar(self.straight_length, "straight_length"), "straight_length", "m"
+        )
+        low, high = TRACK_SIZE_RANGE
+        object.__setattr__(self, "radius", bounded_scalar(radius, "radius", low, high, "m"))
         object.__setattr__(
             self,
             "straight_length",
-            non_negative_scalar(self.straight_length, "straight_length", "m"),
+            bounded_scalar(straight, "straight_length", 0.0, high, "m"),
         )
 
     @property

@@ -48,7 +48,6 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from numbers import Integral
 from typing import Any, Literal
 
 import numpy as np
@@ -60,16 +59,24 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, NotPositiveDefiniteError, SolverError
 from geomotion.geometry.christoffel import quadratic_christoffel
 from geomotion.mechanics import Mechanism
+from geomotion.planning._arguments import (
+    check_tracking_samples,
+    count_argument,
+    require_finite_result,
+    tracking_settings,
+)
 from geomotion.planning.optimal import PlanResult, plan
 from geomotion.planning.tracking_result import TrackedPlan, TrackingResult
+from geomotion.systems import as_mechanism
 from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
-from geomotion.validation import non_negative, non_negative_scalar, positive_scalar
 
 __all__ = [
     "DEFAULT_COMMANDS",
     "DEFAULT_KD",
     "DEFAULT_KP",
     "VELOCITY_COMMANDS",
+    "COMMANDS_LIMIT",
+    "TRACKING_SAMPLES_LIMIT",
     "TrackingResult",
     "TrackedPlan",
     "simulate_tracking",
@@ -85,6 +92,12 @@ DEFAULT_KD = 0.025
 """Derivative gain of §3.4.3, N·m·s/rad."""
 VELOCITY_COMMANDS = ("difference", "planned", "zero")
 """How the velocity command of the derivative term is formed."""
+COMMANDS_LIMIT = 5000
+"""Most angle commands (``GEOMOTION_MAX_COMMANDS``): each hold interval is one integration of
+the forward dynamics, about 7 ms for the Minitaur, so 5000 commands take about 35 s."""
+TRACKING_SAMPLES_LIMIT = 200_000
+"""Most output samples of a tracking run, settle time included
+(``GEOMOTION_MAX_TRACKING_SAMPLES``): each is a state of ``2n + 1`` numbers and an effort."""
 
 _RTOL = 1e-9
 _ATOL = 1e-11
@@ -92,24 +105,6 @@ _METHODS = ("DOP853", "Radau")
 
 
 # --- validation ----------------------------------------------------------------------------
-
-
-def _count(value: Any, name: str, minimum: int) -> int:
-    if isinstance(value, bool | np.bool_) or not isinstance(value, Integral):
-        raise InvalidParameterError(f"{name} must be an integer ≥ {minimum}, got {value!r}")
-    if int(value) < minimum:
-        raise InvalidParameterError(f"{name} must be an integer ≥ {minimum}, got {int(value)}")
-    return int(value)
-
-
-def _nonnegative(value: Any, name: str, n: int, units: str) -> FloatArray:
-    """A scalar or per-joint array of finite values ≥ 0, broadcast to ``shape=(n,)``."""
-    arr = non_negative(value, name, units)
-    if arr.ndim > 1 or (arr.ndim == 1 and arr.shape != (n,)):
-        raise InvalidParameterError(
-            f"{name} must be a number or one per joint (shape ({n},)), got shape {arr.shape}"
-        )
-    return np.broadcast_to(arr, (n,)).astype(float)
 
 
 # --- simulation ----------------------------------------------------------------------------
@@ -261,13 +256,14 @@ def simulate_tracking(
 
     Parameters
     ----------
-    system : Mechanism
-        The plant (its full forward dynamics ``M q̈ + C q̇ = Bᵀu − friction``).
+    system : Mechanism or str
+        The plant (its full forward dynamics ``M q̈ + C q̇ = Bᵀu − friction``), or its name.
     trajectory : PlanResult or Trajectory or PiecewiseTrajectory
         What is tracked; a plan's ``.trajectory`` is used and its ``.cost`` is the label.
         The simulation starts at the trajectory's initial ``q, q̇``.
     commands : int
-        Number ``N ≥ 2`` of angle commands, sampled at ``t_0 + k T/(N−1)`` and held.
+        Number ``N ≥ 2`` of angle commands, sampled at ``t_0 + k T/(N−1)`` and held; at most
+        :data:`COMMANDS_LIMIT` (``GEOMOTION_MAX_COMMANDS``).
     kp : float or array_like, shape=(n,)
         Proportional gain(s) ≥ 0, effort per joint unit (N·m/rad for motors on revolute joints).
     kd : float or array_like, shape=(n,)
@@ -306,22 +302,24 @@ def simulate_tracking(
         The integration failed or diverged.
     """
     started = time.perf_counter()
-    traj, name = _tracked(system, trajectory, label)
+    system, traj, name = _tracked(system, trajectory, label)
     n = system.dim
     count, per = (
-        _count(commands, "commands", 2),
-        _count(samples_per_command, "samples_per_command", 1),
+        count_argument(commands, "commands", 2),
+        count_argument(samples_per_command, "samples_per_command", 1),
     )
-    gain_p, gain_d, viscous, coulomb, smoothing, settle = _settings(
+    gain_p, gain_d, viscous, coulomb, smoothing, settle = tracking_settings(
         n, kp, kd, viscous_friction, coulomb_friction, friction_smoothing, settle_time
     )
-    if velocity_command not in VELOCITY_COMMANDS:
-        raise InvalidParameterError(
-            f"velocity_command must be one of {', '.join(VELOCITY_COMMANDS)}; "
-            f"got {velocity_command!r}"
-        )
-    if method not in _METHODS:
-        raise InvalidParameterError(f"method must be one of {', '.join(_METHODS)}; got {method!r}")
+    check_tracking_samples(
+        float(traj.duration), count, per, settle, (COMMANDS_LIMIT, TRACKING_SAMPLES_LIMIT)
+    )
+    for word, what, choices in (
+        (velocity_command, "velocity_command", VELOCITY_COMMANDS),
+        (method, "method", _METHODS),
+    ):
+        if not isinstance(word, str) or word not in choices:
+            raise InvalidParameterError(f"{what} must be one of {', '.join(choices)}; got {word!r}")
 
     t_cmd, q_cmd, v_cmd = _command_stream(traj, count, velocity_command)
     rhs = _plant(system, gain_p, gain_d, viscous, coulomb, smoothing)
@@ -336,7 +334,7 @@ def simulate_tracking(
     )
     parameters.update(settle_time=settle, samples_per_command=per, method=method)
     parameters.update(rtol=_RTOL, atol=_ATOL)
-    return TrackingResult(
+    result = TrackingResult(
         system=system.name,
         label=name,
         duration=float(traj.duration),
@@ -357,6 +355,7 @@ def simulate_tracking(
         effort_units=tuple(system.effort_units or ()),
         **_errors(system, traj, t, q, u),
     )
+    return require_finite_result(result, f"the tracking simulation of {system.name}")
 
 
 def _parameter_record(
@@ -380,32 +379,11 @@ def _parameter_record(
     }
 
 
-def _settings(
-    n: int,
-    kp: ArrayLike,
-    kd: ArrayLike,
-    viscous_friction: ArrayLike,
-    coulomb_friction: ArrayLike,
-    friction_smoothing: float,
-    settle_time: float,
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, float, float]:
-    """Gains and friction per joint, ``shape=(n,)``, the Coulomb smoothing and the settle time."""
-    return (
-        _nonnegative(kp, "kp", n, "(effort per joint unit)"),
-        _nonnegative(kd, "kd", n, "(effort·s per joint unit)"),
-        _nonnegative(viscous_friction, "viscous_friction", n, "(N·m·s/rad)"),
-        _nonnegative(coulomb_friction, "coulomb_friction", n, "(N·m)"),
-        positive_scalar(friction_smoothing, "friction_smoothing", "rad/s"),
-        non_negative_scalar(settle_time, "settle_time", "s"),
-    )
-
-
 def _tracked(
     system: Mechanism, trajectory: PlanResult | Trajectory | PiecewiseTrajectory, label: str | None
-) -> tuple[AnyTrajectory, str]:
-    """The trajectory to track and the run's name, checked against ``system``."""
-    if not isinstance(system, Mechanism):
-        raise InvalidParameterError(f"system must be a Mechanism, got {type(system).__name__}")
+) -> tuple[Mechanism, AnyTrajectory, str]:
+    """The system, the trajectory to track and the run's name, checked against ``system``."""
+    system = as_mechanism(system)
     if isinstance(trajectory, PlanResult):
         traj: AnyTrajectory = trajectory.trajectory
         name = trajectory.cost if label is None else label
@@ -423,7 +401,7 @@ def _tracked(
         raise InvalidParameterError(
             f"trajectory has {traj.dim} coordinates but system {system.name!r} has {system.dim}"
         )
-    return traj, name
+    return system, traj, name
 
 
 def _command_stream(
@@ -553,8 +531,8 @@ def plan_and_track(
 
     Parameters
     ----------
-    system : Mechanism
-        The mechanism (planned and simulated).
+    system : Mechanism or str
+        The mechanism (planned and simulated), or its name.
     commands : int
         Joint-angle commands over the duration (zero-order hold).
     kp : float or array_like, shape=(n,)
@@ -572,6 +550,7 @@ def plan_and_track(
     -------
     TrackedPlan
     """
+    system = as_mechanism(system)
     result = plan(system, **plan_options)
     run = simulate_tracking(
         result.system,

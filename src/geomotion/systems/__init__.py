@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 from geomotion.errors import InvalidParameterError, UnknownSystemError
 from geomotion.mechanics import Mechanism
@@ -18,6 +19,7 @@ __all__ = [
     "chain_from_spec",
     "SystemInfo",
     "SystemListing",
+    "as_mechanism",
     "get_system",
     "list_systems",
     "load_system_file",
@@ -69,4 +71,36 @@ def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanis
     raise UnknownSystemError(
         f"unknown system {name!r}; known mechanisms: {known} (or a .toml file); the "
         f"locomotors ({', '.join(sorted(LOCOMOTORS))}) are loaded with get_locomotor"
+    )
+
+
+def as_mechanism(system: Any, name: str = "system") -> Mechanism:
+    """``system`` itself if it is a :class:`Mechanism`; a catalogue name or TOML path resolved.
+
+    Every fixed-base front door accepts either, so ``plan("minitaur", …)`` works like
+    ``plan(get_system("minitaur"), …)``.
+
+    Parameters
+    ----------
+    system : Mechanism or str
+        A mechanism, or a name of :func:`geomotion.systems.get_system`.
+    name : str
+        The argument's name, for the message.
+
+    Returns
+    -------
+    Mechanism
+
+    Raises
+    ------
+    InvalidParameterError
+        Anything else (the message names ``name``); an unknown name raises
+        :class:`~geomotion.errors.UnknownSystemError`.
+    """
+    if isinstance(system, Mechanism):
+        return system
+    if isinstance(system, str):
+        return get_system(system)
+    raise InvalidParameterError(
+        f"`{name}` must be a Mechanism or a system name (str), got {type(system).__name__}"
     )

@@ -12,8 +12,15 @@ import sympy as sp
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, UnknownSystemError, UnreachableError
 from geomotion.mechanics import Body, Link, Mechanism, PathConstraint, planar_serial_chain
+from geomotion.validation import real_scalar
 
-__all__ = ["CatalogueEntry", "CATALOGUE", "build_system", "minitaur_inverse_kinematics"]
+__all__ = [
+    "CatalogueEntry",
+    "CATALOGUE",
+    "PARAMETER_RANGES",
+    "build_system",
+    "minitaur_inverse_kinematics",
+]
 
 
 @dataclass(frozen=True)
@@ -25,6 +32,28 @@ class CatalogueEntry:
     defaults: Mapping[str, float]
     builder: Callable[[Mapping[str, float]], Mechanism]
     positive: tuple[str, ...]
+
+
+PARAMETER_RANGES: dict[str, tuple[float, float, str]] = {
+    "m": (1e-6, 1e6, "kg"),
+    "m1": (1e-6, 1e6, "kg"),
+    "m2": (1e-6, 1e6, "kg"),
+    "R": (1e-6, 1e6, "m"),
+    "rod": (1e-6, 1e6, "m"),
+    "r_min": (1e-6, 1e6, "m"),
+    "r_max": (1e-6, 1e6, "m"),
+    "L1": (1e-6, 1e6, "m"),
+    "L2": (1e-6, 1e6, "m"),
+    "c1": (-1e6, 1e6, "m"),
+    "c2": (-1e6, 1e6, "m"),
+    "I1": (-1e18, 1e18, "kg·m²"),
+    "I2": (-1e18, 1e18, "kg·m²"),
+    "pole_margin": (1e-6, 1.5, "rad"),
+    "psi_min": (1e-6, 1.5, "rad"),
+}
+"""Allowed range of each catalogue parameter ``(low, high, unit)``: masses 1e-6–1e6 kg and
+lengths 1e-6–1e6 m keep the mass matrix, its derivative and the plan costs (∝ m² L⁴ / T³)
+well inside the floating-point range; the angle margins stay inside (0, π/2)."""
 
 
 def _point_mass(p: Mapping[str, float]) -> Mechanism:
@@ -278,6 +307,18 @@ CATALOGUE: dict[str, CatalogueEntry] = {
 }
 
 
+def _parameter_value(key: str, value: object) -> float:
+    """A parameter's value: a finite real number inside :data:`PARAMETER_RANGES`."""
+    number = real_scalar(value, f"parameter {key}")
+    low, high, unit = PARAMETER_RANGES.get(key, (-np.inf, np.inf, ""))
+    if not (number <= 0 and low > 0) and not low <= number <= high:
+        raise InvalidParameterError(
+            f"parameter {key} must be between {low:g} and {high:g} {unit} (got {number:g}): "
+            "beyond that the mass matrix or the costs leave the floating-point range"
+        )
+    return number
+
+
 @lru_cache(maxsize=64)
 def _build_cached(name: str, items: tuple[tuple[str, float], ...]) -> Mechanism:
     return CATALOGUE[name].builder(dict(items))
@@ -303,16 +344,18 @@ def build_system(name: str, params: Mapping[str, float] | None = None) -> Mechan
         raise UnknownSystemError(f"unknown system {name!r}; known systems: {known}")
     entry = CATALOGUE[name]
     merged = dict(entry.defaults)
+    if params is not None and not isinstance(params, Mapping):
+        raise InvalidParameterError(
+            f"`params` must be a mapping of parameter names to numbers, got "
+            f"{type(params).__name__}"
+        )
     for key, value in (params or {}).items():
         if key not in merged:
             allowed = ", ".join(merged)
             raise InvalidParameterError(
                 f"system {name!r} has no parameter {key!r}; parameters: {allowed}"
             )
-        value = float(value)
-        if not np.isfinite(value):
-            raise InvalidParameterError(f"parameter {key} must be finite")
-        merged[key] = value
+        merged[key] = _parameter_value(key, value)
     for key in entry.positive:
         if not merged[key] > 0:
             raise InvalidParameterError(f"parameter {key} of {name} must be > 0, got {merged[key]}")

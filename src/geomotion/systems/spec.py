@@ -7,7 +7,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from geomotion.errors import SpecificationError
+from geomotion.errors import InvalidParameterError, SpecificationError
 from geomotion.mechanics import Link, Mechanism, planar_serial_chain
 
 __all__ = ["load_system_file", "chain_from_spec", "number_field"]
@@ -73,6 +73,9 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
     Mechanism
         A planar serial chain (:func:`~geomotion.mechanics.planar_serial_chain`).
     """
+    if not isinstance(spec, Mapping):
+        what = type(spec).__name__
+        raise SpecificationError(f"{source}: a system spec must be a table, got {what}")
     kind = spec.get("type", "serial-chain")
     if kind != "serial-chain":
         raise SpecificationError(f"{source}: unsupported type {kind!r} (supported: serial-chain)")
@@ -88,23 +91,28 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
         mass = number_field(table, "mass", where)
         com = number_field(table, "com", where, length / 2.0)
         inertia = number_field(table, "inertia", where, mass * length**2 / 12.0)
-        links.append(Link(length, mass, com, inertia))
+        try:
+            links.append(Link(length, mass, com, inertia))
+        except InvalidParameterError as exc:
+            raise SpecificationError(f"{where}: {exc}") from exc
     tip = number_field(spec, "tip_mass", source, 0.0)
     bounds = spec.get("bounds", {})
     if not isinstance(bounds, dict):
         raise SpecificationError(f"{source}: [bounds] must be a table")
-    name = str(spec.get("name", Path(source).stem))
-    mech = planar_serial_chain(
-        name,
-        links,
-        tip_mass=tip,
-        description=str(spec.get("description", "")),
-        lower=bounds.get("lower"),
-        upper=bounds.get("upper"),
-    )
     if all(link.mass == 0 and link.inertia == 0 for link in links) and tip == 0:
         raise SpecificationError(f"{source}: a chain with no mass has no mass matrix")
-    return mech
+    name = str(spec.get("name", Path(source).stem))
+    try:
+        return planar_serial_chain(
+            name,
+            links,
+            tip_mass=tip,
+            description=str(spec.get("description", "")),
+            lower=bounds.get("lower"),
+            upper=bounds.get("upper"),
+        )
+    except InvalidParameterError as exc:
+        raise SpecificationError(f"{source}: {exc}") from exc
 
 
 def load_system_file(path: str | Path) -> Mechanism:
@@ -125,6 +133,10 @@ def load_system_file(path: str | Path) -> Mechanism:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
         raise SpecificationError(f"cannot read system file {p}: {exc.strerror}") from exc
+    except UnicodeDecodeError as exc:
+        raise SpecificationError(
+            f"system file {p} is not UTF-8 text (byte {exc.start}): a TOML file is expected"
+        ) from exc
     try:
         spec = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
