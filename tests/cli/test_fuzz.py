@@ -6,14 +6,12 @@ for a larger budget, and run ``python tests/cli/fuzzing.py --examples N`` for th
 
 import os
 
-import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 from tests.cli.fuzzing import GOOD, argv, cases, run_case
 
 EXAMPLES = int(os.environ.get("GEOMOTION_FUZZ_EXAMPLES", "60"))
 
 
-@pytest.mark.xfail(reason="issue 12 in progress: the fuzzer still finds failures", strict=False)
 @settings(
     max_examples=EXAMPLES,
     derandomize=True,
