@@ -122,8 +122,13 @@ DOORS: dict[str, tuple[Callable[..., Any], dict[str, Any]]] = {
     ),
     "pace_racetrack": (
         lambda **k: pace_racetrack(**k),
-        {"track": Racetrack(1.0, 2.0), "lap_time": 10.0, "cost": "squared", "nodes": 12,
-         "mass": 1.0},
+        {
+            "track": Racetrack(1.0, 2.0),
+            "lap_time": 10.0,
+            "cost": "squared",
+            "nodes": 12,
+            "mass": 1.0,
+        },
     ),  # fmt: skip
     "simulate_tracking": (
         lambda **k: simulate_tracking(k.pop("system"), k.pop("trajectory"), **k),
@@ -142,8 +147,15 @@ DOORS: dict[str, tuple[Callable[..., Any], dict[str, Any]]] = {
     ),
     "tether_bounce": (
         lambda **k: tether_bounce(k.pop("puck"), k.pop("tether_angle"), k.pop("offset"), **k),
-        {"puck": Puck(), "tether_angle": 0.0, "offset": -math.pi / 2, "speed": 1.0, "spin": 0.0,
-         "restitution_coefficient": 1.0, "model": "impulse"},
+        {
+            "puck": Puck(),
+            "tether_angle": 0.0,
+            "offset": -math.pi / 2,
+            "speed": 1.0,
+            "spin": 0.0,
+            "restitution_coefficient": 1.0,
+            "model": "impulse",
+        },
     ),  # fmt: skip
     "get_system": (
         lambda **k: get_system(**k),
@@ -155,8 +167,14 @@ DOORS: dict[str, tuple[Callable[..., Any], dict[str, Any]]] = {
     ),
     "planar_serial_chain": (
         lambda **k: planar_serial_chain(**k),
-        {"name": "arm", "links": [Link.uniform(1.0, 1.0)], "tip_mass": 0.0, "description": "",
-         "lower": None, "upper": None},
+        {
+            "name": "arm",
+            "links": [Link.uniform(1.0, 1.0)],
+            "tip_mass": 0.0,
+            "description": "",
+            "lower": None,
+            "upper": None,
+        },
     ),  # fmt: skip
 }
 

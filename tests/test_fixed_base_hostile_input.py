@@ -373,6 +373,9 @@ def test_a_system_name_is_resolved_where_a_system_is_expected():
     [
         ({"knots": None}, "knots"),
         ({"knots": 2.5}, "knots"),
+        ({"knots": 2}, "knots"),
+        ({"knots": 10**20}, "GEOMOTION_MAX_KNOTS"),
+        ({"knots": float("nan")}, "knots"),
         ({"start": ["a", "b"]}, "start"),
         ({"start": {"x": 1}}, "start"),
         ({"duration": "1"}, "duration"),

@@ -7,14 +7,31 @@ those inputs by name, and the CLI prints one line.
 
 from __future__ import annotations
 
+import inspect
 import math
 
 import pytest
 from click.testing import CliRunner
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from tests.test_fixed_base_front_door_types import VALUES
 
 from geomotion.cli import main
-from geomotion.errors import InvalidParameterError
-from geomotion.impact import Puck, Tether, bounce, make_puck, tether_bounce
+from geomotion.errors import GeomotionError, InvalidParameterError
+from geomotion.impact import (
+    Puck,
+    Tether,
+    bounce,
+    bounce_sweep,
+    critical_points,
+    extremal_offset,
+    implied_puck_radius,
+    make_puck,
+    simulate_bounce,
+    tether_bounce,
+    worked_example,
+)
+from geomotion.serialization import jsonable, non_finite_paths
 
 
 @pytest.mark.parametrize(
@@ -86,3 +103,43 @@ def test_the_bounce_command_refuses_them_with_one_line(args):
     assert result.exit_code == 2 and result.stdout == ""
     assert len(lines) == 1 and lines[0].startswith("error: ")
     assert "non-finite" not in lines[0] and "not positive definite" not in lines[0]
+
+
+IMPACT_DOORS = {  # each function and the required arguments of a valid call
+    "bounce": (bounce, {}),
+    "bounce_sweep": (bounce_sweep, {"offset_angle": [0.5, 1.0, 1.5]}),
+    "critical_points": (critical_points, {}),
+    "extremal_offset": (extremal_offset, {}),
+    "make_puck": (make_puck, {}),
+    "simulate_bounce": (simulate_bounce, {}),
+    "worked_example": (worked_example, {}),
+    "implied_puck_radius": (implied_puck_radius, {}),
+}
+
+
+@pytest.mark.parametrize("door", sorted(IMPACT_DOORS))
+@settings(max_examples=30, deadline=None, derandomize=True, database=None,
+          suppress_health_check=list(HealthCheck))  # fmt: skip
+@given(data=st.data())
+def test_impact_front_doors_give_a_geomotion_error_or_success(door, data):
+    fn, base = IMPACT_DOORS[door]
+    names = sorted(inspect.signature(fn).parameters)
+    name = data.draw(st.sampled_from(names), "name")
+    value = data.draw(VALUES, name)
+    try:
+        result = fn(**{**base, name: value})
+    except GeomotionError:
+        return
+    if hasattr(result, "to_dict"):
+        assert not non_finite_paths(jsonable(result.to_dict()))
+
+
+def test_a_puck_must_be_a_puck_and_angles_must_be_numbers():
+    with pytest.raises(InvalidParameterError, match="`puck` must be a Puck"):
+        bounce({"radius": 0.063})
+    with pytest.raises(InvalidParameterError, match="tether_angle"):
+        simulate_bounce(tether_angle="0.5")
+    with pytest.raises(InvalidParameterError, match="offset_angle"):
+        bounce(offset_angle="1.57")  # a string is not read as radians
+    with pytest.raises(InvalidParameterError, match="shape"):
+        make_puck(shape=["disk"])

@@ -2,18 +2,34 @@
 
 from __future__ import annotations
 
+import functools
+import inspect
+from collections.abc import Callable
+from typing import ParamSpec, TypeVar
+
 import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.validation import as_float_array, non_negative, positive, unit_interval
+from geomotion.validation import (
+    as_float_array,
+    non_negative,
+    positive,
+    real_array,
+    real_scalar,
+    unit_interval,
+)
+
+P = ParamSpec("P")
+R = TypeVar("R")
 
 __all__ = [
     "ANGLE_LIMIT",
     "SPEED_RANGE",
     "SPIN_RATIO_LIMIT",
     "check_magnitudes",
+    "numbers_only",
     "require_stretching",
     "restitution",
     "tether_geometry",
@@ -162,3 +178,49 @@ def check_magnitudes(
             f"`spin` is too large for the speed: the rim speed |ω| R must be at most "
             f"{SPIN_RATIO_LIMIT:g} times the pre-impact speed"
         )
+
+
+def numbers_only(
+    *names: str, arrays: bool = False, integers: tuple[str, ...] = ()
+) -> Callable[[Callable[P, R]], Callable[P, R]]:
+    """Decorate a public function: refuse non-numbers (strings, None, dicts …) in ``names``.
+
+    Parameters
+    ----------
+    *names : str
+        Arguments that must be real numbers: one each, or arrays of them with ``arrays``.
+    arrays : bool
+        Whether the arguments may be arrays.
+    integers : tuple of str
+        Arguments that must be integers (not bools).
+
+    Returns
+    -------
+    callable
+        The decorator; the decorated function raises
+        :class:`~geomotion.errors.InvalidParameterError` naming the first bad argument.
+    """
+    check = real_array if arrays else real_scalar
+
+    def decorate(fn: Callable[P, R]) -> Callable[P, R]:
+        signature = inspect.signature(fn)
+        present = [name for name in names if name in signature.parameters]
+
+        @functools.wraps(fn)
+        def checked(*args: P.args, **kwargs: P.kwargs) -> R:
+            given = signature.bind_partial(*args, **kwargs).arguments
+            for name in present:
+                optional = signature.parameters[name].default is None
+                if name in given and not (optional and given[name] is None):
+                    check(given[name], name)
+            for name in integers:
+                value = given.get(name)
+                if name in given and (
+                    isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer)
+                ):
+                    raise InvalidParameterError(f"`{name}` must be an integer, got {value!r:.40}")
+            return fn(*args, **kwargs)
+
+        return checked
+
+    return decorate

@@ -20,7 +20,7 @@ from geomotion.errors import InvalidParameterError
 from geomotion.impact._results import Evaluated
 from geomotion.impact.hybrid import simulate_bounce
 from geomotion.impact.outcomes import bounce
-from geomotion.impact.puck import Puck, Tether
+from geomotion.impact.puck import Puck, Tether, as_puck
 from geomotion.validation import positive, positive_scalar
 
 __all__ = ["ConvergenceStudy", "characteristic_ratio", "convergence_study", "tether_stiffness"]
@@ -146,7 +146,7 @@ def convergence_study(
     -------
     ConvergenceStudy
     """
-    puck = Puck().at_center() if puck is None else puck
+    puck = as_puck(puck, Puck().at_center())
     rho_arr = np.atleast_1d(positive(rho, "rho"))
     s = positive_scalar(speed, "speed")
     length_ = positive_scalar(length, "length")

@@ -31,7 +31,7 @@ from scipy.optimize import minimize_scalar
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.impact._results import Evaluated
-from geomotion.impact._validation import restitution
+from geomotion.impact._validation import numbers_only, restitution
 from geomotion.impact.ellipse import (
     ellipse_of_bounce,
     from_normalized,
@@ -39,7 +39,7 @@ from geomotion.impact.ellipse import (
     to_normalized,
 )
 from geomotion.impact.outcomes import BounceResult, bounce, bounce_sweep, pre_impact_velocity
-from geomotion.impact.puck import Puck
+from geomotion.impact.puck import Puck, as_puck
 from geomotion.validation import finite_scalar, non_negative, positive
 
 __all__ = [
@@ -107,7 +107,7 @@ def _spin_free_point(
 ) -> CriticalPoint:
     """The critical point ``name`` of a spin-free bounce at ``offsets[0]``."""
     res = bounce(
-        Puck() if puck is None else puck,
+        as_puck(puck),
         tether_angle,
         offsets[0],
         speed=speed,
@@ -117,6 +117,8 @@ def _spin_free_point(
 
 
 def _objective(quantity: Extremum) -> tuple[str, float]:
+    if not isinstance(quantity, str):
+        quantity = repr(quantity)[:40]  # type: ignore[assignment]
     if quantity == "max_deflection":
         return "deflection_deg", -1.0
     if quantity == "min_deflection":
@@ -129,6 +131,14 @@ def _objective(quantity: Extremum) -> tuple[str, float]:
     )
 
 
+@numbers_only(
+    "tether_angle",
+    "offset_angle",
+    "speed",
+    "spin",
+    "restitution_coefficient",
+    integers=("samples",),
+)
 def extremal_offset(
     puck: Puck | None = None,
     tether_angle: float = math.pi / 4,
@@ -165,10 +175,10 @@ def extremal_offset(
     InvalidParameterError
         If no offset in ``[0, π]`` stretches the tether.
     """
-    puck = Puck() if puck is None else puck
+    puck = as_puck(puck)
     field, sign = _objective(quantity)
-    if samples < 11:
-        raise InvalidParameterError(f"`samples` must be >= 11 (got {samples})")
+    if not 11 <= samples <= 1_000_000:
+        raise InvalidParameterError(f"`samples` must be between 11 and 1000000 (got {samples})")
     alpha = np.linspace(0.0, math.pi, samples)
     v_r, _ = pre_impact_velocity(tether_angle, speed)
     ok = v_r + spin * puck.attachment_radius * np.sin(alpha) > 0.0
@@ -209,6 +219,7 @@ def extremal_offset(
     return candidate if f(candidate) <= values[best] else float(grid[best])
 
 
+@numbers_only("tether_angle", "offset_angle", "speed", "spin", "restitution_coefficient")
 def maximal_deflection(
     puck: Puck | None = None,
     tether_angle: float = math.pi / 4,
@@ -240,6 +251,7 @@ def maximal_deflection(
     )
 
 
+@numbers_only("tether_angle", "offset_angle", "speed", "spin", "restitution_coefficient")
 def minimal_deflection(
     puck: Puck | None = None,
     tether_angle: float = math.pi / 4,
@@ -279,6 +291,7 @@ def _deceleration_sin2(kappa: FloatArray, ratio: FloatArray, e: FloatArray) -> F
     )
 
 
+@numbers_only("tether_angle", "offset_angle", "speed", "spin", "restitution_coefficient")
 def maximal_deceleration(
     puck: Puck | None = None,
     tether_angle: float = math.pi / 4,
@@ -299,7 +312,7 @@ def maximal_deceleration(
         At ``α = arcsin √(e I/(m ℓ²))`` and its mirror ``π − α`` (both ``π/2`` when
         ``e I/(m ℓ²) >= 1``). Translational speed ratio there: ``|sin ψ|`` when ``v_r⁺ = 0``.
     """
-    puck = Puck() if puck is None else puck
+    puck = as_puck(puck)
     e = float(restitution(restitution_coefficient, "restitution"))
     s2 = float(
         _deceleration_sin2(
@@ -317,6 +330,7 @@ def maximal_deceleration(
     )
 
 
+@numbers_only("tether_angle", "offset_angle", "speed", "spin", "restitution_coefficient")
 def spin_prediction(
     puck: Puck | None = None,
     tether_angle: float = math.pi / 4,
@@ -342,7 +356,7 @@ def spin_prediction(
         ``predicted_*`` from :func:`geomotion.impact.ellipse_prediction`, ``result`` from the
         impulse model; they agree to rounding.
     """
-    puck = Puck() if puck is None else puck
+    puck = as_puck(puck)
     res = bounce(
         puck,
         tether_angle,
@@ -359,6 +373,7 @@ def spin_prediction(
     )
 
 
+@numbers_only("tether_angle", "offset_angle", "speed", "spin", "restitution_coefficient")
 def dissipation_prediction(
     puck: Puck | None = None,
     tether_angle: float = 0.0,
@@ -385,7 +400,7 @@ def dissipation_prediction(
     -------
     CriticalPoint
     """
-    puck = Puck() if puck is None else puck
+    puck = as_puck(puck)
     e = float(restitution(restitution_coefficient, "restitution"))
     res = bounce(
         puck, tether_angle, offset_angle, speed=speed, spin=spin, restitution_coefficient=e
@@ -418,6 +433,7 @@ class CriticalPoints(Evaluated):
     _how = "closed forms and geometric predictions of the five critical points (§5.9)"
 
 
+@numbers_only("tether_angle", "offset_angle", "speed", "spin", "restitution_coefficient")
 def critical_points(
     puck: Puck | None = None,
     tether_angle: float = math.pi / 4,

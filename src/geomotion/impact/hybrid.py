@@ -49,9 +49,9 @@ from geomotion.impact._hybrid_model import (
     taut_indicator,
     taut_rhs,
 )
-from geomotion.impact._validation import require_stretching
+from geomotion.impact._validation import check_magnitudes, numbers_only, require_stretching
 from geomotion.impact.outcomes import turn_angle
-from geomotion.impact.puck import Puck, Tether
+from geomotion.impact.puck import Puck, Tether, as_puck, as_tether
 from geomotion.results import ResultMixin
 from geomotion.validation import as_float_array, finite_scalar, positive_scalar
 
@@ -216,6 +216,16 @@ class HybridResult:
         return "\n".join(lines)
 
 
+@numbers_only(
+    "tether_angle",
+    "offset_angle",
+    "speed",
+    "spin",
+    "restitution_coefficient",
+    "t_max",
+    "rtol",
+    integers=("max_bounces",),
+)
 def contact_state(
     puck: Puck,
     tether: Tether,
@@ -249,10 +259,15 @@ def contact_state(
     ndarray, shape=(6,)
         ``(x, y, φ, ẋ, ẏ, φ̇)``.
     """
+    puck, tether = as_puck(puck), as_tether(tether)
     psi = finite_scalar(tether_angle, "tether_angle")
     alpha = finite_scalar(offset_angle, "offset_angle")
     s = positive_scalar(speed, "speed")
     w = finite_scalar(spin, "spin")
+    check_magnitudes(
+        np.asarray(alpha), np.asarray(psi), np.asarray(puck.inertia_ratio), np.asarray(s),
+        np.asarray(w), puck.radius,
+    )  # fmt: skip
     beta = 0.5 * math.pi - psi
     rx, ry = math.cos(beta), math.sin(beta)
     tx, ty = -ry, rx
@@ -512,6 +527,16 @@ def _extremes(taut_states: FloatArray, model: Model, c: float) -> tuple[float, f
     return max(stretches), max(tensions)
 
 
+@numbers_only(
+    "tether_angle",
+    "offset_angle",
+    "speed",
+    "spin",
+    "restitution_coefficient",
+    "t_max",
+    "rtol",
+    integers=("max_bounces",),
+)
 def simulate_bounce(
     puck: Puck | None = None,
     tether: Tether | None = None,
@@ -554,8 +579,8 @@ def simulate_bounce(
     InvalidParameterError
         If the pre-impact state slackens the tether (``v_r + ω ℓ sin α <= 0``).
     """
-    puck = Puck() if puck is None else puck
-    tether = Tether() if tether is None else tether
+    puck = as_puck(puck)
+    tether = as_tether(tether)
     state = contact_state(puck, tether, tether_angle, offset_angle, speed=speed, spin=spin)
     u = speed * math.cos(tether_angle) + spin * puck.attachment_radius * math.sin(offset_angle)
     require_stretching(np.asarray(u), speed + abs(spin * puck.attachment_radius))

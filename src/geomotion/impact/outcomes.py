@@ -17,9 +17,9 @@ from numpy.typing import ArrayLike, NDArray
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.impact._results import Evaluated
-from geomotion.impact._validation import check_magnitudes, restitution
+from geomotion.impact._validation import check_magnitudes, numbers_only, restitution
 from geomotion.impact.impulse import tether_impulse
-from geomotion.impact.puck import Puck
+from geomotion.impact.puck import Puck, as_puck
 from geomotion.serialization import dataclass_dict
 from geomotion.validation import as_float_array, positive
 
@@ -37,6 +37,15 @@ __all__ = [
 DEADSPIN_TOLERANCE = 1e-9
 
 
+@numbers_only(
+    "tether_angle",
+    "offset_angle",
+    "inertia_ratio",
+    "speed",
+    "spin",
+    "restitution_coefficient",
+    arrays=True,
+)
 def pre_impact_velocity(
     tether_angle: ArrayLike, speed: ArrayLike = 1.0
 ) -> tuple[FloatArray, FloatArray]:
@@ -106,7 +115,14 @@ def _outcomes(
         alpha, as_float_array(tether_angle, "tether_angle"), kappa, positive(speed, "speed"), w,
         puck.radius,
     )  # fmt: skip
-    alpha, kappa, v_r, v_theta, w, e = np.broadcast_arrays(alpha, kappa, v_r, v_theta, w, e)
+    try:
+        alpha, kappa, v_r, v_theta, w, e = np.broadcast_arrays(alpha, kappa, v_r, v_theta, w, e)
+    except ValueError as exc:
+        shapes = ", ".join(str(np.shape(a)) for a in (alpha, kappa, v_r, w, e))
+        raise InvalidParameterError(
+            f"the offset angle, inertia ratio, velocity, spin and restitution arrays must "
+            f"broadcast together, got shapes {shapes}"
+        ) from exc
     inertia = kappa * puck.mass * puck.radius**2
     response = tether_impulse(
         v_r,
@@ -215,6 +231,9 @@ class BounceResult(Evaluated):
     _how = "closed-form impulse model (eqs. 5.7–5.8, 5.15)"
 
 
+@numbers_only(  # arrays are refused below, by name
+    "tether_angle", "offset_angle", "speed", "spin", "restitution_coefficient", arrays=True
+)
 def bounce(
     puck: Puck | None = None,
     tether_angle: float = 0.0,
@@ -250,7 +269,7 @@ def bounce(
     InvalidParameterError
         On a bad parameter, or a pre-impact state that slackens the tether.
     """
-    puck = Puck() if puck is None else puck
+    puck = as_puck(puck)
     out = _outcomes(
         puck, offset_angle, tether_angle, puck.inertia_ratio, speed, spin, restitution_coefficient
     )
@@ -348,6 +367,15 @@ class BounceSweep(Evaluated):
         return f"{self.v_r.size} bounces: {self.ranges()}"
 
 
+@numbers_only(
+    "tether_angle",
+    "offset_angle",
+    "inertia_ratio",
+    "speed",
+    "spin",
+    "restitution_coefficient",
+    arrays=True,
+)
 def bounce_sweep(
     puck: Puck | None = None,
     *,
@@ -387,7 +415,7 @@ def bounce_sweep(
     InvalidParameterError
         On a bad parameter, or if any grid point's pre-impact state slackens the tether.
     """
-    puck = Puck() if puck is None else puck
+    puck = as_puck(puck)
     kappa = puck.inertia_ratio if inertia_ratio is None else inertia_ratio
     out = _outcomes(puck, offset_angle, tether_angle, kappa, speed, spin, restitution_coefficient)
     shape = np.broadcast_shapes(*(np.shape(v) for v in out.values()))

@@ -47,6 +47,8 @@ __all__ = [
     "TETHER_LENGTH_RANGE",
     "Puck",
     "Tether",
+    "as_puck",
+    "as_tether",
     "make_puck",
 ]
 
@@ -308,8 +310,60 @@ def make_puck(
     """
     if shape is not None and inertia_ratio is not None:
         raise InvalidParameterError("give either --shape or --inertia-ratio, not both")
-    if shape is not None and shape not in PUCK_SHAPES:
+    if not isinstance(at_center, bool):
+        raise InvalidParameterError(f"`at_center` must be True or False, got {at_center!r:.40}")
+    if shape is not None and (not isinstance(shape, str) or shape not in PUCK_SHAPES):
         raise InvalidParameterError(f"`shape` must be one of {sorted(PUCK_SHAPES)} (got {shape!r})")
     ratio = PUCK_SHAPES[shape or "disk"] if inertia_ratio is None else inertia_ratio
     puck = Puck(radius=radius, mass=mass, inertia_ratio=ratio)
     return puck.at_center() if at_center else puck
+
+
+def as_puck(puck: object, default: Puck | None = None) -> Puck:
+    """``puck`` itself, or ``default`` (the catalogue puck) for None; anything else refused.
+
+    Parameters
+    ----------
+    puck : Puck or None
+        The argument as given.
+    default : Puck, optional
+        What None stands for (default ``Puck()``).
+
+    Returns
+    -------
+    Puck
+
+    Raises
+    ------
+    InvalidParameterError
+        ``puck`` is not a :class:`Puck`.
+    """
+    if puck is None:
+        return Puck() if default is None else default
+    if not isinstance(puck, Puck):
+        raise InvalidParameterError(f"`puck` must be a Puck, got {type(puck).__name__}")
+    return puck
+
+
+def as_tether(tether: object) -> Tether:
+    """``tether`` itself, or ``Tether()`` for None; anything else refused.
+
+    Parameters
+    ----------
+    tether : Tether or None
+        The argument as given.
+
+    Returns
+    -------
+    Tether
+
+    Raises
+    ------
+    InvalidParameterError
+        ``tether`` is not a :class:`Tether`.
+    """
+    if tether is None:
+        return Tether()
+    if not isinstance(tether, Tether):
+        raise InvalidParameterError(f"`tether` must be a Tether, got {type(tether).__name__}")
+    return tether

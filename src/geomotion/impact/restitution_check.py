@@ -26,7 +26,7 @@ from geomotion.impact.damping import (
 )
 from geomotion.impact.ellipse import EllipsePrediction, ellipse_prediction
 from geomotion.impact.hybrid import simulate_bounce
-from geomotion.impact.puck import Puck, Tether
+from geomotion.impact.puck import Puck, Tether, as_puck
 
 __all__ = ["RestitutionStudy", "restitution_study"]
 
@@ -102,7 +102,7 @@ def restitution_study(
     -------
     RestitutionStudy
     """
-    puck = Puck() if puck is None else puck
+    puck = as_puck(puck)
     center = puck.at_center()
     k = Tether().stiffness if stiffness is None else float(stiffness)
     e_req = np.atleast_1d(restitution(requested, "requested", allow_zero=False))

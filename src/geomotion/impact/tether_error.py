@@ -38,7 +38,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.impact._results import Evaluated
 from geomotion.impact.hybrid import simulate_bounce
-from geomotion.impact.puck import Puck, Tether
+from geomotion.impact.puck import Puck, Tether, as_puck
 from geomotion.validation import as_float_array, non_negative, positive, positive_scalar
 
 __all__ = [
@@ -202,7 +202,7 @@ def tether_error_study(
     -------
     TetherErrorStudy
     """
-    puck = Puck().at_center() if puck is None else puck
+    puck = as_puck(puck, Puck().at_center())
     if puck.attachment_ratio != 0.0:
         raise InvalidParameterError(
             "the §5.7 tether-error study needs a tether at the centre of mass "

@@ -16,9 +16,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
+from geomotion.errors import InvalidParameterError
 from geomotion.impact._results import Evaluated
-from geomotion.impact._validation import restitution
+from geomotion.impact._validation import numbers_only, restitution
 from geomotion.impact.outcomes import BounceResult, bounce
 from geomotion.impact.puck import DISK_INERTIA_RATIO, Puck
 
@@ -33,6 +35,7 @@ PRINTED_WORKED_EXAMPLE: dict[float, tuple[float, float]] = {1.0: (0.33, 21.16), 
 """Printed ``(v_r⁺, φ̇⁺)`` of §5.6.1–5.6.2 keyed by the coefficient of restitution."""
 
 
+@numbers_only("restitution_coefficient")
 def worked_example(restitution_coefficient: float = 1.0, puck: Puck | None = None) -> BounceResult:
     """The §5.6 worked example: inline tether, ``α = −π/2``, ``v_r = 1 m/s``, no spin.
 
@@ -77,6 +80,20 @@ class ImpliedRadius(Evaluated):
     _how = "intersection of the radius intervals the printed spins allow (§5.6)"
 
 
+def _printed_case(case: Any) -> bool:
+    """Whether ``case`` is ``(e, (v_r, spin))`` with finite numbers, ``e`` in [0, 1]."""
+    try:
+        e, pair = case
+        v_r, spin = pair
+    except (TypeError, ValueError):
+        return False
+    values = (e, v_r, spin)
+    if any(isinstance(x, bool) or not isinstance(x, int | float) for x in values):
+        return False
+    return all(math.isfinite(x) for x in values) and 0 <= e <= 1
+
+
+@numbers_only("inertia_ratio", integers=("decimals",))
 def implied_puck_radius(
     printed: dict[float, tuple[float, float]] | None = None,
     *,
@@ -103,11 +120,23 @@ def implied_puck_radius(
     ImpliedRadius
     """
     cases = PRINTED_WORKED_EXAMPLE if printed is None else printed
+    if not isinstance(cases, dict) or not cases or not all(_printed_case(c) for c in cases.items()):
+        raise InvalidParameterError(
+            "`printed` must be a non-empty dict {e: (v_r, spin)} of finite numbers, with "
+            "|spin| above its printing precision"
+        )
+    if not inertia_ratio > 0 or not 0 <= decimals <= 12:
+        raise InvalidParameterError(
+            "`inertia_ratio` must be > 0 and `decimals` in 0 … 12 "
+            f"(got {inertia_ratio}, {decimals})"
+        )
     half = 0.5 * 10.0 ** (-decimals)
     intervals: dict[float, tuple[float, float]] = {}
     for e, (_, spin) in cases.items():
         ev = float(restitution(e))
         scale = (1.0 + ev) / (1.0 + inertia_ratio)  # v_r = 1 m/s
+        if abs(spin) <= half:
+            raise InvalidParameterError(f"a printed spin ({spin}) must exceed its precision")
         intervals[e] = (scale / (abs(spin) + half), scale / (abs(spin) - half))
     low = max(a for a, _ in intervals.values())
     high = min(b for _, b in intervals.values())

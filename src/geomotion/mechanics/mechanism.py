@@ -592,4 +592,3 @@ class Mechanism:
             "parameters": {k: float(v) for k, v in self.params.items()},
             "task_space": self.has_task_space,
         }
-

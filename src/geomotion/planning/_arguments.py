@@ -121,9 +121,7 @@ def joint_point(value: Any, name: str, size: int) -> FloatArray:
     point = real_array(value, name).reshape(-1)
     if point.shape != (size,):
         shown = [float(f"{v:.6g}") for v in point.ravel()[:8]]
-        raise InvalidParameterError(
-            f"`{name}` needs {size} coordinates, got {point.size}: {shown}"
-        )
+        raise InvalidParameterError(f"`{name}` needs {size} coordinates, got {point.size}: {shown}")
     if np.any(np.abs(point) > COORDINATE_LIMIT):
         raise InvalidParameterError(
             f"`{name}` has a coordinate beyond ±{COORDINATE_LIMIT:g} (the chart's units)"
@@ -268,8 +266,9 @@ def tracking_settings(
         _per_joint(kd, "kd", n, "(effort·s per joint unit)"),
         _per_joint(viscous_friction, "viscous_friction", n, "(N·m·s/rad)"),
         _per_joint(coulomb_friction, "coulomb_friction", n, "(N·m)"),
-        positive_scalar(real_array(friction_smoothing, "friction_smoothing"),
-                        "friction_smoothing", "rad/s"),  # fmt: skip
+        positive_scalar(
+            real_array(friction_smoothing, "friction_smoothing"), "friction_smoothing", "rad/s"
+        ),  # fmt: skip
         non_negative_scalar(real_array(settle_time, "settle_time"), "settle_time", "s"),
     )
 

@@ -60,10 +60,11 @@ DEFAULT_ELLIPSE_GRID = 9
 """Lattice points per axis of :func:`ellipse_grid`."""
 ELLIPSE_GRID_LIMIT = 1000
 """Most lattice points per axis in the joint chart (``GEOMOTION_MAX_GRID``): 10⁶ points take
-about 5 s and 0.5 GB; 5000 per axis would need 25 times that."""
+about 11 s and 0.6 GB (the two-link arm's everted forms); 5000 per axis would need 25 times
+that."""
 TASK_GRID_LIMIT = 200
 """Most lattice points per axis in the task plane (``GEOMOTION_MAX_TASK_GRID``): each point
-is solved by inverse kinematics (about 0.2 ms), so 200 × 200 take about 7 s."""
+is solved by inverse kinematics (about 0.2 ms), so 200 × 200 take about 8 s."""
 
 
 def ellipse_forms(system: Mechanism, q: ArrayLike, kind: str, space: str) -> FloatArray:

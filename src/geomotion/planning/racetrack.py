@@ -90,8 +90,8 @@ MIN_NODES = 12
 """The fewest grid nodes :func:`pace_racetrack` accepts."""
 
 PACING_NODES_LIMIT = 20_000
-"""Most grid nodes (``GEOMOTION_MAX_NODES``): 10 000 nodes solve in about 2 s per cost; at
-100 000 IPOPT runs for minutes."""
+"""Most grid nodes (``GEOMOTION_MAX_NODES``): 20 000 nodes solve in about 4 s per cost
+(0.6 GB); at 100 000 IPOPT runs for minutes."""
 
 MEAN_SPEED_RANGE = (1e-3, 1e4)
 """Allowed mean speed ``length / lap_time``, m/s: the scale-aware bound on the lap time (the

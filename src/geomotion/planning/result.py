@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -60,9 +61,11 @@ def check_duration_and_knots(duration: float, knots: int) -> tuple[float, int]:
         raise InvalidParameterError(
             f"duration must be a positive number of seconds, got {duration}"
         )
-    if isinstance(knots, int | np.integer | float) and not isinstance(knots, bool):
-        if not (np.isfinite(knots) and int(knots) == knots and knots >= 3):
-            raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
+    integral = isinstance(knots, int | np.integer) or (
+        isinstance(knots, float) and math.isfinite(knots) and knots.is_integer()
+    )
+    if integral and not isinstance(knots, bool) and knots < 3:
+        raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
     return check_plan_duration(value), check_knots(knots)
 
 

@@ -346,8 +346,7 @@ def build_system(name: str, params: Mapping[str, float] | None = None) -> Mechan
     merged = dict(entry.defaults)
     if params is not None and not isinstance(params, Mapping):
         raise InvalidParameterError(
-            f"`params` must be a mapping of parameter names to numbers, got "
-            f"{type(params).__name__}"
+            f"`params` must be a mapping of parameter names to numbers, got {type(params).__name__}"
         )
     for key, value in (params or {}).items():
         if key not in merged:
