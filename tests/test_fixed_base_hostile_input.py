@@ -36,6 +36,7 @@ from geomotion.planning import (
     geodesic,
     pace_racetrack,
     plan,
+    plan_and_track,
     simulate_tracking,
 )
 from geomotion.systems import get_system, load_system_file
@@ -96,6 +97,17 @@ def test_sizes_are_refused_up_front_with_the_limit_and_how_to_raise_it(call, var
         call()
     assert "above the limit" in str(info.value)
     assert time.perf_counter() - started < 5.0  # refused before the work, not after it
+
+
+def test_plan_and_track_checks_the_tracking_settings_before_planning():
+    # a 2000-knot plan takes about 10 s: a refusal in well under that comes before the plan
+    slow_plan = {**LEG, "knots": 2000}
+    for keywords, match in (({"commands": 10_000_000}, "GEOMOTION_MAX_COMMANDS"),
+                            ({"kp": -1.0}, "kp")):  # fmt: skip
+        started = time.perf_counter()
+        with pytest.raises(InvalidParameterError, match=match):
+            plan_and_track("minitaur", **keywords, **slow_plan)
+        assert time.perf_counter() - started < 2.0
 
 
 def test_a_size_limit_follows_its_environment_variable(monkeypatch):

@@ -551,6 +551,10 @@ def plan_and_track(
     TrackedPlan
     """
     system = as_mechanism(system)
+    # the tracking settings are checked before the plan is solved
+    count = count_argument(commands, "commands", 2)
+    check_tracking_samples(1.0, count, 1, 0.0, (COMMANDS_LIMIT, TRACKING_SAMPLES_LIMIT))
+    tracking_settings(system.dim, kp, kd, viscous_friction, coulomb_friction, 1e-3, 0.0)
     result = plan(system, **plan_options)
     run = simulate_tracking(
         result.system,
