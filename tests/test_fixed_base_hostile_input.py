@@ -225,7 +225,7 @@ def test_an_initial_value_geodesic_inside_the_chart_still_succeeds():
     [
         (b"[[links]]\nlength = 1.0\nmass = 1.0\nname = '\xff\xfe'\n", "not UTF-8"),
         (b"this is = not [ toml\n", "malformed TOML"),
-        (b"[[links]]\nlength = -1.0\nmass = 1.0\n", "link 1: `length`"),
+        (b"[[links]]\nlength = -1.0\nmass = 1.0\n", "link 1: length must be > 0"),
         (b"[[links]]\nlength = nan\nmass = 1.0\n", "link 1: all entries of `length`"),
         (b"[[links]]\nlength = 1.0\nmass = inf\n", "link 1: all entries of `mass`"),
         (b"[[links]]\nlength = 1.0\nmass = 1.0\n[bounds]\nlower = ['a']\n", "lower"),
