@@ -476,7 +476,8 @@ def _solve_phase(
         event.direction = 1.0  # type: ignore[attr-defined]
         rhs: Callable[[float, FloatArray], list[float]] = free_rhs
         spin = abs(y[5])
-        max_step = 2.0 * math.pi / spin / 32.0 if spin > 0 else math.inf
+        # a spin this small allows any step (and 2π/spin would overflow)
+        max_step = 2.0 * math.pi / spin / 32.0 if spin > 1e-300 else math.inf
     else:
         event.direction = -1.0  # type: ignore[attr-defined]
         rhs = taut_rhs(model, c)
