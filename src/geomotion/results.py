@@ -17,7 +17,7 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 
 from geomotion.serialization import dataclass_dict
 
-__all__ = ["ClosedForm", "Result", "ResultMixin", "format_summary"]
+__all__ = ["ClosedForm", "Result", "ResultMixin", "format_summary", "require_finite"]
 
 
 @runtime_checkable
@@ -137,3 +137,41 @@ def format_summary(title: str, data: Mapping[str, Any], digits: int = 6) -> str:
         elif isinstance(value, bool | int | str) or value is None:
             lines.append(f"  {key:<{width}}  {value}")
     return "\n".join(lines)
+
+
+def require_finite(result: Any, what: str, hint: str = "") -> Any:
+    """``result`` unless its JSON document holds a NaN or an infinity (then a SolverError).
+
+    Every front door passes its result through here, so a non-finite number is never returned
+    (or printed) as a success.
+
+    Parameters
+    ----------
+    result : Result
+        A front door's result (``to_dict``).
+    what : str
+        What was computed, for the message.
+    hint : str, optional
+        Appended to the message after a colon (e.g. the likely cause).
+
+    Returns
+    -------
+    Result
+        ``result``.
+
+    Raises
+    ------
+    SolverError
+        Naming the first non-finite fields.
+    """
+    import numpy as np
+
+    from geomotion.errors import SolverError
+    from geomotion.serialization import jsonable, non_finite_paths
+
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        bad = non_finite_paths(jsonable(result.to_dict()))
+    if bad:
+        cause = f": {hint}" if hint else ""
+        raise SolverError(f"{what} produced non-finite numbers ({', '.join(bad[:3])}){cause}")
+    return result

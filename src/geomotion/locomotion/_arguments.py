@@ -30,7 +30,6 @@ __all__ = [
     "checked_path",
     "checked_array",
     "checked_span",
-    "refuse_non_finite",
 ]
 
 
@@ -208,17 +207,3 @@ def checked_gait(value: Any, name: str = "gait") -> Any:
     from geomotion.locomotion.gaits import Gait
 
     return checked_instance(value, name, Gait, "e.g. CircleGait(centre, radius)")
-
-
-def refuse_non_finite(result: Any, what: str) -> Any:
-    """``result`` if its ``to_dict()`` holds only finite numbers, else a :class:`SolverError`.
-
-    A NaN or an infinity is never returned as a success: it names the first few places.
-    """
-    from geomotion.errors import SolverError
-    from geomotion.serialization import non_finite_paths
-
-    bad = non_finite_paths(result.to_dict())
-    if bad:
-        raise SolverError(f"{what} produced non-finite numbers ({', '.join(bad[:3])})")
-    return result

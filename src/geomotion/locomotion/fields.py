@@ -27,14 +27,13 @@ from geomotion.locomotion._arguments import (
     checked_integer,
     checked_model,
     checked_span,
-    refuse_non_finite,
 )
 from geomotion.locomotion._limits import check_grid_nodes
 from geomotion.locomotion.connection import ConnectionValues, shape_grid
 from geomotion.locomotion.curvature import constraint_curvature, shape_pairs
 from geomotion.locomotion.embedding import MetricSurface, metric_surface
 from geomotion.locomotion.models import LocomotionModel
-from geomotion.results import ClosedForm
+from geomotion.results import ClosedForm, require_finite
 from geomotion.serialization import jsonable
 
 __all__ = [
@@ -174,7 +173,7 @@ def connection_at(model: LocomotionModel, shape: ArrayLike) -> ConnectionAtShape
         ccf=_ccf_dict(values),
         parameters=model.body.parameters(),
     )
-    return refuse_non_finite(result, "the connection")
+    return require_finite(result, "the connection")
 
 
 @dataclass(frozen=True)
@@ -402,7 +401,7 @@ def shape_field(
         shape_labels=tuple(conn.shape_labels),
         medium_kind=conn.kind,
     )
-    return refuse_non_finite(result, "the field")
+    return require_finite(result, "the field")
 
 
 @dataclass(frozen=True)
@@ -516,4 +515,4 @@ def metric_surface_field(
     result = MetricSurfaceField(
         conn.name, model.body.metric_name, surface, tuple(conn.shape_labels)
     )
-    return refuse_non_finite(result, "the metric surface")
+    return require_finite(result, "the metric surface")

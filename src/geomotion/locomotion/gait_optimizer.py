@@ -35,7 +35,6 @@ from geomotion.locomotion._arguments import (
     checked_connection,
     checked_integer,
     checked_span,
-    refuse_non_finite,
 )
 from geomotion.locomotion._limits import MAX_GAIT_ITERATIONS, check_optimizer_waypoints
 from geomotion.locomotion.connection import Connection
@@ -45,6 +44,7 @@ from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.locomotion.reconstruction import exact_displacement
 from geomotion.locomotion.soap_bubble import soap_bubble_flow
 from geomotion.native_output import captured_native_output
+from geomotion.results import require_finite
 
 __all__ = [
     "GAIT_FRAME",
@@ -395,7 +395,7 @@ def _optimize(
         initial_displacement=initial_g,
         method=method,
     )
-    return refuse_non_finite(result, "the gait optimiser")
+    return require_finite(result, "the gait optimiser")
 
 
 def _solve_nlp(

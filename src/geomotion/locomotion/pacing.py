@@ -35,13 +35,13 @@ from geomotion.locomotion._arguments import (
     checked_integer,
     checked_metric_field,
     checked_number,
-    refuse_non_finite,
 )
 from geomotion.locomotion._limits import MAX_PACING_NODES, check_waypoints
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gaits import Gait
 from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.native_output import captured_native_output
+from geomotion.results import require_finite
 
 __all__ = [
     "PACING_NODES",
@@ -315,4 +315,4 @@ def _pace(
         success=success,
         gait_kind=gait.kind,
     )
-    return refuse_non_finite(result, "the pacing")
+    return require_finite(result, "the pacing")

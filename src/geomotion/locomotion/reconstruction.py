@@ -26,7 +26,7 @@ from geomotion.errors import SolverError
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.gaits import Gait
-from geomotion.results import ClosedForm
+from geomotion.results import ClosedForm, require_finite
 from geomotion.serialization import jsonable
 
 __all__ = [
@@ -399,7 +399,6 @@ def displacement(
         checked_connection,
         checked_gait,
         checked_integer,
-        refuse_non_finite,
     )
     from geomotion.locomotion._limits import check_waypoints
 
@@ -437,4 +436,4 @@ def displacement(
         path_length=gait_path_length(connection, gait),
         area=gait.signed_area(),
     )
-    return refuse_non_finite(result, "the displacement")
+    return require_finite(result, "the displacement")

@@ -14,8 +14,9 @@ from typing import Any
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.errors import InvalidParameterError
 from geomotion.limits import check_size
+from geomotion.results import require_finite
 from geomotion.validation import (
     non_negative,
     non_negative_scalar,
@@ -201,12 +202,12 @@ def _numbers(value: Any, name: str) -> FloatArray:
 
 
 def require_finite_result(result: Any, what: str) -> Any:
-    """``result`` unless its JSON document holds a NaN or an infinity (then a SolverError).
+    """:func:`geomotion.results.require_finite` with the fixed-base chapter's hint.
 
     Parameters
     ----------
     result : Result
-        A front door's result (``to_dict``).
+        A front door's result.
     what : str
         What was computed, for the message.
 
@@ -214,22 +215,8 @@ def require_finite_result(result: Any, what: str) -> Any:
     -------
     Result
         ``result``.
-
-    Raises
-    ------
-    SolverError
-        Naming the first non-finite fields.
     """
-    from geomotion.serialization import jsonable, non_finite_paths
-
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        bad = non_finite_paths(jsonable(result.to_dict()))
-    if bad:
-        raise SolverError(
-            f"{what} produced non-finite numbers ({', '.join(bad[:3])}): an input is too "
-            "large or too small for the computation"
-        )
-    return result
+    return require_finite(result, what, "an input is too large or too small for the computation")
 
 
 def count_argument(value: Any, name: str, minimum: int) -> int:
