@@ -9,10 +9,11 @@ that variable.
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
 from geomotion.errors import InvalidParameterError
 
-__all__ = ["size_limit", "check_size"]
+__all__ = ["check_file_size", "check_size", "size_limit"]
 
 
 def size_limit(name: str, default: int) -> int:
@@ -80,3 +81,30 @@ def check_size(value: int, what: str, name: str, default: int, why: str) -> int:
             f"set GEOMOTION_MAX_{name.upper()} to raise it"
         )
     return value
+
+
+def check_file_size(file: Path, name: str, default: int, why: str) -> int:
+    """Refuse an input file larger than the ceiling of ``name`` before reading it.
+
+    Parameters
+    ----------
+    file : Path
+        An existing file.
+    name : str
+        The limit's name (environment variable ``GEOMOTION_MAX_<NAME>``), in bytes.
+    default : int
+        The documented ceiling, bytes.
+    why : str
+        Why the file's size matters ("a fit file is read into memory whole").
+
+    Returns
+    -------
+    int
+        The file's size, bytes.
+
+    Raises
+    ------
+    InvalidParameterError
+        When the file is larger than the ceiling.
+    """
+    return check_size(file.stat().st_size, f"the size of {file.name} (bytes)", name, default, why)

@@ -25,37 +25,9 @@ __all__ = [
     "non_negative_scalar",
     "open_angle",
     "unit_interval",
-    "real_array",
-    "real_scalar",
     "bounded_scalar",
     "whole_number",
 ]
-
-
-def as_float_array(value: ArrayLike, name: str) -> FloatArray:
-    """``value`` as a float array whose entries are all finite.
-
-    Parameters
-    ----------
-    value : array_like
-        The argument as given.
-    name : str
-        The argument's name, used in the message.
-
-    Returns
-    -------
-    ndarray
-        ``value`` as float64, same shape.
-    """
-    if isinstance(value, bool | np.bool_):
-        raise InvalidParameterError(f"`{name}` must be a real number, got a bool")
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise InvalidParameterError(f"`{name}` must be a real number or array of them") from exc
-    if not np.all(np.isfinite(arr)):
-        raise InvalidParameterError(f"all entries of `{name}` must be finite")
-    return arr
 
 
 def positive(value: ArrayLike, name: str, unit: str = "") -> FloatArray:
@@ -116,31 +88,6 @@ def non_negative(value: ArrayLike, name: str, unit: str = "") -> FloatArray:
             f"`{name}` must be >= 0{_unit(unit)} (got {float(np.min(arr)):g})"
         )
     return arr
-
-
-def finite_scalar(value: Any, name: str) -> float:
-    """A finite real scalar (a bool is refused).
-
-    Parameters
-    ----------
-    value : array_like
-        The argument as given.
-    name : str
-        The argument's name, used in the message.
-
-    Returns
-    -------
-    float
-
-    Raises
-    ------
-    InvalidParameterError
-        If the value is outside the allowed range (the message names ``name``).
-    """
-    arr = as_float_array(value, name)
-    if arr.ndim != 0:
-        raise InvalidParameterError(f"`{name}` must be a scalar (got shape {arr.shape})")
-    return float(arr)
 
 
 def positive_scalar(value: Any, name: str, unit: str = "") -> float:
@@ -276,10 +223,10 @@ def _not_numbers(value: Any) -> str | None:
     return None
 
 
-def real_array(value: Any, name: str, shape: tuple[int, ...] | None = None) -> FloatArray:
+def as_float_array(value: Any, name: str, shape: tuple[int, ...] | None = None) -> FloatArray:
     """Finite real numbers, strictly: strings, None, mappings and complex numbers are refused.
 
-    Unlike :func:`as_float_array` nothing is parsed: ``"0.5"`` is not an angle.
+    Nothing is parsed: ``"0.5"`` is not an angle, and a bool is not a number.
 
     Parameters
     ----------
@@ -329,7 +276,7 @@ def real_array(value: Any, name: str, shape: tuple[int, ...] | None = None) -> F
     return arr
 
 
-def real_scalar(value: Any, name: str) -> float:
+def finite_scalar(value: Any, name: str) -> float:
     """One finite real number; strings, bools, None and arrays are refused.
 
     Parameters
@@ -348,14 +295,26 @@ def real_scalar(value: Any, name: str) -> float:
     InvalidParameterError
         Naming ``name``.
     """
-    arr = real_array(value, name)
+    why = _not_numbers(value) or ("a bool" if isinstance(value, bool | np.bool_) else None)
+    if why is not None:
+        raise InvalidParameterError(f"`{name}` must be a number, got {why}")
+    arr = as_float_array(value, name)
     if arr.ndim != 0:
         raise InvalidParameterError(f"`{name}` must be a single number (got shape {arr.shape})")
     return float(arr)
 
 
-def bounded_scalar(value: Any, name: str, low: float, high: float, unit: str = "") -> float:
-    """A finite real number in the closed range ``[low, high]``.
+def bounded_scalar(
+    value: Any,
+    name: str,
+    low: float | None = None,
+    high: float | None = None,
+    unit: str = "",
+    *,
+    open_low: bool = False,
+    open_high: bool = False,
+) -> float:
+    """A finite real number in ``[low, high]`` (either end open on request, or absent).
 
     Used for magnitudes whose extremes would overflow, underflow or lose all precision in the
     computation that follows (the ranges are documented where each is used).
@@ -363,13 +322,15 @@ def bounded_scalar(value: Any, name: str, low: float, high: float, unit: str = "
     Parameters
     ----------
     value : Any
-        The argument as given.
+        The argument as given (read strictly, as by :func:`finite_scalar`).
     name : str
         The argument's name, used in the message.
-    low, high : float
-        The allowed range.
+    low, high : float, optional
+        The allowed range; ``None`` leaves that side unbounded.
     unit : str, optional
         Unit named in the message.
+    open_low, open_high : bool, optional
+        Exclude ``low`` (``high``) itself.
 
     Returns
     -------
@@ -380,15 +341,20 @@ def bounded_scalar(value: Any, name: str, low: float, high: float, unit: str = "
     InvalidParameterError
         Naming ``name`` and the range.
     """
-    out = real_scalar(value, name)
-    if not low <= out <= high:
+    out = finite_scalar(value, name)
+    below = low is not None and (out <= low if open_low else out < low)
+    above = high is not None and (out >= high if open_high else out > high)
+    if below or above:
+        left, right = "(" if open_low else "[", ")" if open_high else "]"
+        lo = "-inf" if low is None else f"{low:.9g}"
+        hi = "inf" if high is None else f"{high:.9g}"
         raise InvalidParameterError(
-            f"`{name}` must be between {low:g} and {high:g}{_unit(unit)} (got {out:g})"
+            f"`{name}` must be in {left}{lo}, {hi}{right}{_unit(unit)} (got {out:.9g})"
         )
     return out
 
 
-def whole_number(value: Any, name: str, minimum: int = 0) -> int:
+def whole_number(value: Any, name: str, minimum: int | None = 0) -> int:
     """An integer ``>= minimum`` (an integral float is accepted; bools and strings are not).
 
     Parameters
@@ -397,8 +363,8 @@ def whole_number(value: Any, name: str, minimum: int = 0) -> int:
         The argument as given.
     name : str
         The argument's name, used in the message.
-    minimum : int, optional
-        The smallest allowed value.
+    minimum : int or None, optional
+        The smallest allowed value (``None``: any integer).
 
     Returns
     -------
@@ -413,6 +379,8 @@ def whole_number(value: Any, name: str, minimum: int = 0) -> int:
     if isinstance(value, float | np.floating) and math.isfinite(value):
         if float(value).is_integer():
             value, ok = int(value), True
-    if not ok or int(value) < minimum:
+    if not ok:
+        raise InvalidParameterError(f"`{name}` must be an integer, got {value!r:.40}")
+    if minimum is not None and int(value) < minimum:
         raise InvalidParameterError(f"`{name}` must be an integer >= {minimum}, got {value!r:.40}")
     return int(value)

@@ -14,6 +14,7 @@ from typing import Any, TypeVar
 import click
 import numpy as np
 
+from geomotion.cli.errors import in_option_names
 from geomotion.errors import GeomotionError, InvalidParameterError
 
 __all__ = [
@@ -213,7 +214,8 @@ def friendly(func: F) -> F:
         try:
             return func(*args, **kwargs)
         except GeomotionError as exc:
-            message = " ".join(str(exc).split())
+            ctx = click.get_current_context(silent=True)
+            message = in_option_names(" ".join(str(exc).split()), ctx.command if ctx else None)
             click.echo(f"error: {message}", err=True)
             sys.exit(2)
 

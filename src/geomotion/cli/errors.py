@@ -15,6 +15,7 @@
 from __future__ import annotations
 
 import os
+import re
 import signal
 import sys
 import warnings
@@ -25,7 +26,7 @@ import click
 
 from geomotion.errors import GeomotionError
 
-__all__ = ["CommandGroup", "one_line"]
+__all__ = ["CommandGroup", "in_option_names", "one_line"]
 
 #: environment variable that lets an unexpected exception show its traceback
 DEBUG_VARIABLE = "GEOMOTION_DEBUG"
@@ -44,6 +45,33 @@ def one_line(text: str) -> str:
     str
     """
     return " ".join(str(text).split())
+
+
+def in_option_names(message: str, command: click.Command | None) -> str:
+    """``message`` with each ```python_name``` of an option of ``command`` as its ``--flag``.
+
+    The library names its arguments as Python spells them (```upper```); on the command line the
+    user typed ``--upper``.
+
+    Parameters
+    ----------
+    message : str
+        A library error message.
+    command : click.Command or None
+        The command that was running (``None``: the message is returned as it is).
+
+    Returns
+    -------
+    str
+    """
+    if command is None:
+        return message
+    flags = {
+        p.name: max(p.opts, key=len)
+        for p in command.params
+        if isinstance(p, click.Option) and p.name and p.opts
+    }
+    return re.sub(r"`([A-Za-z_][A-Za-z0-9_]*)`", lambda m: flags.get(m[1], m[0]), message)
 
 
 def _fail(message: str, status: int) -> NoReturn:
@@ -93,6 +121,27 @@ class CommandGroup(click.Group):
             return status
         sys.exit(status if isinstance(status, int) else 0)
 
+    def resolve_command(
+        self, ctx: click.Context, args: list[str]
+    ) -> tuple[str | None, click.Command | None, list[str]]:
+        """As :meth:`click.Group.resolve_command`, remembering the command for error messages.
+
+        Parameters
+        ----------
+        ctx : click.Context
+            The group's context.
+        args : list of str
+            The remaining command-line arguments.
+
+        Returns
+        -------
+        tuple
+            The command's name, the command and its arguments.
+        """
+        name, command, rest = super().resolve_command(ctx, args)
+        self._command = command
+        return name, command, rest
+
     def _run(self, args: Any, prog_name: Any, complete_var: Any, **extra: Any) -> Any:
         try:
             return super().main(args, prog_name, complete_var, standalone_mode=False, **extra)
@@ -104,7 +153,7 @@ class CommandGroup(click.Group):
         except (click.Abort, KeyboardInterrupt):
             _fail("interrupted", 130)
         except GeomotionError as exc:
-            _fail(str(exc), 2)
+            _fail(in_option_names(str(exc), getattr(self, "_command", None)), 2)
         except MemoryError:
             _fail(
                 "out of memory: the problem is too large for this machine (reduce the grid, "

@@ -23,12 +23,8 @@ from geomotion._typing import FloatArray
 from geomotion.empirical.synthetic import ConnectionSamples, PowerSamples
 from geomotion.errors import InvalidParameterError
 from geomotion.limits import check_size
-from geomotion.locomotion._arguments import (
-    checked_array,
-    checked_instance,
-    checked_integer,
-    checked_number,
-)
+from geomotion.locomotion._arguments import checked_array, checked_instance
+from geomotion.validation import bounded_scalar, whole_number
 
 __all__ = [
     "FIT_COVERAGE_BANDWIDTHS",
@@ -51,7 +47,9 @@ MAX_FIT_WORK = 50_000_000
 FIT_COVERAGE_BANDWIDTHS = 3.0
 
 
-def check_fit_arguments(connection: Any, power: Any, degree: Any, spd_floor: Any) -> None:
+def check_fit_arguments(
+    connection: Any, power: Any, degree: Any, spd_floor: Any
+) -> tuple[int, float]:
     """Refuse samples that are not sample objects and a degree or floor that is not a number.
 
     Parameters
@@ -60,13 +58,17 @@ def check_fit_arguments(connection: Any, power: Any, degree: Any, spd_floor: Any
         What the caller passed as the connection samples and the power samples (or None).
     degree, spd_floor : Any
         The local polynomial degree and the eigenvalue floor.
+
+    Returns
+    -------
+    degree : int
+    spd_floor : float
     """
     hint = "read a CSV with read_connection_csv or fit it with fit_from_csv"
     checked_instance(connection, "connection", ConnectionSamples, hint)
     if power is not None:
         checked_instance(power, "power", PowerSamples, "read a CSV with read_power_csv")
-    checked_integer(degree, "degree")
-    checked_number(spd_floor, "spd_floor")
+    return whole_number(degree, "degree", minimum=None), bounded_scalar(spd_floor, "spd_floor")
 
 
 def fit_grid_spec(grid: Any) -> int | list[int]:
@@ -82,8 +84,8 @@ def fit_grid_spec(grid: Any) -> int | list[int]:
     int or list of int
     """
     if isinstance(grid, Sequence | np.ndarray) and not isinstance(grid, str | bytes):
-        return [checked_integer(g, "grid") for g in grid]
-    return checked_integer(grid, "grid")
+        return [whole_number(g, "grid", minimum=None) for g in grid]
+    return whole_number(grid, "grid", minimum=None)
 
 
 def fit_range_spec(shape_range: Any) -> FloatArray | None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from geomotion.limits import check_size
+from geomotion.limits import check_file_size
 
 __all__ = ["MAX_CSV_BYTES", "MAX_FIT_DIM", "check_sample_file"]
 
@@ -26,10 +26,9 @@ def check_sample_file(file: Path, kind: str) -> None:
     kind : str
         ``"connection"`` or ``"power"``, for the message.
     """
-    check_size(
-        file.stat().st_size,
-        f"the {kind} file's size (bytes)",
+    check_file_size(
+        file,
         "CSV_BYTES",
         MAX_CSV_BYTES,
-        "the file is read into memory whole",
+        f"the {kind} samples are read into memory whole",
     )

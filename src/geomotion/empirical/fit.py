@@ -375,7 +375,7 @@ def fit_samples(
     -------
     EmpiricalFit
     """
-    check_fit_arguments(connection, power, degree, spd_floor)
+    degree, spd_floor = check_fit_arguments(connection, power, degree, spd_floor)
     if axes is None:
         grid_axes = _grid_axes(connection.shape, fit_grid_spec(grid), fit_range_spec(shape_range))
     else:

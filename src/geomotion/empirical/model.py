@@ -20,7 +20,7 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError
-from geomotion.limits import check_size
+from geomotion.limits import check_file_size
 from geomotion.locomotion.connection import TabulatedConnection
 from geomotion.results import ClosedForm, format_summary
 
@@ -267,9 +267,8 @@ class EmpiricalFit(ClosedForm):
         file = Path(path)
         if not file.is_file():
             raise SpecificationError(f"empirical fit file {str(file)!r} does not exist")
-        check_size(
-            file.stat().st_size,
-            f"the size of {file.name} (bytes)",
+        check_file_size(
+            file,
             "FIT_FILE_BYTES",
             MAX_FIT_FILE_BYTES,
             "a fit file is read into memory whole",

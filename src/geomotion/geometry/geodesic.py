@@ -15,7 +15,7 @@ from geomotion.geometry._metric import MetricField, as_points, check_spd
 from geomotion.geometry.christoffel import christoffel
 from geomotion.limits import check_size, size_limit
 from geomotion.results import ResultMixin
-from geomotion.validation import bounded_scalar, real_scalar, whole_number
+from geomotion.validation import bounded_scalar, finite_scalar, whole_number
 
 __all__ = [
     "GEODESIC_EVALUATIONS_LIMIT",
@@ -180,7 +180,7 @@ def geodesic_ivp(
     n = field.dim
     q_start = _single_point(q0, n, "q0")
     v_start = _single_point(qdot0, n, "qdot0")
-    duration = real_scalar(duration, "duration")
+    duration = finite_scalar(duration, "duration")
     if not (np.isfinite(duration) and duration > 0):
         raise InvalidParameterError(f"duration must be finite and > 0, got {duration}")
     samples = whole_number(samples, "samples", 2)

@@ -14,10 +14,9 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.validation import (
     as_float_array,
+    finite_scalar,
     non_negative,
     positive,
-    real_array,
-    real_scalar,
     unit_interval,
 )
 
@@ -200,7 +199,7 @@ def numbers_only(
         The decorator; the decorated function raises
         :class:`~geomotion.errors.InvalidParameterError` naming the first bad argument.
     """
-    check = real_array if arrays else real_scalar
+    check = as_float_array if arrays else finite_scalar
 
     def decorate(fn: Callable[P, R]) -> Callable[P, R]:
         signature = inspect.signature(fn)

@@ -26,7 +26,7 @@ from geomotion.impact.puck import DEFAULT_TETHER_LENGTH, TETHER_LENGTH_RANGE, Pu
 from geomotion.limits import check_size
 from geomotion.results import ClosedForm
 from geomotion.serialization import jsonable, non_finite_paths
-from geomotion.validation import bounded_scalar, real_scalar
+from geomotion.validation import bounded_scalar, finite_scalar
 
 __all__ = [
     "DEFAULT_OFFSET_ANGLE",
@@ -250,10 +250,10 @@ def tether_bounce(
         raise InvalidParameterError(f"`model` must be 'impulse' or 'spring' (got {model!r:.40})")
     if not isinstance(puck, Puck):
         raise InvalidParameterError(f"`puck` must be a Puck, got {type(puck).__name__}")
-    tether_angle = real_scalar(tether_angle, "tether_angle")
-    offset_angle = real_scalar(offset_angle, "offset_angle")
-    speed, spin = real_scalar(speed, "speed"), real_scalar(spin, "spin")
-    restitution_coefficient = real_scalar(restitution_coefficient, "restitution_coefficient")
+    tether_angle = finite_scalar(tether_angle, "tether_angle")
+    offset_angle = finite_scalar(offset_angle, "offset_angle")
+    speed, spin = finite_scalar(speed, "speed"), finite_scalar(spin, "spin")
+    restitution_coefficient = finite_scalar(restitution_coefficient, "restitution_coefficient")
     result = bounce(
         puck, tether_angle, offset_angle, speed=speed, spin=spin,
         restitution_coefficient=restitution_coefficient,
@@ -261,7 +261,7 @@ def tether_bounce(
     ellipse = ellipse_of_bounce(result)
     if model == "impulse":
         return _finite(TetherBounce("impulse", result, ellipse))
-    rho = real_scalar(stiffness_ratio, "stiffness_ratio")
+    rho = finite_scalar(stiffness_ratio, "stiffness_ratio")
     if not (math.isfinite(rho) and rho > 0):
         raise InvalidParameterError(f"--stiffness-ratio must be > 0, got {stiffness_ratio}")
     low, high = TETHER_STIFFNESS_RATIO_RANGE

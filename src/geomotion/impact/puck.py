@@ -33,7 +33,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from geomotion.errors import InvalidParameterError
-from geomotion.validation import bounded_scalar, finite_scalar, positive_scalar, real_scalar
+from geomotion.validation import bounded_scalar, finite_scalar, positive_scalar
 
 __all__ = [
     "DEFAULT_PUCK_MASS",
@@ -113,9 +113,9 @@ class Puck:
 
     def __post_init__(self) -> None:
         for name, (low, high, unit) in PUCK_RANGES.items():
-            value = positive_scalar(real_scalar(getattr(self, name), name), name)
+            value = positive_scalar(finite_scalar(getattr(self, name), name), name)
             object.__setattr__(self, name, bounded_scalar(value, name, low, high, unit))
-        ratio = finite_scalar(real_scalar(self.attachment_ratio, "attachment_ratio"),
+        ratio = finite_scalar(finite_scalar(self.attachment_ratio, "attachment_ratio"),
                               "attachment_ratio")  # fmt: skip
         if ratio < 0.0:
             raise InvalidParameterError(f"`attachment_ratio` must be >= 0 (got {ratio:g})")
@@ -244,11 +244,11 @@ class Tether:
     damping: float | None = None
 
     def __post_init__(self) -> None:
-        length = positive_scalar(real_scalar(self.length, "length"), "length")
+        length = positive_scalar(finite_scalar(self.length, "length"), "length")
         object.__setattr__(
             self, "length", bounded_scalar(length, "length", *TETHER_LENGTH_RANGE, "m")
         )
-        positive_scalar(real_scalar(self.stiffness, "stiffness"), "stiffness")
+        positive_scalar(finite_scalar(self.stiffness, "stiffness"), "stiffness")
         e = finite_scalar(self.restitution, "restitution")
         if not 0.0 < e <= 1.0:
             raise InvalidParameterError(

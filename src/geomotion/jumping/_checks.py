@@ -1,6 +1,6 @@
 """Argument checks of the jumping package: real numbers in documented ranges, named in messages.
 
-:func:`bounded_jump_value` refuses what :func:`geomotion.validation.finite_scalar` would
+:func:`bounded_scalar` refuses what :func:`geomotion.validation.finite_scalar` would
 quietly convert (a string such as ``"0.1"``, ``None``) and values outside a closed range; the
 ranges (``*_RANGE`` and the other constants below) are where the simulation is still accurate
 and fast.
@@ -12,7 +12,7 @@ import math
 from typing import Any
 
 from geomotion.errors import InvalidParameterError
-from geomotion.validation import finite_scalar
+from geomotion.validation import bounded_scalar
 
 __all__ = [
     "FOOT_SPACING_MIN",
@@ -21,42 +21,9 @@ __all__ = [
     "JUMPER_SCALE_RANGE",
     "KNEE_ANGLE_MIN",
     "STIFFNESS_RATIO_RANGE",
-    "bounded_jump_value",
     "check_jumper",
-    "real_jump_value",
     "stiffness_ratio_value",
 ]
-
-
-def real_jump_value(value: Any, name: str) -> float:
-    """A finite real number; strings, bytes, ``None`` and bools are refused (not converted)."""
-    if value is None or isinstance(value, str | bytes | bytearray):
-        shown = "None" if value is None else f"{type(value).__name__} {value!r}"
-        raise InvalidParameterError(f"`{name}` must be a number, got {shown}")
-    return finite_scalar(value, name)
-
-
-def bounded_jump_value(
-    value: Any,
-    name: str,
-    low: float,
-    high: float,
-    unit: str = "",
-    *,
-    open_low: bool = False,
-    open_high: bool = False,
-) -> float:
-    """:func:`real_jump_value` inside ``[low, high]`` (either end open on request)."""
-    out = real_jump_value(value, name)
-    below = out <= low if open_low else out < low
-    above = out >= high if open_high else out > high
-    if below or above or math.isnan(out):
-        left, right = "(" if open_low else "[", ")" if open_high else "]"
-        suffix = f" {unit}" if unit else ""
-        raise InvalidParameterError(
-            f"`{name}` must be in {left}{low:.9g}, {high:.9g}{right}{suffix} (got {out:.9g})"
-        )
-    return out
 
 
 STIFFNESS_RATIO_RANGE = (1e-6, 1e12)
@@ -94,7 +61,7 @@ _ROUNDING = 1e-9
 def stiffness_ratio_value(rho: Any) -> float:
     """``rho`` checked against :data:`STIFFNESS_RATIO_RANGE` (named ``stiffness_ratio``)."""
     low, high = STIFFNESS_RATIO_RANGE
-    return bounded_jump_value(rho, "stiffness_ratio", low, high)
+    return bounded_scalar(rho, "stiffness_ratio", low, high)
 
 
 def _check_spacing(l0: float, l3: float, alpha1: float) -> None:
@@ -118,23 +85,19 @@ def check_jumper(
 ) -> float:
     """Check a jumper's fields (ranges above); return ``L₃`` (``None`` resolved to ``L₁ + L₂``)."""
     low, high = JUMPER_SCALE_RANGE
-    m = bounded_jump_value(mass, "mass", low, high, "kg")
-    g = bounded_jump_value(gravity, "gravity", low, high, "m/s²")
-    l1 = bounded_jump_value(lengths[0], "rear_lower_length", low, high, "m")
-    l2 = bounded_jump_value(lengths[1], "rear_upper_length", low, high, "m")
+    m = bounded_scalar(mass, "mass", low, high, "kg")
+    g = bounded_scalar(gravity, "gravity", low, high, "m/s²")
+    l1 = bounded_scalar(lengths[0], "rear_lower_length", low, high, "m")
+    l2 = bounded_scalar(lengths[1], "rear_upper_length", low, high, "m")
     l3 = (
         l1 + l2
         if lengths[2] is None
-        else bounded_jump_value(lengths[2], "front_leg_length", low, high, "m")
+        else bounded_scalar(lengths[2], "front_leg_length", low, high, "m")
     )
-    k = bounded_jump_value(
-        knee_stiffness, "knee_stiffness", 0.0, math.inf, "N·m/rad", open_low=True
-    )
-    knee = bounded_jump_value(
-        angles[0], "knee_angle", KNEE_ANGLE_MIN, math.pi, "rad", open_high=True
-    )
+    k = bounded_scalar(knee_stiffness, "knee_stiffness", 0.0, math.inf, "N·m/rad", open_low=True)
+    knee = bounded_scalar(angles[0], "knee_angle", KNEE_ANGLE_MIN, math.pi, "rad", open_high=True)
     margin = FRONT_LEG_ANGLE_MARGIN * (1.0 - _ROUNDING)
-    alpha1 = bounded_jump_value(angles[1], "front_leg_angle", margin, math.pi - margin, "rad")
+    alpha1 = bounded_scalar(angles[1], "front_leg_angle", margin, math.pi - margin, "rad")
     _check_spacing(math.sqrt(l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * math.cos(knee)), l3, alpha1)
     low, high = JUMPER_LENGTH_RATIO_RANGE
     for name, ratio in (

@@ -53,11 +53,10 @@ from geomotion.jumping._checks import (
     JUMPER_SCALE_RANGE,
     KNEE_ANGLE_MIN,
     STIFFNESS_RATIO_RANGE,
-    bounded_jump_value,
     check_jumper,
     stiffness_ratio_value,
 )
-from geomotion.validation import open_angle, positive_scalar
+from geomotion.validation import bounded_scalar, open_angle, positive_scalar
 
 __all__ = [
     "DEFAULT_FRONT_LEG_ANGLE",
@@ -243,12 +242,12 @@ class Jumper:
             )
         r = stiffness_ratio_value(rho)
         low, high = JUMPER_SCALE_RANGE
-        mass = bounded_jump_value(fields.get("mass", DEFAULT_MASS), "mass", low, high, "kg")
-        gravity = bounded_jump_value(
+        mass = bounded_scalar(fields.get("mass", DEFAULT_MASS), "mass", low, high, "kg")
+        gravity = bounded_scalar(
             fields.get("gravity", DEFAULT_GRAVITY), "gravity", low, high, "m/s²"
         )
         legs = [
-            bounded_jump_value(fields.get(key, DEFAULT_SEGMENT_LENGTH), key, low, high, "m")
+            bounded_scalar(fields.get(key, DEFAULT_SEGMENT_LENGTH), key, low, high, "m")
             for key in ("rear_lower_length", "rear_upper_length")
         ]
         k = knee_stiffness_for_ratio(r, mass, gravity, sum(legs))
@@ -288,7 +287,7 @@ class Jumper:
             With ``g`` = :data:`DEFAULT_GRAVITY` and the knee stiffness that gives ``ρ``.
         """
         margin = math.degrees(FRONT_LEG_ANGLE_MARGIN)
-        degrees = bounded_jump_value(
+        degrees = bounded_scalar(
             front_leg_angle_deg, "front_leg_angle_deg", margin, 180 - margin, "deg"
         )
         return cls.from_stiffness_ratio(

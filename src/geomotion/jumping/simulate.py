@@ -36,7 +36,6 @@ from scipy.integrate import solve_ivp
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.jumping import dynamics as dyn
-from geomotion.jumping._checks import bounded_jump_value
 from geomotion.jumping.model import Jumper
 from geomotion.jumping.regimes import (
     DEFAULT_AIMING_TOLERANCE,
@@ -52,6 +51,7 @@ from geomotion.jumping.results import (
     Phase,
 )
 from geomotion.limits import check_size
+from geomotion.validation import bounded_scalar
 
 __all__ = ["jump_report", "simulate_jump"]
 
@@ -441,10 +441,10 @@ def simulate_jump(
     """
     jumper = _jumper(jumper)
     front_leg = _flag(front_leg, "front_leg")
-    rtol_ = bounded_jump_value(rtol, "rtol", 0.0, 1e-6, open_low=True)
+    rtol_ = bounded_scalar(rtol, "rtol", 0.0, 1e-6, open_low=True)
     n_stance = _count(samples_per_phase, "samples_per_phase")
     n_flight = _count(flight_samples, "flight_samples")
-    tol = bounded_jump_value(aiming_tolerance, "aiming_tolerance", 0.0, math.pi, "rad")
+    tol = bounded_scalar(aiming_tolerance, "aiming_tolerance", 0.0, math.pi, "rad")
 
     t_ref, lmax = jumper.time_scale, jumper.max_leg_length
     v_ref = math.sqrt(2.0 * jumper.spring_energy / jumper.mass)

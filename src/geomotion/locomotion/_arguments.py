@@ -8,7 +8,6 @@ value is required) and never accept a bool as a number.
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Sequence
 from typing import Any
@@ -16,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from geomotion.errors import InvalidParameterError
+from geomotion.validation import bounded_scalar
 
 __all__ = [
     "checked_connection",
@@ -25,8 +25,6 @@ __all__ = [
     "checked_choice",
     "checked_flag",
     "checked_instance",
-    "checked_integer",
-    "checked_number",
     "checked_path",
     "checked_array",
     "checked_span",
@@ -42,43 +40,6 @@ def _is_real(value: Any) -> bool:
     return isinstance(value, int | float | np.integer | np.floating) and not isinstance(
         value, bool | np.bool_
     )
-
-
-def checked_number(
-    value: Any,
-    name: str,
-    *,
-    low: float | None = None,
-    high: float | None = None,
-    unit: str = "",
-    open_low: bool = False,
-) -> float:
-    """A finite real number in ``[low, high]`` (``(low, high]`` with ``open_low``)."""
-    if isinstance(value, np.ndarray) and value.ndim == 0:
-        value = value[()]
-    if not _is_real(value):
-        raise InvalidParameterError(f"`{name}` must be a number, got {_shown(value)}")
-    out = float(value)
-    if not math.isfinite(out):
-        raise InvalidParameterError(f"`{name}` must be finite, got {out}")
-    too_low = low is not None and (out <= low if open_low else out < low)
-    if too_low or (high is not None and out > high):
-        left = "(" if open_low else "["
-        lo = "-inf" if low is None else f"{low:g}"
-        hi = "inf" if high is None else f"{high:g}"
-        where = f"{left}{lo}, {hi}]" + (f" {unit}" if unit else "")
-        raise InvalidParameterError(f"`{name}` must be in {where}, got {out:g}")
-    return out
-
-
-def checked_integer(value: Any, name: str, *, low: int | None = None) -> int:
-    """An integer (not a bool, float or text) of at least ``low``."""
-    if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer):
-        raise InvalidParameterError(f"`{name}` must be an integer, got {_shown(value)}")
-    out = int(value)
-    if low is not None and out < low:
-        raise InvalidParameterError(f"`{name}` must be at least {low}, got {out}")
-    return out
 
 
 def checked_flag(value: Any, name: str) -> bool:
@@ -130,7 +91,7 @@ def checked_span(value: Any, name: str) -> tuple[float, float]:
         raise InvalidParameterError(f"`{name}` must be a pair (lo, hi), got {_shown(value)}")
     if len(value) != 2:
         raise InvalidParameterError(f"`{name}` must be a pair (lo, hi), got {len(value)} values")
-    lo, hi = (checked_number(v, name) for v in value)
+    lo, hi = (bounded_scalar(v, name) for v in value)
     if not lo < hi:
         raise InvalidParameterError(f"`{name}` must have lo < hi, got ({lo:g}, {hi:g})")
     return lo, hi

@@ -15,8 +15,9 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.limits import check_size
-from geomotion.locomotion._arguments import checked_array, checked_flag, checked_number
+from geomotion.locomotion._arguments import checked_array, checked_flag
 from geomotion.locomotion._limits import MAX_GAIT_SAMPLES
+from geomotion.validation import bounded_scalar
 
 __all__ = ["GAIT_MAGNITUDE", "gait_angle", "gait_array", "gait_flag", "gait_vector"]
 
@@ -48,7 +49,7 @@ def gait_vector(value: Any, name: str, dim: int | None = None) -> FloatArray:
 
 def gait_angle(value: Any) -> float:
     """An axis angle, rad (finite, at most :data:`GAIT_MAGNITUDE` in size)."""
-    out = checked_number(value, "angle")
+    out = bounded_scalar(value, "angle")
     if abs(out) > GAIT_MAGNITUDE:
         raise InvalidParameterError(f"angle must be within ±{GAIT_MAGNITUDE:g} rad, got {out:g}")
     return out

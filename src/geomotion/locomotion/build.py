@@ -18,7 +18,7 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion._arguments import checked_flag, checked_integer, checked_span
+from geomotion.locomotion._arguments import checked_flag, checked_span
 from geomotion.locomotion._limits import check_grid_nodes
 from geomotion.locomotion.connection import (
     Connection,
@@ -29,6 +29,7 @@ from geomotion.locomotion.connection import (
     shape_grid,
 )
 from geomotion.mechanics.locomotor import Locomotor, check_range
+from geomotion.validation import whole_number
 
 __all__ = [
     "MINIMUM_PERTURBATION",
@@ -211,7 +212,7 @@ def build_connection(
         raise InvalidParameterError(f"`frame` must be a frame name, got {type(frame).__name__}")
     if shape_range is not None:
         shape_range = checked_span(shape_range, "shape_range")
-    if grid is not None and checked_integer(grid, "grid") < 4:
+    if grid is not None and (grid := whole_number(grid, "grid", minimum=None)) < 4:
         raise InvalidParameterError(f"`grid` must be at least 4 points per axis, got {grid}")
     cache, progress = checked_flag(cache, "cache"), checked_flag(progress, "progress")
     span = check_range(shape_range or locomotor.shape_range)

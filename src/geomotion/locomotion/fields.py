@@ -22,12 +22,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion._arguments import (
-    checked_array,
-    checked_integer,
-    checked_model,
-    checked_span,
-)
+from geomotion.locomotion._arguments import checked_array, checked_model, checked_span
 from geomotion.locomotion._limits import check_grid_nodes
 from geomotion.locomotion.connection import ConnectionValues, shape_grid
 from geomotion.locomotion.curvature import constraint_curvature, shape_pairs
@@ -35,6 +30,7 @@ from geomotion.locomotion.embedding import MetricSurface, metric_surface
 from geomotion.locomotion.models import LocomotionModel
 from geomotion.results import ClosedForm, require_finite
 from geomotion.serialization import jsonable
+from geomotion.validation import whole_number
 
 __all__ = [
     "COMPONENTS",
@@ -364,12 +360,16 @@ def shape_field(
             f"component must be one of {', '.join(COMPONENTS)}, got {component!r}"
         )
     model = checked_model(model)
-    if checked_integer(grid, "grid") < 2:
+    grid = whole_number(grid, "grid", minimum=None)
+    if grid < 2:
         raise InvalidParameterError(f"--grid must be at least 2, got {grid}")
     conn = model.connection
     check_grid_nodes(grid, conn.dim, "--grid", "FIELD_NODES")
     span = conn.shape_range if shape_range is None else checked_span(shape_range, "shape_range")
-    if lattice is not None and not 1 <= checked_integer(lattice, "lattice") <= _LATTICE_MAX:
+    if (
+        lattice is not None
+        and not 1 <= (lattice := whole_number(lattice, "lattice", minimum=None)) <= _LATTICE_MAX
+    ):
         raise InvalidParameterError(f"`lattice` must be in [1, {_LATTICE_MAX}], got {lattice}")
     axes, mesh = shape_grid([span] * conn.dim, grid)
     values = conn.values(mesh)
@@ -506,7 +506,8 @@ def metric_surface_field(
         raise InvalidParameterError(
             f"--kind surface needs 2 shape variables, {conn.name} has {conn.dim}"
         )
-    if checked_integer(grid, "grid") < 3:
+    grid = whole_number(grid, "grid", minimum=None)
+    if grid < 3:
         raise InvalidParameterError(f"--kind surface needs --grid ≥ 3, got {grid}")
     check_grid_nodes(grid, 2, "--grid", "SURFACE_NODES")
     span = conn.shape_range if shape_range is None else checked_span(shape_range, "shape_range")

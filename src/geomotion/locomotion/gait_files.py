@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from geomotion.errors import InvalidParameterError
-from geomotion.limits import check_size
+from geomotion.limits import check_file_size, check_size
 from geomotion.locomotion._arguments import checked_path
 from geomotion.locomotion._limits import MAX_GAIT_SAMPLES
 from geomotion.locomotion.gaits import SplineGait
@@ -42,9 +42,8 @@ def gait_from_csv(path: str | Path) -> SplineGait:
     file = Path(name)
     if not file.is_file():
         raise InvalidParameterError(f"gait file {str(file)!r} does not exist")
-    check_size(
-        file.stat().st_size,
-        f"the size of {file.name} (bytes)",
+    check_file_size(
+        file,
         "GAIT_CSV_BYTES",
         MAX_GAIT_CSV_BYTES,
         "a gait file is read into memory whole",

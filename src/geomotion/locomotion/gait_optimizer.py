@@ -31,11 +31,7 @@ from scipy.optimize import minimize
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.limits import check_size
-from geomotion.locomotion._arguments import (
-    checked_connection,
-    checked_integer,
-    checked_span,
-)
+from geomotion.locomotion._arguments import checked_connection, checked_span
 from geomotion.locomotion._limits import MAX_GAIT_ITERATIONS, check_optimizer_waypoints
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
@@ -45,6 +41,7 @@ from geomotion.locomotion.reconstruction import exact_displacement
 from geomotion.locomotion.soap_bubble import soap_bubble_flow
 from geomotion.native_output import captured_native_output
 from geomotion.results import require_finite
+from geomotion.validation import whole_number
 
 __all__ = [
     "GAIT_FRAME",
@@ -291,7 +288,8 @@ def optimize_gait(
     check_optimizer_waypoints(initial.count)
     if max_iterations is None:
         max_iterations = 500 if method == "nlp" else 3000
-    if checked_integer(max_iterations, "max_iterations") < 1:
+    max_iterations = whole_number(max_iterations, "max_iterations", minimum=None)
+    if max_iterations < 1:
         raise InvalidParameterError(f"max_iterations must be at least 1, got {max_iterations}")
     check_size(
         int(max_iterations),

@@ -18,9 +18,10 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.locomotion._arguments import checked_array, checked_gait, checked_number
+from geomotion.locomotion._arguments import checked_array, checked_gait
 from geomotion.locomotion._limits import check_waypoints
 from geomotion.locomotion.gaits import FourierGait, Gait
+from geomotion.validation import bounded_scalar
 
 __all__ = ["PacedGait", "circle_start", "trig_matrices"]
 
@@ -76,7 +77,7 @@ class PacedGait:
                 f"a paced gait needs at least 3 waypoints of ≥ 2 shape variables, got {w.shape}"
             )
         check_waypoints(w.shape[0])
-        period = checked_number(self.period, "period")
+        period = bounded_scalar(self.period, "period")
         if not period > 0:
             raise InvalidParameterError(f"gait period must be > 0, got {self.period}")
         object.__setattr__(self, "waypoints", w)

@@ -30,18 +30,14 @@ from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry import MetricField
 from geomotion.geometry.christoffel import quadratic_christoffel
 from geomotion.limits import check_size
-from geomotion.locomotion._arguments import (
-    checked_gait,
-    checked_integer,
-    checked_metric_field,
-    checked_number,
-)
+from geomotion.locomotion._arguments import checked_gait, checked_metric_field
 from geomotion.locomotion._limits import MAX_PACING_NODES, check_waypoints
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gaits import Gait
 from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.native_output import captured_native_output
 from geomotion.results import require_finite
+from geomotion.validation import bounded_scalar, whole_number
 
 __all__ = [
     "PACING_NODES",
@@ -234,9 +230,11 @@ def pace_gait(
     if cost not in ("pathlength", "inertial"):
         raise InvalidParameterError(f"cost must be pathlength or inertial, got {cost!r}")
     low, high = PACING_PERIOD_RANGE
-    if not low <= checked_number(period, "period") <= high:
+    if not low <= bounded_scalar(period, "period") <= high:
         raise InvalidParameterError(f"period must be in [{low:g}, {high:g}] s, got {period:g}")
-    if checked_integer(nodes, "nodes") < 8 or checked_integer(waypoints, "waypoints") < 3:
+    nodes = whole_number(nodes, "nodes", minimum=None)
+    waypoints = whole_number(waypoints, "waypoints", minimum=None)
+    if nodes < 8 or waypoints < 3:
         raise InvalidParameterError("pacing needs ≥ 8 nodes and ≥ 3 waypoints")
     check_size(
         nodes, "nodes", "PACING_NODES", MAX_PACING_NODES, "IPOPT's problem grows with the nodes"

@@ -395,16 +395,13 @@ def displacement(
     DisplacementResult
     """
     from geomotion.errors import InvalidParameterError
-    from geomotion.locomotion._arguments import (
-        checked_connection,
-        checked_gait,
-        checked_integer,
-    )
+    from geomotion.locomotion._arguments import checked_connection, checked_gait
     from geomotion.locomotion._limits import check_waypoints
+    from geomotion.validation import whole_number
 
     connection, gait = checked_connection(connection), checked_gait(gait)
     if waypoints is not None:
-        check_waypoints(checked_integer(waypoints, "waypoints", low=3))
+        check_waypoints(whole_number(waypoints, "waypoints", minimum=3))
     if gait.dim != connection.dim:
         raise InvalidParameterError(
             f"gait has {gait.dim} shape variables but {connection.name} has {connection.dim}"

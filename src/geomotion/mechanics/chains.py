@@ -13,7 +13,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError, UnreachableError
 from geomotion.limits import check_size
 from geomotion.mechanics.mechanism import Body, Mechanism, PathConstraint, mass_matrix_of_bodies
-from geomotion.validation import bounded_scalar, real_scalar
+from geomotion.validation import bounded_scalar, finite_scalar
 
 __all__ = [
     "CHAIN_LINKS_LIMIT",
@@ -62,7 +62,7 @@ class Link:
 
     def __post_init__(self) -> None:
         low, high = LINK_LENGTH_RANGE
-        if real_scalar(self.length, "length") <= 0:
+        if finite_scalar(self.length, "length") <= 0:
             raise InvalidParameterError(f"length must be > 0, got {float(self.length)}")
         values = {
             "length": bounded_scalar(self.length, "length", low, high, "m"),

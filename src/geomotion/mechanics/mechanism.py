@@ -22,7 +22,7 @@ from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.geometry import as_points, check_spd
 from geomotion.geometry.christoffel import inverse_dynamics
 from geomotion.mechanics.symbolic import CompiledArray
-from geomotion.validation import non_negative_scalar, real_scalar
+from geomotion.validation import finite_scalar, non_negative_scalar
 
 __all__ = ["Body", "Mechanism", "PathConstraint", "mass_matrix_of_bodies"]
 
@@ -70,7 +70,7 @@ class Body:
 
     def __post_init__(self) -> None:
         for name, unit in (("mass", "kg"), ("inertia", "kg·m²")):
-            value = non_negative_scalar(real_scalar(getattr(self, name), name), name, unit)
+            value = non_negative_scalar(finite_scalar(getattr(self, name), name), name, unit)
             object.__setattr__(self, name, value)
         if not isinstance(self.position, sp.MatrixBase) or self.position.shape[1:] != (1,):
             raise InvalidParameterError(

@@ -18,10 +18,10 @@ from geomotion.errors import InvalidParameterError
 from geomotion.limits import check_size
 from geomotion.results import require_finite
 from geomotion.validation import (
+    as_float_array,
     non_negative,
     non_negative_scalar,
     positive_scalar,
-    real_array,
     whole_number,
 )
 
@@ -89,7 +89,7 @@ def check_plan_duration(duration: Any, name: str = "duration") -> float:
     -------
     float
     """
-    value = real_array(duration, name)
+    value = as_float_array(duration, name)
     if value.ndim != 0:
         raise InvalidParameterError(f"`{name}` must be a single number of seconds")
     low, high = DURATION_RANGE
@@ -119,7 +119,7 @@ def joint_point(value: Any, name: str, size: int) -> FloatArray:
     """
     if value is None:
         raise InvalidParameterError(f"`{name}` is required")
-    point = real_array(value, name).reshape(-1)
+    point = as_float_array(value, name).reshape(-1)
     if point.shape != (size,):
         shown = [float(f"{v:.6g}") for v in point.ravel()[:8]]
         raise InvalidParameterError(f"`{name}` needs {size} coordinates, got {point.size}: {shown}")
@@ -230,7 +230,7 @@ def count_argument(value: Any, name: str, minimum: int) -> int:
 
 def _per_joint(value: Any, name: str, n: int, units: str) -> FloatArray:
     """A scalar or per-joint array of finite values ≥ 0, broadcast to ``shape=(n,)``."""
-    arr = non_negative(real_array(value, name), name, units)
+    arr = non_negative(as_float_array(value, name), name, units)
     if arr.ndim > 1 or (arr.ndim == 1 and arr.shape != (n,)):
         raise InvalidParameterError(
             f"{name} must be a number or one per joint (shape ({n},)), got shape {arr.shape}"
@@ -254,9 +254,9 @@ def tracking_settings(
         _per_joint(viscous_friction, "viscous_friction", n, "(N·m·s/rad)"),
         _per_joint(coulomb_friction, "coulomb_friction", n, "(N·m)"),
         positive_scalar(
-            real_array(friction_smoothing, "friction_smoothing"), "friction_smoothing", "rad/s"
+            as_float_array(friction_smoothing, "friction_smoothing"), "friction_smoothing", "rad/s"
         ),  # fmt: skip
-        non_negative_scalar(real_array(settle_time, "settle_time"), "settle_time", "s"),
+        non_negative_scalar(as_float_array(settle_time, "settle_time"), "settle_time", "s"),
     )
 
 

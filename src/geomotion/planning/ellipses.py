@@ -28,7 +28,7 @@ from geomotion.mechanics import Mechanism
 from geomotion.planning._arguments import COORDINATE_LIMIT, require_finite_result
 from geomotion.results import ClosedForm
 from geomotion.systems import as_mechanism
-from geomotion.validation import real_array, whole_number
+from geomotion.validation import as_float_array, whole_number
 
 if TYPE_CHECKING:
     from geomotion.planning.optimal import PlanResult
@@ -335,7 +335,7 @@ def chart_axis_labels(system: Mechanism, space: str) -> tuple[str, str]:
 def _lattice_box(system: Mechanism, space: str, ranges: ArrayLike | None) -> FloatArray:
     window = system.chart_range if space == "joint" else system.task_range
     source = ranges if ranges is not None else window
-    box = None if source is None else real_array(source, "ranges")
+    box = None if source is None else as_float_array(source, "ranges")
     if box is None or box.shape != (4,) or not (box[0] < box[1] and box[2] < box[3]):
         raise InvalidParameterError("--range needs X0,X1,Y0,Y1 with X0 < X1 and Y0 < Y1")
     if np.any(np.abs(box) > COORDINATE_LIMIT):

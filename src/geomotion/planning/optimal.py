@@ -74,7 +74,7 @@ from geomotion.planning.result import (
 )
 from geomotion.systems import as_mechanism
 from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
-from geomotion.validation import bounded_scalar, real_array, whole_number
+from geomotion.validation import as_float_array, bounded_scalar, whole_number
 
 __all__ = ["PLAN_COSTS", "PlanResult", "plan", "resolve_waypoints"]
 
@@ -217,7 +217,7 @@ def _check_inputs(
         if segments > 1 and via_times is not None and len(via_times) == 0:
             return None
         return None if segments > 1 else np.array([duration])
-    times = real_array(via_times, "via_times").reshape(-1)
+    times = as_float_array(via_times, "via_times").reshape(-1)
     if times.size != segments - 1:
         raise InvalidParameterError(
             f"`via_times`: {times.size} via time(s) given for {segments - 1} via point(s) "

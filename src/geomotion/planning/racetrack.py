@@ -56,7 +56,7 @@ from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.limits import check_size
 from geomotion.native_output import captured_native_output
 from geomotion.planning.track import FIGURE_TRACK, Racetrack
-from geomotion.validation import bounded_scalar, positive_scalar, real_scalar
+from geomotion.validation import bounded_scalar, finite_scalar, positive_scalar
 
 __all__ = [
     "RACETRACK_COSTS",
@@ -427,7 +427,7 @@ def pace_racetrack(
     if not isinstance(track, Racetrack):
         raise InvalidParameterError(f"track must be a Racetrack, got {type(track).__name__}")
     lap_time = _checked_lap_time(track, lap_time)
-    mass = positive_scalar(real_scalar(mass, "mass"), "mass", "kg")
+    mass = positive_scalar(finite_scalar(mass, "mass"), "mass", "kg")
     mass = bounded_scalar(mass, "mass", 1e-6, 1e6, "kg")
     if not isinstance(cost, str) or cost not in RACETRACK_COSTS:
         choices = ", ".join(RACETRACK_COSTS)
@@ -471,7 +471,7 @@ def pace_racetrack(
 
 def _checked_lap_time(track: Racetrack, lap_time: object) -> float:
     """``lap_time`` > 0 whose mean speed ``length / lap_time`` is in :data:`MEAN_SPEED_RANGE`."""
-    seconds = positive_scalar(real_scalar(lap_time, "lap_time"), "lap_time", "s")
+    seconds = positive_scalar(finite_scalar(lap_time, "lap_time"), "lap_time", "s")
     low, high = MEAN_SPEED_RANGE
     speed = track.length / seconds
     if not low <= speed <= high:

@@ -13,7 +13,7 @@ from geomotion.costs import TrajectoryCosts
 from geomotion.errors import InvalidParameterError
 from geomotion.mechanics import Mechanism
 from geomotion.trajectory import AnyTrajectory
-from geomotion.validation import real_array
+from geomotion.validation import as_float_array
 
 __all__ = [
     "PLAN_COSTS",
@@ -56,7 +56,7 @@ def check_duration_and_knots(duration: float, knots: int) -> tuple[float, int]:
     """
     from geomotion.planning._arguments import check_knots, check_plan_duration
 
-    value = real_array(duration, "duration")
+    value = as_float_array(duration, "duration")
     if value.ndim != 0 or not float(value) > 0:
         raise InvalidParameterError(
             f"duration must be a positive number of seconds, got {duration}"

@@ -12,9 +12,9 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.validation import (
     bounded_scalar,
+    finite_scalar,
     non_negative_scalar,
     positive_scalar,
-    real_scalar,
 )
 
 __all__ = ["Racetrack", "FIGURE_TRACK", "TRACK_SIZE_RANGE"]
@@ -50,9 +50,9 @@ class Racetrack:
     straight_length: float = 2.0
 
     def __post_init__(self) -> None:
-        radius = positive_scalar(real_scalar(self.radius, "radius"), "radius", "m")
+        radius = positive_scalar(finite_scalar(self.radius, "radius"), "radius", "m")
         straight = non_negative_scalar(
-            real_scalar(self.straight_length, "straight_length"), "straight_length", "m"
+            finite_scalar(self.straight_length, "straight_length"), "straight_length", "m"
         )
         low, high = TRACK_SIZE_RANGE
         object.__setattr__(self, "radius", bounded_scalar(radius, "radius", low, high, "m"))

@@ -12,7 +12,7 @@ import sympy as sp
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, UnknownSystemError, UnreachableError
 from geomotion.mechanics import Body, Link, Mechanism, PathConstraint, planar_serial_chain
-from geomotion.validation import real_scalar
+from geomotion.validation import finite_scalar
 
 __all__ = [
     "CatalogueEntry",
@@ -309,7 +309,7 @@ CATALOGUE: dict[str, CatalogueEntry] = {
 
 def _parameter_value(key: str, value: object) -> float:
     """A parameter's value: a finite real number inside :data:`PARAMETER_RANGES`."""
-    number = real_scalar(value, f"parameter {key}")
+    number = finite_scalar(value, f"parameter {key}")
     low, high, unit = PARAMETER_RANGES.get(key, (-np.inf, np.inf, ""))
     if not (number <= 0 and low > 0) and not low <= number <= high:
         raise InvalidParameterError(

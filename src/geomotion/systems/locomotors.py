@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from geomotion.errors import InvalidParameterError, SpecificationError, UnknownSystemError
-from geomotion.limits import check_size
+from geomotion.limits import check_file_size
 from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
 from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkChain
 from geomotion.mechanics.locomotor import LINK_SCALE_RANGE, Locomotor
@@ -369,9 +369,8 @@ def read_locomotor_file(name: str) -> dict[str, Any]:
     path = Path(name)
     if not path.is_file():
         raise SpecificationError(f"system file {name!r} does not exist")
-    check_size(
-        path.stat().st_size,
-        f"the size of {path.name} (bytes)",
+    check_file_size(
+        path,
         "TOML_BYTES",
         MAX_TOML_BYTES,
         "a locomotor file is a few tables; it is read into memory whole",
