@@ -25,7 +25,7 @@ from geomotion.cli.common import (
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.locomotion._limits import check_optimizer_waypoints
 from geomotion.locomotion.fields import FIELD_GRID
-from geomotion.locomotion.gait_optimizer import GAIT_WAYPOINTS
+from geomotion.locomotion.gait_optimizer import GAIT_TOL, GAIT_WAYPOINTS
 from geomotion.locomotion.pacing import PACING_NODES, PACING_PERIOD, PACING_WAYPOINTS
 from geomotion.locomotion.reconstruction import COST_WAYPOINTS
 
@@ -364,9 +364,11 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
 @_locomotion_options
 @click.option(
     "--objective",
-    type=click.Choice(["displacement", "efficiency"]),
+    type=click.Choice(["displacement", "efficiency", "stokes"]),
     default="efficiency",
     show_default=True,
+    help="exact |g| or |g|/cost, or the dissertation's Stokes estimate ∬D/cost "
+    "(its optimum's exact displacement is reported beside it)",
 )
 @click.option("--direction", type=click.Choice(["x", "y", "theta"]), default="x", show_default=True)
 @click.option(
@@ -377,7 +379,24 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
     help="pathlength: metric length; inertial: mean-effort C_ii = T^¾(∫‖τ‖²)^¼",
 )
 @click.option(
-    "--waypoints", type=int, default=GAIT_WAYPOINTS, show_default=True, help="waypoints N"
+    "--waypoints",
+    type=int,
+    default=GAIT_WAYPOINTS,
+    show_default=True,
+    help="waypoints N of the first solve (then doubled until --tol is met)",
+)
+@click.option(
+    "--tol",
+    type=float,
+    default=GAIT_TOL,
+    show_default=True,
+    help="stop doubling the waypoints when the objective changes by less than this (relative)",
+)
+@click.option(
+    "--max-waypoints",
+    type=int,
+    help="most waypoints the refinement may use (default 32, at most 64; = --waypoints: no "
+    "refinement)",
 )
 @click.option(
     "--initial",
@@ -409,6 +428,8 @@ def gait(
     direction: str,
     cost: str,
     waypoints: int,
+    tol: float,
+    max_waypoints: int | None,
     initial: str,
     method: str,
     max_iterations: int | None,
@@ -435,6 +456,8 @@ def gait(
         cost=cost,
         max_iterations=max_iterations,
         method=method,
+        tol=tol,
+        max_waypoints=max_waypoints,
     )
     if not result.success:
         raise SolverError(f"the gait optimiser did not converge: {result.status}")

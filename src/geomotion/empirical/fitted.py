@@ -27,6 +27,7 @@ from geomotion.empirical.model import EmpiricalFit
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion._arguments import checked_path
 from geomotion.locomotion.connection import TabulatedConnection
+from geomotion.locomotion.shifted_connection import ShiftedConnection
 from geomotion.results import ClosedForm
 
 __all__ = [
@@ -109,7 +110,7 @@ def fitted_connection(
     frame: str | None = None,
     shape_range: tuple[float, float] | None = None,
     grid: int | None = None,
-) -> TabulatedConnection:
+) -> TabulatedConnection | ShiftedConnection:
     """Load a saved fit as a connection.
 
     Parameters
@@ -125,8 +126,9 @@ def fitted_connection(
 
     Returns
     -------
-    TabulatedConnection
-        Named after the file stem; kind ``viscous``.
+    TabulatedConnection or ShiftedConnection
+        Named after the file stem; kind ``viscous`` (a :class:`ShiftedConnection` of the fitted
+        table in minimum-perturbation coordinates).
     """
     from geomotion.locomotion.build import (
         FRAME_GRID,

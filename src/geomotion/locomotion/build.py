@@ -3,8 +3,10 @@
 Closed-form models give a :class:`LocalConnection` (exact derivatives). The coupled fluid is
 tabulated on a shape grid (cached on disk: ``$GEOMOTION_CACHE`` or ``~/.cache/geomotion``) and
 interpolated. The minimum-perturbation frame is found on a grid over the shape range by
-:func:`~geomotion.locomotion.min_perturbation.minimum_perturbation_frame` and the transformed
-connection interpolated; the metric does not depend on the body frame.
+:func:`~geomotion.locomotion.min_perturbation.minimum_perturbation_frame`, its pose interpolated
+by a quintic spline, and the connection in that frame evaluated exactly from the model's and the
+spline's derivatives (:class:`~geomotion.locomotion.shifted_connection.ShiftedConnection`); the
+metric does not depend on the body frame.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import hashlib
 import json
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -28,6 +31,7 @@ from geomotion.locomotion.connection import (
     _tensor_spline,
     shape_grid,
 )
+from geomotion.locomotion.shifted_connection import ShiftedConnection
 from geomotion.mechanics.locomotor import Locomotor, check_range
 from geomotion.validation import whole_number
 
@@ -45,6 +49,9 @@ MINIMUM_PERTURBATION = "minimum-perturbation"
 #: grid points per axis for tabulating the coupled fluid, and for minimum-perturbation frames
 TABULATION_GRID = 25
 FRAME_GRID = 41
+#: degree of the spline of a derived frame's pose: quintic, so that the connection in that frame
+#: (which holds the pose's first derivatives) stays smooth enough for 4th-order integration
+POSE_SPLINE_DEGREE = 5
 
 
 def cache_folder() -> Path:
@@ -204,8 +211,9 @@ def build_connection(
     Returns
     -------
     Connection
-        A :class:`LocalConnection` (closed form) or a :class:`TabulatedConnection` (tabulated or
-        derived frame, with its ``frame_change``).
+        A :class:`LocalConnection` (closed form), a :class:`TabulatedConnection` (tabulated)
+        or, in a derived frame, a :class:`ShiftedConnection` of either (with its
+        ``frame_change``).
     """
     locomotor = _checked_locomotor(locomotor)
     if frame is not None and not isinstance(frame, str):
@@ -252,8 +260,15 @@ def _checked_locomotor(value: object) -> Locomotor:
 
 def minimum_perturbation_connection(
     base: Connection, span: tuple[float, float], grid: int = FRAME_GRID
-) -> TabulatedConnection:
+) -> ShiftedConnection:
     """``base`` seen from minimum-perturbation coordinates built on a grid.
+
+    The frame's pose is solved on a ``grid × grid`` box and interpolated by a quintic spline
+    ``h(r)``; the connection in that frame is evaluated exactly from ``base`` and ``h``
+    (:class:`~geomotion.locomotion.shifted_connection.ShiftedConnection`), so every displacement
+    is the exact one of the returned frame. How far ``h`` is from the continuum minimiser is
+    estimated by solving again on a grid of half the resolution (second order: the error of the
+    fine solution is about a third of the difference) and recorded in ``provenance``.
 
     Parameters
     ----------
@@ -266,23 +281,37 @@ def minimum_perturbation_connection(
 
     Returns
     -------
-    TabulatedConnection
+    ShiftedConnection
         In frame ``"minimum-perturbation"``, with ``frame_change`` recording ``base`` and the
-        frame's pose.
+        frame's pose, and ``provenance["frame"]`` its grid and estimated error.
     """
+    check_grid_nodes(grid, base.dim, "the minimum-perturbation frame's grid", "FRAME_NODES")
+    axes, shift, pose = _frame_on_grid(base, span, grid)
+    coarse_axes, _, coarse_pose = _frame_on_grid(base, span, (grid + 1) // 2)
+    _, mesh = shape_grid([span] * base.dim, grid)
+    gap = np.asarray(coarse_pose(mesh.reshape(-1, base.dim))) - shift.pose.reshape(-1, 3)
+    provenance = {
+        "frame": {
+            "grid": [len(a) for a in axes],
+            "range": [float(span[0]), float(span[1])],
+            "pose_error_translation": float(np.max(np.hypot(gap[:, 0], gap[:, 1]))) / 3.0,
+            "pose_error_rotation": float(np.max(np.abs(gap[:, 2]))) / 3.0,
+        }
+    }
+    return ShiftedConnection(
+        base,
+        FrameChange(base, shift, pose),
+        frame=MINIMUM_PERTURBATION,
+        provenance=provenance,
+    )
+
+
+def _frame_on_grid(
+    base: Connection, span: tuple[float, float], grid: int
+) -> tuple[tuple[FloatArray, ...], Any, Any]:
+    """Axes, :class:`FrameShift` and pose spline of the minimum-perturbation frame on a grid."""
     from geomotion.locomotion.min_perturbation import minimum_perturbation_frame
 
-    check_grid_nodes(grid, base.dim, "the minimum-perturbation frame's grid", "FRAME_NODES")
-    axes, mesh = shape_grid([span] * base.dim, grid)
-    values = base.values(mesh)
-    shift = minimum_perturbation_frame(axes, values.connection)
-    return TabulatedConnection(
-        axes,
-        shift.connection,
-        values.metric,
-        name=base.name,
-        frame=MINIMUM_PERTURBATION,
-        kind=base.kind,
-        shape_labels=base.shape_labels,
-        frame_change=FrameChange(base, shift, _tensor_spline(axes, shift.pose)),
-    )
+    axes, mesh = shape_grid([span] * base.dim, max(grid, 4))
+    shift = minimum_perturbation_frame(axes, base.values(mesh).connection)
+    return axes, shift, _tensor_spline(axes, shift.pose, POSE_SPLINE_DEGREE)

@@ -267,15 +267,15 @@ def shape_grid(
     return tuple(axes), mesh
 
 
-def _tensor_spline(axes: Sequence[FloatArray], values: FloatArray) -> NdBSpline:
-    """Cubic interpolating tensor-product spline of ``values (grid..., ...)``."""
+def _tensor_spline(axes: Sequence[FloatArray], values: FloatArray, degree: int = 3) -> NdBSpline:
+    """Interpolating tensor-product spline of ``values (grid..., ...)`` (cubic by default)."""
     coef = values
     knots = []
     for axis, x in enumerate(axes):
-        spline = make_interp_spline(x, np.moveaxis(coef, axis, 0), k=3)
+        spline = make_interp_spline(x, np.moveaxis(coef, axis, 0), k=degree)
         coef = np.moveaxis(spline.c, 0, axis)
         knots.append(spline.t)
-    return NdBSpline(tuple(knots), coef, 3, extrapolate=True)
+    return NdBSpline(tuple(knots), coef, degree, extrapolate=True)
 
 
 @dataclass(frozen=True)
@@ -294,7 +294,7 @@ class FrameChange:
         The frame shift found on the grid
         (:class:`~geomotion.locomotion.min_perturbation.FrameShift`).
     pose : NdBSpline
-        Cubic interpolant of the derived frame's pose ``h(r) = (x, y, θ)`` (m, m, rad) relative
+        Quintic interpolant of the derived frame's pose ``h(r) = (x, y, θ)`` (m, m, rad) relative
         to the base frame, on the shift's grid.
     """
 
@@ -324,6 +324,36 @@ class FrameChange:
         flat = pts.reshape(-1, pts.shape[-1])
         out = np.asarray(self.pose(flat))
         return out.reshape(pts.shape[:-1] + out.shape[1:])
+
+    def pose_derivatives(self, r: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """The pose spline and its own first and second derivatives.
+
+        Parameters
+        ----------
+        r : array_like, shape=(..., n)
+            Shapes.
+
+        Returns
+        -------
+        pose : ndarray, shape=(..., 3)
+            ``h(r) = (x, y, θ)`` (m, m, rad).
+        jacobian : ndarray, shape=(..., 3, n)
+            ``∂h/∂r_i``.
+        hessian : ndarray, shape=(..., 3, n, n)
+            ``∂²h/∂r_i∂r_k`` (symmetric in ``i, k``).
+        """
+        pts = np.asarray(r, dtype=float)
+        n = pts.shape[-1]
+        flat = pts.reshape(-1, n)
+        eye = np.eye(n, dtype=int)
+        pose = np.asarray(self.pose(flat))
+        jac = np.stack([self.pose(flat, nu=tuple(eye[i])) for i in range(n)], axis=-1)
+        hess = np.empty(jac.shape + (n,))
+        for i in range(n):
+            for k in range(i, n):
+                hess[..., i, k] = hess[..., k, i] = self.pose(flat, nu=tuple(eye[i] + eye[k]))
+        lead = pts.shape[:-1]
+        return pose.reshape(lead + (3,)), jac.reshape(lead + (3, n)), hess.reshape(lead + (3, n, n))
 
 
 class TabulatedConnection:

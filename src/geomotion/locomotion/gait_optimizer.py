@@ -22,40 +22,46 @@ one from their grid).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 from scipy.optimize import minimize
 
 from geomotion._typing import FloatArray
-from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.errors import GeomotionError, InvalidParameterError, SolverError
 from geomotion.limits import check_size
 from geomotion.locomotion._arguments import checked_connection, checked_span
-from geomotion.locomotion._limits import MAX_GAIT_ITERATIONS, check_optimizer_waypoints
+from geomotion.locomotion._limits import (
+    MAX_GAIT_ITERATIONS,
+    check_optimizer_waypoints,
+)
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
-from geomotion.locomotion.gait_problem import REPORT_RTOL, GaitProblem, self_intersects
+from geomotion.locomotion.gait_problem import GaitProblem, self_intersects
 from geomotion.locomotion.paced_gait import PacedGait
-from geomotion.locomotion.reconstruction import exact_displacement
+from geomotion.locomotion.reconstruction import net_displacement, stokes_displacement
 from geomotion.locomotion.soap_bubble import soap_bubble_flow
 from geomotion.native_output import captured_native_output
 from geomotion.results import require_finite
-from geomotion.validation import whole_number
+from geomotion.validation import bounded_scalar, whole_number
 
 __all__ = [
     "GAIT_FRAME",
+    "GAIT_MAX_WAYPOINTS",
     "GAIT_COSTS",
     "GAIT_DIRECTIONS",
     "GAIT_METHODS",
     "GAIT_OBJECTIVES",
+    "GAIT_TOL",
     "GAIT_WAYPOINTS",
     "GaitResult",
     "optimize_gait",
 ]
 
-#: what :func:`optimize_gait` can maximise
-GAIT_OBJECTIVES = ("displacement", "efficiency")
+#: what :func:`optimize_gait` can maximise: ``|g|``, ``|g|/cost``, or the dissertation's
+#: Stokes estimate ``∬D`` of the displacement over the cost (eqs. 4.16–4.19)
+GAIT_OBJECTIVES = ("displacement", "efficiency", "stokes")
 #: body-velocity components a gait can be optimised for
 GAIT_DIRECTIONS = ("x", "y", "theta")
 #: gait costs: metric path length, or the mean-effort inertial cost C_ii
@@ -66,6 +72,12 @@ GAIT_METHODS = ("nlp", "soap-bubble")
 GAIT_FRAME = "minimum-perturbation"
 #: waypoints of the optimizer's starting gait (``geomotion gait``'s default)
 GAIT_WAYPOINTS = 16
+#: relative change of the objective under waypoint doubling at which refinement stops
+GAIT_TOL = 1e-4
+#: most waypoints the refinement uses unless asked for more (up to the ceiling of 64,
+#: ``GEOMOTION_MAX_GAIT_WAYPOINTS``): a 64-waypoint solve of a bound-pressing inertial optimum
+#: took minutes on this 2-core machine (dense SLSQP), 32 waypoints seconds
+GAIT_MAX_WAYPOINTS = 32
 
 
 @dataclass(frozen=True)
@@ -105,6 +117,24 @@ class GaitResult:
         Efficiency of the start.
     initial_displacement : ndarray, shape=(3,)
         Net displacement of the start.
+    method : str
+        The solver.
+    refinement : list of dict
+        One entry per solve: ``waypoints``, the exact ``objective`` of its optimum (``|g|`` or
+        ``|g|/cost``) and ``success``; each solve starts from the previous optimum resampled
+        at twice the waypoints.
+    discretisation_error : float or None
+        Relative change of the objective over the last doubling that led to the returned gait
+        (an estimate of its error from the finite waypoint count); None after a single solve.
+    tol : float
+        The refinement tolerance asked for.
+    frame_accuracy : dict
+        For a derived frame: ``frame_pose_error_translation`` (m) and
+        ``frame_pose_error_rotation`` (rad), the estimated distance of the returned frame from
+        the continuum minimum-perturbation frame (the numbers are exact for the returned one).
+    stokes_displacement : ndarray, shape=(3,), optional
+        With ``objective="stokes"``: the Stokes estimate ``∬D`` over the returned gait
+        (eq. 4.18; m, m, rad), beside its exact :attr:`displacement`.
     """
 
     system: str
@@ -126,6 +156,21 @@ class GaitResult:
     initial_efficiency: float
     initial_displacement: FloatArray
     method: str = "nlp"
+    refinement: list[dict[str, Any]] = field(default_factory=list)
+    discretisation_error: float | None = None
+    tol: float = 0.0
+    frame_accuracy: dict[str, float] = field(default_factory=dict)
+    stokes_displacement: FloatArray | None = None
+
+    @property
+    def refined(self) -> bool:
+        """Whether the last waypoint doubling changed the objective by less than :attr:`tol`.
+
+        Returns
+        -------
+        bool
+        """
+        return self.discretisation_error is not None and self.discretisation_error < self.tol
 
     @property
     def message(self) -> str:
@@ -153,8 +198,29 @@ class GaitResult:
             f"  cost {self.cost:.6g}, efficiency {self.efficiency:.6g} "
             f"(initial {self.initial_efficiency:.6g})",
         ]
+        if self.stokes_displacement is not None:
+            s = self.stokes_displacement
+            k = GAIT_DIRECTIONS.index(self.direction)
+            lines.append(
+                f"  Stokes ∬D (x, y, θ) = ({s[0]:.6g}, {s[1]:.6g}, {s[2]:.6g}): "
+                f"{self.direction} off the exact one by {abs(s[k] - g[k]):.3g}"
+            )
+        counts = "→".join(str(item["waypoints"]) for item in self.refinement)
+        if self.discretisation_error is None:
+            lines.append(f"  {self.gait.count} waypoints (not refined)")
+        else:
+            verdict = f"converged to tol {self.tol:g}"
+            if not self.refined:
+                verdict = f"NOT converged to tol {self.tol:g}: allow more waypoints"
+            lines.append(
+                f"  waypoints {counts}: last doubling changed the {self.objective} by "
+                f"{self.discretisation_error:.2g} ({verdict})"
+            )
         if self.active_bounds:
-            lines.append(f"  active shape bounds: {self.active_bounds}")
+            sides = ", ".join(
+                f"r{b['shape']} {b['side']} = {b['bound']:g}" for b in self.active_bounds
+            )
+            lines.append(f"  the optimum presses on the shape bounds ({sides})")
         return "\n".join(lines)
 
     def to_dict(self) -> dict[str, Any]:
@@ -188,7 +254,18 @@ class GaitResult:
             "initial_displacement": [float(v) for v in self.initial_displacement],
             "path_length": self.costs.path_length,
             "method": self.method,
+            "waypoint_count": self.gait.count,
+            "refinement": self.refinement,
+            "discretisation_error": self.discretisation_error,
+            "refinement_tol": self.tol,
+            "refined": self.refined,
+            "bound_active": bool(self.active_bounds),
         }
+        out.update(self.frame_accuracy)
+        if self.stokes_displacement is not None:
+            out["stokes_displacement"] = [float(v) for v in self.stokes_displacement]
+            k = GAIT_DIRECTIONS.index(self.direction)
+            out["stokes_efficiency"] = abs(float(self.stokes_displacement[k])) / self.cost
         if self.cost_name == "inertial":
             out["cost_pointwise"] = self.costs.cost_pointwise
             out["cost_mean_effort"] = self.costs.cost_mean_effort
@@ -201,6 +278,16 @@ _CHOICES = {
     "cost": GAIT_COSTS,
     "method": GAIT_METHODS,
 }
+
+
+def _refinement(tol: Any, max_waypoints: Any, count: int) -> tuple[float, int]:
+    """``(tol, max_waypoints)`` checked: ``0 ≤ tol < 1`` and ``count ≤ max_waypoints ≤`` limit."""
+    tol = bounded_scalar(tol, "tol", 0.0, 1.0, open_high=True)
+    if max_waypoints is None:
+        return tol, max(GAIT_MAX_WAYPOINTS, count)
+    most = whole_number(max_waypoints, "max_waypoints", minimum=count)
+    check_optimizer_waypoints(most, "max_waypoints")
+    return tol, most
 
 
 def _check_choices(**chosen: str) -> None:
@@ -249,6 +336,8 @@ def optimize_gait(
     shape_range: tuple[float, float] | None = None,
     max_iterations: int | None = None,
     method: str = "nlp",
+    tol: float = GAIT_TOL,
+    max_waypoints: int | None = None,
 ) -> GaitResult:
     """Maximum-displacement or maximum-efficiency gait from ``initial`` (§4.6, eqs. 4.16–4.17).
 
@@ -262,8 +351,10 @@ def optimize_gait(
         Two shape variables (module docstring for the inertial cost's requirement).
     initial : PacedGait
         The start, waypoints ``(N, 2)`` (rad); simple, inside the shape range, moving.
-    objective : {'efficiency', 'displacement'}
-        Maximise ``|g| / cost`` or ``|g|``.
+    objective : {'efficiency', 'displacement', 'stokes'}
+        Maximise ``|g| / cost`` or ``|g|`` (exact), or the dissertation's ``∬D / cost``
+        (eqs. 4.16–4.19: the Stokes estimate of the ``direction`` component, no rotation
+        constraint); every reported displacement is the exact one of the returned gait.
     direction : {'x', 'y', 'theta'}
         ``x``/``y``: norm of the net translation with zero net rotation; ``theta``: rotation.
     cost : {'pathlength', 'inertial'}
@@ -274,13 +365,29 @@ def optimize_gait(
         Default 500 SLSQP iterations or 3000 flow steps.
     method : {'nlp', 'soap-bubble'}
         The solver.
+    tol : float, optional
+        Refinement tolerance: the waypoints are doubled (each solve starting from the previous
+        optimum) until the exact objective changes by less than ``tol`` relative (default
+        1e-4; 0 refines up to ``max_waypoints``).
+    max_waypoints : int, optional
+        Most waypoints the refinement may use (default 32; ceiling 64,
+        ``GEOMOTION_MAX_GAIT_WAYPOINTS``); ``initial.count`` switches refinement off. The
+        result says whether ``tol`` was met (:attr:`GaitResult.refined`).
 
     Returns
     -------
     GaitResult
-        Raises :class:`SolverError` when the solver returns non-finite waypoints.
+        Every number is that of the returned gait, evaluated exactly
+        (:func:`~geomotion.locomotion.reconstruction.net_displacement`, the function
+        ``displacement`` reports). Raises :class:`SolverError` when the solver returns
+        non-finite waypoints.
     """
     _check_choices(objective=objective, direction=direction, cost=cost, method=method)
+    if objective == "stokes" and method != "nlp":
+        raise InvalidParameterError(
+            "objective 'stokes' is solved with method 'nlp' (the soap-bubble flow optimises "
+            "the exact displacement)"
+        )
     connection = checked_connection(connection)
     initial = _checked_start(initial)
     if shape_range is not None:
@@ -312,6 +419,7 @@ def optimize_gait(
             (objective, direction, cost, method),
             shape_range,
             int(max_iterations),
+            _refinement(tol, max_waypoints, initial.count),
         )
 
 
@@ -321,36 +429,143 @@ def _optimize(
     choices: tuple[str, str, str, str],
     shape_range: tuple[float, float] | None,
     max_iterations: int,
+    refinement: tuple[float, int],
 ) -> GaitResult:
-    """The optimisation proper, on checked arguments (see :func:`optimize_gait`)."""
+    """The optimisation proper, on checked arguments (see :func:`optimize_gait`).
+
+    Solves at ``initial.count`` waypoints, then again at twice as many from the optimum (the
+    same curve resampled) until the exact objective changes by less than ``tol`` relative or
+    the next count would exceed ``max_waypoints``.
+    """
     objective, direction, cost, method = choices
-    problem = GaitProblem(connection, initial.count, shape_range=shape_range)
-    lo, hi = problem.bounds
-    w0 = initial.waypoints
-    start_curve = problem.curve(w0)
-    if np.any(start_curve < lo - 1e-12) or np.any(start_curve > hi + 1e-12):
-        raise InvalidParameterError(
-            f"the initial gait leaves the valid shape range [{lo:g}, {hi:g}] of {connection.name}"
-        )
-    if self_intersects(start_curve):
-        raise InvalidParameterError("the initial gait crosses itself; start from a simple curve")
-    initial_g = exact_displacement(connection, initial.as_gait(), rtol=REPORT_RTOL)
+    tol, max_waypoints = refinement
+    bounds = shape_range or connection.shape_range
+    _check_start(connection, initial, bounds)
+    initial_g = net_displacement(connection, initial.as_gait())
     scale = _magnitude(initial_g, direction)
     if scale < 1e-9:
         raise InvalidParameterError(
             f"the initial gait produces no net {direction} motion; efficiency is undefined "
             "(move or enlarge it)"
         )
-    cost0, _ = problem.cost(cost, w0)
+    cost0, _ = GaitProblem(connection, initial.count, shape_range=shape_range).cost(
+        cost, initial.waypoints
+    )
+    levels: list[_Level] = []
+    start = initial
+    while True:
+        try:
+            level = _solve_level(
+                connection, start, choices, shape_range, max_iterations, (initial_g, cost0)
+            )
+        except GeomotionError as exc:
+            if not levels:
+                raise
+            # a refinement whose iterates leave the model's domain: keep the last optimum
+            return _result(
+                connection,
+                choices,
+                levels[-1],
+                levels,
+                (initial_g, cost0),
+                bounds,
+                tol,
+                note=f"refining to {start.count} waypoints failed: {exc}",
+            )
+        if not level.success and levels:
+            previous = levels[-1]
+            levels.append(level)
+            return _result(
+                connection,
+                choices,
+                previous,
+                levels,
+                (initial_g, cost0),
+                bounds,
+                tol,
+                note=f"refining to {level.gait.count} waypoints failed: {level.status}",
+            )
+        levels.append(level)
+        converged = len(levels) > 1 and _change(levels) < tol
+        if not level.success or converged or 2 * level.gait.count > max_waypoints:
+            return _result(connection, choices, level, levels, (initial_g, cost0), bounds, tol)
+        start = PacedGait.from_gait(level.gait.as_gait(), 2 * level.gait.count)
+
+
+@dataclass(frozen=True)
+class _Level:
+    """One solve of the refinement: its gait, exact numbers and solver report."""
+
+    gait: PacedGait
+    displacement: FloatArray
+    stokes: FloatArray | None
+    costs: GaitCosts
+    value: float
+    iterations: int
+    solve_time: float
+    success: bool
+    status: str
+
+
+def _frame_accuracy(connection: Connection) -> dict[str, float]:
+    """The estimated pose error of a derived frame, from its connection's provenance."""
+    made = getattr(connection, "provenance", {}).get("frame", {})
+    return {
+        f"frame_{key}": float(made[key])
+        for key in ("pose_error_translation", "pose_error_rotation")
+        if key in made
+    }
+
+
+def _check_start(connection: Connection, initial: PacedGait, bounds: tuple[float, float]) -> None:
+    """Refuse a start outside the shape bounds or one that crosses itself."""
+    lo, hi = bounds
+    curve = GaitProblem(connection, initial.count, shape_range=bounds).curve(initial.waypoints)
+    if np.any(curve < lo - 1e-12) or np.any(curve > hi + 1e-12):
+        raise InvalidParameterError(
+            f"the initial gait leaves the valid shape range [{lo:g}, {hi:g}] of {connection.name}"
+        )
+    if self_intersects(curve):
+        raise InvalidParameterError("the initial gait crosses itself; start from a simple curve")
+
+
+def _objective_value(
+    objective: str, g: FloatArray, stokes: FloatArray | None, direction: str, cost: float
+) -> float:
+    """The objective of a returned gait: ``|g|``, ``|g| / cost`` or ``|∬D_direction| / cost``."""
+    if objective == "stokes" and stokes is not None:
+        return abs(float(stokes[GAIT_DIRECTIONS.index(direction)])) / cost
+    moved = _magnitude(g, direction)
+    return moved if objective == "displacement" else moved / cost
+
+
+def _change(levels: list[_Level]) -> float:
+    """Relative change of the exact objective between the last two refinement levels."""
+    a, b = levels[-2].value, levels[-1].value
+    return abs(b - a) / max(abs(b), 1e-300)
+
+
+def _solve_level(
+    connection: Connection,
+    start: PacedGait,
+    choices: tuple[str, str, str, str],
+    shape_range: tuple[float, float] | None,
+    max_iterations: int,
+    reference: tuple[FloatArray, float],
+) -> _Level:
+    """Optimise at ``start.count`` waypoints and evaluate the optimum exactly."""
+    objective, direction, cost, method = choices
+    problem = GaitProblem(connection, start.count, shape_range=shape_range)
+    initial_g, cost0 = reference
     t0 = time.perf_counter()
     if method == "nlp":
         waypoints, iterations, success, status = _solve_nlp(
-            problem, w0, initial_g, cost0, objective, direction, cost, max_iterations
+            problem, start.waypoints, initial_g, cost0, objective, direction, cost, max_iterations
         )
     else:
         flowed = soap_bubble_flow(
             connection,
-            initial,
+            start,
             objective=objective,
             direction=direction,
             cost=cost,
@@ -358,40 +573,70 @@ def _optimize(
             shape_range=shape_range,
         )
         waypoints, iterations = flowed.gait.waypoints, flowed.iterations
-        success = flowed.converged
-        status = flowed.message
+        success, status = flowed.converged, flowed.message
     solve_time = time.perf_counter() - t0
     if not np.all(np.isfinite(waypoints)):
         raise SolverError(f"gait optimisation failed: {status}")
     final = PacedGait(waypoints, 1.0)
-    exact = exact_displacement(connection, final.as_gait(), rtol=REPORT_RTOL)
+    exact = net_displacement(connection, final.as_gait())
     costs = gait_costs(connection, final)
-    value = costs.optimised(cost)
-    curve = problem.curve(final.waypoints)
-    crossing = self_intersects(curve)
-    if crossing and success:
+    if self_intersects(problem.curve(final.waypoints)) and success:
         success, status = False, "the optimised gait crosses itself"
-    active = _active_bounds(curve, lo, hi)
+    stokes = stokes_displacement(connection, final.as_gait()) if objective == "stokes" else None
+    value = _objective_value(objective, exact, stokes, direction, float(costs.optimised(cost)))
+    return _Level(
+        final, exact, stokes, costs, value, int(iterations), solve_time, bool(success), status
+    )
+
+
+def _result(
+    connection: Connection,
+    choices: tuple[str, str, str, str],
+    level: _Level,
+    levels: list[_Level],
+    reference: tuple[FloatArray, float],
+    bounds: tuple[float, float],
+    tol: float,
+    note: str = "",
+) -> GaitResult:
+    """The :class:`GaitResult` of ``level``, with the refinement history ``levels``."""
+    objective, direction, cost, method = choices
+    initial_g, cost0 = reference
+    curve = GaitProblem(connection, level.gait.count, shape_range=bounds).curve(
+        level.gait.waypoints
+    )
+    index = next(k for k, item in enumerate(levels) if item is level)
+    error = _change(levels[: index + 1]) if index > 0 else None
+    status = level.status + (f"; {note}" if note else "")
+    value = float(level.costs.optimised(cost))
     result = GaitResult(
         system=connection.name,
         frame=connection.frame,
         objective=objective,
         direction=direction,
         cost_name=cost,
-        gait=final,
-        displacement=exact,
-        costs=costs,
-        cost=float(value),
-        efficiency=_magnitude(exact, direction) / float(value),
-        active_bounds=active,
-        iterations=int(iterations),
-        solve_time_s=solve_time,
-        success=bool(success),
+        gait=level.gait,
+        displacement=level.displacement,
+        costs=level.costs,
+        cost=value,
+        efficiency=_magnitude(level.displacement, direction) / value,
+        active_bounds=_active_bounds(curve, *bounds),
+        iterations=sum(item.iterations for item in levels),
+        solve_time_s=sum(item.solve_time for item in levels),
+        success=level.success,
         status=status,
-        self_intersecting=crossing,
-        initial_efficiency=scale / cost0,
+        self_intersecting=self_intersects(curve),
+        initial_efficiency=_magnitude(initial_g, direction) / cost0,
         initial_displacement=initial_g,
         method=method,
+        refinement=[
+            {"waypoints": item.gait.count, "objective": item.value, "success": item.success}
+            for item in levels
+        ],
+        discretisation_error=error,
+        tol=tol,
+        frame_accuracy=_frame_accuracy(connection),
+        stokes_displacement=level.stokes,
     )
     return require_finite(result, "the gait optimiser")
 
@@ -419,6 +664,20 @@ def _solve_nlp(
     def moved(w: FloatArray) -> tuple[float, FloatArray]:
         value, grad = problem.moved(w, direction)
         return sign * value, sign * grad
+
+    if objective == "stokes":
+        component = GAIT_DIRECTIONS.index(direction)
+        start_value = float(problem.stokes(w0)[0][component])
+        if abs(start_value) < 1e-12:
+            raise InvalidParameterError(
+                f"the initial gait encloses no Stokes {direction} displacement (∬D ≈ 0); "
+                "move or enlarge it"
+            )
+        scale, sign = abs(start_value), float(np.sign(start_value))
+
+        def moved(w: FloatArray) -> tuple[float, FloatArray]:
+            value, grad = problem.stokes(w)
+            return sign * float(value[component]), sign * grad[component]
 
     def fun(x: FloatArray) -> tuple[float, FloatArray]:
         w = x.reshape(shape)
@@ -451,7 +710,7 @@ def _solve_nlp(
             "jac": lambda x: bound_jacobian,
         },
     ]
-    if direction != "theta":
+    if direction != "theta" and objective != "stokes":
         constraints.append(
             {
                 "type": "eq",

@@ -30,22 +30,26 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.connection import Connection, LocalConnection, TabulatedConnection
+from geomotion.locomotion.curvature import constraint_curvature
 from geomotion.locomotion.paced_gait import trig_matrices
 from geomotion.locomotion.reconstruction import (
+    DISPLACEMENT_RTOL,
     magnus_nodes,
     magnus_twists,
     se2_compose,
     se2_exp,
 )
+from geomotion.locomotion.shifted_connection import ShiftedConnection
 from geomotion.mechanics.potential_flow import crosses_itself
 
 __all__ = ["REPORT_RTOL", "GaitProblem", "self_intersects"]
 
-# Relative tolerance of the adaptive re-evaluation of a gait's displacement: well below the
-# optimiser's own accuracy, and reachable where the connection is only piecewise smooth (the
-# elbow-down snake's |K| makes step doubling converge slowly below ~1e-9).
-REPORT_RTOL = 1e-8
+#: relative tolerance of the reported displacements (that of
+#: :func:`~geomotion.locomotion.reconstruction.net_displacement`, which reports them)
+REPORT_RTOL = DISPLACEMENT_RTOL
 _C = np.sqrt(3.0) / 12.0
+#: Gauss–Legendre nodes along the cone's generators of the Stokes objective
+_STOKES_RADIAL = 12
 
 
 def self_intersects(points: ArrayLike) -> bool:
@@ -66,6 +70,8 @@ def self_intersects(points: ArrayLike) -> bool:
 def _torque_function(connection: Connection) -> ca.Function:
     """CasADi ``(r, ṙ, r̈) ↦ (‖τ‖², ∂/∂r, ∂/∂ṙ, ∂/∂r̈)`` of the reduced metric."""
     n = connection.dim
+    while isinstance(connection, ShiftedConnection):
+        connection = connection.base  # the metric does not depend on the body frame
     if isinstance(connection, LocalConnection) and connection.locomotor.casadi_form:
         sym: Any = ca.SX
         r = sym.sym("r", n)
@@ -131,6 +137,15 @@ def _bracket_jacobians(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatA
     return za, zb
 
 
+def _table_box(connection: Any) -> tuple[float, float] | None:
+    """The box of the table under ``connection`` (through derived frames), or None."""
+    while isinstance(connection, ShiftedConnection):
+        connection = connection.base
+    if isinstance(connection, TabulatedConnection):
+        return connection.shape_range
+    return None
+
+
 class GaitProblem:
     """The discrete gait problem: displacement, costs and constraints with exact gradients.
 
@@ -146,7 +161,7 @@ class GaitProblem:
     quadrature_per_waypoint : int
         Cost quadrature nodes per waypoint interval.
     shape_range : (float, float), optional
-        Bounds of every shape variable (default: the connection's, inset 1 % for a table).
+        Bounds of every shape variable (default: the connection's; never shrunk).
     """
 
     def __init__(
@@ -163,13 +178,8 @@ class GaitProblem:
         self.connection = connection
         self.count = int(count)
         self.n = connection.dim
-        lo, hi = connection.shape_range
-        self._domain = (lo, hi)
-        if shape_range is None and isinstance(connection, TabulatedConnection):
-            # keep the gait strictly inside the table: iterates may step slightly outside
-            inset = 0.01 * (hi - lo)
-            shape_range = (lo + inset, hi - inset)
-        self.bounds = shape_range or (lo, hi)
+        self._table = _table_box(connection)
+        self.bounds = shape_range or connection.shape_range
         steps = steps_per_waypoint * self.count
         self.steps = steps
         self.h = 1.0 / steps
@@ -188,10 +198,11 @@ class GaitProblem:
     def _values(self, r: FloatArray) -> Any:
         """Connection values; a tabulated field is read at the nearest point of its table.
 
-        Only infeasible iterates of the solver ever reach outside it.
+        Only infeasible iterates of the solver ever reach outside it: the bounds keep the gait
+        inside the user's box, and a table covers its box.
         """
-        if isinstance(self.connection, TabulatedConnection):
-            r = np.clip(r, *self._domain)
+        if self._table is not None:
+            r = np.clip(r, *self._table)
         return self.connection.values(r)
 
     # --- displacement -------------------------------------------------------------------
@@ -285,6 +296,41 @@ class GaitProblem:
             return float(g[2]), dg[2]
         norm = float(np.hypot(g[0], g[1]))
         return norm, (g[0] * dg[0] + g[1] * dg[1]) / max(norm, 1e-300)
+
+    def stokes(self, w: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """The Stokes approximation ``∬ D`` over the gait (eq. 4.18) and its gradient (eq. 4.19).
+
+        The area integral is a cone quadrature from the centroid of the quadrature nodes
+        (Gauss–Legendre along the generators, the periodic trapezoid rule along the gait); its
+        gradient is the boundary integral ``∮ D(φ) (∂φ/∂p × φ') dt`` of eq. 4.19, the
+        variation of an area integral with its boundary (exact for the continuous functional;
+        the quadrature of the value differs from it by the quadrature error).
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, 2)
+            Waypoints (rad), evenly spaced in time over a unit period.
+
+        Returns
+        -------
+        value : ndarray, shape=(3,)
+            ``(x, y, θ)`` of ``∬ D``: m, m, rad.
+        gradient : ndarray, shape=(3, N, 2)
+        """
+        r, rd = self._q0 @ w, self._q1 @ w
+        weight = 1.0 / self.quad
+        u, wu = np.polynomial.legendre.leggauss(_STOKES_RADIAL)
+        u, wu = 0.5 * (u + 1.0), 0.5 * wu
+        centre = r.mean(axis=0)
+        radius = r - centre
+        surface = centre + u[:, None, None] * radius[None]  # (U, Q, 2)
+        inner = constraint_curvature(self._values(surface))[..., 0]  # (U, Q, 3)
+        area = u[:, None] * (radius[:, 0] * rd[:, 1] - radius[:, 1] * rd[:, 0])[None]
+        value = np.einsum("u,uqc,uq->c", wu, inner, area) * weight
+        edge = constraint_curvature(self._values(r))[..., 0]  # (Q, 3): D on the gait
+        normal = np.stack([rd[:, 1], -rd[:, 0]], axis=-1)  # δφ × φ' = δφ · (φ'_y, −φ'_x)
+        grad = np.einsum("qc,qk,qm->cmk", edge, normal, self._q0) * weight
+        return value, grad
 
     # --- costs --------------------------------------------------------------------------
 

@@ -31,10 +31,12 @@ from geomotion.serialization import jsonable
 
 __all__ = [
     "COST_WAYPOINTS",
+    "DISPLACEMENT_RTOL",
     "DisplacementResult",
     "displacement",
     "exact_displacement",
     "gait_path_length",
+    "net_displacement",
     "se2_compose",
     "se2_inverse",
     "stokes_displacement",
@@ -173,8 +175,12 @@ def _magnus_piece(
     return _product(se2_exp(magnus_twists(xi[:steps], xi[steps:], (stop - start) / steps)))
 
 
+#: relative tolerance of every reported net displacement (:func:`net_displacement`)
+DISPLACEMENT_RTOL = 1e-10
+
+
 def exact_displacement(
-    connection: Connection, gait: Gait, *, rtol: float = 1e-10, atol: float = 1e-12
+    connection: Connection, gait: Gait, *, rtol: float = DISPLACEMENT_RTOL, atol: float = 1e-12
 ) -> FloatArray:
     """Net ``(x, y, θ)`` after one cycle from the identity, by SE(2) reconstruction (eq. 4.1).
 
@@ -215,6 +221,38 @@ def exact_displacement(
             coarse = fine
         g = se2_compose(g, piece)
     return g
+
+
+def net_displacement(
+    connection: Connection, gait: Gait, *, rtol: float = DISPLACEMENT_RTOL
+) -> FloatArray:
+    """The net displacement of one cycle in ``connection``'s frame: what every command reports.
+
+    The one function behind ``displacement``, the gait optimizer's reported numbers and the
+    studio: :func:`exact_displacement`, except that a connection in a derived frame (its
+    ``frame_change``) is integrated in the model's own frame and conjugated by the frame's pose
+    at the start shape, ``g' = h(r₀)⁻¹ g h(r₀)`` — exact for closed gaits and any frame.
+
+    Parameters
+    ----------
+    connection : Connection
+        A(r) in the body frame the result is expressed in.
+    gait : Gait
+        The closed shape curve, one cycle over ``t ∈ [0, 1)``.
+    rtol : float, optional
+        Relative tolerance of the adaptive Magnus integration (default 1e-10).
+
+    Returns
+    -------
+    ndarray, shape=(3,)
+        ``(x, y, θ)``, m, m, rad.
+    """
+    change = connection.frame_change
+    if change is None:
+        return exact_displacement(connection, gait, rtol=rtol)
+    start = change.pose_at(gait.point(np.array([0.0])))[0]
+    moved = exact_displacement(change.base, gait, rtol=rtol)
+    return se2_compose(se2_inverse(start), se2_compose(moved, start))
 
 
 def stokes_displacement(
@@ -407,15 +445,7 @@ def displacement(
             f"gait has {gait.dim} shape variables but {connection.name} has {connection.dim}"
         )
     stokes = stokes_displacement(connection, gait)
-    change = connection.frame_change
-    if change is not None:
-        # a derived frame: integrate in the model's own frame, then conjugate by the frame's
-        # pose at the start shape (exact for closed gaits: g' = h(r₀)⁻¹ g h(r₀))
-        start = change.pose_at(gait.point(np.array([0.0])))[0]
-        moved = exact_displacement(change.base, gait)
-        exact = se2_compose(se2_inverse(start), se2_compose(moved, start))
-    else:
-        exact = exact_displacement(connection, gait)
+    exact = net_displacement(connection, gait)
     costs = None
     if waypoints is not None:
         from geomotion.locomotion.gait_costs import gait_costs
