@@ -21,7 +21,13 @@ from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.impact.convergence import tether_stiffness
 from geomotion.impact.ellipse import EllipsePrediction, ellipse_of_bounce
 from geomotion.impact.hybrid import BounceRecord, HybridResult, simulate_bounce
-from geomotion.impact.outcomes import BounceResult, BounceSweep, bounce, bounce_sweep
+from geomotion.impact.outcomes import (
+    BounceResult,
+    BounceSweep,
+    bounce,
+    bounce_sweep,
+    velocity_outcomes,
+)
 from geomotion.impact.puck import DEFAULT_TETHER_LENGTH, TETHER_LENGTH_RANGE, Puck, Tether
 from geomotion.limits import check_size
 from geomotion.results import ClosedForm
@@ -106,8 +112,58 @@ _REPORTED = (
 )
 """The post-impact quantities the spring model reports in place of the impulse model's."""
 
-_IMPULSE_KEPT = ("v_r", "v_theta", "omega", "deflection_deg")
+_SPRING_FIELDS = (
+    "v_r",
+    "v_theta",
+    "omega",
+    "impulse",
+    "speed_ratio",
+    "bounce_direction",
+    "deflection_deg",
+    "exit_angle",
+    "rotational_energy_fraction",
+    "kinetic_energy_ratio",
+    "attachment_velocity_before",
+    "attachment_velocity_after",
+    "deadspin",
+)
+"""Every post-impact field of the document; the spring model's come from its simulation."""
+
+_IMPULSE_KEPT = (
+    "v_r",
+    "v_theta",
+    "omega",
+    "deflection_deg",
+    *(key for key in _SPRING_FIELDS if key not in ("v_r", "v_theta", "omega", "deflection_deg")),
+)
 """The impulse model's values the spring model's document keeps under ``impulse_model``."""
+
+
+def _spring_fields(record: BounceRecord, mass: float) -> dict[str, Any]:
+    """The post-impact fields of :data:`_SPRING_FIELDS` from the spring model's own bounce.
+
+    The angles, speed ratio and deadspin flag are :func:`velocity_outcomes` of the simulated
+    velocities before and after the stretch (tether-aligned frame at the slack→taut instant);
+    the impulse is the net linear impulse ``m |v⁺ − v⁻|`` the tether delivered (the impulse
+    model's ``J`` for an instantaneous bounce); the attachment velocities are ``L̇`` at the two
+    transitions.
+    """
+    vr0, vt0 = record.v_r_before, record.v_theta_before
+    angles = velocity_outcomes(vr0, vt0, record.v_r, record.v_theta)
+    values: dict[str, Any] = {
+        "v_r": record.v_r,
+        "v_theta": record.v_theta,
+        "omega": record.omega,
+        "impulse": mass * math.hypot(record.v_r - vr0, record.v_theta - vt0),
+        **{key: value for key, value in angles.items() if key != "deadspin"},
+        "rotational_energy_fraction": record.rotational_energy_fraction,
+        "kinetic_energy_ratio": record.kinetic_energy_ratio,
+        "attachment_velocity_before": record.attachment_velocity_before,
+        "attachment_velocity_after": record.attachment_velocity_after,
+    }
+    values = {key: float(value) for key, value in values.items()}
+    values["deadspin"] = bool(angles["deadspin"])
+    return {key: values[key] for key in _SPRING_FIELDS}
 
 
 @dataclass(frozen=True)
@@ -159,11 +215,16 @@ class TetherBounce:
         Returns
         -------
         dict
-            :meth:`BounceResult.to_dict`, then ``model``; for the spring model the post-impact
-            quantities are the simulation's (same keys, same places) followed by
-            ``impulse_model`` (the impulse values of ``v_r``, ``v_theta``, ``omega``,
-            ``deflection_deg``), ``stiffness`` (N/m), ``stiffness_ratio``, ``contact_duration`` (s)
-            and ``simulated_restitution``.
+            :meth:`BounceResult.to_dict`, then ``model``; for the spring model every
+            post-impact field (``v_r`` … ``deadspin``, same keys, same places) is the
+            simulation's, each angle its definition at the simulated velocities (see
+            ``_spring_fields``), followed by ``impulse_model`` (the impulse model's values of
+            ``v_r``, ``v_theta``, ``omega``, ``deflection_deg``, then of ``impulse``,
+            ``speed_ratio``, ``bounce_direction``, ``exit_angle``,
+            ``rotational_energy_fraction``, ``kinetic_energy_ratio``,
+            ``attachment_velocity_before``, ``attachment_velocity_after``, ``deadspin``),
+            ``stiffness`` (N/m), ``stiffness_ratio``, ``contact_duration`` (s) and
+            ``simulated_restitution``.
         """
         data = self.impulse.to_dict()
         data["model"] = self.model
@@ -171,8 +232,7 @@ class TetherBounce:
         if record is None:
             return data
         impulse_values = {k: data[k] for k in _IMPULSE_KEPT}
-        for key in _REPORTED:
-            data[key] = float(getattr(record, key))
+        data.update(_spring_fields(record, self.impulse.puck.mass))
         data["impulse_model"] = impulse_values
         data["stiffness"] = self.stiffness
         data["stiffness_ratio"] = self.stiffness_ratio
@@ -275,6 +335,12 @@ def tether_bounce(
     stiffness = float(
         tether_stiffness(stiffness_ratio, mass=puck.mass, length=length, v_theta=v_theta)
     )
+    if not stiffness > 0.0:  # k ∝ v_θ² underflows for a tether a hair off inline
+        raise InvalidParameterError(
+            f"--tether-angle {math.degrees(tether_angle):.3g}° is so close to inline that "
+            f"v_θ = {v_theta:.3g} m/s makes the spring tether's stiffness (k ∝ (ρ v_θ)²) zero; "
+            "use --tether-angle 0 for the inline tether or a larger angle"
+        )
     tether = Tether(
         length=length,
         stiffness=stiffness,

@@ -30,6 +30,7 @@ __all__ = [
     "bounce_sweep",
     "pre_impact_velocity",
     "turn_angle",
+    "velocity_outcomes",
 ]
 
 
@@ -97,6 +98,45 @@ def turn_angle(
     return _wrap(np.arctan2(vr0 * vt1 - vt0 * vr1, vr0 * vr1 + vt0 * vt1))
 
 
+def velocity_outcomes(
+    v_r_before: ArrayLike, v_theta_before: ArrayLike, v_r_after: ArrayLike, v_theta_after: ArrayLike
+) -> dict[str, FloatArray]:
+    """The direction and speed fields of a bounce from its pre- and post-impact velocities.
+
+    One definition for every bounce model (the impulse model here, the spring tether in
+    :func:`geomotion.impact.tether_bounce`), so that each reported angle is exactly its
+    definition evaluated at the velocities the same result reports.
+
+    Parameters
+    ----------
+    v_r_before, v_theta_before : array_like, shape=(...)
+        Pre-impact velocity along / across the tether, m/s (not both zero).
+    v_r_after, v_theta_after : array_like, shape=(...)
+        Post-impact velocity in the same tether-aligned frame, m/s.
+
+    Returns
+    -------
+    dict of str to ndarray, shape=(...)
+        ``speed_ratio`` (post over pre speed), ``bounce_direction`` (:func:`turn_angle`, rad in
+        ``(−π, π]``, 0 at a deadspin), ``deflection_deg`` (``|bounce_direction|`` in degrees),
+        ``exit_angle`` (``atan2(v_θ, v_r)`` of the post-impact velocity, rad in ``(−π, π]``) and
+        ``deadspin`` (post speed at most :data:`DEADSPIN_TOLERANCE` times the pre speed).
+    """
+    vr0, vt0, vr1, vt1 = (
+        np.asarray(x, dtype=float) for x in (v_r_before, v_theta_before, v_r_after, v_theta_after)
+    )
+    speed_before, speed_after = np.hypot(vr0, vt0), np.hypot(vr1, vt1)
+    deadspin = speed_after <= DEADSPIN_TOLERANCE * speed_before
+    direction = np.asarray(np.where(deadspin, 0.0, turn_angle(vr0, vt0, vr1, vt1)), dtype=float)
+    return {
+        "speed_ratio": speed_after / speed_before,
+        "bounce_direction": direction,
+        "deflection_deg": np.degrees(np.abs(direction)),
+        "exit_angle": _wrap(np.arctan2(vt1, vr1)),
+        "deadspin": deadspin,
+    }
+
+
 def _outcomes(
     puck: Puck,
     offset_angle: ArrayLike,
@@ -134,10 +174,7 @@ def _outcomes(
         attachment_radius=puck.attachment_radius,
         restitution_coefficient=e,
     )
-    speed_before = np.hypot(v_r, v_theta)
-    speed_after = np.hypot(response.v_r, response.v_theta)
-    deadspin = speed_after <= DEADSPIN_TOLERANCE * speed_before
-    direction = np.where(deadspin, 0.0, turn_angle(v_r, v_theta, response.v_r, response.v_theta))
+    directions = velocity_outcomes(v_r, v_theta, response.v_r, response.v_theta)
     rotational = 0.5 * inertia * response.omega**2
     energy_after = response.energy_after
     fraction = np.divide(
@@ -147,7 +184,7 @@ def _outcomes(
         "offset_angle": np.array(alpha, dtype=float),
         "tether_angle": _wrap(np.arctan2(v_theta, v_r)),
         "inertia_ratio": np.array(kappa, dtype=float),
-        "speed": speed_before,
+        "speed": np.hypot(v_r, v_theta),
         "spin": np.array(w, dtype=float),
         "restitution": np.array(e, dtype=float),
         "v_r_before": np.array(v_r, dtype=float),
@@ -156,17 +193,17 @@ def _outcomes(
         "v_theta": response.v_theta,
         "omega": response.omega,
         "impulse": response.impulse,
-        "speed_ratio": speed_after / speed_before,
-        "bounce_direction": direction,
-        "deflection_deg": np.degrees(np.abs(direction)),
-        "exit_angle": _wrap(np.arctan2(response.v_theta, response.v_r)),
+        "speed_ratio": directions["speed_ratio"],
+        "bounce_direction": directions["bounce_direction"],
+        "deflection_deg": directions["deflection_deg"],
+        "exit_angle": directions["exit_angle"],
         "rotational_energy_fraction": fraction,
         "kinetic_energy_ratio": energy_after / response.energy_before,
         "attachment_velocity_before": response.attachment_velocity_before,
         "attachment_velocity_after": response.attachment_velocity_after,
         "energy_before": response.energy_before,
         "energy_after": energy_after,
-        "deadspin": deadspin,
+        "deadspin": directions["deadspin"],
     }
 
 
