@@ -82,7 +82,7 @@ def test_every_front_door_satisfies_the_protocol(report, sweep) -> None:
 
 def test_jump_report_is_the_cli_document(report) -> None:
     doc = report.to_dict()
-    assert list(doc) == JUMP_KEYS
+    assert list(doc) == [*JUMP_KEYS, "vaulting_boundary", "vaulting_boundary_deg"]
     assert [list(p) for p in doc["phases"]] == [["name", "duration"]] * len(report.result.phases)
     assert doc["lengths"] == {"L1": 0.0825, "L2": 0.0825, "L3": 0.165}
     out = _run("jump", "--front-leg-angle", "60", "--stiffness", "10", "--json")

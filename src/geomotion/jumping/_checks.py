@@ -89,11 +89,10 @@ def check_jumper(
     g = bounded_scalar(gravity, "gravity", low, high, "m/s²")
     l1 = bounded_scalar(lengths[0], "rear_lower_length", low, high, "m")
     l2 = bounded_scalar(lengths[1], "rear_upper_length", low, high, "m")
-    l3 = (
-        l1 + l2
-        if lengths[2] is None
-        else bounded_scalar(lengths[2], "front_leg_length", low, high, "m")
-    )
+    # ``None`` resolves to ``L₁ + L₂`` (up to twice the range's top); that resolved value, read
+    # back and passed again (``dataclasses.replace``), is accepted as the default it is.
+    default = lengths[2] is None or (isinstance(lengths[2], float) and lengths[2] == l1 + l2)
+    l3 = l1 + l2 if default else bounded_scalar(lengths[2], "front_leg_length", low, high, "m")
     k = bounded_scalar(knee_stiffness, "knee_stiffness", 0.0, math.inf, "N·m/rad", open_low=True)
     knee = bounded_scalar(angles[0], "knee_angle", KNEE_ANGLE_MIN, math.pi, "rad", open_high=True)
     margin = FRONT_LEG_ANGLE_MARGIN * (1.0 - _ROUNDING)

@@ -45,6 +45,7 @@ from scipy.optimize import brentq
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
+from geomotion.jumping._checks import FOOT_SPACING_MIN, FRONT_LEG_ANGLE_MARGIN
 from geomotion.jumping.dynamics import vaulting_dynamics
 from geomotion.jumping.model import Jumper
 from geomotion.results import ClosedForm
@@ -62,7 +63,9 @@ __all__ = [
     "initial_front_reaction",
     "pinned_acceleration",
     "start_regime",
+    "largest_front_leg_angle",
     "starts_with_vault",
+    "vault_aim_boundary",
     "vaulting_boundary",
 ]
 
@@ -226,7 +229,8 @@ def vaulting_boundary(jumper: Jumper) -> float:
 
     The root in ``α₁`` of :func:`initial_front_reaction` with every other parameter held (the
     division of fig. 6.8). Starts with ``α₁`` below it vault; it lies in ``(90°, 180°)`` and
-    decreases to :data:`STIFF_LIMIT_BOUNDARY` (90°) as ``ρ → ∞``.
+    decreases to :data:`STIFF_LIMIT_BOUNDARY` (90°) as ``ρ → ∞``. The root is unique (``F_R``
+    has one sign change in ``α₁``, see :func:`vault_aim_boundary`).
 
     Parameters
     ----------
@@ -237,12 +241,80 @@ def vaulting_boundary(jumper: Jumper) -> float:
     -------
     float
         ``α₁*``, rad, in ``(π/2, π)``.
+
+    Raises
+    ------
+    InvalidParameterError
+        If every admissible front-leg angle vaults (:func:`vault_aim_boundary` is ``None``).
+    """
+    boundary = vault_aim_boundary(jumper)
+    if boundary is None:
+        raise InvalidParameterError(
+            "every admissible front-leg angle vaults for this jumper (up to "
+            f"{math.degrees(largest_front_leg_angle(jumper)):.6g}°, where the feet meet): there "
+            "is no vaulting boundary; stiffen the spring or change the front leg's length"
+        )
+    return boundary
+
+
+def largest_front_leg_angle(jumper: Jumper) -> float:
+    """The largest admissible ``α₁`` for this jumper's legs (the feet kept apart), rad.
+
+    ``π − FRONT_LEG_ANGLE_MARGIN`` (capped at ``π (1 − 10⁻⁹)``) unless the front leg is nearly
+    as long as the bent rear leg, where the feet would come closer than
+    ``FOOT_SPACING_MIN`` (10⁻⁴) of the legs' size before ``α₁`` reaches it.
+
+    Parameters
+    ----------
+    jumper : Jumper
+        Supplies ``ℓ₀`` and ``L₃`` (its own ``α₁`` is ignored).
+
+    Returns
+    -------
+    float
+        rad, in ``(π/2, π)``.
+    """
+    l0, l3 = jumper.initial_leg_length, jumper.lengths[2]
+    size = l0 * l0 + l3 * l3
+    high = min(math.pi * (1.0 - 1e-9), math.pi - FRONT_LEG_ANGLE_MARGIN)
+    closest = size * (1.0 - FOOT_SPACING_MIN**2)  # spacing² ≥ f² size ⟺ 2 ℓ₀ L₃ cos α₁ ≥ −this
+    if closest < 2.0 * l0 * l3:  # (ℓ₀ = 0, a knee folded flat, never limits it)
+        cos_min = -closest / (2.0 * l0 * l3)
+        high = min(high, math.acos(min(1.0, cos_min * (1.0 - 1e-12))))
+    return high
+
+
+def vault_aim_boundary(jumper: Jumper) -> float | None:
+    """The vault/aim boundary ``α₁*`` of this jumper's geometry, or ``None`` if it has none.
+
+    ``F_R(α₁) ∝ C₀ = P₀ cos α₁ + m g ℓ₀ sin α₁ / L(α₁)`` is positive at ``α₁ = 90°`` and
+    ``−cot α₁ · L(α₁)`` increases monotonically on ``(90°, 180°)``, so ``F_R`` changes sign at
+    most once: the boundary is unique. It is searched (Brent's method) between 90° and
+    :func:`largest_front_leg_angle`; if ``F_R`` is still positive there, every admissible start
+    vaults and ``None`` is returned (a careful choice over reporting the end of the range).
+
+    Parameters
+    ----------
+    jumper : Jumper
+        Supplies every parameter but ``α₁`` (its own front-leg angle is ignored).
+
+    Returns
+    -------
+    float or None
+        ``α₁*``, rad, in ``(π/2, π)``, or ``None``.
     """
 
     def reaction(alpha1: float) -> float:
         return initial_front_reaction(jumper.with_front_leg_angle(alpha1))
 
-    low, high = STIFF_LIMIT_BOUNDARY, math.pi * (1.0 - 1e-9)
+    low, high = STIFF_LIMIT_BOUNDARY, largest_front_leg_angle(jumper)
+    if reaction(low) <= 0.0:  # the root is within rounding of 90° (cos 90° is 6e-17, not 0)
+        return low
+    at_high = reaction(high)
+    if at_high > 0.0:
+        return None
+    if at_high == 0.0:
+        return high
     return float(brentq(reaction, low, high, xtol=1e-14, rtol=4 * np.finfo(float).eps))
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -298,6 +299,26 @@ class JumpReport:
 
     result: JumpResult
 
+    @cached_property
+    def vaulting_boundary(self) -> float | None:
+        """The vault/aim boundary ``α₁*`` of the jumper's geometry, rad (``None``: none).
+
+        :func:`geomotion.jumping.vault_aim_boundary` of :attr:`JumpResult.jumper`: starts with
+        ``α₁ < α₁*`` (every other parameter held) vault, the others lift the front foot at once
+        (unsupported; aiming as ``ρ → ∞``). A property of the jumper with its front leg, so the
+        hypothetical jump (``--no-front-leg``) reports it too, as it does
+        ``initial_front_reaction``. ``None`` where every admissible ``α₁`` vaults.
+        """
+        from geomotion.jumping.regimes import vault_aim_boundary
+
+        return vault_aim_boundary(self.result.jumper)
+
+    @property
+    def vaulting_boundary_deg(self) -> float | None:
+        """:attr:`vaulting_boundary` in degrees (``None``: none)."""
+        boundary = self.vaulting_boundary
+        return None if boundary is None else math.degrees(boundary)
+
     @property
     def success(self) -> bool:
         """Whether the jumper took off (:attr:`JumpResult.success`)."""
@@ -315,8 +336,9 @@ class JumpReport:
         -------
         dict
             :meth:`JumpResult.to_dict` without the trajectory, each phase as ``name`` and
-            ``duration`` (s), then ``mass`` (kg), ``g`` (m/s²) and ``lengths`` (``L1``, ``L2``,
-            ``L3``, m).
+            ``duration`` (s), then ``mass`` (kg), ``g`` (m/s²), ``lengths`` (``L1``, ``L2``,
+            ``L3``, m), ``vaulting_boundary`` (rad, ``null`` where every admissible ``α₁``
+            vaults) and ``vaulting_boundary_deg``.
         """
         jumper = self.result.jumper
         l1, l2, l3 = jumper.lengths
@@ -326,14 +348,27 @@ class JumpReport:
                 "mass": jumper.mass,
                 "g": jumper.gravity,
                 "lengths": {"L1": l1, "L2": l2, "L3": l3},
+                "vaulting_boundary": self.vaulting_boundary,
+                "vaulting_boundary_deg": self.vaulting_boundary_deg,
             }
         )
 
     def summary(self) -> str:
-        """The ``geomotion jump`` text (:meth:`JumpResult.summary`).
+        """The ``geomotion jump`` text: :meth:`JumpResult.summary`, then the boundary ``α₁*``.
 
         Returns
         -------
         str
+            Three lines; the last gives ``α₁*`` in degrees and the side this start is on.
         """
-        return self.result.summary()
+        boundary = self.vaulting_boundary
+        if boundary is None:
+            line = "  vault/aim boundary: none (every admissible α1 vaults)"
+        else:
+            side = "vaults" if self.result.jumper.front_leg_angle < boundary else "aims"
+            line = (
+                f"  vault/aim boundary: α1* = {math.degrees(boundary):.2f}° (starts with α1 "
+                "below it vault; "
+                f"this start {side} by the initial-reaction test)"
+            )
+        return f"{self.result.summary()}\n{line}"
