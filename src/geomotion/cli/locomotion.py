@@ -82,6 +82,12 @@ def _locomotion_options(func: F) -> F:
 @click.command()
 @_locomotion_options
 @click.option("--shape", required=True, help="shape A1,A2,… (rad; serpenoids: rad/m)")
+@click.option(
+    "--added-mass",
+    is_flag=True,
+    help="also print the fluid's (added) mass matrix for u = (ξ, ṙ) in the body frame "
+    "(ideal-fluid systems; JSON key added_mass)",
+)
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def connection(
@@ -90,17 +96,37 @@ def connection(
     params: tuple[str, ...],
     shape_range: str | None,
     shape: str,
+    added_mass: bool,
     as_json: bool,
 ) -> None:
     """Local connection A (ξ = −A ṙ), reduced metric and constraint curvature at one shape."""
     from geomotion.locomotion.fields import connection_at
 
+    if added_mass and frame == "minimum-perturbation":
+        raise InvalidParameterError(
+            "--added-mass is given in a body frame fixed to the body (com, middle, link:K, …), "
+            "not with --frame minimum-perturbation"
+        )
     model = _model(system, params, frame, shape_range)
-    result = connection_at(model, parse_required(shape, "--shape"))
+    point = parse_required(shape, "--shape")
+    result = connection_at(model, point)
+    fluid = _added_mass(model, point) if added_mass else None
     if as_json:
-        emit(result.to_dict())
+        document = result.to_dict()
+        if fluid is not None:
+            document["added_mass"] = fluid.to_dict()
+        emit(document)
         return
     echo_summary(result)
+    if fluid is not None:
+        click.echo(fluid.summary())
+
+
+def _added_mass(model: Any, point: Any) -> Any:
+    """``connection --added-mass``: the fluid's mass matrix of ``model.body`` at ``point``."""
+    from geomotion.mechanics.locomotor_fluid import locomotor_added_mass
+
+    return locomotor_added_mass(model.body, point)
 
 
 def _gait_options(func: F) -> F:
