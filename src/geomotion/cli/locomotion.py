@@ -496,8 +496,9 @@ def gait(
     type=click.Choice(["connection", "ccf", "metric", "surface"]),
     default="ccf",
     show_default=True,
-    help="connection vector field (−A row), constraint curvature, metric ellipses, or the "
-    "metric as a surface in ℝ³ (fig. 4.12b)",
+    help="connection row A^c (ξ = −A ṙ; --json holds +A^c and says so in its `sign` key, the "
+    "figure's arrows are −A^c, the ṙ that give ξ_c > 0), constraint curvature, metric "
+    "ellipses, or the metric as a surface in ℝ³ (fig. 4.12b)",
 )
 @click.option(
     "--component",
@@ -539,11 +540,23 @@ def field(
         save_figure(_field_figure(model, result), plot)
         result = replace(result, plot=plot)
     if as_json:
-        emit(result.to_dict())
+        document = result.to_dict()
+        if kind == "connection":
+            document["sign"] = CONNECTION_FIELD_SIGN
+        emit(document)
         return
     echo_summary(result)
+    if kind == "connection":
+        click.echo(
+            f"  values are {CONNECTION_FIELD_SIGN}^{component} (ξ = −A ṙ); the figure's arrows "
+            f"are −A^{component}"
+        )
     if plot:
         click.echo(f"figure written to {plot}")
+
+
+CONNECTION_FIELD_SIGN = "+A"
+"""``field --kind connection --json``'s ``sign``: its ``values`` are the row of ``+A``."""
 
 
 def _field_figure(model: Any, result: Any) -> Any:
