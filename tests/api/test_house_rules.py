@@ -45,9 +45,7 @@ def _docstring_problems(fn: ast.FunctionDef, where: str, method: bool) -> list[s
     if names and "Parameters" not in doc:
         problems.append(f"{where}.{fn.name}: no Parameters section")
     returns = fn.returns
-    returns_none = returns is None or (
-        isinstance(returns, ast.Constant) and returns.value is None
-    )
+    returns_none = returns is None or (isinstance(returns, ast.Constant) and returns.value is None)
     if not returns_none and fn.name != "__init__" and "Returns" not in doc and "Yields" not in doc:
         problems.append(f"{where}.{fn.name}: no Returns section")
     return problems

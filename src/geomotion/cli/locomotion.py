@@ -563,23 +563,11 @@ def field(
         save_figure(_field_figure(model, result), plot)
         result = replace(result, plot=plot)
     if as_json:
-        document = result.to_dict()
-        if kind == "connection":
-            document["sign"] = CONNECTION_FIELD_SIGN
-        emit(document)
+        emit(result.to_dict())
         return
     echo_summary(result)
-    if kind == "connection":
-        click.echo(
-            f"  values are {CONNECTION_FIELD_SIGN}^{component} (ξ = −A ṙ); the figure's arrows "
-            f"are −A^{component}"
-        )
     if plot:
         click.echo(f"figure written to {plot}")
-
-
-CONNECTION_FIELD_SIGN = "+A"
-"""``field --kind connection --json``'s ``sign``: its ``values`` are the row of ``+A``."""
 
 
 def _field_figure(model: Any, result: Any) -> Any:

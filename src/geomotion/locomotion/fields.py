@@ -33,6 +33,7 @@ from geomotion.serialization import jsonable
 from geomotion.validation import whole_number
 
 __all__ = [
+    "CONNECTION_FIELD_SIGN",
     "COMPONENTS",
     "FIELD_GRID",
     "FIELD_KINDS",
@@ -66,6 +67,10 @@ def _ccf_dict(values: ConnectionValues) -> dict[str, Any]:
     out: dict[str, Any] = {c: ccf[k].tolist() for k, c in enumerate(COMPONENTS)}
     out["pairs"] = [list(p) for p in shape_pairs(n)]
     return out
+
+
+#: ``field --kind connection``'s ``sign``: its ``values`` are the row of ``+A`` (``ξ = −A ṙ``)
+CONNECTION_FIELD_SIGN = "+A"
 
 
 @dataclass(frozen=True)
@@ -260,9 +265,10 @@ class ShapeField(ClosedForm):
         -------
         dict
             ``system``, ``frame``, ``kind``, ``component`` (None for the metric),
-            ``metric_name``, ``axes``, ``values``, ``plot``.
+            ``metric_name``, ``axes``, ``values``, ``plot``; for the connection also ``sign``
+            (:data:`CONNECTION_FIELD_SIGN`: the values are the row of ``+A``).
         """
-        return {
+        out = {
             "system": self.system,
             "frame": self.frame,
             "kind": self.kind,
@@ -272,6 +278,9 @@ class ShapeField(ClosedForm):
             "values": jsonable(self.values),
             "plot": self.plot,
         }
+        if self.kind == "connection":
+            out["sign"] = CONNECTION_FIELD_SIGN
+        return out
 
     def summary(self) -> str:
         """The text ``geomotion field`` prints.
@@ -283,10 +292,16 @@ class ShapeField(ClosedForm):
         grid = "×".join(str(a.size) for a in self.axes)
         lo, hi = self.shape_range
         what = self.kind if self.kind == "metric" else f"{self.kind} {self.component}"
-        return (
+        text = (
             f"{self.system} {what} on a {grid} grid over [{lo:g}, {hi:g}]: "
             f"min {np.min(self.values):.4g}, max {np.max(self.values):.4g}"
         )
+        if self.kind == "connection":
+            text += (
+                f"\n  values are {CONNECTION_FIELD_SIGN}^{self.component} (ξ = −A ṙ); the figure's "
+                f"arrows are −A^{self.component}"
+            )
+        return text
 
 
 def cartographic_chart(field: ShapeField, lines: int = 20) -> Any:

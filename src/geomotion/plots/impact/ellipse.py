@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -249,6 +250,18 @@ def energy_ellipse_figure(
     return fig
 
 
+def _after(result: TetherBounce) -> tuple[float, float, float, float]:
+    """``(v_r, v_θ, ω, deflection°)`` after the bounce, from the model the result names."""
+    record = result.record
+    source: Any = result.impulse if record is None else record
+    return (
+        float(source.v_r),
+        float(source.v_theta),
+        float(source.omega),
+        float(source.deflection_deg),
+    )
+
+
 def _bounce_geometry_panel(ax: Axes, result: TetherBounce) -> None:
     """The puck, its tether and the velocities before/after, in the tether frame (fig. 5.4)."""
     res = result.impulse
@@ -261,7 +274,8 @@ def _bounce_geometry_panel(ax: Axes, result: TetherBounce) -> None:
     ax.plot(0, 0, "ko", ms=5, label="attachment point")
     scale = 2.5 * puck.radius / max(res.speed, 1e-12)
     v_before = res.speed * np.array([math.cos(res.tether_angle), math.sin(res.tether_angle)])
-    v_after = np.array([res.v_r, res.v_theta])
+    after = _after(result)
+    v_after = np.array([after[0], after[1]])
     for vec, color, name in (
         (v_before, "tab:blue", "velocity before"),
         (v_after, "tab:red", "velocity after"),
@@ -279,8 +293,8 @@ def _bounce_geometry_panel(ax: Axes, result: TetherBounce) -> None:
     ax.legend(fontsize=8, loc="lower left")
     ax.set_title(
         f"(a) tether angle {math.degrees(res.tether_angle):.1f}°, offset "
-        f"{math.degrees(res.offset_angle):.1f}°: deflection {res.deflection_deg:.2f}°, "
-        f"ω⁺ = {res.omega:.3g} rad/s",
+        f"{math.degrees(res.offset_angle):.1f}°: deflection {after[3]:.2f}°, "
+        f"ω⁺ = {after[2]:.3g} rad/s ({result.model} model)",
         fontsize=10,
     )
 
@@ -319,6 +333,9 @@ def _bounce_ellipse_panel(ax: Axes, result: TetherBounce) -> None:
         label="after (prediction)",
     )
     ax.plot(res.v_r, res.omega, "x", color="k", ms=9, label="after (impulse model)")
+    if result.record is not None:
+        after = _after(result)
+        ax.plot(after[0], after[2], "D", color="tab:green", ms=6, label="after (spring model)")
     pad = 0.25 * np.ptp(outline[..., 1])
     ax.set_ylim(outline[..., 1].min() - pad, outline[..., 1].max() + pad)
     ax.set(xlabel="v_r (m/s)", ylabel="φ̇ (rad/s)")
