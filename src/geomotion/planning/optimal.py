@@ -64,6 +64,7 @@ from geomotion.planning._transcription import (
     fixed_transcription,
     free_transcription,
 )
+from geomotion.planning.attainment import singular_contact
 from geomotion.planning.result import (
     DEFAULT_DURATION,
     DEFAULT_KNOTS,
@@ -482,7 +483,9 @@ def _optimal_plan(
     h_sol = np.repeat(seg_d / np.array(intervals), intervals)
     t_knots = np.concatenate([[0.0], np.cumsum(h_sol)])
     traj = Trajectory(t_knots, q_sol, v_sol, a_sol)
-    _validate_path(system, traj)
+    unattained = singular_contact(system, traj)
+    if unattained is None:
+        _validate_path(system, traj)
     return PlanResult(
         system=system,
         cost=cost,
@@ -496,8 +499,9 @@ def _optimal_plan(
         solve_time_s=solve_time,
         build_time_s=build_time,
         iterations=int(stats.get("iter_count", -1)),
-        success=True,
-        message=status,
+        success=unattained is None,
+        message=status if unattained is None else f"not attained: {unattained} (IPOPT: {status})",
+        attained=unattained is None,
     )
 
 

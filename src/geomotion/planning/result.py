@@ -95,7 +95,12 @@ class PlanResult:
     solve_time_s, build_time_s : float
     iterations : int
     success : bool
+        False when the optimum is not attained (``attained``).
     message : str
+    attained : bool
+        False when the plan presses on a path-constraint bound where the mass matrix is
+        singular (:mod:`geomotion.planning.attainment`): the cost's infimum lies at that
+        singularity and no admissible plan reaches it; ``message`` then says where.
     """
 
     system: Mechanism
@@ -112,6 +117,7 @@ class PlanResult:
     iterations: int
     success: bool
     message: str
+    attained: bool = True
 
     @property
     def t(self) -> FloatArray:
@@ -214,6 +220,7 @@ class PlanResult:
             "build_time_s": float(self.build_time_s),
             "iterations": int(self.iterations),
             "success": bool(self.success),
+            "attained": bool(self.attained),
             "message": self.message,
             "parameters": {k: float(v) for k, v in self.system.params.items()},
         }
@@ -235,6 +242,8 @@ class PlanResult:
                 lines.append(f"  {key:<16} {data[key]:.6g}")
         if len(self.passage_times) > 2:
             lines.append("  passage times    " + ", ".join(f"{t:.4g}" for t in self.passage_times))
+        if not self.attained:
+            lines.append(f"  {self.message}")
         return "\n".join(lines)
 
     def scalars(self) -> dict[str, Any]:

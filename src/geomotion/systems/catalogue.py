@@ -18,8 +18,10 @@ __all__ = [
     "CatalogueEntry",
     "CATALOGUE",
     "PARAMETER_RANGES",
+    "MINITAUR_CONVEX_LIMIT",
     "build_system",
     "minitaur_inverse_kinematics",
+    "minitaur_toe_radius",
 ]
 
 
@@ -50,10 +52,17 @@ PARAMETER_RANGES: dict[str, tuple[float, float, str]] = {
     "I2": (-1e18, 1e18, "kg·m²"),
     "pole_margin": (1e-6, 1.5, "rad"),
     "psi_min": (1e-6, 1.5, "rad"),
+    "psi_max": (1e-6, float(np.pi), "rad"),
 }
 """Allowed range of each catalogue parameter ``(low, high, unit)``: masses 1e-6–1e6 kg and
 lengths 1e-6–1e6 m keep the mass matrix, its derivative and the plan costs (∝ m² L⁴ / T³)
-well inside the floating-point range; the angle margins stay inside (0, π/2)."""
+well inside the floating-point range; the angle margins stay inside (0, π/2). The Minitaur's
+folding limit ``psi_max`` may reach the fold ψ = π itself (the limit lifted), and must exceed
+``psi_min``."""
+
+MINITAUR_CONVEX_LIMIT = float(np.pi / 2)
+"""The Minitaur's default folding limit ψ_max, rad: the convex kite (proximal links at most
+antiparallel), the toe at least √(L2² − L1²) from the hip."""
 
 
 def _point_mass(p: Mapping[str, float]) -> Mechanism:
@@ -144,14 +153,37 @@ def _prismatic_leg(p: Mapping[str, float]) -> Mechanism:
     )
 
 
+def minitaur_toe_radius(psi: float, l1: float, l2: float) -> float:
+    """Distance of the Minitaur's toe from the hip at half-spread ψ, m.
+
+    Parameters
+    ----------
+    psi : float
+        Half-spread ``ψ = (θ1−θ2)/2``, rad, in ``[0, π]``.
+    l1, l2 : float
+        Proximal and distal link lengths, m (``L2 > L1``).
+
+    Returns
+    -------
+    float
+        ``ρ(ψ) = L1 cos ψ + √(L2² − L1² sin² ψ)``: ``L1 + L2`` at the straight leg ψ = 0,
+        √(L2² − L1²) at ψ = π/2 and ``L2 − L1`` at the fold ψ = π (decreasing in ψ).
+    """
+    return float(l1 * np.cos(psi) + np.sqrt(l2**2 - (l1 * np.sin(psi)) ** 2))
+
+
 def minitaur_inverse_kinematics(
-    point: FloatArray, l1: float, l2: float, psi_min: float
+    point: FloatArray,
+    l1: float,
+    l2: float,
+    psi_min: float,
+    psi_max: float = MINITAUR_CONVEX_LIMIT,
 ) -> FloatArray:
     """Motor angles of the Minitaur kite reaching the toe position ``point``.
 
     The toe lies on the bisector ``φ = (θ1+θ2)/2`` at distance
-    ``ρ = L1 cos ψ + √(L2² − L1² sin² ψ)``, ``ψ = (θ1−θ2)/2``; the convex kite needs
-    ``ψ ∈ [ψ_min, π/2]``.
+    ``ρ = L1 cos ψ + √(L2² − L1² sin² ψ)``, ``ψ = (θ1−θ2)/2``; the leg needs
+    ``ψ ∈ [ψ_min, ψ_max]`` (by default ``ψ_max = π/2``, the convex kite).
 
     Parameters
     ----------
@@ -160,7 +192,9 @@ def minitaur_inverse_kinematics(
     l1, l2 : float
         Proximal and distal link lengths, m.
     psi_min : float
-        Smallest half-spread ψ of the convex kite, rad.
+        Smallest half-spread ψ (the extension limit), rad.
+    psi_max : float
+        Largest half-spread ψ (the folding limit), rad, at most π.
 
     Returns
     -------
@@ -170,7 +204,7 @@ def minitaur_inverse_kinematics(
     Raises
     ------
     UnreachableError
-        Outside the annulus ``|L2 − L1| … L1 + L2`` or outside the convex-kite workspace.
+        Outside the annulus ``|L2 − L1| … L1 + L2`` or outside ``ψ ∈ [ψ_min, ψ_max]``.
     """
     rho = float(np.hypot(point[0], point[1]))
     if not abs(l2 - l1) < rho < l1 + l2:
@@ -180,13 +214,15 @@ def minitaur_inverse_kinematics(
         )
     cos_psi = (l1**2 + rho**2 - l2**2) / (2 * l1 * rho)
     psi = float(np.arccos(np.clip(cos_psi, -1.0, 1.0)))
-    rho_min = l1 * np.cos(np.pi / 2) + np.sqrt(l2**2 - l1**2)
-    rho_max = l1 * np.cos(psi_min) + np.sqrt(l2**2 - (l1 * np.sin(psi_min)) ** 2)
-    if not (psi_min <= psi <= np.pi / 2):
+    if not (psi_min <= psi <= psi_max):
+        convex = psi_max == MINITAUR_CONVEX_LIMIT
+        upper = "π/2" if convex else f"{psi_max:.3g}"
         raise UnreachableError(
             f"toe point ({point[0]:.4g}, {point[1]:.4g}) at {rho:.4g} m is outside the "
-            f"convex-kite workspace [{rho_min:.4g}, {rho_max:.4g}] m "
-            f"(half-spread {psi:.3g} rad not in [{psi_min:.3g}, π/2])"
+            f"{'convex-kite' if convex else 'leg'} workspace "
+            f"[{minitaur_toe_radius(psi_max, l1, l2):.4g}, "
+            f"{minitaur_toe_radius(psi_min, l1, l2):.4g}] m "
+            f"(half-spread {psi:.3g} rad not in [{psi_min:.3g}, {upper}])"
         )
     phi = float(np.arctan2(point[1], point[0]))
     if phi > np.pi / 2:
@@ -194,11 +230,24 @@ def minitaur_inverse_kinematics(
     return np.array([phi + psi, phi - psi])
 
 
+def _kite_constraint_name(psi_max: float) -> str:
+    """The name of the Minitaur's half-spread constraint (error messages)."""
+    if psi_max == MINITAUR_CONVEX_LIMIT:
+        return "convex kite (half-spread ψ)"
+    return "kite half-spread ψ (extension and folding limits)"
+
+
 def _minitaur(p: Mapping[str, float]) -> Mechanism:
     t1, t2 = sp.symbols("theta1 theta2", real=True)
     l1, l2, m, psi_min = p["L1"], p["L2"], p["m"], p["psi_min"]
+    psi_max = p["psi_max"]
     if not l2 > l1:
         raise InvalidParameterError(f"minitaur needs L2 > L1 (got L1={l1}, L2={l2})")
+    if not psi_max > psi_min:
+        raise InvalidParameterError(
+            f"parameter psi_max of minitaur must exceed psi_min = {psi_min:g} rad "
+            f"(got {psi_max:g}): the leg needs a range of half-spreads ψ"
+        )
     phi = (t1 + t2) / 2
     psi = (t1 - t2) / 2
     rho = l1 * sp.cos(psi) + sp.sqrt(l2**2 - l1**2 * sp.sin(psi) ** 2)
@@ -215,8 +264,10 @@ def _minitaur(p: Mapping[str, float]) -> Mechanism:
         params=dict(p),
         task_map=toe,
         elevation=toe[1],
-        constraints=(PathConstraint("convex kite (half-spread ψ)", psi, psi_min, np.pi / 2),),
-        inverse_kinematics=lambda point: minitaur_inverse_kinematics(point, l1, l2, psi_min),
+        constraints=(PathConstraint(_kite_constraint_name(psi_max), psi, psi_min, psi_max),),
+        inverse_kinematics=lambda point: minitaur_inverse_kinematics(
+            point, l1, l2, psi_min, psi_max
+        ),
         task_label="toe",
         chart_range=(-1.6, 0.6, -2.7, -0.5),
         task_range=(-0.25, 0.25, -0.32, -0.12),
@@ -284,9 +335,9 @@ CATALOGUE: dict[str, CatalogueEntry] = {
     "minitaur": CatalogueEntry(
         "minitaur",
         "Minitaur kite five-bar: coaxial hip motors, massless links, point mass at the toe (§3.4)",
-        {"L1": 0.1, "L2": 0.2, "m": 0.73, "psi_min": 0.05},
+        {"L1": 0.1, "L2": 0.2, "m": 0.73, "psi_min": 0.05, "psi_max": MINITAUR_CONVEX_LIMIT},
         _minitaur,
-        ("L1", "L2", "m", "psi_min"),
+        ("L1", "L2", "m", "psi_min", "psi_max"),
     ),
     "two-link-arm": CatalogueEntry(
         "two-link-arm",
@@ -307,14 +358,22 @@ CATALOGUE: dict[str, CatalogueEntry] = {
 }
 
 
+_RANGE_REASONS = {
+    "psi_max": "ψ = π is the fold, where the knees coincide; beyond it the kite turns inside out",
+}
+
+
 def _parameter_value(key: str, value: object) -> float:
     """A parameter's value: a finite real number inside :data:`PARAMETER_RANGES`."""
     number = finite_scalar(value, f"parameter {key}")
     low, high, unit = PARAMETER_RANGES.get(key, (-np.inf, np.inf, ""))
     if not (number <= 0 and low > 0) and not low <= number <= high:
+        reason = _RANGE_REASONS.get(
+            key, "beyond that the mass matrix or the costs leave the floating-point range"
+        )
         raise InvalidParameterError(
             f"parameter {key} must be between {low:g} and {high:g} {unit} (got {number:g}): "
-            "beyond that the mass matrix or the costs leave the floating-point range"
+            f"{reason}"
         )
     return number
 
@@ -334,6 +393,13 @@ def build_system(name: str, params: Mapping[str, float] | None = None) -> Mechan
     params : mapping, optional
         Parameter overrides (SI units); unknown names and non-positive sizes are rejected.
         For ``two-link-arm`` a negative ``c``/``I`` means "uniform rod" (L/2, mL²/12).
+        For ``minitaur``, ``psi_min`` and ``psi_max`` (rad) bound the half-spread
+        ``ψ = (θ1−θ2)/2``: ``psi_min`` (default 0.05, in [1e-6, 1.5]) is the extension limit,
+        off the straight-leg singularity ψ = 0 (toe at most ``ρ(ψ_min)`` from the hip, see
+        :func:`minitaur_toe_radius`); ``psi_max`` (default π/2, the convex kite; in
+        ``(psi_min, π]``) is the folding limit (toe at least ``ρ(ψ_max)`` from the hip).
+        ``psi_max = π`` lifts it: only the fold ψ = π itself is left, where the knees coincide,
+        the toe is ``L2 − L1`` from the hip and the mass matrix is singular.
 
     Returns
     -------
