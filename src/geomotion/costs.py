@@ -1,7 +1,27 @@
-"""Costs of a fixed-base trajectory (eqs. 2.18, 3.6, 3.9–3.12).
+"""Costs of a fixed-base trajectory (eqs. 2.18, 3.6, 3.9–3.12, 4.14).
 
-Every cost is evaluated on a :class:`~geomotion.trajectory.Trajectory` by Gauss–Legendre
-quadrature on each knot interval, from the exact ``q, q̇, q̈`` of the trajectory.
+Every integral cost is evaluated on a :class:`~geomotion.trajectory.Trajectory` by
+Gauss–Legendre quadrature on each knot interval, from the exact ``q, q̇, q̈`` of the trajectory.
+
+Time-scale-invariant effort costs
+---------------------------------
+With the actuator effort ``u(t)`` (``Bᵀu = τ = M q̈ + C q̇``; no gravity, so running the motion
+``s`` times slower scales ``u`` by ``1/s²``) and ``f = ‖u‖^½``, on ``[0, T]``:
+
+* ``C_i = ∫ f dt`` (the pointwise cost, eq. 4.14 with ``J W Jᵀ``),
+* ``C_ii = T^¾ (∫ f⁴ dt)^¼ = T^¾ (∫‖u‖² dt)^¼``: the time to run the motion at unit mean-square
+  effort, ``(1/sT)∫‖u_s‖² dt = 1``,
+* ``C∞ = T · max f = T √(max‖u‖)``: the time to run it with ``‖u‖ ≤ 1`` at every instant (time
+  optimal under an effort limit: the slowest scaling ``s = √max‖u‖`` that respects it).
+
+Units: s·(effort unit)^½; read as seconds at a unit limit of 1 N·m (motors) or 1 N (forces): for
+a limit ``u_max`` the time is ``C∞/√u_max``. Hölder's inequality orders them, ``C_i ≤ C_ii ≤
+C∞``: ``∫ f·1 ≤ (∫ f⁴)^¼ (∫ 1)^¾`` gives the first, ``∫ f⁴ ≤ T max f⁴`` the second, with
+equality exactly when ``‖u‖`` is constant. With positive quadrature weights summing to ``T`` the
+same holds for the quadrature sums, and the refined maximum is at least every node value, so the
+reported numbers keep the order. ``max‖u‖`` is found on 16 equal steps per knot interval and
+refined between them by :func:`~geomotion.geometry.peak.refined_maximum` (to rounding; tests
+compare it with a two-level brute force of 20 001 + 20 001 samples).
 """
 
 from __future__ import annotations
@@ -16,6 +36,7 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import decompose_trajectory, metric_speed
+from geomotion.geometry.peak import refined_maximum
 from geomotion.mechanics import Mechanism
 from geomotion.results import ClosedForm
 from geomotion.serialization import dataclass_dict
@@ -34,6 +55,7 @@ __all__ = [
     "inertial_cost",
     "torque_squared",
     "ic_tau",
+    "peak_effort",
 ]
 
 
@@ -149,6 +171,41 @@ def ic_tau(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
     return float(w @ parts.torque_cost_rate)
 
 
+_PEAK_STEPS = 16  # grid steps per knot interval for max‖u‖
+
+
+def peak_effort(system: Mechanism, traj: Trajectory) -> tuple[float, float]:
+    """Largest actuator effort ``max‖u(t)‖`` along ``traj`` and when it happens.
+
+    A grid of 16 equal steps per knot interval, every local maximum near the largest refined
+    by nested grids (:func:`~geomotion.geometry.peak.refined_maximum`).
+
+    Parameters
+    ----------
+    system : Mechanism
+        The mechanism (metric ``M(q)``, actuator map ``B(q)``).
+    traj : Trajectory or PiecewiseTrajectory
+        The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
+
+    Returns
+    -------
+    value : float
+        ``max‖u‖``, effort units (N·m for motors).
+    time : float
+        Where, s.
+    """
+
+    def norm(t: FloatArray) -> FloatArray:
+        inside = np.clip(t, traj.t[0], traj.t[-1])
+        q, qd, qdd = traj.evaluate(inside)
+        return np.asarray(np.linalg.norm(system.actuator_effort(q, qd, qdd), axis=-1))
+
+    knots = np.asarray(traj.t, dtype=float)
+    steps = np.linspace(0.0, 1.0, _PEAK_STEPS + 1)[None, :]
+    grid = np.unique((knots[:-1, None] + np.diff(knots)[:, None] * steps).ravel())
+    return refined_maximum(norm, grid)
+
+
 def _name_value_lines(data: dict[str, Any]) -> str:
     """``name value`` lines, names padded to 20 characters (the ``costs`` command's text)."""
     return "\n".join(f"{k:<20} {v}" for k, v in data.items())
@@ -170,6 +227,11 @@ class TrajectoryCosts(ClosedForm):
         Metric path length (eq. 3.9).
     joint_spline_energy : float
         ``∫‖q̈‖² dt`` (eq. 3.10).
+    cost_pointwise, cost_mean_effort, cost_time_optimal : float
+        ``C_i = ∫‖u‖^½ dt``, ``C_ii = T^¾ (∫‖u‖² dt)^¼`` and ``C∞ = T √(max‖u‖)`` (module
+        docstring): s at a unit effort limit; ``C_i ≤ C_ii ≤ C∞``.
+    peak_torque : float
+        ``max‖u‖`` (refined, :func:`peak_effort`), effort units.
     """
 
     torque_squared: float
@@ -177,6 +239,10 @@ class TrajectoryCosts(ClosedForm):
     inertial_cost: float
     path_length: float
     joint_spline_energy: float
+    cost_pointwise: float
+    cost_mean_effort: float
+    cost_time_optimal: float
+    peak_torque: float
 
     @property
     def message(self) -> str:
@@ -184,7 +250,7 @@ class TrajectoryCosts(ClosedForm):
         return "Gauss–Legendre quadrature on every knot interval"
 
     def to_dict(self) -> dict[str, Any]:
-        """The five costs as plain floats, in field order.
+        """The costs as plain floats, in field order.
 
         Returns
         -------
@@ -260,16 +326,26 @@ def trajectory_costs(system: Mechanism, traj: Trajectory, points: int = 6) -> Tr
     Returns
     -------
     TrajectoryCosts
-        ∫‖u‖² dt, IC_τ, IC_F, metric path length and ∫‖q̈‖² dt (SI units).
+        ∫‖u‖² dt, IC_τ, IC_F, metric path length, ∫‖q̈‖² dt, then ``C_i``, ``C_ii``, ``C∞``
+        and ``max‖u‖`` (SI units; module docstring).
     """
     # a singular metric gives infinite costs, refused by the front doors: no warning spray
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        _t, w, q, qd, qdd = _nodes(traj, points)
+        effort2 = np.sum(system.actuator_effort(q, qd, qdd) ** 2, axis=-1)
+        squared = float(w @ effort2)
+        peak = peak_effort(system, traj)[0]
+        duration = float(traj.duration)
         return TrajectoryCosts(
-            torque_squared=torque_squared(system, traj, points),
+            torque_squared=squared,
             ic_tau=ic_tau(system, traj, points),
             inertial_cost=inertial_cost(system, traj, points),
             path_length=path_length(system, traj, points),
             joint_spline_energy=joint_spline_energy(traj, points),
+            cost_pointwise=float(w @ np.maximum(effort2, 0.0) ** 0.25),
+            cost_mean_effort=float(duration**0.75 * max(squared, 0.0) ** 0.25),
+            cost_time_optimal=float(duration * np.sqrt(peak)),
+            peak_torque=peak,
         )
 
 

@@ -89,7 +89,8 @@ class PlanResult:
     passage_times : ndarray, shape=(S+1,)
         Times at which the waypoints are passed, s.
     costs : TrajectoryCosts
-        ∫‖u‖² dt (inverse dynamics), IC_τ (everted-metric route), IC_F, path length, ∫‖q̈‖² dt.
+        ∫‖u‖² dt (inverse dynamics), IC_τ (everted-metric route), IC_F, path length, ∫‖q̈‖² dt,
+        and the effort costs ``C_i ≤ C_ii ≤ C∞`` with ``max‖u‖`` (:mod:`geomotion.costs`).
     objective : float
         The optimiser's own value of the cost it minimised.
     solve_time_s, build_time_s : float
@@ -206,6 +207,10 @@ class PlanResult:
             "inertial_cost": self.costs.inertial_cost,
             "path_length": self.costs.path_length,
             "joint_spline_energy": self.costs.joint_spline_energy,
+            "cost_pointwise": self.costs.cost_pointwise,
+            "cost_mean_effort": self.costs.cost_mean_effort,
+            "cost_time_optimal": self.costs.cost_time_optimal,
+            "peak_torque": self.costs.peak_torque,
             "objective": float(self.objective),
             "max_elevation": None if elev is None else float(elev),
             "task_extent": self.task_extent(),
@@ -240,6 +245,10 @@ class PlanResult:
         for key in ("torque_squared", "ic_tau", "inertial_cost", "path_length", "max_elevation"):
             if data[key] is not None:
                 lines.append(f"  {key:<16} {data[key]:.6g}")
+        lines.append(
+            f"  time optimal     {self.costs.cost_time_optimal:.6g} s at a unit effort limit "
+            f"(max ‖u‖ = {self.costs.peak_torque:.6g})"
+        )
         if len(self.passage_times) > 2:
             lines.append("  passage times    " + ", ".join(f"{t:.4g}" for t in self.passage_times))
         if not self.attained:
