@@ -89,13 +89,19 @@ class PlanResult:
     passage_times : ndarray, shape=(S+1,)
         Times at which the waypoints are passed, s.
     costs : TrajectoryCosts
-        ∫‖u‖² dt (inverse dynamics), IC_τ (everted-metric route), IC_F, path length, ∫‖q̈‖² dt.
+        ∫‖u‖² dt (inverse dynamics), IC_τ (everted-metric route), IC_F, path length, ∫‖q̈‖² dt,
+        and the effort costs ``C_i ≤ C_ii ≤ C∞`` with ``max‖u‖`` (:mod:`geomotion.costs`).
     objective : float
         The optimiser's own value of the cost it minimised.
     solve_time_s, build_time_s : float
     iterations : int
     success : bool
+        False when the optimum is not attained (``attained``).
     message : str
+    attained : bool
+        False when the plan presses on a path-constraint bound where the mass matrix is
+        singular (:mod:`geomotion.planning.attainment`): the cost's infimum lies at that
+        singularity and no admissible plan reaches it; ``message`` then says where.
     """
 
     system: Mechanism
@@ -112,6 +118,7 @@ class PlanResult:
     iterations: int
     success: bool
     message: str
+    attained: bool = True
 
     @property
     def t(self) -> FloatArray:
@@ -200,6 +207,10 @@ class PlanResult:
             "inertial_cost": self.costs.inertial_cost,
             "path_length": self.costs.path_length,
             "joint_spline_energy": self.costs.joint_spline_energy,
+            "cost_pointwise": self.costs.cost_pointwise,
+            "cost_mean_effort": self.costs.cost_mean_effort,
+            "cost_time_optimal": self.costs.cost_time_optimal,
+            "peak_torque": self.costs.peak_torque,
             "objective": float(self.objective),
             "max_elevation": None if elev is None else float(elev),
             "task_extent": self.task_extent(),
@@ -214,6 +225,7 @@ class PlanResult:
             "build_time_s": float(self.build_time_s),
             "iterations": int(self.iterations),
             "success": bool(self.success),
+            "attained": bool(self.attained),
             "message": self.message,
             "parameters": {k: float(v) for k, v in self.system.params.items()},
         }
@@ -233,8 +245,14 @@ class PlanResult:
         for key in ("torque_squared", "ic_tau", "inertial_cost", "path_length", "max_elevation"):
             if data[key] is not None:
                 lines.append(f"  {key:<16} {data[key]:.6g}")
+        lines.append(
+            f"  time optimal     {self.costs.cost_time_optimal:.6g} s at a unit effort limit "
+            f"(max ‖u‖ = {self.costs.peak_torque:.6g})"
+        )
         if len(self.passage_times) > 2:
             lines.append("  passage times    " + ", ".join(f"{t:.4g}" for t in self.passage_times))
+        if not self.attained:
+            lines.append(f"  {self.message}")
         return "\n".join(lines)
 
     def scalars(self) -> dict[str, Any]:
