@@ -230,7 +230,8 @@ class GaitResult:
         -------
         dict
             Settings, ``displacement``, ``cost``, ``efficiency``, the waypoints and times,
-            the solver report and (inertial cost) ``cost_pointwise``/``cost_mean_effort``.
+            the solver report and (inertial cost) ``cost_pointwise``/``cost_mean_effort``/
+            ``cost_time_optimal`` (``C∞ = T·√max‖τ‖``) and ``peak_torque``.
         """
         out = {
             "system": self.system,
@@ -269,6 +270,8 @@ class GaitResult:
         if self.cost_name == "inertial":
             out["cost_pointwise"] = self.costs.cost_pointwise
             out["cost_mean_effort"] = self.costs.cost_mean_effort
+            out["cost_time_optimal"] = self.costs.cost_time_optimal
+            out["peak_torque"] = self.costs.peak_torque
         return out
 
 

@@ -126,7 +126,8 @@ class GaitPacing:
                 f"{self.system}: {self.gait_kind} gait paced for the {self.cost_name} cost over "
                 f"T = {self.period:g} s",
                 f"  ∫‖τ‖² = {c.torque_squared:.6g} (constant phase rate: {u.torque_squared:.6g}), "
-                f"C_ii = {c.cost_mean_effort:.6g}, C_i = {c.cost_pointwise:.6g}",
+                f"C_i = {c.cost_pointwise:.6g}, C_ii = {c.cost_mean_effort:.6g}, "
+                f"C∞ = {c.cost_time_optimal:.6g}",
                 f"  metric speed {speed.min():.4g} … {speed.max():.4g}",
             ]
         )

@@ -405,7 +405,8 @@ class DisplacementResult(ClosedForm):
             c = self.costs
             lines.append(
                 f"  inertial costs (unit period): C_i = {c['cost_pointwise']:.6g}, "
-                f"C_ii = {c['cost_mean_effort']:.6g}, ∫‖τ‖² = {c['torque_squared']:.6g}"
+                f"C_ii = {c['cost_mean_effort']:.6g}, C∞ = {c['cost_time_optimal']:.6g}, "
+                f"∫‖τ‖² = {c['torque_squared']:.6g}"
             )
         return "\n".join(lines)
 

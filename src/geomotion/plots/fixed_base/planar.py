@@ -23,6 +23,7 @@ from geomotion.planning.ellipses import (
 )
 from geomotion.planning.result import PlanResult
 from geomotion.plots.fixed_base.ellipses import ellipse_scale, plot_ellipse_field
+from geomotion.systems.catalogue import minitaur_toe_radius
 
 __all__ = [
     "draw_minitaur",
@@ -330,8 +331,9 @@ def minitaur_paths_figure(
     ax = fig.subplots()
     l1, l2 = float(system.params["L1"]), float(system.params["L2"])
     psi_min = float(system.params["psi_min"])
-    rho_in = float(np.sqrt(l2**2 - l1**2))
-    rho_out = float(l1 * np.cos(psi_min) + np.sqrt(l2**2 - (l1 * np.sin(psi_min)) ** 2))
+    psi_max = float(system.params.get("psi_max", np.pi / 2))
+    rho_in = minitaur_toe_radius(psi_max, l1, l2)
+    rho_out = minitaur_toe_radius(psi_min, l1, l2)
     xs = np.arange(-0.28, 0.28 + 1e-9, step)
     ys = np.arange(-0.30, -0.02 + 1e-9, step)
     q_grid, spacing = task_lattice_configurations(system, xs, ys)
