@@ -46,10 +46,10 @@ from geomotion.locomotion.gait_optimizer import (
     GAIT_METHODS,
     GAIT_OBJECTIVES,
     GAIT_WAYPOINTS,
-    GaitResult,
     optimize_gait,
 )
 from geomotion.locomotion.gait_problem import GaitProblem
+from geomotion.locomotion.gait_result import GaitResult
 from geomotion.locomotion.gaits import (
     CircleGait,
     EllipseGait,

@@ -22,7 +22,7 @@ one from their grid).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -39,6 +39,7 @@ from geomotion.locomotion._limits import (
 from geomotion.locomotion.connection import Connection
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gait_problem import GaitProblem, self_intersects
+from geomotion.locomotion.gait_result import GaitResult
 from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.locomotion.reconstruction import net_displacement, stokes_displacement
 from geomotion.locomotion.soap_bubble import soap_bubble_flow
@@ -55,7 +56,6 @@ __all__ = [
     "GAIT_OBJECTIVES",
     "GAIT_TOL",
     "GAIT_WAYPOINTS",
-    "GaitResult",
     "optimize_gait",
 ]
 
@@ -78,201 +78,6 @@ GAIT_TOL = 1e-4
 #: ``GEOMOTION_MAX_GAIT_WAYPOINTS``): a 64-waypoint solve of a bound-pressing inertial optimum
 #: took minutes on this 2-core machine (dense SLSQP), 32 waypoints seconds
 GAIT_MAX_WAYPOINTS = 32
-
-
-@dataclass(frozen=True)
-class GaitResult:
-    """An optimised gait with its exact displacement, costs and solver report (§4.6).
-
-    Attributes
-    ----------
-    system, frame : str
-        Model name and body frame.
-    objective, direction, cost_name, method : str
-        What was optimised (``displacement``/``efficiency``, ``x``/``y``/``theta``,
-        ``pathlength``/``inertial``, ``nlp``/``soap-bubble``).
-    gait : PacedGait
-        The optimised waypoints ``(N, n)`` over a unit period.
-    displacement : ndarray, shape=(3,)
-        Net ``(x, y, θ)`` of one cycle (m, m, rad), adaptive reconstruction.
-    costs : GaitCosts
-        All costs of the optimised gait.
-    cost : float
-        The optimised cost (metric length, or ``C_ii``).
-    efficiency : float
-        ``|g| / cost`` (eq. 4.16).
-    active_bounds : list of dict
-        Shape bounds the gait touches.
-    iterations : int
-        Solver iterations or flow steps.
-    solve_time_s : float
-        Wall time, s.
-    success : bool
-        Whether the solver converged and the gait is simple.
-    status : str
-        The solver's message (also :attr:`message`).
-    self_intersecting : bool
-        Whether the gait crosses itself.
-    initial_efficiency : float
-        Efficiency of the start.
-    initial_displacement : ndarray, shape=(3,)
-        Net displacement of the start.
-    method : str
-        The solver.
-    refinement : list of dict
-        One entry per solve: ``waypoints``, the exact ``objective`` of its optimum (``|g|`` or
-        ``|g|/cost``) and ``success``; each solve starts from the previous optimum resampled
-        at twice the waypoints.
-    discretisation_error : float or None
-        Relative change of the objective over the last doubling that led to the returned gait
-        (an estimate of its error from the finite waypoint count); None after a single solve.
-    tol : float
-        The refinement tolerance asked for.
-    frame_accuracy : dict
-        For a derived frame: ``frame_pose_error_translation`` (m) and
-        ``frame_pose_error_rotation`` (rad), the estimated distance of the returned frame from
-        the continuum minimum-perturbation frame (the numbers are exact for the returned one).
-    stokes_displacement : ndarray, shape=(3,), optional
-        With ``objective="stokes"``: the Stokes estimate ``∬D`` over the returned gait
-        (eq. 4.18; m, m, rad), beside its exact :attr:`displacement`.
-    """
-
-    system: str
-    frame: str
-    objective: str
-    direction: str
-    cost_name: str
-    gait: PacedGait
-    displacement: FloatArray
-    costs: GaitCosts
-    cost: float
-    efficiency: float
-    active_bounds: list[dict[str, Any]]
-    iterations: int
-    solve_time_s: float
-    success: bool
-    status: str
-    self_intersecting: bool
-    initial_efficiency: float
-    initial_displacement: FloatArray
-    method: str = "nlp"
-    refinement: list[dict[str, Any]] = field(default_factory=list)
-    discretisation_error: float | None = None
-    tol: float = 0.0
-    frame_accuracy: dict[str, float] = field(default_factory=dict)
-    stokes_displacement: FloatArray | None = None
-
-    @property
-    def refined(self) -> bool:
-        """Whether the last waypoint doubling changed the objective by less than :attr:`tol`.
-
-        Returns
-        -------
-        bool
-        """
-        return self.discretisation_error is not None and self.discretisation_error < self.tol
-
-    @property
-    def message(self) -> str:
-        """The solver's status in words (the protocol name of :attr:`status`).
-
-        Returns
-        -------
-        str
-        """
-        return self.status
-
-    def summary(self) -> str:
-        """The text ``geomotion gait`` prints.
-
-        Returns
-        -------
-        str
-        """
-        g = self.displacement
-        lines = [
-            f"{self.system} ({self.frame}): max {self.objective} in {self.direction}, "
-            f"{self.cost_name} cost, {self.method}: "
-            f"{self.iterations} iterations in {self.solve_time_s:.2f} s",
-            f"  displacement (x, y, θ) = ({g[0]:.6g}, {g[1]:.6g}, {g[2]:.6g})",
-            f"  cost {self.cost:.6g}, efficiency {self.efficiency:.6g} "
-            f"(initial {self.initial_efficiency:.6g})",
-        ]
-        if self.stokes_displacement is not None:
-            s = self.stokes_displacement
-            k = GAIT_DIRECTIONS.index(self.direction)
-            lines.append(
-                f"  Stokes ∬D (x, y, θ) = ({s[0]:.6g}, {s[1]:.6g}, {s[2]:.6g}): "
-                f"{self.direction} off the exact one by {abs(s[k] - g[k]):.3g}"
-            )
-        counts = "→".join(str(item["waypoints"]) for item in self.refinement)
-        if self.discretisation_error is None:
-            lines.append(f"  {self.gait.count} waypoints (not refined)")
-        else:
-            verdict = f"converged to tol {self.tol:g}"
-            if not self.refined:
-                verdict = f"NOT converged to tol {self.tol:g}: allow more waypoints"
-            lines.append(
-                f"  waypoints {counts}: last doubling changed the {self.objective} by "
-                f"{self.discretisation_error:.2g} ({verdict})"
-            )
-        if self.active_bounds:
-            sides = ", ".join(
-                f"r{b['shape']} {b['side']} = {b['bound']:g}" for b in self.active_bounds
-            )
-            lines.append(f"  the optimum presses on the shape bounds ({sides})")
-        return "\n".join(lines)
-
-    def to_dict(self) -> dict[str, Any]:
-        """Plain numbers for ``--json``.
-
-        Returns
-        -------
-        dict
-            Settings, ``displacement``, ``cost``, ``efficiency``, the waypoints and times,
-            the solver report and (inertial cost) ``cost_pointwise``/``cost_mean_effort``/
-            ``cost_time_optimal`` (``C∞ = T·√max‖τ‖``) and ``peak_torque``.
-        """
-        out = {
-            "system": self.system,
-            "frame": self.frame,
-            "objective": self.objective,
-            "direction": self.direction,
-            "cost_name": self.cost_name,
-            "displacement": [float(v) for v in self.displacement],
-            "cost": self.cost,
-            "efficiency": self.efficiency,
-            "waypoints": self.gait.waypoints.tolist(),
-            "times": self.gait.times.tolist(),
-            "period": self.gait.period,
-            "active_bounds": self.active_bounds,
-            "iterations": self.iterations,
-            "solve_time_s": self.solve_time_s,
-            "success": self.success,
-            "status": self.status,
-            "self_intersecting": self.self_intersecting,
-            "initial_efficiency": self.initial_efficiency,
-            "initial_displacement": [float(v) for v in self.initial_displacement],
-            "path_length": self.costs.path_length,
-            "method": self.method,
-            "waypoint_count": self.gait.count,
-            "refinement": self.refinement,
-            "discretisation_error": self.discretisation_error,
-            "refinement_tol": self.tol,
-            "refined": self.refined,
-            "bound_active": bool(self.active_bounds),
-        }
-        out.update(self.frame_accuracy)
-        if self.stokes_displacement is not None:
-            out["stokes_displacement"] = [float(v) for v in self.stokes_displacement]
-            k = GAIT_DIRECTIONS.index(self.direction)
-            out["stokes_efficiency"] = abs(float(self.stokes_displacement[k])) / self.cost
-        if self.cost_name == "inertial":
-            out["cost_pointwise"] = self.costs.cost_pointwise
-            out["cost_mean_effort"] = self.costs.cost_mean_effort
-            out["cost_time_optimal"] = self.costs.cost_time_optimal
-            out["peak_torque"] = self.costs.peak_torque
-        return out
 
 
 _CHOICES = {

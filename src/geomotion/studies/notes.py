@@ -211,8 +211,12 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "transformation A'^θ = A^θ − ∇φ, A'^xy = R(−φ)(A^xy + p^⊥A^θ − ∇p). Rotation first (a "
         "Neumann Poisson problem, φ = 0 at the grid centre), then the translation as the exact "
         "affine least-squares problem (Hatton & Choset linearise it), both on the grid by sparse "
-        "least squares. Exact displacements in this frame are conjugated from the model's own "
-        "frame by h at the gait's start.",
+        "least squares. The grid pose (41×41) is interpolated by a quintic spline h(r), and the "
+        "connection in that frame is evaluated exactly from the model's and the spline's own "
+        "derivatives (ShiftedConnection): every displacement is exact for the frame returned, "
+        "conjugated from the model's own frame by h at the gait's start. The frame's distance "
+        "from the continuum minimiser is estimated by solving again on every other node and "
+        "reported (frame_pose_error_translation, frame_pose_error_rotation).",
     ),
     (
         "Paced gaits and gait costs",
@@ -228,8 +232,13 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "efficiency |g|/cost or displacement |g| of the 4th-order Magnus displacement (4 steps per "
         "waypoint); x/y: the norm of the translation with zero net rotation, θ: the rotation. "
         "Exact gradients (chain rule through ξ = −A(r)ṙ, the Magnus terms, SE(2) exponentials and "
-        "the ordered product; CasADi AD for ∂‖τ‖²), SLSQP; curve inside the shape range and "
-        "star-shaped about its centroid; re-evaluated with the adaptive integrator (rtol 1e-8). "
+        "the ordered product; CasADi AD for ∂‖τ‖²), SLSQP; curve inside the shape range typed "
+        "(never shrunk) and star-shaped about its centroid. Every reported number is that of the "
+        "returned gait by the displacement command's own function (adaptive Magnus, rtol 1e-10). "
+        "The waypoints are doubled from each optimum until the exact objective changes by less "
+        "than tol (1e-4) or 32 waypoints (at most 64) are reached; the last change is the "
+        "reported discretisation error. objective=stokes maximises the Stokes estimate ∬D/cost "
+        "(eqs. 4.18–4.19, gradient by the boundary integral, no rotation constraint). "
         "method=soap-bubble runs the flow of eq. 4.16 instead (bounds by projection, zero net "
         "rotation by a penalty); an unsettled flow is reported as not converged.",
     ),

@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from geomotion.locomotion.fields import ShapeField
-from geomotion.locomotion.gait_optimizer import GaitResult
+from geomotion.locomotion.gait_result import GaitResult
 from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.plots.locomotion.primitives import plot_ccf, plot_metric_ellipses
 
