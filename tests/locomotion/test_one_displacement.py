@@ -117,3 +117,24 @@ def test_gait_reports_what_displacement_gives_for_its_gait(name: str, frame: str
     np.testing.assert_allclose(result.displacement, exact, rtol=1e-8, atol=1e-12)
     moved = abs(exact[2]) if settings.get("direction") == "theta" else np.hypot(*exact[:2])
     assert result.efficiency == pytest.approx(moved / result.cost, rel=1e-12)
+
+
+def test_a_tables_interpolation_error_is_stated_and_shrinks_at_fourth_order() -> None:
+    from geomotion.locomotion.build import tabulate
+    from geomotion.locomotion.connection import approximation_errors, shape_grid
+    from geomotion.systems.locomotors import get_locomotor
+
+    swimmer = get_locomotor("low-re-swimmer")  # closed form: the table can be checked anywhere
+    errors = []
+    for count in (9, 17):
+        axes, _ = shape_grid([swimmer.shape_range] * 2, count)
+        table = tabulate(swimmer, axes, cache=False)
+        errors.append(approximation_errors(table)["connection_interpolation_error"])
+        # the stated error is of the size of the spline's actual error between the nodes
+        r = np.random.default_rng(count).uniform(-1.9, 1.9, (200, 2))
+        exact = locomotion_model("low-re-swimmer").connection.values(r).connection
+        actual = np.max(np.abs(table.values(r).connection - exact)) / np.max(
+            np.abs(table.grid_connection)
+        )
+        assert errors[-1] / 10 < actual < errors[-1] * 10
+    assert errors[1] < errors[0] / 8  # cubic splines: ~h⁴

@@ -39,6 +39,7 @@ __all__ = [
     "MINIMUM_PERTURBATION",
     "build_connection",
     "cache_folder",
+    "interpolation_error",
     "minimum_perturbation_connection",
     "tabulate",
 ]
@@ -108,15 +109,17 @@ def tabulate(
     Returns
     -------
     TabulatedConnection
-        With ``provenance["tabulated"]`` (grid and range).
+        With ``provenance["tabulated"]``: ``grid``, ``range`` and ``interpolation_error``
+        (:func:`interpolation_error`, kept in the cache with the table).
     """
     from geomotion.locomotion.connection import connection_from_pfaffian
 
     check_grid_nodes([len(a) for a in axes], len(axes), "the tabulation grid", "TABULATION_SHAPES")
     file = cache_folder() / f"{_key(locomotor, axes)}.npz"
     cached = _read_cache(file, axes, locomotor.shape_dim) if cache else None
+    error = None
     if cached is not None:
-        a, m = cached
+        a, m, error = cached
     else:
         mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
         locomotor.check_shape(mesh)
@@ -131,9 +134,7 @@ def tabulate(
         values = connection_from_pfaffian(pfaffian, zeros)
         a = values.connection.reshape(mesh.shape[:-1] + values.connection.shape[-2:])
         m = values.metric.reshape(mesh.shape[:-1] + values.metric.shape[-2:])
-        if cache:
-            _write_cache(file, a, m)
-    return TabulatedConnection(
+    table = TabulatedConnection(
         axes,
         a,
         m,
@@ -141,19 +142,59 @@ def tabulate(
         frame=locomotor.frame,
         kind=locomotor.kind,
         shape_labels=locomotor.shape_labels,
-        provenance={
-            "tabulated": {
-                "grid": [len(x) for x in axes],
-                "range": [float(axes[0][0]), float(axes[0][-1])],
-            }
-        },
     )
+    if error is None:
+        error = interpolation_error(locomotor, table)
+        if cache:
+            _write_cache(file, a, m, error)
+    table.provenance["tabulated"] = {
+        "grid": [len(x) for x in axes],
+        "range": [float(axes[0][0]), float(axes[0][-1])],
+        "interpolation_error": error,
+    }
+    return table
+
+
+#: cell centres at which a tabulation's interpolant is checked against the model (per axis)
+_CHECK_CELLS = 4
+
+
+def interpolation_error(locomotor: Locomotor, table: TabulatedConnection) -> float:
+    """How far a tabulated connection's spline is from the model between the grid nodes.
+
+    The model is evaluated at the centres of ``4ⁿ`` cells spread over the table (where a cubic
+    interpolant is least accurate) and compared with the spline there.
+
+    Parameters
+    ----------
+    locomotor : Locomotor
+        The tabulated model (:meth:`~Locomotor.pfaffian_values`).
+    table : TabulatedConnection
+        Its table.
+
+    Returns
+    -------
+    float
+        ``max |A_spline − A| / max |A|`` over the check points (relative, dimensionless).
+    """
+    from geomotion.locomotion.connection import connection_from_pfaffian
+
+    picks = []
+    for ax in table.axes:
+        cells = np.linspace(0, ax.size - 2, _CHECK_CELLS).round().astype(int)
+        picks.append(0.5 * (ax[cells] + ax[cells + 1]))
+    points = np.stack(np.meshgrid(*picks, indexing="ij"), axis=-1).reshape(-1, table.dim)
+    pfaffian = np.stack([locomotor.pfaffian_values(r) for r in points])
+    zeros = np.zeros(pfaffian.shape + (table.dim,))
+    exact = connection_from_pfaffian(pfaffian, zeros).connection
+    gap = np.max(np.abs(table.values(points).connection - exact))
+    return float(gap / max(float(np.max(np.abs(table.grid_connection))), 1e-300))
 
 
 def _read_cache(
     file: Path, axes: tuple[FloatArray, ...], n: int
-) -> tuple[FloatArray, FloatArray] | None:
-    """A cached tabulation, or None when there is none or it is damaged (then recomputed)."""
+) -> tuple[FloatArray, FloatArray, float | None] | None:
+    """A cached table, its interpolation error (None: not recorded), or None (recompute)."""
     import zipfile
     import zlib
 
@@ -163,21 +204,24 @@ def _read_cache(
     try:
         with np.load(file, allow_pickle=False) as data:
             a, m = np.asarray(data["connection"]), np.asarray(data["metric"])
+            error = float(data["interpolation_error"]) if "interpolation_error" in data else None
     except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error):
         return None
     shapes_ok = a.shape == grid + (3, n) and m.shape == grid + (n, n)
     if not shapes_ok or not (np.all(np.isfinite(a)) and np.all(np.isfinite(m))):
         return None
-    return a, m
+    if error is not None and not np.isfinite(error):
+        error = None
+    return a, m, error
 
 
-def _write_cache(file: Path, a: FloatArray, m: FloatArray) -> None:
+def _write_cache(file: Path, a: FloatArray, m: FloatArray, error: float) -> None:
     """Keep a tabulation for next time; a cache that cannot be written is skipped."""
     from geomotion.outputs import atomic_write
 
     try:
         with atomic_write(file, "wb") as handle:
-            np.savez(handle, connection=a, metric=m)
+            np.savez(handle, connection=a, metric=m, interpolation_error=error)
     except OSError:
         pass  # the cache is an optimisation: a read-only or full disk only costs time later
 

@@ -34,6 +34,7 @@ __all__ = [
     "FrameChange",
     "LocalConnection",
     "TabulatedConnection",
+    "approximation_errors",
     "connection_from_pfaffian",
     "shape_grid",
 ]
@@ -499,3 +500,31 @@ class TabulatedConnection:
             ``[..., i, j, k] = ∂M_ij/∂r_k``.
         """
         return self.values(q).metric_derivative
+
+
+def approximation_errors(connection: Any) -> dict[str, float]:
+    """The stated errors of a connection's approximations, for a result's JSON.
+
+    Parameters
+    ----------
+    connection : Connection
+        Any connection; derived frames and tables record how they were made in ``provenance``.
+
+    Returns
+    -------
+    dict
+        ``frame_pose_error_translation`` (m) and ``frame_pose_error_rotation`` (rad) for a
+        derived frame (its estimated distance from the continuum minimum-perturbation frame),
+        ``connection_interpolation_error`` (relative) for a tabulated model (its spline against
+        the model between the nodes); empty for a closed-form connection in its own frame.
+    """
+    out: dict[str, float] = {}
+    made = getattr(connection, "provenance", {}).get("frame", {})
+    for key in ("pose_error_translation", "pose_error_rotation"):
+        if key in made:
+            out[f"frame_{key}"] = float(made[key])
+    base = getattr(connection, "base", connection)
+    table = getattr(base, "provenance", {}).get("tabulated", {})
+    if table.get("interpolation_error") is not None:
+        out["connection_interpolation_error"] = float(table["interpolation_error"])
+    return out

@@ -36,7 +36,7 @@ from geomotion.locomotion._limits import (
     MAX_GAIT_ITERATIONS,
     check_optimizer_waypoints,
 )
-from geomotion.locomotion.connection import Connection
+from geomotion.locomotion.connection import Connection, approximation_errors
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gait_problem import GaitProblem, self_intersects
 from geomotion.locomotion.gait_result import GaitResult
@@ -315,16 +315,6 @@ class _Level:
     status: str
 
 
-def _frame_accuracy(connection: Connection) -> dict[str, float]:
-    """The estimated pose error of a derived frame, from its connection's provenance."""
-    made = getattr(connection, "provenance", {}).get("frame", {})
-    return {
-        f"frame_{key}": float(made[key])
-        for key in ("pose_error_translation", "pose_error_rotation")
-        if key in made
-    }
-
-
 def _check_start(connection: Connection, initial: PacedGait, bounds: tuple[float, float]) -> None:
     """Refuse a start outside the shape bounds or one that crosses itself."""
     lo, hi = bounds
@@ -443,7 +433,7 @@ def _result(
         ],
         discretisation_error=error,
         tol=tol,
-        frame_accuracy=_frame_accuracy(connection),
+        accuracy=approximation_errors(connection),
         stokes_displacement=level.stokes,
     )
     return require_finite(result, "the gait optimiser")

@@ -68,10 +68,11 @@ class GaitResult:
         (an estimate of its error from the finite waypoint count); None after a single solve.
     tol : float
         The refinement tolerance asked for.
-    frame_accuracy : dict
-        For a derived frame: ``frame_pose_error_translation`` (m) and
-        ``frame_pose_error_rotation`` (rad), the estimated distance of the returned frame from
-        the continuum minimum-perturbation frame (the numbers are exact for the returned one).
+    accuracy : dict
+        The stated errors of the model's approximations
+        (:func:`~geomotion.locomotion.connection.approximation_errors`): a derived frame's
+        estimated pose error, a table's interpolation error. The numbers are exact for the
+        frame and interpolant returned.
     stokes_displacement : ndarray, shape=(3,), optional
         With ``objective="stokes"``: the Stokes estimate ``∬D`` over the returned gait
         (eq. 4.18; m, m, rad), beside its exact :attr:`displacement`.
@@ -99,7 +100,7 @@ class GaitResult:
     refinement: list[dict[str, Any]] = field(default_factory=list)
     discretisation_error: float | None = None
     tol: float = 0.0
-    frame_accuracy: dict[str, float] = field(default_factory=dict)
+    accuracy: dict[str, float] = field(default_factory=dict)
     stokes_displacement: FloatArray | None = None
 
     @property
@@ -202,7 +203,7 @@ class GaitResult:
             "refined": self.refined,
             "bound_active": bool(self.active_bounds),
         }
-        out.update(self.frame_accuracy)
+        out.update(self.accuracy)
         if self.stokes_displacement is not None:
             out["stokes_displacement"] = [float(v) for v in self.stokes_displacement]
             k = _COMPONENTS.index(self.direction)

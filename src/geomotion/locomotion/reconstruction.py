@@ -16,14 +16,14 @@ gait it weights each region by its winding number).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
 import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.errors import SolverError
-from geomotion.locomotion.connection import Connection
+from geomotion.locomotion.connection import Connection, approximation_errors
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
 from geomotion.locomotion.gaits import Gait
 from geomotion.results import ClosedForm, require_finite
@@ -337,6 +337,9 @@ class DisplacementResult(ClosedForm):
         Signed area enclosed in the (first, second) shape plane, rad².
     costs : dict or None
         Gait costs at constant phase rate over a unit period (:class:`GaitCosts` entries).
+    accuracy : dict
+        The stated errors of the model's approximations (a derived frame's pose error, a
+        table's interpolation error; :func:`~geomotion.locomotion.connection.approximation_errors`).
     """
 
     system: str
@@ -348,6 +351,7 @@ class DisplacementResult(ClosedForm):
     path_length: float
     area: float
     costs: dict[str, float] | None = None
+    accuracy: dict[str, float] = field(default_factory=dict)
 
     _how: ClassVar[str] = "4th-order Magnus reconstruction (rtol 1e-10) and Stokes cone quadrature"
 
@@ -369,7 +373,8 @@ class DisplacementResult(ClosedForm):
         -------
         dict
             ``system``, ``frame``, ``gait``, ``exact``, ``stokes``, ``stokes_error``,
-            ``path_length``, ``metric``, ``area`` and, when computed, ``costs``.
+            ``path_length``, ``metric``, ``area``, when computed ``costs``, then the
+            :attr:`accuracy` entries (e.g. ``frame_pose_error_rotation``).
         """
         return {
             "system": self.system,
@@ -382,6 +387,7 @@ class DisplacementResult(ClosedForm):
             "metric": self.metric_name,
             "area": self.area,
             **({"costs": self.costs} if self.costs is not None else {}),
+            **self.accuracy,
         }
 
     def summary(self) -> str:
@@ -463,5 +469,6 @@ def displacement(
         stokes=stokes,
         path_length=gait_path_length(connection, gait),
         area=gait.signed_area(),
+        accuracy=approximation_errors(connection),
     )
     return require_finite(result, "the displacement")
