@@ -14,7 +14,7 @@ from geomotion.locomotion import (
     CircleGait,
     LocalConnection,
     PacedGait,
-    TabulatedConnection,
+    ShiftedConnection,
     build_connection,
     connection_at,
     displacement,
@@ -118,7 +118,7 @@ def test_a_derived_frame_is_a_typed_frame_change():
     own = build_connection(locomotor)
     assert isinstance(own, LocalConnection) and own.frame_change is None
     derived = build_connection(locomotor, frame=MINIMUM_PERTURBATION, grid=21)
-    assert isinstance(derived, TabulatedConnection)
+    assert isinstance(derived, ShiftedConnection)
     change = derived.frame_change
     assert change is not None and change.base.locomotor is locomotor
     assert change.base_frame == own.frame
@@ -201,6 +201,8 @@ def test_frames_surfaces_costs_and_charts_follow_the_protocol(swimmer):
         "covariant_acceleration",
         "cost_pointwise",
         "cost_mean_effort",
+        "cost_time_optimal",
+        "peak_torque",
     ]
     chart = cartographic_chart(shape_field(swimmer, "metric", "x", grid=7))
     data = _json_safe(chart)

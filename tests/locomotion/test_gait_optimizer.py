@@ -141,7 +141,9 @@ def test_gait_cli_contract(tmp_path):
         "cost_mean_effort",
     ):
         assert key in data
-    assert len(data["waypoints"]) == 12 and data["success"] is True
+    # --waypoints is the first solve's count; the refinement may double it (issue 13)
+    assert data["refinement"][0]["waypoints"] == 12 and data["success"] is True
+    assert len(data["waypoints"]) == data["waypoint_count"] >= 12
     assert png.stat().st_size > 1000
     bad = CliRunner().invoke(main, ["gait", "low-re-swimmer", "--initial", "square:1"])
     assert bad.exit_code == 2 and bad.output.startswith("error:")

@@ -78,6 +78,7 @@ from geomotion.locomotion.reconstruction import (
     se2_inverse,
     stokes_displacement,
 )
+from geomotion.locomotion.shifted_connection import ShiftedConnection
 from geomotion.locomotion.soap_bubble import FlowResult, SoapBubbleTerms, soap_bubble_flow
 
 __all__ = [
@@ -117,6 +118,7 @@ __all__ = [
     "ShapeField",
     "SoapBubbleTerms",
     "SplineGait",
+    "ShiftedConnection",
     "TabulatedConnection",
     "build_connection",
     "circle_start",

@@ -357,8 +357,8 @@ def _solve_level(
     initial_g, cost0 = reference
     t0 = time.perf_counter()
     if method == "nlp":
-        waypoints, iterations, success, status = _solve_nlp(
-            problem, start.waypoints, initial_g, cost0, objective, direction, cost, max_iterations
+        waypoints, iterations, success, status = _solve_within_bounds(
+            problem, start.waypoints, (initial_g, cost0), choices, max_iterations
         )
     else:
         flowed = soap_bubble_flow(
@@ -385,6 +385,42 @@ def _solve_level(
     return _Level(
         final, exact, stokes, costs, value, int(iterations), solve_time, bool(success), status
     )
+
+
+#: rounds of adding the phases where the curve bulged beyond a bound between nodes
+_BOUND_ROUNDS = 12
+
+
+def _solve_within_bounds(
+    problem: GaitProblem,
+    w0: FloatArray,
+    reference: tuple[FloatArray, float],
+    choices: tuple[str, str, str, str],
+    max_iterations: int,
+) -> tuple[FloatArray, int, bool, str]:
+    """SLSQP, then again with the bounds also where the continuous curve left them.
+
+    The bounds are constraints at the quadrature nodes; between them the trigonometric curve
+    of a bound-pressing optimum bulges out. Each round adds the phases of those bulges (an
+    exchange method for the semi-infinite constraint) until the whole curve is inside to
+    1e-9 of the range, or reports how far it is not.
+    """
+    objective, direction, cost, _ = choices
+    initial_g, cost0 = reference
+    lo, hi = problem.bounds
+    extra = np.zeros(0)
+    w, total = w0, 0
+    for _ in range(_BOUND_ROUNDS):
+        w, iterations, success, status = _solve_nlp(
+            problem, w, initial_g, cost0, objective, direction, cost, max_iterations, extra
+        )
+        total += iterations
+        excess, times = problem.bound_excess(w)
+        if excess <= 1e-9 * (hi - lo) or not success:
+            return w, total, success, status
+        extra = np.concatenate([extra, times])
+    status = f"{status}; the curve leaves the shape bounds by {excess:.3g} between nodes"
+    return w, total, False, status
 
 
 def _result(
@@ -448,10 +484,12 @@ def _solve_nlp(
     direction: str,
     cost: str,
     max_iterations: int,
+    extra_times: FloatArray | None = None,
 ) -> tuple[FloatArray, int, bool, str]:
     """SLSQP on the discrete problem: simple, inside the bounds, no net rotation for x/y.
 
-    ``initial_g`` and ``cost0`` are the start's displacement and cost (they scale the objective).
+    ``initial_g`` and ``cost0`` are the start's displacement and cost (they scale the
+    objective); the bounds hold at the quadrature nodes and at ``extra_times``.
     """
     lo, hi = problem.bounds
     scale = _magnitude(initial_g, direction)
@@ -488,7 +526,8 @@ def _solve_nlp(
         norm = scale / cost0
         return -eta / norm, -deta.ravel() / norm
 
-    bound_jacobian = np.vstack([problem.curve_jacobian, -problem.curve_jacobian])
+    curve_at = problem.bound_matrix(problem.bound_times(extra_times))  # (K n, N n), constant
+    bound_jacobian = np.vstack([curve_at, -curve_at])
     constraints: list[dict[str, Any]] = [
         {
             "type": "ineq",
@@ -499,12 +538,7 @@ def _solve_nlp(
         },
         {
             "type": "ineq",
-            "fun": lambda x: np.concatenate(
-                [
-                    (problem.curve(x.reshape(shape)) - lo).ravel(),
-                    (hi - problem.curve(x.reshape(shape))).ravel(),
-                ]
-            ),
+            "fun": lambda x: np.concatenate([curve_at @ x - lo, hi - curve_at @ x]),
             "jac": lambda x: bound_jacobian,
         },
     ]

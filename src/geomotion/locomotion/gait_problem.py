@@ -445,3 +445,84 @@ class GaitProblem:
         ndarray, shape=(Q, n)
         """
         return self._q0 @ w
+
+    # --- bounds of the continuous curve --------------------------------------------------
+
+    def bound_times(self, extra: FloatArray | None = None) -> FloatArray:
+        """Phases at which the shape bounds are imposed: the quadrature nodes and ``extra``.
+
+        Parameters
+        ----------
+        extra : ndarray, optional
+            Further phases in ``[0, 1)`` (where the curve bulged out between nodes).
+
+        Returns
+        -------
+        ndarray, shape=(K,)
+        """
+        nodes = np.arange(self.quad) / self.quad
+        return nodes if extra is None or extra.size == 0 else np.concatenate([nodes, extra])
+
+    def bound_matrix(self, times: FloatArray) -> FloatArray:
+        """``∂(curve at times, flattened)/∂(waypoints, flattened)`` (constant: the curve is linear).
+
+        Parameters
+        ----------
+        times : ndarray, shape=(K,)
+            Phases in ``[0, 1)``.
+
+        Returns
+        -------
+        ndarray, shape=(K n, N n)
+        """
+        return np.asarray(np.kron(trig_matrices(self.count, times)[0], np.eye(self.n)), dtype=float)
+
+    def bound_excess(
+        self, w: FloatArray, samples_per_waypoint: int = 64
+    ) -> tuple[float, FloatArray]:
+        """How far the continuous curve leaves the bounds, and where.
+
+        The curve is sampled densely and each sample beyond a bound refined by Newton steps on
+        the coordinate's trigonometric polynomial (its local extremum).
+
+        Parameters
+        ----------
+        w : ndarray, shape=(N, n)
+            Waypoints.
+        samples_per_waypoint : int
+            Dense samples per waypoint interval.
+
+        Returns
+        -------
+        excess : float
+            ``max(curve − hi, lo − curve)`` over the cycle (≤ 0 when inside), rad.
+        times : ndarray
+            Phases of the local extrema that lie beyond a bound.
+        """
+        lo, hi = self.bounds
+        t = np.arange(samples_per_waypoint * self.count) / (samples_per_waypoint * self.count)
+        c0 = trig_matrices(self.count, t)[0] @ w
+        over = np.maximum(c0 - hi, lo - c0)  # (T, n)
+        peaks = []
+        for k in range(self.n):
+            col = over[:, k]
+            local = (col >= np.roll(col, 1)) & (col >= np.roll(col, -1)) & (col > 0)
+            for t0 in t[local]:
+                peaks.append(self._extremum(w, k, float(t0)))
+        if not peaks:
+            return float(np.max(over)), np.zeros(0)
+        times = np.array([p[0] for p in peaks])
+        return max(float(np.max(over)), max(p[1] for p in peaks)), times % 1.0
+
+    def _extremum(self, w: FloatArray, k: int, t0: float) -> tuple[float, float]:
+        """Newton steps to the extremum of coordinate ``k`` near ``t0``: (phase, excess)."""
+        lo, hi = self.bounds
+        t = t0
+        for _ in range(8):
+            m0, m1, m2 = trig_matrices(self.count, np.array([t]))
+            d1, d2 = float((m1 @ w)[0, k]), float((m2 @ w)[0, k])
+            if d2 == 0.0:
+                break
+            t = t - d1 / d2
+        value = float((trig_matrices(self.count, np.array([t]))[0] @ w)[0, k])
+        return t, max(value - hi, lo - value)

@@ -203,7 +203,9 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "exact panel integrals and midpoint collocation; fluid energy −½ρ∮φ∂φ/∂n. 96 panels per "
         "link (error 1.4·10⁻³ on a single a/b = 9 ellipse, second order). The connection is "
         "tabulated on a 25×25 shape grid (cached in ~/.cache/geomotion/connections or "
-        "$GEOMOTION_CACHE) and interpolated by cubic tensor splines, whose derivatives give D.",
+        "$GEOMOTION_CACHE) and interpolated by cubic tensor splines, whose derivatives give D; the "
+        "spline's error against the BEM at 16 cell centres is reported "
+        "(connection_interpolation_error, 3.0e-4 relative for the coupled three-link swimmer).",
     ),
     (
         "Minimum-perturbation coordinates",
