@@ -98,7 +98,9 @@ def locomotion_model(
     system : str
         Catalogue name (``geomotion systems``), a ``.toml`` file, or a ``.npz``/``.json`` fit.
     params : mapping, optional
-        Model parameters ``NAME → value`` (SI); a fitted model has none.
+        Model parameters ``NAME → value`` (SI); for a ``.toml`` chain, numbers of the file
+        (``density``, ``panels``, ``links.K.length``, …; :mod:`geomotion.systems.overrides`),
+        exactly as if the file were edited; a fitted model has none.
     frame : str, optional
         Body frame (``com``, ``middle``, ``link:K``, …) or ``"minimum-perturbation"``;
         default: the system's own.

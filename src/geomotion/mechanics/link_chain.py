@@ -29,8 +29,10 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
 from geomotion.mechanics.locomotor import (
+    COUPLED_PANELS,
     MAX_CHAIN_LINKS,
     MAX_PANELS,
+    MIN_PANELS,
     Locomotor,
     check_link_scale,
     check_model_size,
@@ -482,7 +484,7 @@ class CoupledFluidChain(LinkChain):
     tabulated = True
     casadi_form = False
 
-    def __init__(self, *args: Any, panels: int = 96, **kwargs: Any) -> None:
+    def __init__(self, *args: Any, panels: int = COUPLED_PANELS, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         if self.medium.name != "ideal-fluid-coupled":
             raise SpecificationError("CoupledFluidChain needs the ideal-fluid-coupled medium")
@@ -490,9 +492,9 @@ class CoupledFluidChain(LinkChain):
             if link.semi_axes is None:
                 raise SpecificationError(f"link {index}: a coupled-fluid link needs semi_axes")
         if isinstance(panels, bool) or not isinstance(panels, int | float | np.integer):
-            raise InvalidParameterError(f"panels must be an integer ≥ 16, got {panels!r}")
-        if not np.isfinite(panels) or int(panels) != panels or panels < 16:
-            raise InvalidParameterError(f"panels must be an integer ≥ 16, got {panels}")
+            raise InvalidParameterError(f"panels must be an integer ≥ {MIN_PANELS}, got {panels!r}")
+        if not np.isfinite(panels) or int(panels) != panels or panels < MIN_PANELS:
+            raise InvalidParameterError(f"panels must be an integer ≥ {MIN_PANELS}, got {panels}")
         check_model_size(
             int(panels),
             "panels",

@@ -34,8 +34,10 @@ from geomotion.mechanics.media import Medium
 
 __all__ = [
     "LINK_SCALE_RANGE",
+    "COUPLED_PANELS",
     "MAX_CHAIN_LINKS",
     "MAX_PANELS",
+    "MIN_PANELS",
     "MAX_SERPENOID_NODES",
     "SHAPE_RANGE_FACTOR",
     "Locomotor",
@@ -52,6 +54,11 @@ MAX_CHAIN_LINKS = 8
 #: most boundary panels per link of the coupled flow (``GEOMOTION_MAX_PANELS``): one shape costs
 #: about 0.06 s at 96 panels and 0.4 s at 400, times the 625 shapes of a tabulation
 MAX_PANELS = 400
+#: boundary panels per link of the coupled flow by default: a 9:1 ellipse's added mass to ~4e-4
+#: of its largest entry; the connection of the three-link swimmer within ~8e-5 of 192 panels
+COUPLED_PANELS = 96
+#: fewest boundary panels per link: below 16 a slender ellipse is a crude polygon
+MIN_PANELS = 16
 #: most Chebyshev nodes of a serpenoid (``GEOMOTION_MAX_SERPENOID_NODES``): a displacement takes
 #: about 17 s at 513 nodes; 4097 nodes took 144 s for one connection
 MAX_SERPENOID_NODES = 513

@@ -35,8 +35,10 @@ def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanis
         A name of :data:`CATALOGUE` (``geomotion systems`` lists them) or the path of a TOML
         file describing a planar serial chain.
     params : mapping of str to float, optional
-        Overrides of the catalogue defaults (SI units); not allowed with a TOML file, whose
-        parameters are set in the file.
+        Overrides of the catalogue defaults (SI units); for a TOML file, of the file's numbers
+        (``tip_mass``, ``links.K.length``, ``links.K.mass``, ``links.K.com``,
+        ``links.K.inertia`` with ``K`` counted from 1; :mod:`geomotion.systems.overrides`),
+        exactly as if the file were edited.
 
     Returns
     -------
@@ -48,7 +50,9 @@ def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanis
         ``name`` is neither a catalogue mechanism nor a readable file; a locomotor's name is
         refused with a pointer to :func:`~geomotion.systems.locomotors.get_locomotor`.
     InvalidParameterError
-        ``params`` with a TOML file, or an unknown or out-of-range parameter.
+        An unknown or out-of-range parameter (for a TOML file the message lists the names it
+        accepts); a file's value out of range is a
+        :class:`~geomotion.errors.SpecificationError` naming ``FILE with NAME=VALUE``.
     """
     if not isinstance(name, str):
         raise UnknownSystemError(
@@ -64,9 +68,12 @@ def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanis
             f"get_locomotor({name!r}) (CLI: connection, displacement, field, gait, pacing)"
         )
     if name.endswith(".toml") or Path(name).is_file():
-        if params:
-            raise InvalidParameterError("parameters of a TOML system are set in its file")
-        return load_system_file(name)
+        if params is not None and not isinstance(params, Mapping):
+            raise InvalidParameterError(
+                f"`params` must be a mapping of parameter names to numbers, got "
+                f"{type(params).__name__}"
+            )
+        return load_system_file(name, params)
     known = ", ".join(sorted(CATALOGUE))
     raise UnknownSystemError(
         f"unknown system {name!r}; known mechanisms: {known} (or a .toml file); the "

@@ -9,6 +9,7 @@ length with lateral/longitudinal ratio 2.
 
 from __future__ import annotations
 
+import math
 import os
 import tomllib
 from collections.abc import Callable, Mapping
@@ -23,7 +24,7 @@ from geomotion.errors import InvalidParameterError, SpecificationError, UnknownS
 from geomotion.limits import check_file_size
 from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
 from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkChain
-from geomotion.mechanics.locomotor import LINK_SCALE_RANGE, Locomotor
+from geomotion.mechanics.locomotor import COUPLED_PANELS, LINK_SCALE_RANGE, MIN_PANELS, Locomotor
 from geomotion.mechanics.media import MEDIA, Medium
 from geomotion.mechanics.serpenoid import (
     CONTACT_MODES,
@@ -489,7 +490,14 @@ def locomotor_from_spec(
     span = _pair(table, "shape_range", source, 2) or (-2.0, 2.0)
     name = str(spec.get("name", Path(source).stem))
     chosen = frame or str(table.get("frame", "com"))
-    cls = CoupledFluidChain if medium.name == "ideal-fluid-coupled" else LinkChain
+    coupled = medium.name == "ideal-fluid-coupled"
+    options = {"panels": _panels(table, source)} if coupled else {}
+    if not coupled and "panels" in table:
+        raise SpecificationError(
+            f"{source}: panels sets the boundary-element resolution of the ideal-fluid-coupled "
+            f"medium; medium {medium.name} has none"
+        )
+    cls = CoupledFluidChain if coupled else LinkChain
     return cls(
         name,
         links,
@@ -497,7 +505,29 @@ def locomotor_from_spec(
         chosen,
         shape_range=(span[0], span[1]),
         description=str(spec.get("description", "user locomotor chain")),
+        **options,
     )
+
+
+def _panels(table: Mapping[str, Any], source: str) -> int:
+    """``panels`` of the coupled flow: boundary panels per link, an integer ≥ 16 (default 96)."""
+    value = table.get("panels", COUPLED_PANELS)
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, int | float)
+        or not math.isfinite(value)
+        or value != int(value)
+    ):
+        raise SpecificationError(
+            f"{source}: panels (boundary panels per link) must be an integer ≥ "
+            f"{MIN_PANELS}, got {value!r}"
+        )
+    if value < MIN_PANELS:
+        raise SpecificationError(
+            f"{source}: panels (boundary panels per link) must be ≥ {MIN_PANELS}, got "
+            f"{int(value)}: fewer do not resolve a slender ellipse"
+        )
+    return int(value)
 
 
 def get_locomotor(
@@ -510,7 +540,10 @@ def get_locomotor(
     name : str
         Catalogue name or ``.toml`` path.
     params : mapping, optional
-        Parameters ``NAME → value`` (SI; ``contact`` is a word) replacing the catalogue's.
+        Parameters ``NAME → value`` (SI; ``contact`` is a word) replacing the catalogue's; for
+        a ``.toml`` file, numbers of the file (``density``, ``drag``, ``drag_ratio``,
+        ``panels``, ``links.K.length``, ``links.K.semi_axes.1``, …;
+        :mod:`geomotion.systems.overrides`), exactly as if the file were edited.
     frame : str, optional
         Body frame (``com``, ``middle``, ``head``, ``tail``, ``link:K``, …); default the
         system's own.
@@ -518,7 +551,9 @@ def get_locomotor(
     Returns
     -------
     Locomotor
-        Raises :class:`UnknownSystemError` for an unknown name.
+        Raises :class:`UnknownSystemError` for an unknown name, and
+        :class:`InvalidParameterError` for a parameter the system (or file) does not have, or
+        a bad value (for a file, the message starts ``FILE with NAME=VALUE``).
     """
     if isinstance(name, os.PathLike):
         name = os.fspath(name)
@@ -526,10 +561,25 @@ def get_locomotor(
     if name in LOCOMOTORS:
         return build_locomotor(name, params, frame)
     if name.endswith(".toml") or Path(name).is_file():
-        if params:
-            raise InvalidParameterError("parameters of a TOML locomotor are set in its file")
-        return locomotor_from_spec(read_locomotor_file(name), str(Path(name)), frame)
+        return _file_locomotor(str(Path(name)), params or {}, frame)
     known = ", ".join(LOCOMOTORS)
     raise UnknownSystemError(
         f"unknown locomotor {name!r}; known locomotors: {known} (or a .toml file)"
     )
+
+
+def _file_locomotor(source: str, params: Mapping[str, Param], frame: str | None) -> Locomotor:
+    """A TOML locomotor, with ``params`` written over the file's numbers (as if edited)."""
+    from geomotion.systems.overrides import locomotor_parameter_paths, override_file_numbers
+
+    spec = read_locomotor_file(source)
+    paths = locomotor_parameter_paths(spec) if params else None
+    if paths is None:  # no overrides, or not a chain (then building it says what is wrong)
+        return locomotor_from_spec(spec, source, frame)
+    edited, where = override_file_numbers(spec, params, paths, source)
+    try:
+        return locomotor_from_spec(edited, where, frame)
+    except (InvalidParameterError, SpecificationError) as exc:
+        if str(exc).startswith(where):
+            raise
+        raise type(exc)(f"{where}: {exc}") from None

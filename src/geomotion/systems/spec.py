@@ -115,20 +115,47 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
         raise SpecificationError(f"{source}: {exc}") from exc
 
 
-def load_system_file(path: str | Path) -> Mechanism:
+def load_system_file(path: str | Path, params: Mapping[str, float] | None = None) -> Mechanism:
     """Read a TOML system file; malformed files raise :class:`SpecificationError`.
 
     Parameters
     ----------
     path : str or Path
         A ``.toml`` file in the format of :func:`chain_from_spec`.
+    params : mapping of str to float, optional
+        Numbers of the file to override (``tip_mass``, ``links.K.length``, ``links.K.mass``,
+        ``links.K.com``, ``links.K.inertia``; :mod:`geomotion.systems.overrides`): the chain
+        is the one the edited file would describe, its name included.
 
     Returns
     -------
     Mechanism
         The chain it describes.
+
+    Raises
+    ------
+    SpecificationError
+        An unreadable or malformed file, or a value (overridden or not) outside its range; an
+        override's message starts ``FILE with NAME=VALUE``.
+    InvalidParameterError
+        An override's name the file does not have (the message lists those it has) or a value
+        that is not a finite number.
     """
     p = Path(path)
+    spec = _read_spec(p)
+    if not params:
+        return chain_from_spec(spec, str(p))
+    from geomotion.systems.overrides import chain_parameter_paths, override_file_numbers
+
+    paths = chain_parameter_paths(spec)
+    if paths is None:  # not a chain: building it says what is wrong
+        return chain_from_spec(spec, str(p))
+    edited, where = override_file_numbers(spec, params, paths, str(p))
+    return chain_from_spec(edited, where)
+
+
+def _read_spec(p: Path) -> dict[str, Any]:
+    """The parsed document of a system file; every reading failure is one message."""
     try:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
@@ -138,7 +165,6 @@ def load_system_file(path: str | Path) -> Mechanism:
             f"system file {p} is not UTF-8 text (byte {exc.start}): a TOML file is expected"
         ) from exc
     try:
-        spec = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SpecificationError(f"malformed TOML in {p}: {exc}") from exc
-    return chain_from_spec(spec, str(p))
