@@ -6,9 +6,11 @@ import re
 import numpy as np
 import pytest
 from click.testing import CliRunner
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from geomotion.cli import main
-from geomotion.errors import InvalidParameterError, SpecificationError
+from geomotion.errors import GeomotionError, InvalidParameterError, SpecificationError
 from geomotion.locomotion.models import locomotion_model
 from geomotion.systems.locomotors import get_locomotor
 from geomotion.systems.overrides import toml_parameters
@@ -119,6 +121,8 @@ def test_the_api_override_equals_the_edited_file(tmp_path):
         ("density=thick", "parameter density must be a number, got 'thick'"),
         ("density=nan", "parameter density must be a finite number"),
         ("density=-1", "eel.toml with density=-1: medium density must be > 0"),
+        ("density=-0.123456789", "eel.toml with density=-0.123456789: medium density"),
+        ("density=1e-320", "eel.toml with density=1e-320: medium density must be within"),
         ("links.2.length=0", "eel.toml with links.2.length=0: link 2: length must be"),
         ("links.1.semi_axes.1=-0.1", "with links.1.semi_axes.1=-0.1: link 1: semi_axes"),
     ],
@@ -168,3 +172,49 @@ def test_the_catalogue_parameters_are_unchanged():
     assert swimmer.parameters()["medium"]["drag"] == 2.0
     with pytest.raises(InvalidParameterError, match="system 'low-re-swimmer' has no parameter"):
         get_locomotor("low-re-swimmer", {"links.1.length": 2.0})
+
+
+NAMES = [
+    "density",
+    "links.1.length",
+    "links.2.mass",
+    "links.3.inertia",
+    "links.1.semi_axes.1",
+    "links.2.semi_axes.2",
+    "links.3.added_mass.3",
+    "links.0.length",
+    "links.1.",
+    "links..length",
+    "links.x.length",
+    "links.1.semi_axes",
+    "",
+    "locomotor.density",
+]
+VALUES = [0, -0.0, 1e-320, 1e-13, 0.3, 7, 1e12, 1e13, -1e308, 1e308, 2**70, float("nan")]
+VALUES += [float("inf"), "x", True, None, [1.0], np.float32(0.2), np.int64(3)]
+
+
+@settings(max_examples=150, derandomize=True, database=None, deadline=None)
+@given(st.dictionaries(st.sampled_from(NAMES), st.sampled_from(VALUES), max_size=3))
+def test_hostile_overrides_build_a_finite_model_or_are_refused(tmp_path_factory, params):
+    path = tmp_path_factory.getbasetemp() / "fuzz-eel.toml"
+    if not path.exists():
+        path.write_text(EEL)
+    try:
+        model = get_locomotor(str(path), params)
+    except GeomotionError as exc:
+        assert "\n" not in str(exc) and str(exc)
+        return
+    parameters = model.parameters()
+    json.dumps(parameters, allow_nan=False)  # finite, JSON-safe
+    for name, value in params.items():  # the model is the one asked for
+        assert parameter_at(parameters, name) == float(value), name
+
+
+def parameter_at(parameters, name):
+    """The value of a file parameter in a LinkChain's ``parameters()``."""
+    if name == "density":
+        return parameters["medium"]["density"]
+    _, k, key, *index = name.split(".")
+    value = parameters["links"][int(k) - 1][key]
+    return value[int(index[0]) - 1] if index else value

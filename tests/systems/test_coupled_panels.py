@@ -112,6 +112,8 @@ def test_the_tabulation_cache_tells_resolutions_apart(tmp_path, monkeypatch):
         ("panels = true", "must be an integer ≥ 16, got True"),
         ("panels = 'many'", "must be an integer ≥ 16, got 'many'"),
         ("panels = 100000", "panels = 100000 is above the limit of 400 .*GEOMOTION_MAX_PANELS"),
+        ("panels = 1e308", "panels = 1e\\+308 is above the limit of 400 .*GEOMOTION_MAX_PANELS"),
+        ("panels = -inf", "must be an integer ≥ 16, got -inf"),
     ],
 )
 def test_bad_panels_in_the_file_are_refused(tmp_path, line, message):
@@ -130,6 +132,7 @@ def test_bad_panels_in_the_file_are_refused(tmp_path, line, message):
         ("12", "eel.toml with panels=12: panels .* must be ≥ 16, got 12"),
         ("40.5", "with panels=40.5: panels .* must be an integer"),
         ("401", "with panels=401: panels = 401 is above the limit of 400"),
+        ("1e308", "with panels=1e\\+308: panels = 1e\\+308 is above the limit of 400 .*MAX_PANELS"),
         ("lots", "parameter panels must be a number, got 'lots'"),
     ],
 )
@@ -165,3 +168,5 @@ def test_the_catalogue_swimmer_takes_panels_too():
     assert get_locomotor("high-re-swimmer-coupled", {"panels": 48}).panels == 48
     with pytest.raises(InvalidParameterError, match="panels must be an integer ≥ 16, got 8"):
         get_locomotor("high-re-swimmer-coupled", {"panels": 8})
+    with pytest.raises(InvalidParameterError, match="panels = 1e\\+308 is beyond"):
+        get_locomotor("high-re-swimmer-coupled", {"panels": 1e308})

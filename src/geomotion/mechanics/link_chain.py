@@ -35,6 +35,7 @@ from geomotion.mechanics.locomotor import (
     MIN_PANELS,
     Locomotor,
     check_link_scale,
+    check_model_count,
     check_model_size,
     check_range,
     undefined_shape,
@@ -491,19 +492,15 @@ class CoupledFluidChain(LinkChain):
         for index, link in enumerate(self.links, start=1):
             if link.semi_axes is None:
                 raise SpecificationError(f"link {index}: a coupled-fluid link needs semi_axes")
-        if isinstance(panels, bool) or not isinstance(panels, int | float | np.integer):
-            raise InvalidParameterError(f"panels must be an integer ≥ {MIN_PANELS}, got {panels!r}")
-        if not np.isfinite(panels) or int(panels) != panels or panels < MIN_PANELS:
-            raise InvalidParameterError(f"panels must be an integer ≥ {MIN_PANELS}, got {panels}")
-        check_model_size(
-            int(panels),
+        self.panels = check_model_count(
+            panels,
             "panels",
+            MIN_PANELS,
             "PANELS",
             MAX_PANELS,
             "each shape of the coupled flow costs about 0.4 s at 400 panels per link, and a "
             "tabulation has 625 shapes",
         )
-        self.panels = int(panels)
 
     def _fluid(self, shape: FloatArray) -> FloatArray:
         from geomotion.mechanics.potential_flow import ellipse_chain_added_mass

@@ -29,7 +29,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError
-from geomotion.limits import check_size
+from geomotion.limits import check_size, size_limit
 from geomotion.mechanics.media import Medium
 
 __all__ = [
@@ -42,6 +42,7 @@ __all__ = [
     "SHAPE_RANGE_FACTOR",
     "Locomotor",
     "check_link_scale",
+    "check_model_count",
     "check_model_size",
     "check_range",
     "pfaffian_blocks",
@@ -118,6 +119,48 @@ def check_model_size(value: int, what: str, name: str, default: int, why: str) -
         ``value``.
     """
     return check_size(int(value), what, name, default, why)
+
+
+def check_model_count(
+    value: Any, what: str, minimum: int, name: str, default: int, why: str
+) -> int:
+    """A whole-number model size from ``minimum`` to the ceiling of :func:`check_model_size`.
+
+    Parameters
+    ----------
+    value : int or float
+        The requested size (a float must be whole: ``96.0``).
+    what : str
+        Its name, for the message.
+    minimum : int
+        The smallest allowed size.
+    name, default, why
+        As :func:`~geomotion.limits.check_size`.
+
+    Returns
+    -------
+    int
+        ``value`` as an ``int``.
+
+    Raises
+    ------
+    InvalidParameterError
+        Not a whole number (a bool, NaN, ±inf, 96.5, …), below ``minimum`` or above the
+        ceiling (the message says how to raise it).
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise InvalidParameterError(f"{what} must be an integer ≥ {minimum}, got {value!r}")
+    if not minimum <= value < 2**53:  # NaN and ±inf fail here, before any int()
+        if value > minimum:  # far above any ceiling: the float's own form, not 309 digits
+            limit = size_limit(name, default)
+            raise InvalidParameterError(
+                f"{what} = {value:g} is above the limit of {limit} ({why}); "
+                f"set GEOMOTION_MAX_{name.upper()} to raise it"
+            )
+        raise InvalidParameterError(f"{what} must be an integer ≥ {minimum}, got {value}")
+    if value != int(value):
+        raise InvalidParameterError(f"{what} must be an integer ≥ {minimum}, got {value}")
+    return check_model_size(int(value), what, name, default, why)
 
 
 class Locomotor(ABC):

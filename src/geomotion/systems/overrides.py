@@ -164,6 +164,11 @@ def _unused(spec: Mapping[str, Any], name: str) -> str:
     return f" (its medium is {medium}; {name} applies to {' and '.join(users)})"
 
 
+def _exact(number: float) -> str:
+    """``number`` as typed where it is a whole number (``-1``), else its shortest exact form."""
+    return str(int(number)) if number.is_integer() and abs(number) < 1e16 else repr(number)
+
+
 def _checked_number(name: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
         raise InvalidParameterError(f"parameter {name} must be a number, got {value!r}")
@@ -223,7 +228,7 @@ def override_file_numbers(
         for part in head:
             node = node.setdefault(part, {}) if isinstance(part, str) else node[part]
         node[last] = number
-        notes.append(f"{name}={number:g}")
+        notes.append(f"{name}={_exact(number)}")
     return out, f"{source} with {', '.join(notes)}"
 
 
