@@ -151,3 +151,14 @@ def test_the_catalogue_parameters_are_unchanged():
     assert arm.params["L1"] == 2.0
     with pytest.raises(InvalidParameterError, match="system 'two-link-arm' has no parameter"):
         get_system("two-link-arm", {"links.1.length": 2.0})
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [("x = [", "malformed TOML"), ("name = 'a'\n", "not a well-formed serial chain file")],
+)
+def test_listing_a_bad_file_is_one_clear_error(tmp_path, text, message):
+    with pytest.raises(SpecificationError, match=message):
+        toml_parameters(write(tmp_path, "bad.toml", text))
+    with pytest.raises(SpecificationError, match="does not exist"):
+        toml_parameters(tmp_path / "missing.toml")

@@ -414,6 +414,7 @@ def locomotor_from_spec(
         density = 1.0                # fluid density (ideal fluids)
         drag = 1.0                   # drag per unit length (viscous)
         drag_ratio = 2.0             # lateral / longitudinal (viscous)
+        panels = 96                  # boundary panels per link (ideal-fluid-coupled), 16 to 400
         shape_range = [-2.0, 2.0]    # optional default range of the joint angles, rad
         [[links]]                    # one table per link, tail first
         length = 1.0

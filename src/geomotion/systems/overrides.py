@@ -244,7 +244,7 @@ def toml_parameters(path: str | Path) -> dict[str, float | None]:
     -------
     dict of str to float or None
         ``NAME → value`` in file order; None where the file leaves the key out (the format's
-        default applies).
+        default applies) or holds something other than a number there (building it refuses).
 
     Raises
     ------
