@@ -29,10 +29,13 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
 from geomotion.mechanics.locomotor import (
+    COUPLED_PANELS,
     MAX_CHAIN_LINKS,
     MAX_PANELS,
+    MIN_PANELS,
     Locomotor,
     check_link_scale,
+    check_model_count,
     check_model_size,
     check_range,
     undefined_shape,
@@ -482,26 +485,22 @@ class CoupledFluidChain(LinkChain):
     tabulated = True
     casadi_form = False
 
-    def __init__(self, *args: Any, panels: int = 96, **kwargs: Any) -> None:
+    def __init__(self, *args: Any, panels: int = COUPLED_PANELS, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         if self.medium.name != "ideal-fluid-coupled":
             raise SpecificationError("CoupledFluidChain needs the ideal-fluid-coupled medium")
         for index, link in enumerate(self.links, start=1):
             if link.semi_axes is None:
                 raise SpecificationError(f"link {index}: a coupled-fluid link needs semi_axes")
-        if isinstance(panels, bool) or not isinstance(panels, int | float | np.integer):
-            raise InvalidParameterError(f"panels must be an integer ≥ 16, got {panels!r}")
-        if not np.isfinite(panels) or int(panels) != panels or panels < 16:
-            raise InvalidParameterError(f"panels must be an integer ≥ 16, got {panels}")
-        check_model_size(
-            int(panels),
+        self.panels = check_model_count(
+            panels,
             "panels",
+            MIN_PANELS,
             "PANELS",
             MAX_PANELS,
             "each shape of the coupled flow costs about 0.4 s at 400 panels per link, and a "
             "tabulation has 625 shapes",
         )
-        self.panels = int(panels)
 
     def _fluid(self, shape: FloatArray) -> FloatArray:
         from geomotion.mechanics.potential_flow import ellipse_chain_added_mass
