@@ -162,3 +162,16 @@ def test_listing_a_bad_file_is_one_clear_error(tmp_path, text, message):
         toml_parameters(write(tmp_path, "bad.toml", text))
     with pytest.raises(SpecificationError, match="does not exist"):
         toml_parameters(tmp_path / "missing.toml")
+
+
+def test_systems_lists_the_parameters_of_a_file(tmp_path):
+    path = write(tmp_path, "arm.toml", ARM)
+    runner = CliRunner()
+    data = json.loads(runner.invoke(main, ["systems", str(path), "--json"]).output)
+    assert data["file"] == str(path)
+    assert data["parameters"]["links.1.length"] == pytest.approx(0.4)
+    assert "links.2.mass" in data["parameters"]
+    text = runner.invoke(main, ["systems", str(path)]).output
+    assert "links.1.length = 0.4" in text
+    missing = runner.invoke(main, ["systems", str(tmp_path / "none.toml")])
+    assert missing.exit_code == 2 and missing.output.startswith("error: ")

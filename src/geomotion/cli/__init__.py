@@ -38,12 +38,27 @@ def main(verbose: bool) -> None:
 
 
 @main.command()
+@click.argument("file", required=False)
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
-def systems(as_json: bool) -> None:
-    """List the catalogue of systems with their parameters."""
+def systems(file: str | None, as_json: bool) -> None:
+    """List the catalogue of systems with their parameters, or the --param names of a TOML FILE.
+
+    Examples: ``geomotion systems``; ``geomotion systems my_chain.toml --json``.
+    """
     from geomotion.systems import list_systems
 
+    if file is not None:
+        from geomotion.systems.overrides import toml_parameters
+
+        names = toml_parameters(file)
+        if as_json:
+            emit({"file": file, "parameters": names})
+            return
+        click.echo(f"{file}: --param NAME=VALUE for")
+        for name, value in names.items():
+            click.echo(f"  {name} = {'(default)' if value is None else f'{value:g}'}")
+        return
     listing = list_systems()
     if as_json:
         emit(listing.to_dict())
