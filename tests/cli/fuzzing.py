@@ -300,7 +300,7 @@ def argv(command: str, changes: tuple[tuple[str, str], ...], as_json: bool) -> l
     for key, value in changes:
         if key == "SYSTEM":
             if takes_system:
-                args[0] = value
+                args[:1] = [value]
             continue
         if key in args:  # replace the base value
             at = args.index(key)

@@ -44,9 +44,12 @@ def test_an_optimum_on_the_bound_touches_the_value_typed(turning) -> None:  # ty
     lo, hi = conn.shape_range
     assert result.active_bounds
     assert {b["bound"] for b in result.active_bounds} <= {lo, hi}
-    curve = GaitProblem(conn, result.gait.count).curve(result.gait.waypoints)
-    reach = max(float(np.max(curve)), -float(np.min(curve)))
-    assert reach == pytest.approx(max(abs(lo), abs(hi)), abs=1e-6)
+    dense = result.gait.as_gait().point(np.linspace(0.0, 1.0, 4001))
+    reach = max(float(np.max(dense)), -float(np.min(dense)))
+    assert reach == pytest.approx(max(abs(lo), abs(hi)), abs=1e-5)
+    # inside the box at every phase (not only at the constraint nodes), to the stated excess
+    assert reach <= max(abs(lo), abs(hi)) + result.bound_excess + 1e-9
+    assert result.to_dict()["bound_excess"] == result.bound_excess
     assert "presses on the shape bounds" in result.summary()
     assert result.to_dict()["bound_active"] is True
 

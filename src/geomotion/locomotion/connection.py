@@ -16,7 +16,8 @@ analytically.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
@@ -33,6 +34,7 @@ __all__ = [
     "ConnectionValues",
     "FrameChange",
     "LocalConnection",
+    "TABLE_MARGIN",
     "TabulatedConnection",
     "approximation_errors",
     "connection_from_pfaffian",
@@ -357,11 +359,17 @@ class FrameChange:
         return pose.reshape(lead + (3,)), jac.reshape(lead + (3, n)), hess.reshape(lead + (3, n, n))
 
 
+#: how far beyond its box a table is still read (by its splines' end pieces), in grid cells: an
+#: optimum pressed on the box may bulge out between the optimizer's constraint nodes by a little
+TABLE_MARGIN = 0.01
+
+
 class TabulatedConnection:
     """A connection and metric given on a uniform shape grid, cubic-spline interpolated.
 
     Derivatives are those of the interpolant (exact for it, approximate for the model it
-    samples). Points outside the grid raise :class:`InvalidParameterError`.
+    samples). Points more than :data:`TABLE_MARGIN` of a cell outside the grid raise
+    :class:`InvalidParameterError`.
 
     Parameters
     ----------
@@ -422,11 +430,29 @@ class TabulatedConnection:
         self.frame_change = frame_change
         self._a = _tensor_spline(self.axes, a)
         self._m = _tensor_spline(self.axes, m)
+        self._extrapolate = 0
 
     @property
     def dim(self) -> int:
         """Number of shape variables."""
         return len(self.axes)
+
+    @contextmanager
+    def extrapolating(self) -> Iterator[None]:
+        """Within this block, shapes outside the table are read from its splines' end pieces.
+
+        For an optimizer's infeasible iterates only: a smooth continuation keeps its gradients
+        meaningful; results are never reported there.
+
+        Yields
+        ------
+        None
+        """
+        self._extrapolate += 1
+        try:
+            yield
+        finally:
+            self._extrapolate -= 1
 
     def _check(self, r: ArrayLike) -> FloatArray:
         pts = np.asarray(r, dtype=float)
@@ -434,7 +460,9 @@ class TabulatedConnection:
             raise InvalidParameterError(f"shape must have {self.dim} entries, got {pts.shape}")
         if not np.all(np.isfinite(pts)):
             raise InvalidParameterError("shape values must be finite")
-        slack = [1e-9 * (x[-1] - x[0]) for x in self.axes]
+        if self._extrapolate:
+            return pts
+        slack = [TABLE_MARGIN * (x[1] - x[0]) for x in self.axes]
         for k, x in enumerate(self.axes):
             if np.any(pts[..., k] < x[0] - slack[k]) or np.any(pts[..., k] > x[-1] + slack[k]):
                 raise InvalidParameterError(

@@ -387,8 +387,10 @@ def _solve_level(
     )
 
 
+#: how far (relative to the shape range) the continuous gait may leave its bounds unreported
+BOUND_TOL = 1e-9
 #: rounds of adding the phases where the curve bulged beyond a bound between nodes
-_BOUND_ROUNDS = 12
+_BOUND_ROUNDS = 3
 
 
 def _solve_within_bounds(
@@ -402,8 +404,9 @@ def _solve_within_bounds(
 
     The bounds are constraints at the quadrature nodes; between them the trigonometric curve
     of a bound-pressing optimum bulges out. Each round adds the phases of those bulges (an
-    exchange method for the semi-infinite constraint) until the whole curve is inside to
-    1e-9 of the range, or reports how far it is not.
+    exchange method for the semi-infinite constraint), at most three times, until the whole
+    curve is inside to :data:`BOUND_TOL` of the range; the result reports what is left
+    (:attr:`GaitResult.bound_excess`).
     """
     objective, direction, cost, _ = choices
     initial_g, cost0 = reference
@@ -416,11 +419,10 @@ def _solve_within_bounds(
         )
         total += iterations
         excess, times = problem.bound_excess(w)
-        if excess <= 1e-9 * (hi - lo) or not success:
-            return w, total, success, status
+        if excess <= BOUND_TOL * (hi - lo) or not success:
+            break
         extra = np.concatenate([extra, times])
-    status = f"{status}; the curve leaves the shape bounds by {excess:.3g} between nodes"
-    return w, total, False, status
+    return w, total, success, status
 
 
 def _result(
@@ -436,9 +438,10 @@ def _result(
     """The :class:`GaitResult` of ``level``, with the refinement history ``levels``."""
     objective, direction, cost, method = choices
     initial_g, cost0 = reference
-    curve = GaitProblem(connection, level.gait.count, shape_range=bounds).curve(
-        level.gait.waypoints
-    )
+    problem = GaitProblem(connection, level.gait.count, shape_range=bounds)
+    curve = problem.curve(level.gait.waypoints)
+    excess = problem.bound_excess(level.gait.waypoints)[0]
+    excess = excess if excess > BOUND_TOL * (bounds[1] - bounds[0]) else 0.0
     index = next(k for k, item in enumerate(levels) if item is level)
     error = _change(levels[: index + 1]) if index > 0 else None
     status = level.status + (f"; {note}" if note else "")
@@ -470,6 +473,7 @@ def _result(
         discretisation_error=error,
         tol=tol,
         accuracy=approximation_errors(connection),
+        bound_excess=excess,
         stokes_displacement=level.stokes,
     )
     return require_finite(result, "the gait optimiser")

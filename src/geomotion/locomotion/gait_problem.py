@@ -137,13 +137,11 @@ def _bracket_jacobians(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatA
     return za, zb
 
 
-def _table_box(connection: Any) -> tuple[float, float] | None:
-    """The box of the table under ``connection`` (through derived frames), or None."""
+def _table_of(connection: Any) -> TabulatedConnection | None:
+    """The table under ``connection`` (through derived frames), or None."""
     while isinstance(connection, ShiftedConnection):
         connection = connection.base
-    if isinstance(connection, TabulatedConnection):
-        return connection.shape_range
-    return None
+    return connection if isinstance(connection, TabulatedConnection) else None
 
 
 class GaitProblem:
@@ -178,7 +176,7 @@ class GaitProblem:
         self.connection = connection
         self.count = int(count)
         self.n = connection.dim
-        self._table = _table_box(connection)
+        self._table = _table_of(connection)
         self.bounds = shape_range or connection.shape_range
         steps = steps_per_waypoint * self.count
         self.steps = steps
@@ -196,14 +194,15 @@ class GaitProblem:
         self.curve_jacobian = np.kron(self._q0, np.eye(self.n))
 
     def _values(self, r: FloatArray) -> Any:
-        """Connection values; a tabulated field is read at the nearest point of its table.
+        """Connection values; a table is extended smoothly (its splines' polynomial pieces).
 
-        Only infeasible iterates of the solver ever reach outside it: the bounds keep the gait
-        inside the user's box, and a table covers its box.
+        Only infeasible iterates of the solver ever reach outside it: the bounds keep the
+        returned gait inside the user's box (at every phase), and a table covers its box.
         """
-        if self._table is not None:
-            r = np.clip(r, *self._table)
-        return self.connection.values(r)
+        if self._table is None:
+            return self.connection.values(r)
+        with self._table.extrapolating():
+            return self.connection.values(r)
 
     # --- displacement -------------------------------------------------------------------
 

@@ -73,6 +73,10 @@ class GaitResult:
         (:func:`~geomotion.locomotion.connection.approximation_errors`): a derived frame's
         estimated pose error, a table's interpolation error. The numbers are exact for the
         frame and interpolant returned.
+    bound_excess : float
+        How far the continuous gait leaves the shape bounds between the optimizer's constraint
+        nodes (rad, dense sampling refined at its peaks; 0 when inside at every phase to 1e-9
+        of the range).
     stokes_displacement : ndarray, shape=(3,), optional
         With ``objective="stokes"``: the Stokes estimate ``∬D`` over the returned gait
         (eq. 4.18; m, m, rad), beside its exact :attr:`displacement`.
@@ -102,6 +106,7 @@ class GaitResult:
     tol: float = 0.0
     accuracy: dict[str, float] = field(default_factory=dict)
     stokes_displacement: FloatArray | None = None
+    bound_excess: float = 0.0
 
     @property
     def refined(self) -> bool:
@@ -157,6 +162,10 @@ class GaitResult:
                 f"  waypoints {counts}: last doubling changed the {self.objective} by "
                 f"{self.discretisation_error:.2g} ({verdict})"
             )
+        if self.bound_excess > 0:
+            lines.append(
+                f"  the gait leaves the shape bounds by {self.bound_excess:.2g} between nodes"
+            )
         if self.active_bounds:
             sides = ", ".join(
                 f"r{b['shape']} {b['side']} = {b['bound']:g}" for b in self.active_bounds
@@ -203,6 +212,7 @@ class GaitResult:
             "refined": self.refined,
             "bound_active": bool(self.active_bounds),
         }
+        out["bound_excess"] = self.bound_excess
         out.update(self.accuracy)
         if self.stokes_displacement is not None:
             out["stokes_displacement"] = [float(v) for v in self.stokes_displacement]

@@ -83,7 +83,8 @@ def optimise_contact_case(
     }
     for objective in ("displacement", "efficiency"):
         t0 = time.perf_counter()
-        res = optimize_gait(conn, start, objective=objective, shape_range=span)
+        # 16 waypoints, not refined: the study compares optima across some twenty cases
+        res = optimize_gait(conn, start, objective=objective, shape_range=span, max_waypoints=16)
         out[objective] = {
             "moved": float(np.hypot(*res.displacement[:2])),
             "efficiency": res.efficiency,

@@ -208,6 +208,31 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "(connection_interpolation_error, 3.0e-4 relative for the coupled three-link swimmer).",
     ),
     (
+        "Boundary panels",
+        "panels is one count for every link: the same number of vertices on each ellipse, "
+        "evenly spaced in its parameter angle (crowded at the tips of slender links); below 16 "
+        "panels a slender ellipse is too crude a polygon to trust. Doubling the panels divides "
+        "the change of the connection by about 4 (second order).",
+    ),
+    (
+        "Spring-model bounce fields",
+        "Every post-impact field of bounce --model spring is the simulation's own, each angle "
+        "from its post-impact velocities by the impulse model's definitions. ρ = √(k/m)·L/v_θ "
+        "uses v_θ = speed·|sin ψ| (the speed for an inline tether): the stiffness is "
+        "discontinuous at ψ = 0 and a tether a hair off inline is refused.",
+    ),
+    (
+        "Vault/aim boundary",
+        "α1* is unique because the initial rear-foot reaction changes sign at most once in α1 on "
+        "(90°, 180°); a root beyond the admissible angles is reported as absent, not clipped.",
+    ),
+    (
+        "Attainment of fixed-base optima",
+        "A plan is not attained when its path comes within 1e-3 (relative) of a path-constraint "
+        "bound, or crosses it, where the mass matrix is singular (λ_min/λ_max ≤ 1e-14): the "
+        "Minitaur with psi_max = π presses on its fold, and the cost's infimum is not attained.",
+    ),
+    (
         "Minimum-perturbation coordinates",
         "The frame pose h(r) = (p, φ) minimises ∫‖A'‖² over the shape range, with the exact "
         "transformation A'^θ = A^θ − ∇φ, A'^xy = R(−φ)(A^xy + p^⊥A^θ − ∇p). Rotation first (a "

@@ -123,7 +123,7 @@ def empirical_study(quick: bool = False) -> Section:
         "distortion_before": views.chart.distortion_before,
         "distortion_after": views.chart.distortion_after,
     }
-    gait = _gait_on_fit(fitted, truth_model)
+    gait = _gait_on_fit(fitted, truth_model, 16 if quick else None)
     numbers["gait"] = gait
     worst = max(r["connection_error"] for r in recovery[-1:]) * 100
     worst_m = max(r["metric_error"] for r in recovery[-1:]) * 100
@@ -181,14 +181,17 @@ def empirical_study(quick: bool = False) -> Section:
     )
 
 
-def _gait_on_fit(fitted: Any, truth: Any) -> dict[str, float]:
-    """Max-efficiency x gait on a fitted and on the true model (path-length cost)."""
+def _gait_on_fit(fitted: Any, truth: Any, max_waypoints: int | None = None) -> dict[str, float]:
+    """Max-efficiency x gait on a fitted and on the true model (path-length cost).
+
+    ``max_waypoints`` caps the waypoint refinement (16: none, for the quick report).
+    """
     from geomotion.locomotion import PacedGait, exact_displacement, gait_path_length
     from geomotion.locomotion.gait_optimizer import optimize_gait
 
     start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0, clockwise=True), 16)
-    on_fit = optimize_gait(fitted.connection_field(), start)
-    on_true = optimize_gait(truth, start)
+    on_fit = optimize_gait(fitted.connection_field(), start, max_waypoints=max_waypoints)
+    on_true = optimize_gait(truth, start, max_waypoints=max_waypoints)
     g = exact_displacement(truth, on_fit.gait.as_gait())
     return {
         "fitted": on_fit.efficiency,

@@ -261,8 +261,12 @@ def _optimise_case(
     case: tuple[str, str, tuple[float, float], float, str],
     rows: list[list[Any]],
     numbers: dict[str, Any],
+    max_waypoints: int | None = None,
 ) -> list[FigureItem]:
-    """Max-efficiency (both costs) and max-displacement gaits of one system, with figures."""
+    """Max-efficiency (both costs) and max-displacement gaits of one system, with figures.
+
+    ``max_waypoints`` caps the waypoint refinement (16: none, for the quick report).
+    """
     from geomotion.locomotion import PacedGait
     from geomotion.locomotion.gait_optimizer import optimize_gait
     from geomotion.plots.locomotion.gait import GAIT_ELLIPSE_GRID, GAIT_FIGURE_GRID, gait_figure
@@ -277,7 +281,14 @@ def _optimise_case(
         runs.append(("displacement", "pathlength"))
     results = {}
     for objective, cost in runs:
-        res = optimize_gait(conn, start, objective=objective, direction=direction, cost=cost)
+        res = optimize_gait(
+            conn,
+            start,
+            objective=objective,
+            direction=direction,
+            cost=cost,
+            max_waypoints=max_waypoints,
+        )
         results[objective, cost] = res
         moved = res.displacement[2] if direction == "theta" else np.hypot(*res.displacement[:2])
         rows.append(_gait_row(name, objective, cost, res, float(moved)))
@@ -466,7 +477,7 @@ def gait_optimizer_study(quick: bool = False) -> Section:
     numbers: dict[str, Any] = {}
     cases = GAIT_CASES[:2] if quick else GAIT_CASES
     for case in cases:
-        figures += _optimise_case(case, rows, numbers)
+        figures += _optimise_case(case, rows, numbers, 16 if quick else None)
     scaling = _scaling_rows(numbers)
     flow = _flow_against_nlp(numbers)
     names = [case[0] for case in cases]
