@@ -175,3 +175,11 @@ def test_systems_lists_the_parameters_of_a_file(tmp_path):
     assert "links.1.length = 0.4" in text
     missing = runner.invoke(main, ["systems", str(tmp_path / "none.toml")])
     assert missing.exit_code == 2 and missing.output.startswith("error: ")
+
+
+def test_systems_refuses_a_file_its_model_refuses(tmp_path):
+    path = write(tmp_path, "nan.toml", ARM.replace("length = 0.4", "length = nan"))
+    result = CliRunner().invoke(main, ["systems", str(path)])
+    assert result.exit_code == 2
+    assert result.output.startswith("error: ") and "finite" in result.output
+    assert len(result.output.strip().splitlines()) == 1

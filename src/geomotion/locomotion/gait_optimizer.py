@@ -56,6 +56,7 @@ __all__ = [
     "GAIT_OBJECTIVES",
     "GAIT_TOL",
     "GAIT_WAYPOINTS",
+    "check_gait_curve",
     "optimize_gait",
 ]
 
@@ -317,14 +318,41 @@ class _Level:
 
 def _check_start(connection: Connection, initial: PacedGait, bounds: tuple[float, float]) -> None:
     """Refuse a start outside the shape bounds or one that crosses itself."""
-    lo, hi = bounds
     curve = GaitProblem(connection, initial.count, shape_range=bounds).curve(initial.waypoints)
+    check_gait_curve(connection, curve, bounds, "the initial gait")
+
+
+def check_gait_curve(
+    connection: Connection,
+    curve: FloatArray,
+    bounds: tuple[float, float] | None = None,
+    what: str = "the gait",
+) -> None:
+    """Refuse a closed gait that leaves the shape bounds or crosses itself.
+
+    Parameters
+    ----------
+    connection : Connection
+        The system (its name and default shape range).
+    curve : ndarray, shape=(Q, 2)
+        Points along the closed gait (rad, or rad/m), the closing edge implied.
+    bounds : (float, float), optional
+        Bounds of every shape variable (default: the connection's).
+    what : str
+        How the message names the gait.
+
+    Raises
+    ------
+    InvalidParameterError
+        With the message the optimizer gives.
+    """
+    lo, hi = bounds or connection.shape_range
     if np.any(curve < lo - 1e-12) or np.any(curve > hi + 1e-12):
         raise InvalidParameterError(
-            f"the initial gait leaves the valid shape range [{lo:g}, {hi:g}] of {connection.name}"
+            f"{what} leaves the valid shape range [{lo:g}, {hi:g}] of {connection.name}"
         )
     if self_intersects(curve):
-        raise InvalidParameterError("the initial gait crosses itself; start from a simple curve")
+        raise InvalidParameterError(f"{what} crosses itself; start from a simple curve")
 
 
 def _objective_value(

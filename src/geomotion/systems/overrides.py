@@ -248,8 +248,9 @@ def toml_parameters(path: str | Path) -> dict[str, float | None]:
 
     Raises
     ------
-    SpecificationError
-        The file cannot be read or is not a chain.
+    GeomotionError
+        :class:`SpecificationError` when the file cannot be read or is not a chain; the
+        model's own error when it refuses a value of the file (the file is built first).
     """
     from geomotion.errors import SpecificationError
     from geomotion.systems.locomotors import read_locomotor_file
@@ -260,4 +261,13 @@ def toml_parameters(path: str | Path) -> dict[str, float | None]:
     if paths is None:
         kind = "locomotor chain" if is_locomotor else "serial chain"
         raise SpecificationError(f"{Path(path).name} is not a well-formed {kind} file")
+    # build it: a file whose numbers the model refuses (a NaN length) is refused here too
+    if is_locomotor:
+        from geomotion.systems.locomotors import get_locomotor
+
+        get_locomotor(str(path))
+    else:
+        from geomotion.systems import get_system
+
+        get_system(str(path))
     return {name: _number_or_none(_value_at(spec, where)) for name, where in paths.items()}
