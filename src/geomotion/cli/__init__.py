@@ -15,7 +15,7 @@ from pathlib import Path
 
 import click
 
-from geomotion.cli import empirical, fixed_base, impact, jumping, locomotion
+from geomotion.cli import empirical, fixed_base, impact, jumping, locomotion, studio
 from geomotion.cli.common import OutputFolder, echo_summary, emit, friendly
 from geomotion.cli.errors import CommandGroup
 
@@ -103,6 +103,7 @@ main.add_command(impact.bounce)
 main.add_command(impact.bounce_sweep)
 main.add_command(jumping.jump)
 main.add_command(jumping.jump_sweep)
+main.add_command(studio.studio)
 main.add_command(locomotion.connection)
 main.add_command(locomotion.displacement)
 main.add_command(locomotion.pacing)

@@ -1,0 +1,187 @@
+"""The locomotion tab of the studio page: a Bokeh figure and widgets bound to a session.
+
+:class:`LocomotionTab` holds no physics: it turns what the page sends (dragged control points,
+a chosen system or frame, a click on "optimise") into calls of
+:class:`~geomotion.studio.locomotion_session.LocomotionSession` and turns the answers into the
+data of the figure and the readout. A refused edit shows the library's message in the page and
+puts the points back where they were.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from geomotion.errors import GeomotionError
+from geomotion.studio.locomotion_session import LocomotionSession
+
+__all__ = ["CURVE_SAMPLES", "LocomotionTab", "readout_markdown"]
+
+#: points drawn along a gait curve
+CURVE_SAMPLES = 257
+#: grid of the constraint-curvature heat map, per axis
+HEAT_MAP_GRID = 61
+
+
+def readout_markdown(session: LocomotionSession) -> str:
+    """The readout of the drawn gait as a Markdown table (the library's numbers).
+
+    Parameters
+    ----------
+    session : LocomotionSession
+        The tab's session.
+
+    Returns
+    -------
+    str
+    """
+    r = session.readout()
+    g, s = r.exact, r.stokes
+    rows = [
+        ("exact displacement (x, y, θ)", f"{g[0]:.6g} m, {g[1]:.6g} m, {g[2]:.6g} rad"),
+        ("Stokes ∬D (x, y, θ)", f"{s[0]:.6g} m, {s[1]:.6g} m, {s[2]:.6g} rad"),
+        ("metric path length", f"{r.path_length:.6g}"),
+        (
+            "C_i, C_ii, C∞ (unit period)",
+            f"{r.cost_pointwise:.6g}, {r.cost_mean_effort:.6g}, {r.cost_time_optimal:.6g}",
+        ),
+        (f"efficiency ({r.direction}, {r.cost_name})", f"{r.efficiency:.6g}"),
+    ]
+    return "| quantity | value |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in rows)
+
+
+class LocomotionTab:
+    """The state of the page's locomotion tab, independent of the web framework.
+
+    Parameters
+    ----------
+    system : str
+        The system shown first.
+    frame : str, optional
+        Its body frame.
+    """
+
+    def __init__(self, system: str = "low-re-swimmer", frame: str | None = None) -> None:
+        self.session = LocomotionSession(system, frame=frame)
+        self.message = ""
+        self.optimum: Any = None
+
+    def choose(
+        self,
+        *,
+        system: str | None = None,
+        frame: str | None = None,
+        direction: str | None = None,
+        cost: str | None = None,
+    ) -> None:
+        """Switch system, frame, direction or cost, keeping the drawn points where they fit.
+
+        Parameters
+        ----------
+        system, frame, direction, cost : str, optional
+            The new choice (``frame="own"`` is the system's own frame).
+        """
+        old = self.session
+        try:
+            session = LocomotionSession(
+                system or old.system,
+                frame=(None if frame == "own" else frame) if frame is not None else old.frame,
+                direction=direction or old.direction,
+                cost=cost or old.cost,
+            )
+            if system is None or system == old.system:
+                session.set_points(old.points)
+        except GeomotionError as exc:
+            self.message = str(exc)
+            return
+        self.session, self.message, self.optimum = session, "", None
+
+    def drag(self, xs: Any, ys: Any) -> bool:
+        """The points as the page now has them; refused edits keep the session's points.
+
+        Parameters
+        ----------
+        xs, ys : sequence of float
+            Control-point coordinates in order.
+
+        Returns
+        -------
+        bool
+            Whether the edit was taken (else :attr:`message` says why).
+        """
+        try:
+            self.session.set_points(np.column_stack([np.asarray(xs, float), np.asarray(ys, float)]))
+        except (GeomotionError, ValueError) as exc:
+            self.message = str(exc)
+            return False
+        self.message = ""
+        return True
+
+    def optimise(self, method: str = "nlp") -> None:
+        """Optimise from the drawing; the optimum is kept beside it.
+
+        Parameters
+        ----------
+        method : {'nlp', 'soap-bubble'}
+            The solver.
+        """
+        try:
+            self.optimum = self.session.optimise(method=method)
+            self.message = "" if self.optimum.success else self.optimum.status
+        except GeomotionError as exc:
+            self.optimum, self.message = None, str(exc)
+
+    def curve(self) -> dict[str, list[float]]:
+        """The drawn gait, sampled, for the figure.
+
+        Returns
+        -------
+        dict
+            ``x`` and ``y`` (closed).
+        """
+        pts = self.session.gait().point(np.linspace(0.0, 1.0, CURVE_SAMPLES))
+        return {"x": pts[:, 0].tolist(), "y": pts[:, 1].tolist()}
+
+    def optimum_curve(self) -> dict[str, list[float]]:
+        """The optimum, sampled (empty before "optimise").
+
+        Returns
+        -------
+        dict
+        """
+        if self.optimum is None:
+            return {"x": [], "y": []}
+        pts = self.optimum.gait.as_gait().point(np.linspace(0.0, 1.0, CURVE_SAMPLES))
+        return {"x": pts[:, 0].tolist(), "y": pts[:, 1].tolist()}
+
+    def points(self) -> dict[str, list[float]]:
+        """The control points for the figure's draggable glyph.
+
+        Returns
+        -------
+        dict
+        """
+        return {"x": self.session.points[:, 0].tolist(), "y": self.session.points[:, 1].tolist()}
+
+    def heat_map(self) -> dict[str, Any]:
+        """The constraint curvature of the chosen direction over the shape box.
+
+        Returns
+        -------
+        dict
+            ``image`` (a grid, y rows), ``x``, ``y``, ``dw``, ``dh`` and the symmetric colour
+            range ``limit``.
+        """
+        field = self.session.field(HEAT_MAP_GRID)
+        lo, hi = self.session.connection.shape_range
+        values = np.asarray(field.values, dtype=float)
+        limit = float(np.max(np.abs(values))) or 1.0
+        return {
+            "image": [values.T],
+            "x": [lo],
+            "y": [lo],
+            "dw": [hi - lo],
+            "dh": [hi - lo],
+            "limit": limit,
+        }

@@ -1,0 +1,90 @@
+"""The studio page: the tab's logic without a browser, and the served page (local, no CDN)."""
+
+from __future__ import annotations
+
+import re
+import urllib.request
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from geomotion.cli import main
+from geomotion.studio.locomotion_tab import LocomotionTab, readout_markdown
+
+pytest.importorskip("panel")
+
+
+@pytest.fixture()
+def tab() -> LocomotionTab:
+    return LocomotionTab("low-re-swimmer")
+
+
+def test_a_drag_updates_the_curve_and_the_readout(tab) -> None:  # type: ignore[no-untyped-def]
+    points = tab.points()
+    xs, ys = list(points["x"]), list(points["y"])
+    xs[0] += 0.2
+    assert tab.drag(xs, ys)
+    assert tab.points()["x"][0] == pytest.approx(xs[0])
+    curve = tab.curve()
+    assert curve["x"][0] == pytest.approx(xs[0]) and curve["x"][-1] == pytest.approx(xs[0])
+    text = readout_markdown(tab.session)
+    efficiency = tab.session.readout().efficiency
+    assert f"{efficiency:.6g}" in text
+
+
+def test_a_refused_drag_shows_the_message_and_keeps_the_points(tab) -> None:  # type: ignore[no-untyped-def]
+    kept = tab.points()
+    xs = list(kept["x"])
+    xs[0] = 5.0
+    assert not tab.drag(xs, kept["y"])
+    assert "leaves the valid shape range" in tab.message
+    assert tab.points() == kept
+
+
+def test_switching_frame_and_direction_keeps_the_drawing(tab) -> None:  # type: ignore[no-untyped-def]
+    kept = tab.points()
+    tab.choose(frame="minimum-perturbation", direction="y")
+    assert tab.session.connection.frame == "minimum-perturbation"
+    assert tab.session.direction == "y" and tab.points() == kept and tab.message == ""
+    heat = tab.heat_map()
+    assert np.shape(heat["image"][0]) == (61, 61) and heat["limit"] > 0
+    tab.choose(system="floating-snake")
+    assert tab.session.system == "floating-snake" and tab.message == ""
+
+
+def test_optimise_draws_the_optimum_beside_the_drawing(tab) -> None:  # type: ignore[no-untyped-def]
+    tab.session.preset((0.0, 0.0), (-0.8, 0.8), count=8)
+    tab.optimise()
+    assert tab.optimum is not None and tab.optimum.success
+    best = tab.optimum_curve()
+    assert len(best["x"]) > 100 and best["x"] != tab.curve()["x"]
+
+
+def test_the_page_is_served_locally_without_a_cdn() -> None:
+    from geomotion.studio.app import free_port, serve_studio
+
+    port = free_port()
+    server = serve_studio("low-re-swimmer", port=port, open_browser=False)
+    try:
+        for _ in range(100):
+            try:
+                page = urllib.request.urlopen(f"http://127.0.0.1:{port}/studio", timeout=30)
+                break
+            except OSError:
+                import time
+
+                time.sleep(0.2)
+        html = page.read().decode()
+    finally:
+        server.stop()
+    assert page.status == 200 and "bokeh" in html
+    sources = re.findall(r'src="([^"]+)"', html)
+    assert sources and all(not s.startswith(("http:", "https:", "//")) for s in sources)
+    assert "cdn" not in html.lower()
+
+
+def test_the_studio_command_refuses_a_bad_system_in_one_line() -> None:
+    result = CliRunner().invoke(main, ["studio", "no-such-system", "--no-browser"])
+    assert result.exit_code == 2
+    assert result.output.startswith("error: ") and len(result.output.strip().splitlines()) == 1
