@@ -67,7 +67,9 @@ def _workspace() -> Path:
 
 WORK = _workspace()
 
-# one cheap, valid invocation per command (the fuzzer changes one or two of its options)
+# one cheap, valid invocation per command (the fuzzer changes one or two of its options); not
+# here: `report` (minutes) and `studio` (serves until Ctrl-C; its refusals are tested in
+# tests/studio/test_page.py)
 BASE: dict[str, list[str]] = {
     "systems": [],
     "plan": ["minitaur", "--start", "0.14,-0.24", "--goal", "-0.14,-0.24", "--knots", "20"],
