@@ -44,7 +44,11 @@ def page():  # type: ignore[no-untyped-def]
 def _efficiency_shown(page) -> float:  # type: ignore[no-untyped-def]
     """The efficiency in the page's readout table (Playwright's locators enter shadow roots)."""
     row = page.locator("tr", has_text="efficiency").first.inner_text()
-    return float(row.split()[-1])
+    words = row.split()
+    try:
+        return float(words[-1])
+    except (IndexError, ValueError):  # the table is being re-rendered
+        return float("nan")
 
 
 def _wait(condition, timeout: float = 30.0) -> None:  # type: ignore[no-untyped-def]
@@ -69,12 +73,12 @@ def test_moving_a_point_in_the_page_shows_the_librarys_readout(page) -> None:  #
             return [x, y];
         }"""
     )
-    _wait(lambda: _efficiency_shown(page) != before)
     session = LocomotionSession("low-re-swimmer")
     session.set_points(np.column_stack(moved))
     expected = session.readout().efficiency
-    assert _efficiency_shown(page) == pytest.approx(expected, rel=1e-5)  # shown to 6 digits
     assert expected != pytest.approx(before, rel=1e-5)
+    # the page shows the library's value for the moved gait (to the 6 digits it prints)
+    _wait(lambda: abs(_efficiency_shown(page) - expected) <= 1e-5 * abs(expected))
     shot = os.environ.get("GEOMOTION_STUDIO_SCREENSHOT")
     if shot:
         page.screenshot(path=shot)
@@ -90,3 +94,10 @@ def test_a_point_outside_the_bounds_shows_the_message_in_the_page(page) -> None:
         }"""
     )
     page.get_by_text("leaves the valid shape range").first.wait_for(timeout=30_000)
+
+
+def test_the_metric_ellipse_layer_is_toggled_from_the_page(page) -> None:  # type: ignore[no-untyped-def]
+    visible = "() => Bokeh.documents[0].get_model_by_name('metric-ellipses').visible"
+    assert page.evaluate(visible) is False
+    page.locator("input[type=checkbox]").first.check()
+    _wait(lambda: page.evaluate(visible) is True)

@@ -88,3 +88,15 @@ def test_the_studio_command_refuses_a_bad_system_in_one_line() -> None:
     result = CliRunner().invoke(main, ["studio", "no-such-system", "--no-browser"])
     assert result.exit_code == 2
     assert result.output.startswith("error: ") and len(result.output.strip().splitlines()) == 1
+
+
+def test_the_metric_ellipses_are_those_of_the_metric(tab) -> None:  # type: ignore[no-untyped-def]
+    data = tab.ellipses()
+    assert len(data["x"]) == 81
+    k = 40  # the centre of the 9 × 9 lattice
+    centre = np.array([[data["x"][k], data["y"][k]]])
+    eigen = np.linalg.eigvalsh(tab.session.connection.metric(centre)[0])
+    # {δr : δrᵀMδr = 1}: semi-axes 1/√λ, so the axis ratio is √(λ_max/λ_min)
+    assert data["width"][k] / data["height"][k] == pytest.approx(np.sqrt(eigen[1] / eigen[0]))
+    cell = (tab.session.connection.shape_range[1] - tab.session.connection.shape_range[0]) / 9
+    assert max(data["width"]) == pytest.approx(0.9 * cell)  # the largest fills 90 % of a cell

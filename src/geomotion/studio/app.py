@@ -34,6 +34,7 @@ def _figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
         "curve": ColumnDataSource(tab.curve()),
         "best": ColumnDataSource(tab.optimum_curve()),
         "points": ColumnDataSource(tab.points()),
+        "ellipses": ColumnDataSource(tab.ellipses()),
     }
     mapper = LinearColorMapper(
         palette=list(reversed(interp_palette(RdBu11, 256))), low=-heat["limit"], high=heat["limit"]
@@ -63,6 +64,20 @@ def _figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
         line_color="black",
         line_dash="dashed",
         legend_label="shape bounds",
+    )
+    sources["ellipse_layer"] = fig.ellipse(
+        x="x",
+        y="y",
+        width="width",
+        height="height",
+        angle="angle",
+        source=sources["ellipses"],
+        fill_alpha=0.0,
+        line_color="#555555",
+        line_width=1.0,
+        legend_label="metric ellipses",
+        visible=False,
+        name="metric-ellipses",
     )
     fig.line(
         "x", "y", source=sources["curve"], line_width=2.5, color="black", legend_label="drawn gait"
@@ -116,6 +131,7 @@ def locomotion_page(system: str = "low-re-swimmer") -> Any:
     direction_select = pn.widgets.Select(label="direction", options=["x", "y", "theta"])
     cost_select = pn.widgets.Select(label="cost", options=["pathlength", "inertial"])
     optimise_button = pn.widgets.Button(label="optimise", color="primary")
+    ellipse_toggle = pn.widgets.Checkbox(label="metric ellipses", value=False)
     best_readout = pn.pane.Markdown("", width=420)
 
     def refresh(redraw_field: bool = False) -> None:
@@ -123,6 +139,7 @@ def locomotion_page(system: str = "low-re-swimmer") -> Any:
         sources["curve"].data = tab.curve()
         sources["best"].data = tab.optimum_curve()
         if redraw_field:
+            sources["ellipses"].data = tab.ellipses()
             heat = tab.heat_map()
             sources["heat"].data = {k: v for k, v in heat.items() if k != "limit"}
             sources["mapper"].low, sources["mapper"].high = -heat["limit"], heat["limit"]
@@ -163,6 +180,11 @@ def locomotion_page(system: str = "low-re-swimmer") -> Any:
     for widget in (system_select, frame_select, direction_select, cost_select):
         widget.param.watch(on_choice, "value")
     optimise_button.on_click(on_optimise)
+
+    def on_ellipses(event: Any) -> None:
+        sources["ellipse_layer"].visible = bool(event.new)
+
+    ellipse_toggle.param.watch(on_ellipses, "value")
     csv_download = pn.widgets.FileDownload(
         callback=lambda: io.StringIO(tab.session.export_csv()),
         filename="gait.csv",
@@ -179,6 +201,7 @@ def locomotion_page(system: str = "low-re-swimmer") -> Any:
         frame_select,
         direction_select,
         cost_select,
+        ellipse_toggle,
         readout,
         alert,
         optimise_button,

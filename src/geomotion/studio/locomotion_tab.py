@@ -16,12 +16,15 @@ import numpy as np
 from geomotion.errors import GeomotionError
 from geomotion.studio.locomotion_session import LocomotionSession
 
-__all__ = ["CURVE_SAMPLES", "LocomotionTab", "readout_markdown"]
+__all__ = ["CURVE_SAMPLES", "ELLIPSE_GRID", "LocomotionTab", "readout_markdown"]
 
 #: points drawn along a gait curve
 CURVE_SAMPLES = 257
 #: grid of the constraint-curvature heat map, per axis
 HEAT_MAP_GRID = 61
+#: ellipses per axis of the metric layer, and the largest one's semi-major axis in grid cells
+ELLIPSE_GRID = 9
+ELLIPSE_FILL = 0.45
 
 
 def readout_markdown(session: LocomotionSession) -> str:
@@ -184,4 +187,31 @@ class LocomotionTab:
             "dw": [hi - lo],
             "dh": [hi - lo],
             "limit": limit,
+        }
+
+    def ellipses(self) -> dict[str, list[float]]:
+        """The metric's ellipses {δr : δrᵀMδr = 1} on a lattice, scaled to fit its cells.
+
+        Returns
+        -------
+        dict
+            ``x``, ``y`` (centres), ``width``, ``height`` (full axes, plot units) and
+            ``angle`` (rad) of each ellipse, as Bokeh's ellipse glyph takes them.
+        """
+        from geomotion.geometry.ellipses import ellipse_field
+        from geomotion.locomotion.connection import shape_grid
+
+        conn = self.session.connection
+        lo, hi = conn.shape_range
+        inset = 0.5 * (hi - lo) / ELLIPSE_GRID
+        _, mesh = shape_grid([(lo + inset, hi - inset)] * 2, ELLIPSE_GRID)
+        centres = mesh.reshape(-1, 2)
+        field = ellipse_field(centres, conn.metric(centres))
+        scale = ELLIPSE_FILL * 2.0 * inset / float(np.max(field.semi_major))
+        return {
+            "x": centres[:, 0].tolist(),
+            "y": centres[:, 1].tolist(),
+            "width": (2.0 * scale * field.semi_major).tolist(),
+            "height": (2.0 * scale * field.semi_minor).tolist(),
+            "angle": np.asarray(field.angle, dtype=float).tolist(),
         }
