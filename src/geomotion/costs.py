@@ -19,7 +19,8 @@ a limit ``u_max`` the time is ``C∞/√u_max``. Hölder's inequality orders the
 C∞``: ``∫ f·1 ≤ (∫ f⁴)^¼ (∫ 1)^¾`` gives the first, ``∫ f⁴ ≤ T max f⁴`` the second, with
 equality exactly when ``‖u‖`` is constant. With positive quadrature weights summing to ``T`` the
 same holds for the quadrature sums, and the refined maximum is at least every node value, so the
-reported numbers keep the order. ``max‖u‖`` is found on 16 equal steps per knot interval and
+reported numbers keep the order. ``max‖u‖`` is found on 16 equal steps per knot interval (at
+least 256 over the trajectory) and
 refined between them by :func:`~geomotion.geometry.peak.refined_maximum` (to rounding; tests
 compare it with a two-level brute force of 20 001 + 20 001 samples).
 """
@@ -171,14 +172,16 @@ def ic_tau(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
     return float(w @ parts.torque_cost_rate)
 
 
-_PEAK_STEPS = 16  # grid steps per knot interval for max‖u‖
+_PEAK_STEPS = 16  # grid steps per knot interval for max‖u‖ …
+_PEAK_CELLS = 256  # … and at least this many over the trajectory (a single interval wiggles)
 
 
 def peak_effort(system: Mechanism, traj: Trajectory) -> tuple[float, float]:
     """Largest actuator effort ``max‖u(t)‖`` along ``traj`` and when it happens.
 
-    A grid of 16 equal steps per knot interval, every local maximum near the largest refined
-    by nested grids (:func:`~geomotion.geometry.peak.refined_maximum`).
+    A grid of 16 equal steps per knot interval (at least 256 over the trajectory), every local
+    maximum near the largest refined by nested grids
+    (:func:`~geomotion.geometry.peak.refined_maximum`).
 
     Parameters
     ----------
@@ -201,7 +204,8 @@ def peak_effort(system: Mechanism, traj: Trajectory) -> tuple[float, float]:
         return np.asarray(np.linalg.norm(system.actuator_effort(q, qd, qdd), axis=-1))
 
     knots = np.asarray(traj.t, dtype=float)
-    steps = np.linspace(0.0, 1.0, _PEAK_STEPS + 1)[None, :]
+    per_interval = max(_PEAK_STEPS, -(-_PEAK_CELLS // max(knots.size - 1, 1)))
+    steps = np.linspace(0.0, 1.0, per_interval + 1)[None, :]
     grid = np.unique((knots[:-1, None] + np.diff(knots)[:, None] * steps).ravel())
     return refined_maximum(norm, grid)
 

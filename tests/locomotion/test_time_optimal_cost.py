@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 from click.testing import CliRunner
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import geomotion as gm
@@ -219,6 +219,8 @@ def test_gait_costs_keep_the_hoelder_order(seed, count, period, scale):
     duration=st.floats(0.05, 10.0),
     name=st.sampled_from(["point-mass", "two-link-arm", "gimbal"]),
 )
+# one knot interval over 8 s: a peak hid between the 16 grid steps of the interval (now ≥ 256)
+@example(seed=282857, knots=2, duration=8.0, name="gimbal")
 def test_trajectory_costs_keep_the_hoelder_order(seed, knots, duration, name):
     system = gm.get_system(name)
     rng = np.random.default_rng(seed)
