@@ -39,7 +39,7 @@ from geomotion.locomotion.reconstruction import (
     se2_compose,
     se2_exp,
 )
-from geomotion.locomotion.shifted_connection import ShiftedConnection
+from geomotion.locomotion.shifted_connection import own_frame_connection
 from geomotion.mechanics.potential_flow import crosses_itself
 
 __all__ = ["REPORT_RTOL", "GaitProblem", "self_intersects"]
@@ -70,8 +70,7 @@ def self_intersects(points: ArrayLike) -> bool:
 def _torque_function(connection: Connection) -> ca.Function:
     """CasADi ``(r, ṙ, r̈) ↦ (‖τ‖², ∂/∂r, ∂/∂ṙ, ∂/∂r̈)`` of the reduced metric."""
     n = connection.dim
-    while isinstance(connection, ShiftedConnection):
-        connection = connection.base  # the metric does not depend on the body frame
+    connection = own_frame_connection(connection)  # the metric does not depend on the frame
     if isinstance(connection, LocalConnection) and connection.locomotor.casadi_form:
         sym: Any = ca.SX
         r = sym.sym("r", n)
@@ -139,9 +138,8 @@ def _bracket_jacobians(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatA
 
 def _table_of(connection: Any) -> TabulatedConnection | None:
     """The table under ``connection`` (through derived frames), or None."""
-    while isinstance(connection, ShiftedConnection):
-        connection = connection.base
-    return connection if isinstance(connection, TabulatedConnection) else None
+    base = own_frame_connection(connection)
+    return base if isinstance(base, TabulatedConnection) else None
 
 
 class GaitProblem:
@@ -190,8 +188,6 @@ class GaitProblem:
         self._q0, self._q1, self._q2 = trig_matrices(self.count, np.arange(quad) / quad)
         self._torque: ca.Function | None = None
         self._last_displacement: tuple[bytes, tuple[FloatArray, FloatArray]] | None = None
-        #: ∂(curve at the quadrature nodes, flattened)/∂(waypoints, flattened): constant
-        self.curve_jacobian = np.kron(self._q0, np.eye(self.n))
 
     def _values(self, r: FloatArray) -> Any:
         """Connection values; a table is extended smoothly (its splines' polynomial pieces).

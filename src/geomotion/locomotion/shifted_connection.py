@@ -30,7 +30,7 @@ from geomotion._typing import FloatArray
 from geomotion.locomotion.connection import Connection, ConnectionValues, FrameChange
 from geomotion.locomotion.min_perturbation import transform_connection
 
-__all__ = ["ShiftedConnection", "transform_connection_derivative"]
+__all__ = ["ShiftedConnection", "own_frame_connection", "transform_connection_derivative"]
 
 
 def transform_connection_derivative(
@@ -172,3 +172,22 @@ class ShiftedConnection:
             ``[..., i, j, k] = ∂M_ij/∂r_k``.
         """
         return np.asarray(self.base.metric_derivative(q))
+
+
+def own_frame_connection(connection: Any) -> Any:
+    """The connection in the model's own frame under any derived frames of ``connection``.
+
+    Parameters
+    ----------
+    connection : Connection
+        Any connection.
+
+    Returns
+    -------
+    Connection
+        ``connection`` itself unless it is a :class:`ShiftedConnection`, else its base (the
+        metric, frame-independent, is that base's).
+    """
+    while isinstance(connection, ShiftedConnection):
+        connection = connection.base
+    return connection
