@@ -3,14 +3,17 @@
 The gait is a :class:`~geomotion.locomotion.paced_gait.PacedGait`: ``N`` waypoints evenly spaced
 in time, joined by the trigonometric interpolant. :class:`~geomotion.locomotion.gait_problem.
 GaitProblem` evaluates its displacement and cost with exact gradients; this module maximises
-``|g| / cost`` (efficiency) or ``|g|`` (displacement), eqs. 4.16–4.17, with SciPy's SLSQP
-(``method="nlp"``) or with the dissertation's soap-bubble flow (``method="soap-bubble"``,
+``|g| / cost`` (efficiency), ``|g|`` (displacement) or the Stokes ``∬D / cost``, eqs.
+4.16–4.19, with SciPy's SLSQP (``method="nlp"``, :mod:`~geomotion.locomotion.gait_nlp`) or with
+the dissertation's soap-bubble flow (``method="soap-bubble"``,
 :mod:`~geomotion.locomotion.soap_bubble`). ``direction`` ``x`` / ``y`` maximises the norm of the
 net translation subject to zero net rotation (invariant to the gait's start point and to
 rotations of the body frame); ``theta`` maximises the net rotation in the sign of the initial
-gait. The gait is kept inside the shape range at every quadrature node, and simple:
-star-shaped about its centroid and winding once. The optimum is re-evaluated with the
-adaptive integrator (relative tolerance 1e-8).
+gait. The gait is kept inside the shape range along the whole curve, and simple:
+star-shaped about its centroid and winding once. The waypoints are doubled from each optimum
+until the objective changes by less than ``tol``. Every reported number is that of the
+returned gait by :func:`~geomotion.locomotion.reconstruction.net_displacement` (the function
+``displacement`` reports; adaptive Magnus, relative tolerance 1e-10).
 
 Extending: any :class:`~geomotion.locomotion.Connection` can be optimised for the path-length
 cost; the inertial cost needs a CasADi form of the metric, which a
@@ -26,7 +29,6 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize
 
 from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError, SolverError
@@ -38,6 +40,7 @@ from geomotion.locomotion._limits import (
 )
 from geomotion.locomotion.connection import Connection, approximation_errors
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
+from geomotion.locomotion.gait_nlp import BOUND_TOL, gait_magnitude, solve_gait_within_bounds
 from geomotion.locomotion.gait_problem import GaitProblem, self_intersects
 from geomotion.locomotion.gait_result import GaitResult
 from geomotion.locomotion.paced_gait import PacedGait
@@ -129,10 +132,6 @@ def _active_bounds(curve: FloatArray, lo: float, hi: float) -> list[dict[str, An
         for side, bound in (("lower", lo), ("upper", hi))
         if np.any(np.abs(curve[:, var] - bound) < tol)
     ]
-
-
-def _magnitude(g: FloatArray, direction: str) -> float:
-    return float(np.hypot(g[0], g[1]) if direction in ("x", "y") else abs(g[2]))
 
 
 def optimize_gait(
@@ -251,7 +250,7 @@ def _optimize(
     bounds = shape_range or connection.shape_range
     _check_start(connection, initial, bounds)
     initial_g = net_displacement(connection, initial.as_gait())
-    scale = _magnitude(initial_g, direction)
+    scale = gait_magnitude(initial_g, direction)
     if scale < 1e-9:
         raise InvalidParameterError(
             f"the initial gait produces no net {direction} motion; efficiency is undefined "
@@ -314,6 +313,9 @@ class _Level:
     solve_time: float
     success: bool
     status: str
+    curve: FloatArray  # the gait at the problem's quadrature nodes
+    crossing: bool
+    excess: float  # how far the continuous gait leaves the bounds (0 within BOUND_TOL)
 
 
 def _check_start(connection: Connection, initial: PacedGait, bounds: tuple[float, float]) -> None:
@@ -361,7 +363,7 @@ def _objective_value(
     """The objective of a returned gait: ``|g|``, ``|g| / cost`` or ``|∬D_direction| / cost``."""
     if objective == "stokes" and stokes is not None:
         return abs(float(stokes[GAIT_DIRECTIONS.index(direction)])) / cost
-    moved = _magnitude(g, direction)
+    moved = gait_magnitude(g, direction)
     return moved if objective == "displacement" else moved / cost
 
 
@@ -385,7 +387,7 @@ def _solve_level(
     initial_g, cost0 = reference
     t0 = time.perf_counter()
     if method == "nlp":
-        waypoints, iterations, success, status = _solve_within_bounds(
+        waypoints, iterations, success, status = solve_gait_within_bounds(
             problem, start.waypoints, (initial_g, cost0), choices, max_iterations
         )
     else:
@@ -406,51 +408,28 @@ def _solve_level(
     final = PacedGait(waypoints, 1.0)
     exact = net_displacement(connection, final.as_gait())
     costs = gait_costs(connection, final)
-    if self_intersects(problem.curve(final.waypoints)) and success:
+    curve = problem.curve(final.waypoints)
+    crossing = self_intersects(curve)
+    if crossing and success:
         success, status = False, "the optimised gait crosses itself"
+    lo, hi = problem.bounds
+    excess = problem.bound_excess(final.waypoints)[0]
     stokes = stokes_displacement(connection, final.as_gait()) if objective == "stokes" else None
     value = _objective_value(objective, exact, stokes, direction, float(costs.optimised(cost)))
     return _Level(
-        final, exact, stokes, costs, value, int(iterations), solve_time, bool(success), status
+        final,
+        exact,
+        stokes,
+        costs,
+        value,
+        int(iterations),
+        solve_time,
+        bool(success),
+        status,
+        curve,
+        crossing,
+        excess if excess > BOUND_TOL * (hi - lo) else 0.0,
     )
-
-
-#: how far (relative to the shape range) the continuous gait may leave its bounds unreported
-BOUND_TOL = 1e-9
-#: rounds of adding the phases where the curve bulged beyond a bound between nodes
-_BOUND_ROUNDS = 3
-
-
-def _solve_within_bounds(
-    problem: GaitProblem,
-    w0: FloatArray,
-    reference: tuple[FloatArray, float],
-    choices: tuple[str, str, str, str],
-    max_iterations: int,
-) -> tuple[FloatArray, int, bool, str]:
-    """SLSQP, then again with the bounds also where the continuous curve left them.
-
-    The bounds are constraints at the quadrature nodes; between them the trigonometric curve
-    of a bound-pressing optimum bulges out. Each round adds the phases of those bulges (an
-    exchange method for the semi-infinite constraint), at most three times, until the whole
-    curve is inside to :data:`BOUND_TOL` of the range; the result reports what is left
-    (:attr:`GaitResult.bound_excess`).
-    """
-    objective, direction, cost, _ = choices
-    initial_g, cost0 = reference
-    lo, hi = problem.bounds
-    extra = np.zeros(0)
-    w, total = w0, 0
-    for _ in range(_BOUND_ROUNDS):
-        w, iterations, success, status = _solve_nlp(
-            problem, w, initial_g, cost0, objective, direction, cost, max_iterations, extra
-        )
-        total += iterations
-        excess, times = problem.bound_excess(w)
-        if excess <= BOUND_TOL * (hi - lo) or not success:
-            break
-        extra = np.concatenate([extra, times])
-    return w, total, success, status
 
 
 def _result(
@@ -466,10 +445,6 @@ def _result(
     """The :class:`GaitResult` of ``level``, with the refinement history ``levels``."""
     objective, direction, cost, method = choices
     initial_g, cost0 = reference
-    problem = GaitProblem(connection, level.gait.count, shape_range=bounds)
-    curve = problem.curve(level.gait.waypoints)
-    excess = problem.bound_excess(level.gait.waypoints)[0]
-    excess = excess if excess > BOUND_TOL * (bounds[1] - bounds[0]) else 0.0
     index = next(k for k, item in enumerate(levels) if item is level)
     error = _change(levels[: index + 1]) if index > 0 else None
     status = level.status + (f"; {note}" if note else "")
@@ -484,14 +459,14 @@ def _result(
         displacement=level.displacement,
         costs=level.costs,
         cost=value,
-        efficiency=_magnitude(level.displacement, direction) / value,
-        active_bounds=_active_bounds(curve, *bounds),
+        efficiency=gait_magnitude(level.displacement, direction) / value,
+        active_bounds=_active_bounds(level.curve, *bounds),
         iterations=sum(item.iterations for item in levels),
         solve_time_s=sum(item.solve_time for item in levels),
         success=level.success,
         status=status,
-        self_intersecting=self_intersects(curve),
-        initial_efficiency=_magnitude(initial_g, direction) / cost0,
+        self_intersecting=level.crossing,
+        initial_efficiency=gait_magnitude(initial_g, direction) / cost0,
         initial_displacement=initial_g,
         method=method,
         refinement=[
@@ -501,93 +476,7 @@ def _result(
         discretisation_error=error,
         tol=tol,
         accuracy=approximation_errors(connection),
-        bound_excess=excess,
+        bound_excess=level.excess,
         stokes_displacement=level.stokes,
     )
     return require_finite(result, "the gait optimiser")
-
-
-def _solve_nlp(
-    problem: GaitProblem,
-    w0: FloatArray,
-    initial_g: FloatArray,
-    cost0: float,
-    objective: str,
-    direction: str,
-    cost: str,
-    max_iterations: int,
-    extra_times: FloatArray | None = None,
-) -> tuple[FloatArray, int, bool, str]:
-    """SLSQP on the discrete problem: simple, inside the bounds, no net rotation for x/y.
-
-    ``initial_g`` and ``cost0`` are the start's displacement and cost (they scale the
-    objective); the bounds hold at the quadrature nodes and at ``extra_times``.
-    """
-    lo, hi = problem.bounds
-    scale = _magnitude(initial_g, direction)
-    sign = float(np.sign(initial_g[2])) if direction == "theta" else 1.0
-    orientation = float(np.sign(PacedGait(w0, 1.0).as_gait().signed_area()) or 1.0)
-    shape = w0.shape
-
-    def moved(w: FloatArray) -> tuple[float, FloatArray]:
-        value, grad = problem.moved(w, direction)
-        return sign * value, sign * grad
-
-    if objective == "stokes":
-        component = GAIT_DIRECTIONS.index(direction)
-        start_value = float(problem.stokes(w0)[0][component])
-        if abs(start_value) < 1e-12:
-            raise InvalidParameterError(
-                f"the initial gait encloses no Stokes {direction} displacement (∬D ≈ 0); "
-                "move or enlarge it"
-            )
-        scale, sign = abs(start_value), float(np.sign(start_value))
-
-        def moved(w: FloatArray) -> tuple[float, FloatArray]:
-            value, grad = problem.stokes(w)
-            return sign * float(value[component]), sign * grad[component]
-
-    def fun(x: FloatArray) -> tuple[float, FloatArray]:
-        w = x.reshape(shape)
-        d, dd = moved(w)
-        if objective == "displacement":
-            return -d / scale, -dd.ravel() / scale
-        c, dc = problem.cost(cost, w)
-        eta = d / c
-        deta = dd / c - d / c**2 * dc
-        norm = scale / cost0
-        return -eta / norm, -deta.ravel() / norm
-
-    curve_at = problem.bound_matrix(problem.bound_times(extra_times))  # (K n, N n), constant
-    bound_jacobian = np.vstack([curve_at, -curve_at])
-    constraints: list[dict[str, Any]] = [
-        {
-            "type": "ineq",
-            "fun": lambda x: problem.star_constraints(x.reshape(shape), orientation)[0],
-            "jac": lambda x: problem.star_constraints(x.reshape(shape), orientation)[1].reshape(
-                problem.quad, -1
-            ),
-        },
-        {
-            "type": "ineq",
-            "fun": lambda x: np.concatenate([curve_at @ x - lo, hi - curve_at @ x]),
-            "jac": lambda x: bound_jacobian,
-        },
-    ]
-    if direction != "theta" and objective != "stokes":
-        constraints.append(
-            {
-                "type": "eq",
-                "fun": lambda x: np.array([problem.displacement(x.reshape(shape))[0][2]]),
-                "jac": lambda x: problem.displacement(x.reshape(shape))[1][2].reshape(1, -1),
-            }
-        )
-    sol = minimize(
-        fun,
-        w0.ravel(),
-        jac=True,
-        method="SLSQP",
-        constraints=constraints,
-        options={"maxiter": int(max_iterations), "ftol": 1e-10},
-    )
-    return sol.x.reshape(shape), int(sol.nit), bool(sol.success), str(sol.message)
