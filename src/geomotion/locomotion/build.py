@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -112,8 +113,6 @@ def tabulate(
         With ``provenance["tabulated"]``: ``grid``, ``range`` and ``interpolation_error``
         (:func:`interpolation_error`, kept in the cache with the table).
     """
-    from geomotion.locomotion.connection import connection_from_pfaffian
-
     check_grid_nodes([len(a) for a in axes], len(axes), "the tabulation grid", "TABULATION_SHAPES")
     file = cache_folder() / f"{_key(locomotor, axes)}.npz"
     cached = _read_cache(file, axes, locomotor.shape_dim) if cache else None
@@ -129,9 +128,7 @@ def tabulate(
             from tqdm import tqdm
 
             rows = tqdm(flat, desc=f"tabulating {locomotor.name}", leave=False, unit="shape")
-        pfaffian = np.stack([locomotor.pfaffian_values(r) for r in rows])
-        zeros = np.zeros(pfaffian.shape + (len(axes),))
-        values = connection_from_pfaffian(pfaffian, zeros)
+        values = _values_at(locomotor, rows)
         a = values.connection.reshape(mesh.shape[:-1] + values.connection.shape[-2:])
         m = values.metric.reshape(mesh.shape[:-1] + values.metric.shape[-2:])
     table = TabulatedConnection(
@@ -177,18 +174,26 @@ def interpolation_error(locomotor: Locomotor, table: TabulatedConnection) -> flo
     float
         ``max |A_spline − A| / max |A|`` over the check points (relative, dimensionless).
     """
-    from geomotion.locomotion.connection import connection_from_pfaffian
-
     picks = []
     for ax in table.axes:
         cells = np.linspace(0, ax.size - 2, _CHECK_CELLS).round().astype(int)
         picks.append(0.5 * (ax[cells] + ax[cells + 1]))
     points = np.stack(np.meshgrid(*picks, indexing="ij"), axis=-1).reshape(-1, table.dim)
-    pfaffian = np.stack([locomotor.pfaffian_values(r) for r in points])
-    zeros = np.zeros(pfaffian.shape + (table.dim,))
-    exact = connection_from_pfaffian(pfaffian, zeros).connection
+    exact = _values_at(locomotor, points).connection
     gap = np.max(np.abs(table.values(points).connection - exact))
     return float(gap / max(float(np.max(np.abs(table.grid_connection))), 1e-300))
+
+
+def _values_at(locomotor: Locomotor, shapes: Iterable[FloatArray]) -> Any:
+    """Connection and metric of a model without closed-form derivatives, shape by shape.
+
+    Its :meth:`~Locomotor.pfaffian_values` have no derivative: ``∂A``/``∂M`` come out zero
+    (a table's derivatives are those of its spline).
+    """
+    from geomotion.locomotion.connection import connection_from_pfaffian
+
+    pfaffian = np.stack([locomotor.pfaffian_values(r) for r in shapes])
+    return connection_from_pfaffian(pfaffian, np.zeros(pfaffian.shape + (locomotor.shape_dim,)))
 
 
 def _read_cache(
