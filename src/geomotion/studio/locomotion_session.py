@@ -110,14 +110,13 @@ class LocomotionSession:
         params: dict[str, Any] | None = None,
         waypoints: int | None = None,
     ) -> None:
+        from geomotion.locomotion._arguments import checked_choice
         from geomotion.locomotion.gait_optimizer import GAIT_COSTS, GAIT_DIRECTIONS
         from geomotion.locomotion.models import locomotion_model
         from geomotion.locomotion.reconstruction import COST_WAYPOINTS
 
-        if direction not in GAIT_DIRECTIONS:
-            raise InvalidParameterError(f"`direction` must be one of {', '.join(GAIT_DIRECTIONS)}")
-        if cost not in GAIT_COSTS:
-            raise InvalidParameterError(f"`cost` must be one of {', '.join(GAIT_COSTS)}")
+        checked_choice(direction, "direction", GAIT_DIRECTIONS)
+        checked_choice(cost, "cost", GAIT_COSTS)
         self.system, self.frame, self.params = system, frame, dict(params or {})
         self.direction, self.cost = direction, cost
         self.waypoints = COST_WAYPOINTS if waypoints is None else waypoints
@@ -381,10 +380,14 @@ class LocomotionSession:
 def _ellipse_points(
     centre: ArrayLike, semi_axes: ArrayLike, angle: float, count: int
 ) -> FloatArray:
-    """``count`` points evenly in phase on an ellipse (clockwise for a negative first axis)."""
-    c = np.asarray(centre, dtype=float)
+    """``count`` points evenly in phase on an ellipse (clockwise for a negative first axis).
+
+    A negative first axis mirrors the ellipse through its centre along that axis: the points
+    start on the opposite side and run clockwise (the ellipse turned by π, run backwards).
+    """
+    from geomotion.locomotion.gaits import EllipseGait
+
     a, b = (float(v) for v in np.asarray(semi_axes, dtype=float))
-    t = 2.0 * np.pi * np.arange(count) / count
-    local = np.stack([a * np.cos(t), abs(b) * np.sin(t)], axis=1)
-    rot = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
-    return np.asarray(c + local @ rot.T, dtype=float)
+    mirrored = a < 0
+    ellipse = EllipseGait(centre, (abs(a), abs(b)), angle + (np.pi if mirrored else 0.0), mirrored)
+    return np.asarray(ellipse.point(np.arange(count) / count), dtype=float)
