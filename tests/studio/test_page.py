@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-import urllib.request
 
 import numpy as np
 import pytest
@@ -61,24 +60,34 @@ def test_optimise_draws_the_optimum_beside_the_drawing(tab) -> None:  # type: ig
     assert len(best["x"]) > 100 and best["x"] != tab.curve()["x"]
 
 
+def _get_when_listening(url: str, wait: float = 30.0) -> tuple[str, int]:
+    """The page at ``url`` once the server accepts connections (an HTTP error is not retried)."""
+    import time
+    import urllib.error
+
+    end = time.monotonic() + wait
+    while True:
+        try:
+            with urllib.request.urlopen(url, timeout=60) as page:
+                return page.read().decode(), page.status
+        except urllib.error.HTTPError:
+            raise
+        except OSError:
+            if time.monotonic() > end:
+                raise
+            time.sleep(0.2)
+
+
 def test_the_page_is_served_locally_without_a_cdn() -> None:
     from geomotion.studio.app import free_port, serve_studio
 
     port = free_port()
     server = serve_studio("low-re-swimmer", port=port, open_browser=False)
     try:
-        for _ in range(100):
-            try:
-                page = urllib.request.urlopen(f"http://127.0.0.1:{port}/studio", timeout=30)
-                break
-            except OSError:
-                import time
-
-                time.sleep(0.2)
-        html = page.read().decode()
+        html, status = _get_when_listening(f"http://127.0.0.1:{port}/studio")
     finally:
         server.stop()
-    assert page.status == 200 and "bokeh" in html
+    assert status == 200 and "bokeh" in html
     sources = re.findall(r'src="([^"]+)"', html)
     assert sources and all(not s.startswith(("http:", "https:", "//")) for s in sources)
     assert "cdn" not in html.lower()
