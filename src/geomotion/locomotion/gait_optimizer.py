@@ -98,7 +98,7 @@ def _refinement(tol: Any, max_waypoints: Any, count: int) -> tuple[float, int]:
     if max_waypoints is None:
         return tol, max(GAIT_MAX_WAYPOINTS, count)
     most = whole_number(max_waypoints, "max_waypoints", minimum=count)
-    check_optimizer_waypoints(most, "max_waypoints")
+    check_optimizer_waypoints(most, "`max_waypoints`")
     return tol, most
 
 
