@@ -52,7 +52,7 @@ class CompiledArray:
     shared : bool
         Compile all entries into one NumPy function with common subexpressions shared across
         entries (faster for large related entries, e.g. link Jacobians); each result is still
-        broadcast to the batch shape separately.
+        broadcast to the batch shape separately (by the assignment into the output).
     """
 
     def __init__(self, symbols: Sequence[sp.Symbol], expression: Any, shared: bool = False) -> None:
@@ -81,10 +81,10 @@ class CompiledArray:
         out = np.empty(batch + (len(self._flat),))
         if self.shared and self._flat:
             for index, value in enumerate(self._numpy[0](*parts)):
-                out[..., index] = np.broadcast_to(value, batch)
+                out[..., index] = value  # a constant entry broadcasts in the assignment
         else:
             for index, fn in enumerate(self._numpy):
-                out[..., index] = np.broadcast_to(fn(*parts), batch)
+                out[..., index] = fn(*parts)
         return out.reshape(batch + self.shape)
 
     @cached_property
