@@ -96,6 +96,21 @@ def test_refined_maximum_finds_a_peak_between_grid_points():
     assert np.cos(2 * np.pi * where) == pytest.approx(0.25, abs=1e-6)
 
 
+def test_refinement_stops_once_the_brackets_are_flat_to_rounding():
+    calls = []
+
+    def peaked(t):
+        calls.append(np.size(t))
+        return 3.0 + np.cos(2.0 * (t - 0.3))
+
+    value, time = refined_maximum(peaked, np.linspace(-1, 1, 17))
+    assert value == 4.0 and time == pytest.approx(0.3, abs=1e-6)
+    assert len(calls) < 1 + 8  # the grid, then fewer than eight levels
+    constant = []
+    refined_maximum(lambda t: constant.append(1) or np.ones_like(t), np.linspace(0, 1, 9))
+    assert len(constant) == 2  # the grid and one level: flat at once
+
+
 def test_constant_speed_circle_has_all_three_costs_equal():
     """Flat metric m·I, radius R, period T: ‖τ‖ = m R ω² is constant, so C_i = C_ii = C∞."""
     m, radius, period = 0.7, 1.3, 2.5

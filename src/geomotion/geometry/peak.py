@@ -3,8 +3,11 @@
 Used for the time-optimal cost ``C∞ = T·√max‖τ‖`` (:mod:`geomotion.costs`,
 :mod:`geomotion.locomotion.gait_costs`): the maximum over quadrature nodes is only a lower bound,
 so every local maximum of the grid values is refined on its two neighbouring cells by nested
-grids (65 samples, the bracket shrunk 32-fold around the best one, eight times: to ``1e-12`` of
-the cell width in time), all maxima at once (one vectorised call per level). Only the local
+grids (65 samples, the bracket shrunk 32-fold around the best one, at most eight times: to
+``1e-12`` of the cell width in time), all maxima at once (one vectorised call per level). The
+levels stop early once the function varies by no more than rounding (``4·eps·|max|``) across
+every bracket: the best sample of a bracket is then within rounding of its maximum, and further
+levels could only change the value in its last bit. Only the local
 maxima within 25 % of the largest grid value (at most the 16 largest) are refined: on a grid
 that resolves the function, refinement raises a grid maximum by far less than that. At a
 smooth maximum the value's error is quadratic in the time error, so the value is exact to
@@ -26,6 +29,7 @@ _POINTS = 65  # samples per bracket and level: each level shrinks the bracket 32
 _LEVELS = 8  # 32**8 ≈ 1e12
 _MARGIN = 0.25  # local maxima this far (relative) below the largest grid value are not refined
 _CANDIDATES = 16  # at most this many local maxima are refined, the largest first
+_FLAT = 4.0 * np.finfo(float).eps  # a bracket this flat (relative) holds its maximum to rounding
 
 
 def _brackets(
@@ -91,6 +95,8 @@ def refined_maximum(
         if best_v.size and float(best_v.max()) > value:
             j = int(np.argmax(best_v))
             value, time = float(best_v[j, 0]), float(best_t[j, 0])
+        if not found.size or float(np.ptp(found, axis=1).max()) <= _FLAT * abs(value):
+            break
         spacing = (hi - lo) / (_POINTS - 1)
         lo, hi = best_t - spacing, best_t + spacing
         if period is None:
