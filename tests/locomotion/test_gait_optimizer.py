@@ -210,3 +210,40 @@ def test_cli_gait_soap_bubble(tmp_path):
         main, ["gait", "low-re-swimmer", "--method", "soap-bubble", "--max-iterations", "3"]
     )
     assert short.exit_code == 2 and "did not converge" in short.output
+
+
+@pytest.mark.parametrize("method", ["nlp", "soap-bubble"])
+def test_progress_reports_every_iteration_of_every_level(low_re, method):
+    seen = []
+    result = optimize_gait(
+        low_re, initial(1.0, 8), method=method, max_iterations=400, progress=seen.append
+    )
+    levels = sorted({p.level for p in seen})
+    assert levels == list(range(len(result.refinement)))
+    total = 0
+    for index, level in enumerate(result.refinement):
+        mine = [p for p in seen if p.level == index]
+        assert [p.iteration for p in mine] == list(range(1, len(mine) + 1))
+        assert {p.waypoints for p in mine} == {level["waypoints"]}
+        total += len(mine)
+    assert total == result.iterations
+    # the first level's last report is the discrete objective of its optimum over the start's
+    first = [p for p in seen if p.level == 0][-1]
+    assert first.relative_objective == pytest.approx(
+        result.refinement[0]["objective"] / result.initial_efficiency, rel=2e-2
+    )
+    assert "waypoints" in first.summary()
+
+
+def test_a_raising_progress_callback_stops_the_optimisation(low_re):
+    class Stop(Exception):
+        pass
+
+    def stop_at_three(progress):
+        if progress.iteration == 3:
+            raise Stop
+
+    with pytest.raises(Stop):
+        optimize_gait(low_re, initial(1.0, 8), progress=stop_at_three)
+    with pytest.raises(InvalidParameterError, match="progress"):
+        optimize_gait(low_re, initial(1.0, 8), progress=3)

@@ -49,7 +49,7 @@ from geomotion.locomotion.gait_optimizer import (
     optimize_gait,
 )
 from geomotion.locomotion.gait_problem import GaitProblem
-from geomotion.locomotion.gait_result import GaitResult
+from geomotion.locomotion.gait_result import GaitProgress, GaitResult
 from geomotion.locomotion.gaits import (
     CircleGait,
     EllipseGait,
@@ -109,6 +109,7 @@ __all__ = [
     "GaitCosts",
     "GaitPacing",
     "GaitProblem",
+    "GaitProgress",
     "GaitResult",
     "LocalConnection",
     "LocomotionModel",

@@ -9,6 +9,7 @@ trigonometric curve bulged beyond them between the constraint nodes.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -54,6 +55,7 @@ def solve_gait_within_bounds(
     reference: tuple[FloatArray, float],
     choices: tuple[str, str, str, str],
     max_iterations: int,
+    report: Callable[[int, float], object] | None = None,
 ) -> tuple[FloatArray, int, bool, str]:
     """SLSQP, then again with the bounds also where the continuous curve left them.
 
@@ -75,6 +77,9 @@ def solve_gait_within_bounds(
         Objective, direction, cost and method.
     max_iterations : int
         SLSQP iterations per round.
+    report : callable, optional
+        Called after every iteration with the iterations so far (summed over the rounds) and
+        the objective over the initial gait's.
 
     Returns
     -------
@@ -91,7 +96,16 @@ def solve_gait_within_bounds(
     w, total = w0, 0
     for _ in range(_BOUND_ROUNDS):
         w, iterations, success, status = solve_gait_nlp(
-            problem, w, initial_g, cost0, objective, direction, cost, max_iterations, extra
+            problem,
+            w,
+            initial_g,
+            cost0,
+            objective,
+            direction,
+            cost,
+            max_iterations,
+            extra,
+            _offset(report, total),
         )
         total += iterations
         excess, times = problem.bound_excess(w)
@@ -99,6 +113,15 @@ def solve_gait_within_bounds(
             break
         extra = np.concatenate([extra, times])
     return w, total, success, status
+
+
+def _offset(
+    report: Callable[[int, float], object] | None, done: int
+) -> Callable[[int, float], object] | None:
+    """``report`` with the iterations of earlier rounds added."""
+    if report is None:
+        return None
+    return lambda iteration, value: report(done + iteration, value)
 
 
 def solve_gait_nlp(
@@ -111,6 +134,7 @@ def solve_gait_nlp(
     cost: str,
     max_iterations: int,
     extra_times: FloatArray | None = None,
+    report: Callable[[int, float], object] | None = None,
 ) -> tuple[FloatArray, int, bool, str]:
     """SLSQP on the discrete problem: simple, inside the bounds, no net rotation for x/y.
 
@@ -133,6 +157,9 @@ def solve_gait_nlp(
         SLSQP iterations.
     extra_times : ndarray, optional
         Further phases at which the bounds hold.
+    report : callable, optional
+        Called after every iteration with its number and the objective over the initial
+        gait's (the SLSQP objective is that ratio, negated).
 
     Returns
     -------
@@ -200,6 +227,13 @@ def solve_gait_nlp(
                 "jac": lambda x: problem.displacement(x.reshape(shape))[1][2].reshape(1, -1),
             }
         )
+    count = [0]
+
+    def callback(intermediate_result: Any) -> None:
+        count[0] += 1
+        if report is not None:
+            report(count[0], -float(intermediate_result.fun))
+
     sol = minimize(
         fun,
         w0.ravel(),
@@ -207,5 +241,6 @@ def solve_gait_nlp(
         method="SLSQP",
         constraints=constraints,
         options={"maxiter": int(max_iterations), "ftol": 1e-10},
+        callback=callback,
     )
     return sol.x.reshape(shape), int(sol.nit), bool(sol.success), str(sol.message)

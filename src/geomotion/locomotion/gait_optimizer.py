@@ -25,6 +25,7 @@ one from their grid).
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -42,7 +43,7 @@ from geomotion.locomotion.connection import Connection, approximation_errors
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gait_nlp import BOUND_TOL, gait_magnitude, solve_gait_within_bounds
 from geomotion.locomotion.gait_problem import GaitProblem, self_intersects
-from geomotion.locomotion.gait_result import GaitResult
+from geomotion.locomotion.gait_result import GaitProgress, GaitResult
 from geomotion.locomotion.paced_gait import PacedGait
 from geomotion.locomotion.reconstruction import net_displacement, stokes_displacement
 from geomotion.locomotion.soap_bubble import soap_bubble_flow
@@ -146,6 +147,7 @@ def optimize_gait(
     method: str = "nlp",
     tol: float = GAIT_TOL,
     max_waypoints: int | None = None,
+    progress: Callable[[GaitProgress], object] | None = None,
 ) -> GaitResult:
     """Maximum-displacement or maximum-efficiency gait from ``initial`` (§4.6, eqs. 4.16–4.17).
 
@@ -181,6 +183,10 @@ def optimize_gait(
         Most waypoints the refinement may use (default 32; ceiling 64,
         ``GEOMOTION_MAX_GAIT_WAYPOINTS``); ``initial.count`` switches refinement off. The
         result says whether ``tol`` was met (:attr:`GaitResult.refined`).
+    progress : callable, optional
+        Called with a :class:`~geomotion.locomotion.gait_result.GaitProgress` after every
+        solver iteration (in the calling thread; an exception it raises stops the
+        optimisation and propagates).
 
     Returns
     -------
@@ -203,6 +209,8 @@ def optimize_gait(
     check_optimizer_waypoints(initial.count)
     if max_iterations is None:
         max_iterations = 500 if method == "nlp" else 3000
+    if progress is not None and not callable(progress):
+        raise InvalidParameterError(f"`progress` must be callable, got {type(progress).__name__}")
     max_iterations = whole_number(max_iterations, "max_iterations", minimum=None)
     if max_iterations < 1:
         raise InvalidParameterError(f"max_iterations must be at least 1, got {max_iterations}")
@@ -228,6 +236,7 @@ def optimize_gait(
             shape_range,
             int(max_iterations),
             _refinement(tol, max_waypoints, initial.count),
+            progress,
         )
 
 
@@ -238,6 +247,7 @@ def _optimize(
     shape_range: tuple[float, float] | None,
     max_iterations: int,
     refinement: tuple[float, int],
+    progress: Callable[[GaitProgress], object] | None = None,
 ) -> GaitResult:
     """The optimisation proper, on checked arguments (see :func:`optimize_gait`).
 
@@ -264,7 +274,13 @@ def _optimize(
     while True:
         try:
             level = _solve_level(
-                connection, start, choices, shape_range, max_iterations, (initial_g, cost0)
+                connection,
+                start,
+                choices,
+                shape_range,
+                max_iterations,
+                (initial_g, cost0),
+                _level_reporter(progress, start.count, len(levels)),
             )
         except GeomotionError as exc:
             if not levels:
@@ -298,6 +314,15 @@ def _optimize(
         if not level.success or converged or 2 * level.gait.count > max_waypoints:
             return _result(connection, choices, level, levels, (initial_g, cost0), bounds, tol)
         start = PacedGait.from_gait(level.gait.as_gait(), 2 * level.gait.count)
+
+
+def _level_reporter(
+    progress: Callable[[GaitProgress], object] | None, waypoints: int, level: int
+) -> Callable[[int, float], object] | None:
+    """The solver's ``(iteration, value)`` report as a :class:`GaitProgress` of one level."""
+    if progress is None:
+        return None
+    return lambda iteration, value: progress(GaitProgress(waypoints, level, iteration, value))
 
 
 @dataclass(frozen=True)
@@ -380,6 +405,7 @@ def _solve_level(
     shape_range: tuple[float, float] | None,
     max_iterations: int,
     reference: tuple[FloatArray, float],
+    report: Callable[[int, float], object] | None = None,
 ) -> _Level:
     """Optimise at ``start.count`` waypoints and evaluate the optimum exactly."""
     objective, direction, cost, method = choices
@@ -388,7 +414,7 @@ def _solve_level(
     t0 = time.perf_counter()
     if method == "nlp":
         waypoints, iterations, success, status = solve_gait_within_bounds(
-            problem, start.waypoints, (initial_g, cost0), choices, max_iterations
+            problem, start.waypoints, (initial_g, cost0), choices, max_iterations, report
         )
     else:
         flowed = soap_bubble_flow(
@@ -399,6 +425,7 @@ def _solve_level(
             cost=cost,
             max_iterations=max_iterations,
             shape_range=shape_range,
+            report=report,
         )
         waypoints, iterations = flowed.gait.waypoints, flowed.iterations
         success, status = flowed.converged, flowed.message

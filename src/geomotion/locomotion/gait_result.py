@@ -14,10 +14,45 @@ from geomotion._typing import FloatArray
 from geomotion.locomotion.gait_costs import GaitCosts
 from geomotion.locomotion.paced_gait import PacedGait
 
-__all__ = ["GaitResult"]
+__all__ = ["GaitProgress", "GaitResult"]
 
 #: the body-velocity components, in the order of a displacement ``(x, y, θ)``
 _COMPONENTS = ("x", "y", "theta")
+
+
+@dataclass(frozen=True)
+class GaitProgress:
+    """Where a running gait optimisation is: sent to ``optimize_gait``'s ``progress`` callback.
+
+    Attributes
+    ----------
+    waypoints : int
+        Waypoints of the refinement level being solved.
+    level : int
+        Which level (0 first; each doubles the waypoints).
+    iteration : int
+        Solver iterations so far at this level (SLSQP iterations or flow steps).
+    relative_objective : float
+        The solver's objective at its current iterate over that of the initial gait
+        (dimensionless; the discrete problem's value, not yet the exact re-evaluation).
+    """
+
+    waypoints: int
+    level: int
+    iteration: int
+    relative_objective: float
+
+    def summary(self) -> str:
+        """One line for a progress display.
+
+        Returns
+        -------
+        str
+        """
+        return (
+            f"level {self.level} ({self.waypoints} waypoints), iteration {self.iteration}: "
+            f"objective {self.relative_objective:.6g} × the start's"
+        )
 
 
 @dataclass(frozen=True)

@@ -9,6 +9,7 @@ at an optimum.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -153,6 +154,7 @@ def soap_bubble_flow(
     tolerance: float = 1e-7,
     rotation_penalty: float = 100.0,
     shape_range: tuple[float, float] | None = None,
+    report: Callable[[int, float], object] | None = None,
 ) -> FlowResult:
     """Integrate the soap-bubble gradient flow ``ẇ = ∇η`` (eq. 4.16) to its equilibrium.
 
@@ -183,6 +185,9 @@ def soap_bubble_flow(
         ``μ`` of the zero-rotation penalty ``μθ²`` (translations), 1/rad².
     shape_range : (float, float), optional
         Bounds of every shape variable.
+    report : callable, optional
+        Called after every step with the step count and the flowed objective over its
+        initial value.
 
     Returns
     -------
@@ -209,6 +214,7 @@ def soap_bubble_flow(
 
     w = np.clip(initial.waypoints, lo, hi)
     f, grad = value(w)
+    f0 = abs(f) or 1.0
     step = 1e-2 / max(float(np.max(np.abs(grad))), 1e-12)
     iterations = 0
     converged = False
@@ -223,6 +229,8 @@ def soap_bubble_flow(
         s, y = trial - w, grad_trial - grad
         converged = np.max(np.abs(s)) < tolerance * max(1.0, float(np.max(np.abs(w))))
         w, f, grad = trial, f_trial, grad_trial
+        if report is not None:
+            report(iterations, f / f0)
         if converged:
             break
         curvature = -float(np.sum(s * y))
