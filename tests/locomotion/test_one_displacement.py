@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from geomotion.errors import InvalidParameterError
 from geomotion.locomotion.build import minimum_perturbation_connection
 from geomotion.locomotion.gait_optimizer import optimize_gait
 from geomotion.locomotion.gait_problem import GaitProblem
@@ -138,3 +139,33 @@ def test_a_tables_interpolation_error_is_stated_and_shrinks_at_fourth_order() ->
         )
         assert errors[-1] / 10 < actual < errors[-1] * 10
     assert errors[1] < errors[0] / 8  # cubic splines: ~h⁴
+
+
+def test_progress_callable_reports_every_tabulated_shape_and_the_frame_solve() -> None:
+    from geomotion.locomotion.build import build_connection, tabulate
+    from geomotion.locomotion.connection import shape_grid
+    from geomotion.systems.locomotors import get_locomotor
+
+    swimmer = get_locomotor("low-re-swimmer")
+    axes, _ = shape_grid([swimmer.shape_range] * 2, 5)
+    seen: list[tuple[str, int, int]] = []
+    tabulate(swimmer, axes, cache=False, progress=lambda *step: seen.append(step))
+    assert [done for _, done, _ in seen] == list(range(26))
+    assert {total for _, _, total in seen} == {25} and "tabulating" in seen[0][0]
+    frames: list[tuple[str, int, int]] = []
+    build_connection(
+        swimmer, frame="minimum-perturbation", grid=11, progress=lambda *step: frames.append(step)
+    )
+    assert [(done, total) for _, done, total in frames] == [(0, 1), (1, 1)]
+    assert "minimum-perturbation" in frames[0][0]
+    with pytest.raises(InvalidParameterError, match="progress"):
+        build_connection(swimmer, progress="yes")
+
+
+@pytest.mark.parametrize("grid", [4, 7, 10])
+def test_a_frame_grid_too_coarse_for_its_pose_spline_is_refused_by_name(grid) -> None:
+    from geomotion.locomotion.build import build_connection
+    from geomotion.systems.locomotors import get_locomotor
+
+    with pytest.raises(InvalidParameterError, match="at least 11 points per axis"):
+        build_connection(get_locomotor("low-re-swimmer"), frame="minimum-perturbation", grid=grid)

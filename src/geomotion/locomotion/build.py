@@ -14,7 +14,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -38,6 +38,8 @@ from geomotion.validation import whole_number
 
 __all__ = [
     "MINIMUM_PERTURBATION",
+    "MIN_FRAME_GRID",
+    "ProgressReport",
     "build_connection",
     "cache_folder",
     "interpolation_error",
@@ -54,6 +56,11 @@ FRAME_GRID = 41
 #: degree of the spline of a derived frame's pose: quintic, so that the connection in that frame
 #: (which holds the pose's first derivatives) stays smooth enough for 4th-order integration
 POSE_SPLINE_DEGREE = 5
+#: fewest grid points per axis of that frame: its half-resolution check needs degree + 1 nodes
+MIN_FRAME_GRID = 2 * POSE_SPLINE_DEGREE + 1
+
+#: ``progress(what, done, total)``: a long computation's report to a page or a GUI
+ProgressReport = Callable[[str, int, int], object]
 
 
 def cache_folder() -> Path:
@@ -92,7 +99,7 @@ def tabulate(
     axes: tuple[FloatArray, ...],
     *,
     cache: bool = True,
-    progress: bool = False,
+    progress: bool | ProgressReport = False,
 ) -> TabulatedConnection:
     """Tabulate a locomotor without closed-form derivatives on a grid (cached on disk).
 
@@ -104,8 +111,8 @@ def tabulate(
         Grid axes (rad).
     cache : bool
         Read and write the cache (:func:`cache_folder`).
-    progress : bool
-        Show a progress bar.
+    progress : bool or callable
+        Show a progress bar, or call ``progress(what, done, total)`` after every shape.
 
     Returns
     -------
@@ -123,8 +130,10 @@ def tabulate(
         mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
         locomotor.check_shape(mesh)
         flat = mesh.reshape(-1, len(axes))
-        rows = flat
-        if progress:
+        rows: Iterable[FloatArray] = flat
+        if callable(progress):
+            rows = _reported(flat, progress, f"tabulating {locomotor.name}")
+        elif progress:
             from tqdm import tqdm
 
             rows = tqdm(flat, desc=f"tabulating {locomotor.name}", leave=False, unit="shape")
@@ -150,6 +159,15 @@ def tabulate(
         "interpolation_error": error,
     }
     return table
+
+
+def _reported(rows: FloatArray, progress: ProgressReport, what: str) -> Iterator[FloatArray]:
+    """The rows of ``rows``, calling ``progress(what, done, total)`` after each."""
+    total = len(rows)
+    progress(what, 0, total)
+    for done, row in enumerate(rows, start=1):
+        yield row
+        progress(what, done, total)
 
 
 #: cell centres at which a tabulation's interpolant is checked against the model (per axis)
@@ -238,7 +256,7 @@ def build_connection(
     shape_range: tuple[float, float] | None = None,
     grid: int | None = None,
     cache: bool = True,
-    progress: bool = False,
+    progress: bool | ProgressReport = False,
 ) -> Connection:
     """The connection of ``locomotor`` in its own frame, or in minimum-perturbation coordinates.
 
@@ -254,8 +272,9 @@ def build_connection(
         Points per axis of that box (defaults: 25 for tabulation, 41 for the frame).
     cache : bool
         Use the on-disk cache of tabulations.
-    progress : bool
-        Show a progress bar while tabulating.
+    progress : bool or callable
+        Show a progress bar while tabulating, or call ``progress(what, done, total)`` as
+        the tabulation and the frame's solve advance (for a page or a GUI).
 
     Returns
     -------
@@ -271,7 +290,8 @@ def build_connection(
         shape_range = checked_span(shape_range, "shape_range")
     if grid is not None and (grid := whole_number(grid, "grid", minimum=None)) < 4:
         raise InvalidParameterError(f"`grid` must be at least 4 points per axis, got {grid}")
-    cache, progress = checked_flag(cache, "cache"), checked_flag(progress, "progress")
+    cache = checked_flag(cache, "cache")
+    progress = progress if callable(progress) else checked_flag(progress, "progress")
     span = check_range(shape_range or locomotor.shape_range)
     n = locomotor.shape_dim
     if frame not in (None, locomotor.frame, MINIMUM_PERTURBATION):
@@ -288,7 +308,13 @@ def build_connection(
         base = LocalConnection(locomotor)
     if frame != MINIMUM_PERTURBATION:
         return base
-    return minimum_perturbation_connection(base, span, grid or FRAME_GRID)
+    what = f"solving the minimum-perturbation frame of {locomotor.name}"
+    if callable(progress):
+        progress(what, 0, 1)
+    shifted = minimum_perturbation_connection(base, span, grid or FRAME_GRID)
+    if callable(progress):
+        progress(what, 1, 1)
+    return shifted
 
 
 def _checked_locomotor(value: object) -> Locomotor:
@@ -335,6 +361,12 @@ def minimum_perturbation_connection(
         frame's pose, and ``provenance["frame"]`` its grid and estimated error.
     """
     check_grid_nodes(grid, base.dim, "the minimum-perturbation frame's grid", "FRAME_NODES")
+    if grid < MIN_FRAME_GRID:
+        raise InvalidParameterError(
+            f"the minimum-perturbation frame's grid needs at least {MIN_FRAME_GRID} points per "
+            f"axis (a degree-{POSE_SPLINE_DEGREE} pose spline on it and on the half-resolution "
+            f"grid that estimates its error), got {grid}"
+        )
     axes, shift, pose = _frame_on_grid(base, span, grid)
     coarse_axes, _, coarse_pose = _frame_on_grid(base, span, (grid + 1) // 2)
     _, mesh = shape_grid([span] * base.dim, grid)

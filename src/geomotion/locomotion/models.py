@@ -89,7 +89,7 @@ def locomotion_model(
     frame: str | None = None,
     shape_range: tuple[float, float] | None = None,
     grid: int | None = None,
-    progress: bool = False,
+    progress: Any = False,
 ) -> LocomotionModel:
     """The body and connection of a named locomotor, a ``.toml`` chain or a saved fit.
 
@@ -108,8 +108,10 @@ def locomotion_model(
         Box used for tabulated fields and the minimum-perturbation frame (rad or rad/m).
     grid : int, optional
         Points per axis of that box.
-    progress : bool
-        Show a progress bar while tabulating.
+    progress : bool or callable
+        Show a progress bar while tabulating, or call ``progress(what, done, total)`` as the
+        tabulation and the minimum-perturbation frame advance
+        (:func:`~geomotion.locomotion.build.build_connection`).
 
     Returns
     -------
