@@ -10,7 +10,10 @@ line give the same numbers for the same gait (tested through that round trip).
 from __future__ import annotations
 
 import io
+import os
 import shlex
+import tempfile
+import threading
 from dataclasses import dataclass
 from typing import Any
 
@@ -27,6 +30,31 @@ __all__ = ["GaitReadout", "LocomotionSession"]
 _CHECK_SAMPLES = 512
 #: fewest control points of a closed curve
 _MIN_POINTS = 3
+#: models kept in memory (a switch back to a system or frame seen before is instant)
+_MODEL_CACHE_SIZE = 16
+_models: dict[tuple[Any, ...], Any] = {}
+_models_lock = threading.Lock()
+
+
+def _cached_model(system: str, frame: str | None, params: dict[str, Any], progress: Any) -> Any:
+    """``locomotion_model(system, …)``, built once per system, frame, parameters and file date.
+
+    Tabulations are also cached on disk by the library; this keeps the built model (its
+    evaluators and minimum-perturbation frame) for the life of the server.
+    """
+    from geomotion.locomotion.models import locomotion_model
+
+    stamp = os.stat(system).st_mtime_ns if os.path.isfile(system) else None
+    key = (system, stamp, frame, tuple(sorted((k, repr(v)) for k, v in params.items())))
+    with _models_lock:
+        if key in _models:
+            return _models[key]
+    model = locomotion_model(system, params=params or None, frame=frame, progress=progress)
+    with _models_lock:
+        if len(_models) >= _MODEL_CACHE_SIZE:
+            _models.pop(next(iter(_models)))
+        _models[key] = model
+    return model
 
 
 @dataclass(frozen=True)
@@ -98,6 +126,9 @@ class LocomotionSession:
         System parameters (``--param``).
     waypoints : int
         Waypoints of the constant-rate pacing the costs use (``displacement --waypoints``).
+    progress : callable, optional
+        ``progress(what, done, total)`` while the model is built (a tabulation, the
+        minimum-perturbation frame); models are kept in memory once built.
     """
 
     def __init__(
@@ -109,10 +140,10 @@ class LocomotionSession:
         cost: str = "pathlength",
         params: dict[str, Any] | None = None,
         waypoints: int | None = None,
+        progress: Any = None,
     ) -> None:
         from geomotion.locomotion._arguments import checked_choice
         from geomotion.locomotion.gait_optimizer import GAIT_COSTS, GAIT_DIRECTIONS
-        from geomotion.locomotion.models import locomotion_model
         from geomotion.locomotion.reconstruction import COST_WAYPOINTS
 
         checked_choice(direction, "direction", GAIT_DIRECTIONS)
@@ -120,7 +151,11 @@ class LocomotionSession:
         self.system, self.frame, self.params = system, frame, dict(params or {})
         self.direction, self.cost = direction, cost
         self.waypoints = COST_WAYPOINTS if waypoints is None else waypoints
-        self.model = locomotion_model(system, params=self.params or None, frame=frame)
+        if not isinstance(system, str):
+            raise InvalidParameterError(
+                f"`system` must be a system name or file, got {type(system).__name__}"
+            )
+        self.model = _cached_model(system, frame, self.params, progress or False)
         if self.model.connection.dim != 2:
             raise InvalidParameterError("the studio draws gaits of two shape variables")
         lo, hi = self.model.connection.shape_range
@@ -228,6 +263,21 @@ class LocomotionSession:
         from geomotion.locomotion.gait_files import gait_from_csv
 
         self.set_points(gait_from_csv(path).samples)
+
+    def load_csv_text(self, text: str | bytes) -> None:
+        """Control points from the text of a gait CSV (an uploaded file).
+
+        Parameters
+        ----------
+        text : str or bytes
+            The file's contents, read exactly as :meth:`load_csv` reads a file.
+        """
+        data = text.encode() if isinstance(text, str) else bytes(text)
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "gait.csv")
+            with open(path, "wb") as handle:
+                handle.write(data)
+            self.load_csv(path)
 
     def _index(self, index: int) -> int:
         count = self.points.shape[0]

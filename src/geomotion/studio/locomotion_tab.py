@@ -16,7 +16,7 @@ import numpy as np
 from geomotion.errors import GeomotionError
 from geomotion.studio.locomotion_session import LocomotionSession
 
-__all__ = ["CURVE_SAMPLES", "ELLIPSE_GRID", "LocomotionTab", "readout_markdown"]
+__all__ = ["CURVE_SAMPLES", "ELLIPSE_GRID", "GAIT_PRESETS", "LocomotionTab", "readout_markdown"]
 
 #: points drawn along a gait curve
 CURVE_SAMPLES = 257
@@ -25,6 +25,13 @@ HEAT_MAP_GRID = 61
 #: ellipses per axis of the metric layer, and the largest one's semi-major axis in grid cells
 ELLIPSE_GRID = 9
 ELLIPSE_FILL = 0.45
+#: gait presets: semi-axes as fractions of the shape box's half-width, and the tilt (rad);
+#: each is drawn through 8 control points about the box's centre, counter-clockwise
+GAIT_PRESETS: dict[str, tuple[float, float, float]] = {
+    "circle": (0.6, 0.6, 0.0),
+    "ellipse": (0.8, 0.4, 0.0),
+    "diagonal ellipse": (0.8, 0.35, 0.25 * 3.141592653589793),
+}
 
 
 def readout_markdown(session: LocomotionSession) -> str:
@@ -77,13 +84,21 @@ class LocomotionTab:
         frame: str | None = None,
         direction: str | None = None,
         cost: str | None = None,
-    ) -> None:
+        progress: Any = None,
+    ) -> bool:
         """Switch system, frame, direction or cost, keeping the drawn points where they fit.
 
         Parameters
         ----------
         system, frame, direction, cost : str, optional
             The new choice (``frame="own"`` is the system's own frame).
+        progress : callable, optional
+            ``progress(what, done, total)`` while a new model is built.
+
+        Returns
+        -------
+        bool
+            Whether the switch was made (else :attr:`message` says why and nothing changed).
         """
         old = self.session
         try:
@@ -92,13 +107,63 @@ class LocomotionTab:
                 frame=(None if frame == "own" else frame) if frame is not None else old.frame,
                 direction=direction or old.direction,
                 cost=cost or old.cost,
+                progress=progress,
             )
             if system is None or system == old.system:
                 session.set_points(old.points)
         except GeomotionError as exc:
             self.message = str(exc)
-            return
+            return False
         self.session, self.message, self.optimum = session, "", None
+        return True
+
+    def preset(self, name: str) -> bool:
+        """Start from a preset gait (:data:`GAIT_PRESETS`) centred in the shape box.
+
+        Parameters
+        ----------
+        name : str
+            A key of :data:`GAIT_PRESETS`.
+
+        Returns
+        -------
+        bool
+            Whether it was taken.
+        """
+        if name not in GAIT_PRESETS:
+            self.message = f"preset must be one of {', '.join(GAIT_PRESETS)}, got {name!r}"
+            return False
+        a, b, tilt = GAIT_PRESETS[name]
+        lo, hi = self.session.connection.shape_range
+        half = 0.5 * (hi - lo)
+        return self._edit(
+            lambda: self.session.preset((lo + half, lo + half), (a * half, b * half), tilt)
+        )
+
+    def load_csv(self, text: str | bytes) -> bool:
+        """Control points from an uploaded gait CSV (``displacement --gait csv``'s format).
+
+        Parameters
+        ----------
+        text : str or bytes
+            The file's contents.
+
+        Returns
+        -------
+        bool
+            Whether it was taken (else :attr:`message` has the library's reason).
+        """
+        return self._edit(lambda: self.session.load_csv_text(text))
+
+    def _edit(self, change: Any) -> bool:
+        """Apply ``change()`` to the session; a refusal keeps the gait and sets the message."""
+        try:
+            change()
+        except (GeomotionError, ValueError) as exc:
+            self.message = str(exc)
+            return False
+        self.message = ""
+        return True
 
     def drag(self, xs: Any, ys: Any) -> bool:
         """The points as the page now has them; refused edits keep the session's points.
@@ -113,24 +178,31 @@ class LocomotionTab:
         bool
             Whether the edit was taken (else :attr:`message` says why).
         """
-        try:
-            self.session.set_points(np.column_stack([np.asarray(xs, float), np.asarray(ys, float)]))
-        except (GeomotionError, ValueError) as exc:
-            self.message = str(exc)
-            return False
-        self.message = ""
-        return True
+        return self._edit(
+            lambda: self.session.set_points(
+                np.column_stack([np.asarray(xs, float), np.asarray(ys, float)])
+            )
+        )
 
-    def optimise(self, method: str = "nlp") -> None:
+    def optimise(
+        self, method: str = "nlp", objective: str = "efficiency", progress: Any = None
+    ) -> None:
         """Optimise from the drawing; the optimum is kept beside it.
 
         Parameters
         ----------
         method : {'nlp', 'soap-bubble'}
             The solver.
+        objective : {'efficiency', 'displacement', 'stokes'}
+            What it maximises (``geomotion gait --objective``).
+        progress : callable, optional
+            Receives a :class:`~geomotion.locomotion.gait_result.GaitProgress` per iteration;
+            an exception it raises stops the run and propagates.
         """
         try:
-            self.optimum = self.session.optimise(method=method)
+            self.optimum = self.session.optimise(
+                method=method, objective=objective, progress=progress
+            )
             self.message = "" if self.optimum.success else self.optimum.status
         except GeomotionError as exc:
             self.optimum, self.message = None, str(exc)
@@ -166,6 +238,17 @@ class LocomotionTab:
         dict
         """
         return {"x": self.session.points[:, 0].tolist(), "y": self.session.points[:, 1].tolist()}
+
+    def bounds(self) -> dict[str, list[float]]:
+        """The shape bounds as a closed outline for the figure.
+
+        Returns
+        -------
+        dict
+            ``x`` and ``y`` of the box's corners, the first repeated.
+        """
+        lo, hi = self.session.connection.shape_range
+        return {"x": [lo, hi, hi, lo, lo], "y": [lo, lo, hi, hi, lo]}
 
     def heat_map(self) -> dict[str, Any]:
         """The constraint curvature of the chosen direction over the shape box.

@@ -1,0 +1,348 @@
+"""The locomotion tab's page: Bokeh figures and Panel widgets bound to a :class:`LocomotionTab`.
+
+The shape-space figure shows the constraint-curvature heat map of the chosen direction, the
+shape bounds, the metric-ellipse layer (a toggle) and the drawn gait through draggable control
+points (drag; tap to add; select and Backspace to delete). Every edit updates the readout with
+the library's numbers. Building a model (a tabulation, the minimum-perturbation frame) and
+optimising run in a :class:`~geomotion.studio.background.BackgroundJob` with a progress bar;
+the optimum is drawn beside the drawing with its numbers. Exports: a CSV readable by
+``geomotion displacement --gait csv``, JSON, and the equivalent command line. Nothing here
+computes physics.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from typing import Any
+
+from geomotion.studio.background import BackgroundJob, JobStopped
+from geomotion.studio.locomotion_tab import GAIT_PRESETS, LocomotionTab, readout_markdown
+
+__all__ = ["locomotion_page"]
+
+#: widths of the figure and of the control column, px
+_FIGURE_WIDTH = 620
+_CONTROLS_WIDTH = 430
+
+
+def _shape_figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
+    """The shape-space figure of a tab and its data sources."""
+    from bokeh.models import ColumnDataSource, LinearColorMapper, PointDrawTool, Range1d
+    from bokeh.models.annotations import ColorBar
+    from bokeh.palettes import RdBu11, interp_palette
+    from bokeh.plotting import figure
+
+    heat = tab.heat_map()
+    sources: dict[str, Any] = {
+        "heat": ColumnDataSource({k: v for k, v in heat.items() if k != "limit"}),
+        "bounds": ColumnDataSource(tab.bounds()),
+        "curve": ColumnDataSource(tab.curve()),
+        "best": ColumnDataSource(tab.optimum_curve()),
+        "points": ColumnDataSource(tab.points()),
+        "ellipses": ColumnDataSource(tab.ellipses()),
+    }
+    mapper = LinearColorMapper(
+        palette=list(reversed(interp_palette(RdBu11, 256))), low=-heat["limit"], high=heat["limit"]
+    )
+    sources["mapper"] = mapper
+    fig = figure(
+        width=_FIGURE_WIDTH,
+        height=560,
+        x_range=Range1d(start=0.0, end=1.0),
+        y_range=Range1d(start=0.0, end=1.0),
+        tools="pan,wheel_zoom,reset,save",
+        name="shape-space",
+    )
+    fig.image(  # type: ignore[call-arg]
+        "image", x="x", y="y", dw="dw", dh="dh", source=sources["heat"], color_mapper=mapper
+    )
+    sources["colorbar"] = ColorBar(color_mapper=mapper, title="D")
+    fig.add_layout(sources["colorbar"], "right")
+    fig.line(
+        "x",
+        "y",
+        source=sources["bounds"],
+        line_color="black",
+        line_dash="dashed",
+        legend_label="shape bounds",
+    )
+    sources["ellipse_layer"] = fig.ellipse(
+        x="x",
+        y="y",
+        width="width",
+        height="height",
+        angle="angle",
+        source=sources["ellipses"],
+        fill_alpha=0.0,
+        line_color="#555555",
+        line_width=1.0,
+        legend_label="metric ellipses",
+        visible=False,
+        name="metric-ellipses",
+    )
+    fig.line(
+        "x", "y", source=sources["curve"], line_width=2.5, color="black", legend_label="drawn gait"
+    )
+    fig.line(
+        "x", "y", source=sources["best"], line_width=2.5, color="#2ca02c", legend_label="optimum"
+    )
+    handles = fig.scatter(
+        "x",
+        "y",
+        source=sources["points"],
+        size=11,
+        color="#ff7f0e",
+        legend_label="control points",
+        name="control-points",
+    )
+    draw = PointDrawTool(renderers=[handles], add=True)  # type: ignore[list-item]
+    fig.add_tools(draw)
+    fig.toolbar.active_tap = draw
+    fig.toolbar.active_drag = draw
+    fig.legend.location = "bottom_right"
+    fig.legend.background_fill_alpha = 0.7
+    _label(fig, sources, tab)
+    return fig, sources
+
+
+def _label(fig: Any, sources: dict[str, Any], tab: LocomotionTab) -> None:
+    """Title, axis labels, ranges and colour-bar title for the tab's current system."""
+    from geomotion.plots.locomotion.primitives import shape_unit
+
+    conn = tab.session.connection
+    lo, hi = conn.shape_range
+    unit = shape_unit(tab.session.model.body)
+    pad = 0.05 * (hi - lo)
+    fig.x_range.start, fig.x_range.end = lo - pad, hi + pad
+    fig.y_range.start, fig.y_range.end = lo - pad, hi + pad
+    fig.title.text = f"{conn.name} ({conn.frame}): constraint curvature D_{tab.session.direction}"
+    fig.xaxis.axis_label = f"{conn.shape_labels[0]} ({unit})"
+    fig.yaxis.axis_label = f"{conn.shape_labels[1]} ({unit})"
+    per = "rad" if tab.session.direction == "theta" else "m"
+    sources["colorbar"].title = f"D_{tab.session.direction} ({per} per {unit}²)"
+
+
+class _LocomotionView:
+    """The widgets of one browser session's locomotion tab and their callbacks."""
+
+    def __init__(self, system: str) -> None:
+        import panel as pn
+
+        from geomotion.systems.locomotors import LOCOMOTORS
+
+        self.tab = LocomotionTab(system)
+        self.fig, self.sources = _shape_figure(self.tab)
+        self.doc = pn.state.curdoc  # the page's document: updates from the worker go to it
+        self.job = BackgroundJob(self._schedule)
+        w = _CONTROLS_WIDTH
+        self.readout = pn.pane.Markdown(readout_markdown(self.tab.session), width=w)
+        self.alert = pn.pane.Alert("", alert_type="danger", visible=False, width=w)
+        self.command = pn.pane.Markdown("", width=w)
+        self.system = pn.widgets.Select(
+            label="system", options=list(LOCOMOTORS), value=system, width=w // 2 - 10
+        )
+        self.frame = pn.widgets.Select(
+            label="body frame", options=["own", "minimum-perturbation"], width=w // 2 - 10
+        )
+        self.direction = pn.widgets.Select(
+            label="direction", options=["x", "y", "theta"], width=w // 2 - 10
+        )
+        self.cost = pn.widgets.Select(
+            label="cost", options=["pathlength", "inertial"], width=w // 2 - 10
+        )
+        self.ellipses = pn.widgets.Checkbox(label="metric ellipses", value=False)
+        self.preset = pn.widgets.Select(label="preset", options=list(GAIT_PRESETS), width=150)
+        self.use_preset = pn.widgets.Button(label="start from preset", width=130)
+        self.upload = pn.widgets.FileInput(accept=".csv", width=w - 20)
+        self.method = pn.widgets.Select(
+            label="optimizer", options=["nlp", "soap-bubble"], width=w // 2 - 10
+        )
+        self.objective = pn.widgets.Select(
+            label="objective", options=["efficiency", "displacement", "stokes"], width=w // 2 - 10
+        )
+        self.optimise = pn.widgets.Button(label="optimise", color="primary", width=130)
+        self.stop = pn.widgets.Button(label="stop", color="warning", width=80, disabled=True)
+        self.bar = pn.indicators.Progress(value=-1, active=False, width=w - 20, visible=False)
+        self.status = pn.pane.Markdown("", width=w, name="job-status")
+        self.best = pn.pane.Markdown("", width=w, name="optimum-readout")
+        self._bind()
+        self.refresh()
+
+    # --- wiring --------------------------------------------------------------------------
+
+    def _schedule(self, fn: Any) -> None:
+        """Run ``fn`` on this page's event loop (from any thread; at once without a server)."""
+        if self.doc is None or self.doc.session_context is None:
+            fn()
+        else:
+            self.doc.add_next_tick_callback(fn)
+
+    def _bind(self) -> None:
+        self.sources["points"].on_change("data", self._on_points)
+        for widget in (self.system, self.frame, self.direction, self.cost):
+            widget.param.watch(self._on_choice, "value")
+        self.optimise.on_click(self._on_optimise)
+        self.stop.on_click(lambda event: self.job.stop())
+        self.use_preset.on_click(lambda event: self._edited(self.tab.preset(self.preset.value)))
+
+        self.upload.param.watch(self._on_upload, "value")
+        self.ellipses.param.watch(self._on_ellipses, "value")
+
+    def _on_ellipses(self, event: Any) -> None:
+        self.sources["ellipse_layer"].visible = bool(event.new)
+
+    def _on_points(self, attr: str, old: Any, new: Any) -> None:
+        here = self.tab.points()
+        if list(new.get("x", [])) == here["x"] and list(new.get("y", [])) == here["y"]:
+            return
+        self._edited(self.tab.drag(new["x"], new["y"]))
+
+    def _on_upload(self, event: Any) -> None:
+        if event.new:
+            self._edited(self.tab.load_csv(event.new))
+
+    def _edited(self, taken: bool) -> None:
+        """After an edit of the gait (taken, or refused with the message set)."""
+        self.refresh()
+
+    # --- long work -----------------------------------------------------------------------
+
+    def _busy(self, what: str) -> None:
+        self.bar.visible, self.bar.active, self.bar.value = True, True, -1
+        self.status.object = what
+        for widget in (self.system, self.frame, self.optimise):
+            widget.disabled = True
+
+    def _idle(self) -> None:
+        self.bar.visible, self.bar.active = False, False
+        self.stop.disabled = True
+        for widget in (self.system, self.frame, self.optimise):
+            widget.disabled = False
+
+    def _on_choice(self, event: Any) -> None:
+        choice = {
+            "system": self.system.value,
+            "frame": self.frame.value,
+            "direction": self.direction.value,
+            "cost": self.cost.value,
+        }
+
+        def work(report: Any) -> Any:
+            if not self.tab.choose(**choice, progress=report):
+                return None
+            return self.tab.heat_map(), self.tab.ellipses()
+
+        def progress(what: str, done: int, total: int) -> None:
+            self.bar.max, self.bar.value = max(total, 1), done
+            self.status.object = f"{what}: {done} of {total} (cached once built)"
+
+        def done(result: Any, error: BaseException | None) -> None:
+            self._idle()
+            self.status.object = "" if error is None else f"stopped: {error}"
+            if result is not None:
+                self._redraw_field(*result)
+            self.refresh()
+
+        self._busy(f"building {choice['system']} ({choice['frame']} frame)…")
+        if not self.job.start(work, done, progress):
+            self.status.object = "busy: wait for the running job"
+
+    def _redraw_field(self, heat: dict[str, Any], ellipses: dict[str, Any]) -> None:
+        self.sources["heat"].data = {k: v for k, v in heat.items() if k != "limit"}
+        self.sources["mapper"].low, self.sources["mapper"].high = -heat["limit"], heat["limit"]
+        self.sources["ellipses"].data = ellipses
+        self.sources["bounds"].data = self.tab.bounds()
+        _label(self.fig, self.sources, self.tab)
+
+    def _on_optimise(self, event: Any) -> None:
+        method, objective = self.method.value, self.objective.value
+
+        def work(report: Any) -> Any:
+            self.tab.optimise(method, objective, progress=report)
+            return self.tab.optimum
+
+        def progress(step: Any) -> None:
+            self.status.object = f"optimising ({method}): {step.summary()}"
+
+        def done(result: Any, error: BaseException | None) -> None:
+            self._idle()
+            if isinstance(error, JobStopped):
+                self.status.object = "optimisation stopped; the drawing is unchanged"
+            elif error is not None:
+                self.status.object = f"optimisation failed: {error}"
+            else:
+                self.status.object = "optimum found" if result is not None else ""
+            self.best.object = (
+                "" if result is None else "**optimum**  \n" + result.summary().replace("\n", "  \n")
+            )
+            self.refresh()
+
+        self._busy(f"optimising ({method}, {objective})…")
+        self.stop.disabled = False
+        self.job.start(work, done, progress)
+
+    # --- drawing -------------------------------------------------------------------------
+
+    def refresh(self) -> None:
+        """Redraw the gait, the readout, the message and the command line."""
+        self.sources["points"].data = self.tab.points()
+        self.sources["curve"].data = self.tab.curve()
+        self.sources["best"].data = self.tab.optimum_curve()
+        self.readout.object = readout_markdown(self.tab.session)
+        self.alert.object, self.alert.visible = self.tab.message, bool(self.tab.message)
+        self.command.object = f"```\n{self.tab.session.cli_command()}\n```"
+
+    def layout(self) -> Any:
+        """The tab's Panel layout.
+
+        Returns
+        -------
+        panel.layout.Row
+        """
+        import panel as pn
+
+        csv_download = pn.widgets.FileDownload(
+            callback=lambda: io.StringIO(self.tab.session.export_csv()),
+            filename="gait.csv",
+            label="export CSV",
+        )
+        json_download = pn.widgets.FileDownload(
+            callback=lambda: io.StringIO(json.dumps(self.tab.session.export_json())),
+            filename="gait.json",
+            label="export JSON",
+        )
+        controls = pn.Column(
+            pn.Row(self.system, self.frame),
+            pn.Row(self.direction, self.cost),
+            self.ellipses,
+            self.readout,
+            self.alert,
+            pn.Row(self.preset, self.use_preset),
+            pn.pane.Markdown("load a gait CSV (as `displacement --gait csv` reads):"),
+            self.upload,
+            pn.Row(self.method, self.objective),
+            pn.Row(self.optimise, self.stop),
+            self.bar,
+            self.status,
+            self.best,
+            pn.Row(csv_download, json_download),
+            self.command,
+            width=_CONTROLS_WIDTH + 10,
+        )
+        return pn.Row(pn.pane.Bokeh(self.fig), controls)
+
+
+def locomotion_page(system: str = "low-re-swimmer") -> Any:
+    """The locomotion tab as a Panel layout (one per browser session).
+
+    Parameters
+    ----------
+    system : str
+        The locomotor shown first.
+
+    Returns
+    -------
+    panel.viewable.Viewable
+    """
+    return _LocomotionView(system).layout()
