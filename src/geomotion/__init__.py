@@ -20,7 +20,7 @@ Fixed-base planning (ch. 3)
     (the independent baseline), ``simulate_tracking`` / ``plan_and_track`` (PD tracking).
 Moving-base locomotion (ch. 4, app. A)
     ``build_connection``, ``connection_at``, ``shape_field``, ``constraint_curvature``,
-    ``minimum_perturbation_frame``, ``displacement``, the gaits (``CircleGait``,
+    ``minimum_perturbation_frame``, ``displacement``, ``body_motion``, the gaits (``CircleGait``,
     ``EllipseGait``, ``FourierGait``, ``PolygonGait``, ``SplineGait``, ``gait_from_csv``),
     ``gait_costs``, ``optimize_gait``, ``soap_bubble_flow``, ``pace_gait``,
     ``metric_surface`` / ``metric_surface_field``.
@@ -130,6 +130,8 @@ _EXPORTS: dict[str, str] = {
     "minimum_perturbation_frame": "geomotion.locomotion",
     "displacement": "geomotion.locomotion",
     "DisplacementResult": "geomotion.locomotion",
+    "body_motion": "geomotion.locomotion",
+    "BodyMotion": "geomotion.locomotion",
     "CircleGait": "geomotion.locomotion",
     "EllipseGait": "geomotion.locomotion",
     "FourierGait": "geomotion.locomotion",

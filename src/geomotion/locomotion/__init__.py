@@ -7,6 +7,7 @@ Front doors (each returns a result with ``success``, ``message``, ``to_dict()``,
 * :func:`connection_at`, :func:`shape_field`, :func:`metric_surface_field` — A, ∂A, the metric
   and the constraint curvature at a shape or on a grid, the metric as a surface in ℝ³;
 * :func:`displacement` — exact (SE(2) reconstruction) and Stokes displacement of a gait;
+* :func:`body_motion` — the body executing a gait in the world: poses and outlines per frame;
 * :func:`optimize_gait`, :func:`soap_bubble_flow` — maximum-displacement/efficiency gaits;
 * :func:`pace_gait` — the optimal timing along a fixed gait curve;
 * :func:`minimum_perturbation_frame` — the minimum-perturbation body frame on a grid.
@@ -60,6 +61,7 @@ from geomotion.locomotion.gaits import (
 )
 from geomotion.locomotion.min_perturbation import FrameShift, minimum_perturbation_frame
 from geomotion.locomotion.models import LocomotionModel, LocomotorBody, locomotion_model
+from geomotion.locomotion.motion import BodyMotion, body_motion
 from geomotion.locomotion.paced_gait import PacedGait, circle_start, trig_matrices
 from geomotion.locomotion.pacing import (
     PACING_NODES,
@@ -95,6 +97,7 @@ __all__ = [
     "GAIT_OBJECTIVES",
     "MINIMUM_PERTURBATION",
     "LocomotorBody",
+    "BodyMotion",
     "CircleGait",
     "Connection",
     "ConnectionAtShape",
@@ -120,6 +123,7 @@ __all__ = [
     "SplineGait",
     "ShiftedConnection",
     "TabulatedConnection",
+    "body_motion",
     "build_connection",
     "circle_start",
     "cartographic_chart",
