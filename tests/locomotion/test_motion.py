@@ -4,7 +4,9 @@ import json
 
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
+from geomotion.cli import main
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion import (
     CircleGait,
@@ -240,3 +242,47 @@ def test_a_wrong_model_or_gait_is_refused_naming_it(swimmer):
         body_motion(swimmer, "circle")
     with pytest.raises(InvalidParameterError, match="`gait` has 3 shape variables"):
         body_motion(swimmer, CircleGait([0.0, 0.0, 0.0], 0.5))
+
+
+SWIM = ["displacement", "low-re-swimmer", "--center", "0.3,0.3", "--amplitude", "0.8", "--json"]
+
+
+def _cli(*args):
+    result = CliRunner().invoke(main, [*SWIM, *args])
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_displacement_adds_the_world_poses_only_when_asked():
+    code, plain, _ = _cli()
+    assert code == 0
+    code, out, err = _cli("--motion-cycles", "3")
+    assert code == 0, err
+    doc, before = json.loads(out), json.loads(plain)
+    assert "motion" not in before
+    assert {k: v for k, v in doc.items() if k != "motion"} == before
+    motion = doc["motion"]
+    assert motion["cycles"] == 3 and motion["frames_per_cycle"] == 48 and motion["frame"] == "com"
+    assert len(motion["poses"]) == len(motion["t"]) == 3 * 48 + 1
+    np.testing.assert_allclose(motion["cycle_poses"][1], doc["exact"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(
+        motion["cycle_poses"][3], _power(np.array(doc["exact"]), 3), atol=1e-9
+    )
+    np.testing.assert_array_equal(motion["poses"][48], motion["cycle_poses"][1])
+
+
+def test_displacement_motion_in_a_derived_frame_ends_each_cycle_at_its_exact_pose():
+    code, out, err = _cli("--frame", "minimum-perturbation", "--motion-cycles", "1")
+    assert code == 0, err
+    doc = json.loads(out)
+    assert doc["motion"]["frame"] == "minimum-perturbation"
+    np.testing.assert_allclose(doc["motion"]["cycle_poses"][1], doc["exact"], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("value", "needle"),
+    [("0", "--motion-cycles must be an integer >= 1"), ("100000", "--motion-cycles × ")],
+)
+def test_displacement_refuses_a_bad_motion_cycles_in_one_line_naming_it(value, needle):
+    code, out, err = _cli("--motion-cycles", value)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith("error: ") and needle in err

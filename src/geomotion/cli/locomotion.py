@@ -263,6 +263,12 @@ def _build_gait(
     show_default=True,
     help="waypoints (evenly spaced in time) for the gait costs",
 )
+@click.option(
+    "--motion-cycles",
+    "cycles",
+    type=int,
+    help="add the body frame's world poses over N cycles (JSON key motion)",
+)
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def displacement(
@@ -271,21 +277,25 @@ def displacement(
     params: tuple[str, ...],
     shape_range: str | None,
     waypoints: int,
+    cycles: int | None,
     as_json: bool,
     **gait_options: Any,
 ) -> None:
     """Net displacement of one gait cycle: exact (SE(2) reconstruction) and Stokes (∬ D)."""
-    from geomotion.locomotion import displacement as net_displacement
+    import geomotion.locomotion as loc
 
-    conn = _model(system, params, frame, shape_range).connection
+    model = _model(system, params, frame, shape_range)
     gait = _gait(**gait_options)
     if waypoints < 3:
         raise InvalidParameterError(f"--waypoints must be at least 3, got {waypoints}")
-    result = net_displacement(conn, gait, waypoints=waypoints)
+    result = loc.displacement(model.connection, gait, waypoints=waypoints)
+    motion = None if cycles is None else loc.body_motion(model, gait, cycles=cycles)
     if as_json:
-        emit(result.to_dict())
+        emit({**result.to_dict(), **({"motion": motion.pose_dict()} if motion else {})})
         return
     echo_summary(result)
+    if motion is not None:
+        click.echo(motion.summary())
 
 
 @click.command()

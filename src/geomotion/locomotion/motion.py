@@ -44,12 +44,14 @@ from geomotion.locomotion.reconstruction import (
     se2_inverse,
 )
 from geomotion.results import ClosedForm, ResultMixin, require_finite
+from geomotion.serialization import jsonable
 
 __all__ = ["MAX_MOTION_FRAMES", "MOTION_FRAMES_PER_CYCLE", "BodyMotion", "body_motion"]
 
 #: default frames per gait cycle of :func:`body_motion`
 MOTION_FRAMES_PER_CYCLE = 48
-#: ceiling of ``cycles × frames_per_cycle`` (``GEOMOTION_MAX_MOTION_FRAMES``)
+#: ceiling of ``cycles × frames_per_cycle`` (``GEOMOTION_MAX_MOTION_FRAMES``); 20 000 frames of the
+#: three-link swimmer take 2.6 s and about 70 MB (every frame keeps its outline)
 MAX_MOTION_FRAMES = 20_000
 #: absolute tolerance of each piece between frames (its relative one is DISPLACEMENT_RTOL)
 _PIECE_ATOL = 1e-12
@@ -104,6 +106,35 @@ class BodyMotion(ResultMixin, ClosedForm):
     _how: ClassVar[str] = (
         "4th-order Magnus reconstruction between frames, step doubling to rtol 1e-10 per piece"
     )
+
+    @property
+    def cycle_poses(self) -> FloatArray:
+        """The body frame's pose after ``0, 1, …, cycles`` cycles.
+
+        Returns
+        -------
+        ndarray, shape=(cycles + 1, 3)
+            ``(x, y, θ)`` (m, m, rad); row ``k`` is ``netᵏ``.
+        """
+        return self.poses[:: self.frames_per_cycle]
+
+    def pose_dict(self) -> dict[str, Any]:
+        """The poses alone, without shapes and outlines (``displacement --motion-cycles``).
+
+        Returns
+        -------
+        dict
+            ``frame``, ``cycles``, ``frames_per_cycle``, ``t`` (cycles), ``poses`` (one
+            ``[x, y, θ]`` per frame) and ``cycle_poses`` (after ``0 … cycles`` cycles).
+        """
+        return {
+            "frame": self.frame,
+            "cycles": self.cycles,
+            "frames_per_cycle": self.frames_per_cycle,
+            "t": jsonable(self.t),
+            "poses": jsonable(self.poses),
+            "cycle_poses": jsonable(self.cycle_poses),
+        }
 
     def summary(self) -> str:
         """A few lines: the model, the frames, the pose per cycle and at the end.
@@ -219,7 +250,7 @@ def _checked_counts(cycles: Any, frames_per_cycle: Any) -> tuple[int, int]:
     frames_per_cycle = whole_number(frames_per_cycle, "frames_per_cycle", minimum=1)
     check_size(
         cycles * frames_per_cycle,
-        "`cycles` × `frames_per_cycle`",
+        f"`cycles` × `frames_per_cycle` ({cycles} × {frames_per_cycle})",
         "MOTION_FRAMES",
         MAX_MOTION_FRAMES,
         "every frame keeps the body's outline in the world",
