@@ -109,3 +109,43 @@ def test_the_metric_ellipses_are_those_of_the_metric(tab) -> None:  # type: igno
     assert data["width"][k] / data["height"][k] == pytest.approx(np.sqrt(eigen[1] / eigen[0]))
     cell = (tab.session.connection.shape_range[1] - tab.session.connection.shape_range[0]) / 9
     assert max(data["width"]) == pytest.approx(0.9 * cell)  # the largest fills 90 % of a cell
+
+
+def test_presets_and_an_uploaded_csv_replace_the_drawing(tab, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from geomotion.studio.locomotion_tab import GAIT_PRESETS
+
+    for name in GAIT_PRESETS:
+        assert tab.preset(name) and tab.message == ""
+    lo, hi = tab.session.connection.shape_range
+    a, b, tilt = GAIT_PRESETS["diagonal ellipse"]
+    centred = tab.session.points - 0.5 * (lo + hi)
+    radii = np.hypot(*centred.T) / (0.5 * (hi - lo))
+    assert radii.max() == pytest.approx(a) and radii.min() == pytest.approx(b, rel=0.05)
+    assert not tab.preset("square") and "preset" in tab.message
+    csv = "r1,r2\n0.5,0\n0,0.5\n-0.5,0\n0,-0.5\n0.5,0\n"
+    assert tab.load_csv(csv.encode())
+    np.testing.assert_allclose(tab.session.points, [[0.5, 0], [0, 0.5], [-0.5, 0], [0, -0.5]])
+    kept = tab.session.points.copy()
+    assert not tab.load_csv(b"r1,r2\n0.5,0\n0,0.5\n")  # not closed: the library's message
+    assert tab.message and np.array_equal(tab.session.points, kept)
+
+
+def test_the_animation_is_the_librarys_motion_of_the_drawn_gait_and_the_optimum(tab) -> None:  # type: ignore[no-untyped-def]
+    from geomotion.errors import InvalidParameterError
+    from geomotion.locomotion.motion import body_motion
+    from geomotion.locomotion.reconstruction import displacement
+
+    motion = tab.motion("drawn gait")
+    expected = body_motion(tab.session.model, tab.session.gait(), cycles=3)
+    np.testing.assert_array_equal(motion.poses, expected.poses)
+    np.testing.assert_allclose(
+        motion.cycle_poses[1],
+        displacement(tab.session.connection, tab.session.gait()).exact,
+        rtol=1e-8,
+        atol=1e-12,
+    )
+    tab.optimum = None
+    with pytest.raises(InvalidParameterError, match="no optimum"):
+        tab.motion("optimum")
+    with pytest.raises(InvalidParameterError, match="animate"):
+        tab.motion("both")

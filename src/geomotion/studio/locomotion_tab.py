@@ -16,7 +16,14 @@ import numpy as np
 from geomotion.errors import GeomotionError
 from geomotion.studio.locomotion_session import LocomotionSession
 
-__all__ = ["CURVE_SAMPLES", "ELLIPSE_GRID", "GAIT_PRESETS", "LocomotionTab", "readout_markdown"]
+__all__ = [
+    "CURVE_SAMPLES",
+    "ELLIPSE_GRID",
+    "GAIT_PRESETS",
+    "MOTION_CYCLES",
+    "LocomotionTab",
+    "readout_markdown",
+]
 
 #: points drawn along a gait curve
 CURVE_SAMPLES = 257
@@ -25,6 +32,8 @@ HEAT_MAP_GRID = 61
 #: ellipses per axis of the metric layer, and the largest one's semi-major axis in grid cells
 ELLIPSE_GRID = 9
 ELLIPSE_FILL = 0.45
+#: cycles of the body's motion the animation shows
+MOTION_CYCLES = 3
 #: gait presets: semi-axes as fractions of the shape box's half-width, and the tilt (rad);
 #: each is drawn through 8 control points about the box's centre, counter-clockwise
 GAIT_PRESETS: dict[str, tuple[float, float, float]] = {
@@ -206,6 +215,33 @@ class LocomotionTab:
             self.message = "" if self.optimum.success else self.optimum.status
         except GeomotionError as exc:
             self.optimum, self.message = None, str(exc)
+
+    def motion(self, which: str = "drawn gait") -> Any:
+        """The body executing the drawn gait (or the optimum) in the world, three cycles.
+
+        Parameters
+        ----------
+        which : {'drawn gait', 'optimum'}
+            Which gait.
+
+        Returns
+        -------
+        BodyMotion
+            :func:`~geomotion.locomotion.motion.body_motion` of it; raises when there is no
+            optimum yet.
+        """
+        from geomotion.errors import InvalidParameterError
+        from geomotion.locomotion.motion import body_motion
+
+        if which == "optimum":
+            if self.optimum is None:
+                raise InvalidParameterError("there is no optimum yet: press optimise first")
+            gait = self.optimum.gait.as_gait()
+        elif which == "drawn gait":
+            gait = self.session.gait()
+        else:
+            raise InvalidParameterError(f"animate 'drawn gait' or 'optimum', got {which!r}")
+        return body_motion(self.session.model, gait, cycles=MOTION_CYCLES)
 
     def curve(self) -> dict[str, list[float]]:
         """The drawn gait, sampled, for the figure.

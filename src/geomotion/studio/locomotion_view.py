@@ -52,6 +52,7 @@ def _shape_figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
         x_range=Range1d(start=0.0, end=1.0),
         y_range=Range1d(start=0.0, end=1.0),
         tools="pan,wheel_zoom,reset,save",
+        title="constraint curvature",
         name="shape-space",
     )
     fig.image(  # type: ignore[call-arg]
@@ -77,8 +78,7 @@ def _shape_figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
         fill_alpha=0.0,
         line_color="#555555",
         line_width=1.0,
-        legend_label="metric ellipses",
-        visible=False,
+        visible=False,  # no legend entry: BokehJS 3.9 fails drawing one for a hidden ellipse
         name="metric-ellipses",
     )
     fig.line(
@@ -100,8 +100,7 @@ def _shape_figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
     fig.add_tools(draw)
     fig.toolbar.active_tap = draw
     fig.toolbar.active_drag = draw
-    fig.legend.location = "bottom_right"
-    fig.legend.background_fill_alpha = 0.7
+    _legend_below(fig)
     _label(fig, sources, tab)
     return fig, sources
 
@@ -123,6 +122,66 @@ def _label(fig: Any, sources: dict[str, Any], tab: LocomotionTab) -> None:
     sources["colorbar"].title = f"D_{tab.session.direction} ({per} per {unit}²)"
 
 
+def _world_figure() -> tuple[Any, dict[str, Any]]:
+    """The world figure of the animation (empty until a motion is computed) and its sources."""
+    from bokeh.models import ColumnDataSource, Range1d
+    from bokeh.plotting import figure
+
+    sources = {
+        "path": ColumnDataSource({"x": [], "y": []}),
+        "trace": ColumnDataSource({"x": [], "y": []}),
+        "ends": ColumnDataSource({"x": [], "y": [], "cycle": []}),
+        "body": ColumnDataSource({"xs": [], "ys": []}),
+        "axes": ColumnDataSource({"xs": [], "ys": [], "axis": [], "colour": []}),
+    }
+    fig = figure(
+        width=_FIGURE_WIDTH,
+        height=380,
+        x_range=Range1d(start=-1.0, end=1.0),
+        y_range=Range1d(start=-1.0, end=1.0),
+        match_aspect=True,
+        tools="pan,wheel_zoom,reset,save",
+        title="the body in the world (press animate)",
+        name="world",
+    )
+    fig.xaxis.axis_label = "x (m)"
+    fig.yaxis.axis_label = "y (m)"
+    fig.line(
+        "x",
+        "y",
+        source=sources["path"],
+        color="#bbbbbb",
+        line_dash="dashed",
+        legend_label="path of the body frame",
+    )
+    fig.line("x", "y", source=sources["trace"], color="black", line_width=2, legend_label="trace")
+    fig.scatter("x", "y", source=sources["ends"], color="black", size=6, legend_label="cycle ends")
+    fig.multi_line(
+        "xs", "ys", source=sources["body"], line_width=4, color="#1f77b4", legend_label="body"
+    )
+    fig.multi_line(
+        "xs",
+        "ys",
+        source=sources["axes"],
+        color="colour",
+        line_width=3,
+        legend_label="body frame (x red, y green)",
+    )
+    _legend_below(fig)
+    return fig, sources
+
+
+def _legend_below(fig: Any) -> None:
+    """Move a figure's legend under the plot, in rows, so that it hides no data."""
+    legend = fig.legend[0]
+    fig.center.remove(legend)
+    legend.orientation = "horizontal"
+    legend.location = "center"
+    legend.label_text_font_size = "9pt"
+    legend.spacing = 12
+    fig.add_layout(legend, "below")
+
+
 class _LocomotionView:
     """The widgets of one browser session's locomotion tab and their callbacks."""
 
@@ -139,8 +198,9 @@ class _LocomotionView:
         self.readout = pn.pane.Markdown(readout_markdown(self.tab.session), width=w)
         self.alert = pn.pane.Alert("", alert_type="danger", visible=False, width=w)
         self.command = pn.pane.Markdown("", width=w)
+        systems = list(LOCOMOTORS) + ([] if system in LOCOMOTORS else [system])
         self.system = pn.widgets.Select(
-            label="system", options=list(LOCOMOTORS), value=system, width=w // 2 - 10
+            label="system", options=systems, value=system, width=w // 2 - 10
         )
         self.frame = pn.widgets.Select(
             label="body frame", options=["own", "minimum-perturbation"], width=w // 2 - 10
@@ -166,6 +226,15 @@ class _LocomotionView:
         self.bar = pn.indicators.Progress(value=-1, active=False, width=w - 20, visible=False)
         self.status = pn.pane.Markdown("", width=w, name="job-status")
         self.best = pn.pane.Markdown("", width=w, name="optimum-readout")
+        self.world, self.world_sources = _world_figure()
+        self.frames: list[dict[str, Any]] = []
+        self.animate_which = pn.widgets.Select(
+            label="animate", options=["drawn gait", "optimum"], width=130
+        )
+        self.animate = pn.widgets.Button(label="animate", width=100)
+        self.player = pn.widgets.Player(
+            start=0, end=1, value=0, loop_policy="loop", interval=40, width=_FIGURE_WIDTH - 240
+        )
         self._bind()
         self.refresh()
 
@@ -188,6 +257,8 @@ class _LocomotionView:
 
         self.upload.param.watch(self._on_upload, "value")
         self.ellipses.param.watch(self._on_ellipses, "value")
+        self.animate.on_click(self._on_animate)
+        self.player.param.watch(self._on_frame, "value")
 
     def _on_ellipses(self, event: Any) -> None:
         self.sources["ellipse_layer"].visible = bool(event.new)
@@ -204,6 +275,8 @@ class _LocomotionView:
 
     def _edited(self, taken: bool) -> None:
         """After an edit of the gait (taken, or refused with the message set)."""
+        if taken and self.frames and self.animate_which.value == "drawn gait":
+            self.world.title.text = "the drawn gait changed: press animate to see it move"
         self.refresh()
 
     # --- long work -----------------------------------------------------------------------
@@ -282,6 +355,45 @@ class _LocomotionView:
         self.stop.disabled = False
         self.job.start(work, done, progress)
 
+    def _on_animate(self, event: Any) -> None:
+        which = self.animate_which.value
+
+        def work(report: Any) -> Any:
+            from geomotion.studio.animation import animation_data
+
+            return animation_data(self.tab.motion(which))
+
+        def done(result: Any, error: BaseException | None) -> None:
+            self._idle()
+            self.status.object = "" if error is None else str(error)
+            if result is not None:
+                self._show_motion(result, which)
+
+        self._busy(f"reconstructing the motion of the {which}…")
+        self.job.start(work, done)
+
+    def _show_motion(self, data: dict[str, Any], which: str) -> None:
+        """Load a computed motion into the world figure and the player."""
+        self.frames = data["frames"]
+        extent = data["extent"]
+        self.world.x_range.start, self.world.x_range.end = extent["x_range"]
+        self.world.y_range.start, self.world.y_range.end = extent["y_range"]
+        self.world_sources["path"].data = data["path"]
+        self.world_sources["ends"].data = data["cycle_ends"]
+        self.player.end = len(self.frames) - 1
+        scale = "" if data["to_scale"] else " (a fitted model: body not to scale)"
+        self.world.title.text = f"the {which} in the world{scale}"
+        self.player.value = 0
+        self._on_frame(None)
+
+    def _on_frame(self, event: Any) -> None:
+        if not self.frames:
+            return
+        frame = self.frames[min(int(self.player.value), len(self.frames) - 1)]
+        for key in ("body", "trace", "axes"):
+            self.world_sources[key].data = frame[key]
+        self.world.title.text = self.world.title.text.split(":")[0] + f": {frame['caption']}"
+
     # --- drawing -------------------------------------------------------------------------
 
     def refresh(self) -> None:
@@ -330,7 +442,10 @@ class _LocomotionView:
             self.command,
             width=_CONTROLS_WIDTH + 10,
         )
-        return pn.Row(pn.pane.Bokeh(self.fig), controls)
+        animation = pn.Column(
+            pn.pane.Bokeh(self.world), pn.Row(self.animate_which, self.animate, self.player)
+        )
+        return pn.Row(pn.Column(pn.pane.Bokeh(self.fig), animation), controls)
 
 
 def locomotion_page(system: str = "low-re-swimmer") -> Any:
