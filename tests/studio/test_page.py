@@ -149,3 +149,35 @@ def test_the_animation_is_the_librarys_motion_of_the_drawn_gait_and_the_optimum(
         tab.motion("optimum")
     with pytest.raises(InvalidParameterError, match="animate"):
         tab.motion("both")
+
+
+VISCOUS_CHAIN = """\
+name = "studio-eel"
+[locomotor]
+medium = "viscous"
+[[links]]
+length = 0.8
+[[links]]
+length = 1.0
+[[links]]
+length = 1.2
+"""
+
+
+def test_a_toml_locomotor_and_a_saved_fit_work_in_the_tab(tmp_path) -> None:
+    from geomotion.locomotion.reconstruction import displacement
+
+    chain = tmp_path / "eel.toml"
+    chain.write_text(VISCOUS_CHAIN)
+    saved = tmp_path / "snake.npz"
+    fitted = CliRunner().invoke(main, ["fit", "--grid", "11", "--out", str(saved)])
+    assert fitted.exit_code == 0, fitted.output
+    for system in (str(chain), str(saved)):
+        tab = LocomotionTab(system)
+        assert tab.drag(*(tab.session.points * 0.9).T) and tab.message == ""
+        expected = displacement(tab.session.connection, tab.session.gait(), waypoints=64)
+        np.testing.assert_array_equal(tab.session.readout().exact, expected.exact)
+        assert np.isfinite(tab.heat_map()["limit"])
+        motion = tab.motion()
+        assert motion.to_scale is (system == str(chain))
+        assert "geomotion displacement " + system in tab.session.cli_command()
