@@ -35,9 +35,18 @@ def serve_studio(
     -------
     panel.io.server.Server
         Running in a thread until stopped (``server.stop()``); its port is ``server.port``.
+
+    Notes
+    -----
+    Limits BLAS to one thread in this process (threadpoolctl): the page's readouts are many
+    small matrix products, which multithreaded OpenBLAS slows down on a busy machine.
     """
     import panel as pn
+    from threadpoolctl import threadpool_limits
 
+    # the page's hot paths are many small matrix products: one BLAS thread each (multithreaded
+    # OpenBLAS is several times slower on them when the machine is busy)
+    threadpool_limits(limits=1, user_api="blas")
     pn.extension(inline=True)
     port = port or free_port()
     return pn.serve(
