@@ -74,14 +74,18 @@ def _gait_numbers(drag, inertial, larger):
     }
     numbers["a/inertial"] = {"area": 2.0 if larger else 1.0}
     numbers["a/pathlength"] = {"area": 1.5}
+    own, derived = (6e-4, 7e-5) if larger else (6e-4, 8e-4)
+    numbers["stokes_objective/com"] = {"shortfall": own}
+    numbers["stokes_objective/minimum-perturbation"] = {"shortfall": derived}
     return numbers
 
 
 def test_scaling_claims_compare_slopes_with_the_printed_laws():
     claims = _gait_claims(_gait_numbers(1.01, 0.49, True), ["a"])
-    assert len(claims) == 2 * len(SCALING_SYSTEMS) + 1
+    assert len(claims) == 2 * len(SCALING_SYSTEMS) + 2
     assert all(c.verdict == REPRODUCED for c in claims)
-    assert {c.dissertation for c in claims[:-1]} == {1.0, 0.5}
+    assert {c.dissertation for c in claims[:-2]} == {1.0, 0.5}
+    assert "7.00e-05 (minimum perturbation)" in claims[-1].ours
     claims = _gait_claims(_gait_numbers(0.8, 0.7, False), ["a"])
     assert all(c.verdict == NOT_REPRODUCED for c in claims)
 

@@ -24,6 +24,7 @@ __all__ = [
     "GAIT_CASES",
     "SCALING_RADII",
     "SCALING_SYSTEMS",
+    "STOKES_FRAMES",
     "gait_optimizer_study",
     "pacing_study",
 ]
@@ -216,6 +217,8 @@ def _high_re_serpenoid_surface(
 SCALING_RADII = (0.05, 0.1, 0.2, 0.4)
 #: systems whose cost scaling is measured (§4.5.1)
 SCALING_SYSTEMS = ("low-re-swimmer", "high-re-swimmer", "floating-snake")
+#: the body frames in which the Stokes objective is compared with the exact one (app. A.3)
+STOKES_FRAMES = ("com", "minimum-perturbation")
 #: tolerance on a log–log slope: the printed laws are exact exponents (r, √r); at finite radii
 #: the metric's variation bends the lines slightly
 SLOPE_ATOL = 0.05
@@ -251,6 +254,9 @@ def _gait_row(name: str, objective: str, cost: str, res: Any, moved: float) -> l
         rounded(res.efficiency),
         rounded(res.initial_efficiency),
         rounded(area),
+        rounded(res.costs.cost_time_optimal),
+        res.gait.count,
+        "—" if res.discretisation_error is None else f"{res.discretisation_error:.1e}",
         res.iterations,
         rounded(res.solve_time_s, 3),
         ", ".join(f"α{b['shape']} {b['side']}" for b in res.active_bounds) or "—",
@@ -300,6 +306,9 @@ def _optimise_case(
             "path_length": res.costs.path_length,
             "cost": res.cost,
             "area": abs(res.gait.as_gait().signed_area()),
+            "cost_time_optimal": res.costs.cost_time_optimal,
+            "waypoints": res.gait.count,
+            "discretisation_error": res.discretisation_error,
             "success": res.success,
             "active_bounds": len(res.active_bounds),
             "solve_time_s": res.solve_time_s,
@@ -354,6 +363,46 @@ def _flow_against_nlp(numbers: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+def _stokes_against_exact(numbers: dict[str, Any]) -> None:
+    """The Stokes objective ∬D/cost (eqs. 4.18–4.19) against the exact one, in two frames.
+
+    The low-Re swimmer's maximum-efficiency gait is optimised twice from the same start, for
+    the exact efficiency and for the dissertation's Stokes estimate of it; the shortfall of the
+    Stokes gait's *exact* efficiency measures what the approximation costs a designer.
+    """
+    from geomotion.locomotion import PacedGait
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+    from geomotion.locomotion.models import locomotion_model
+
+    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 16)
+    for frame in STOKES_FRAMES:
+        conn = locomotion_model("low-re-swimmer", frame=frame).connection
+        exact = optimize_gait(conn, start)
+        stokes = optimize_gait(conn, start, objective="stokes")
+        numbers[f"stokes_objective/{frame}"] = {
+            "exact_optimum_efficiency": exact.efficiency,
+            "stokes_optimum_efficiency": stokes.efficiency,
+            "shortfall": 1.0 - stokes.efficiency / exact.efficiency,
+        }
+
+
+def _stokes_claim(numbers: dict[str, Any]) -> Claim:
+    """App. A.3 (after [55]): the approximation is most accurate in minimum perturbation."""
+    own, derived = (numbers[f"stokes_objective/{f}"]["shortfall"] for f in STOKES_FRAMES)
+    return Claim.holds(
+        "the Stokes approximation is most accurate in minimum-perturbation coordinates: "
+        "optimising ∬D/cost there loses less exact efficiency",
+        "app. A.3, eqs. 4.18–4.19",
+        condition=0.0 <= derived < own,
+        ours=(
+            f"low-Re swimmer, exact efficiency lost by the Stokes optimum: {own:.2e} (com "
+            f"frame), {derived:.2e} (minimum perturbation)"
+        ),
+        dissertation="the noncommutativity approximation is most accurate in minimum "
+        "perturbation coordinates",
+    )
+
+
 def _gait_claims(numbers: dict[str, Any], names: list[str]) -> list[Claim]:
     """§4.5.1 scaling slopes (drag ∝ r, inertial ∝ √r) and the larger inertial gaits."""
     claims = []
@@ -391,6 +440,7 @@ def _gait_claims(numbers: dict[str, Any], names: list[str]) -> list[Claim]:
             dissertation="the inertia-based gaits are a little larger",
         )
     )
+    claims.append(_stokes_claim(numbers))
     return claims
 
 
@@ -403,7 +453,10 @@ def _gait_paragraphs(
     )
     scaling = [c for c in claims if c.source == "§4.5.1"]
     scaled = sum(c.verdict == "reproduced" for c in scaling)
-    larger = claims[-1]
+    larger, stokes = claims[-2], claims[-1]
+    refined = any(
+        v.get("discretisation_error") is not None for v in numbers.values() if isinstance(v, dict)
+    )
     bounded = [n for n in names if numbers[f"{n}/inertial"]["active_bounds"]]
     swimmers = [n for n in names if f"{n}/max-displacement" in numbers]
     further = all(
@@ -439,6 +492,15 @@ def _gait_paragraphs(
         f"on the low-Re swimmer reaches η = {flow['flow']:.6f} in {flow['flow_iterations']} steps "
         f"({flow['flow_s']:.1f} s); the constrained NLP on the same discrete objective reaches "
         f"η = {flow['nlp']:.6f} in {flow['nlp_s']:.2f} s.",
+        (
+            "Every optimum is refined by doubling its waypoints until the objective changes by "
+            "less than 1e-4 relative (the table's last doubling change). "
+            if refined
+            else "Waypoint refinement is off in this quick run (16 waypoints). "
+        )
+        + "C∞ is the optimum's time-optimal cost at a unit period. Optimising the "
+        f"dissertation's Stokes estimate ∬D/cost instead of the exact efficiency "
+        f"({stokes.verdict}): {stokes.ours}.",
         f"Runtime {numbers['runtime_s']:.1f} s.",
     ]
 
@@ -452,6 +514,9 @@ _GAIT_HEADER = [
     "efficiency",
     "initial η",
     "area",
+    "C∞",
+    "waypoints",
+    "last doubling change",
     "iterations",
     "solve s",
     "active bounds",
@@ -480,6 +545,7 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         figures += _optimise_case(case, rows, numbers, 16 if quick else None)
     scaling = _scaling_rows(numbers)
     flow = _flow_against_nlp(numbers)
+    _stokes_against_exact(numbers)
     names = [case[0] for case in cases]
     claims = _gait_claims(numbers, names)
     numbers["runtime_s"] = time.perf_counter() - t0
