@@ -284,14 +284,28 @@ class _LocomotionView:
     def _busy(self, what: str) -> None:
         self.bar.visible, self.bar.active, self.bar.value = True, True, -1
         self.status.object = what
-        for widget in (self.system, self.frame, self.optimise):
+        for widget in self._choices():
             widget.disabled = True
 
     def _idle(self) -> None:
         self.bar.visible, self.bar.active = False, False
         self.stop.disabled = True
-        for widget in (self.system, self.frame, self.optimise):
+        for widget in self._choices():
             widget.disabled = False
+
+    def _choices(self) -> tuple[Any, ...]:
+        """The widgets that start long work or change the model: idle while a job runs."""
+        return (
+            self.system,
+            self.frame,
+            self.direction,
+            self.cost,
+            self.optimise,
+            self.animate,
+            self.preset,
+            self.use_preset,
+            self.upload,
+        )
 
     def _on_choice(self, event: Any) -> None:
         choice = {
@@ -317,9 +331,10 @@ class _LocomotionView:
                 self._redraw_field(*result)
             self.refresh()
 
+        if self.job.busy:  # the widgets are disabled meanwhile; a programmatic change waits
+            return
         self._busy(f"building {choice['system']} ({choice['frame']} frame)…")
-        if not self.job.start(work, done, progress):
-            self.status.object = "busy: wait for the running job"
+        self.job.start(work, done, progress)
 
     def _redraw_field(self, heat: dict[str, Any], ellipses: dict[str, Any]) -> None:
         self.sources["heat"].data = {k: v for k, v in heat.items() if k != "limit"}
@@ -351,6 +366,8 @@ class _LocomotionView:
             )
             self.refresh()
 
+        if self.job.busy:
+            return
         self._busy(f"optimising ({method}, {objective})…")
         self.stop.disabled = False
         self.job.start(work, done, progress)
@@ -369,6 +386,8 @@ class _LocomotionView:
             if result is not None:
                 self._show_motion(result, which)
 
+        if self.job.busy:
+            return
         self._busy(f"reconstructing the motion of the {which}…")
         self.job.start(work, done)
 
