@@ -141,10 +141,12 @@ def planar_serial_chain(
     absolute = [sum(q[: i + 1]) for i in range(n)]
     joint = sp.Matrix([0, 0])
     bodies = []
+    joints = [joint.T]
     for i, link in enumerate(links):
         direction = sp.Matrix([sp.cos(absolute[i]), sp.sin(absolute[i])])
         bodies.append(Body(link.mass, joint + link.com * direction, link.inertia, absolute[i]))
         joint = joint + link.length * direction
+        joints.append(joint.T)
     if tip_mass > 0:
         bodies.append(Body(tip_mass, joint))
     mass_matrix = mass_matrix_of_bodies(bodies, q)
@@ -189,6 +191,7 @@ def planar_serial_chain(
         task_label="tip",
         chart_range=(-np.pi, np.pi, -np.pi, np.pi),
         task_range=(-reach, reach, -reach, reach),
+        linkage=(sp.Matrix.vstack(*joints),),
     )
 
 

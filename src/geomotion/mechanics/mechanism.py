@@ -137,6 +137,9 @@ class Mechanism:
         Position in 3-D for plots (sphere, gimbal).
     chart_range, task_range : tuple of 4 floats, optional
         Default plotting windows ``(x0, x1, y0, y1)`` of the joint chart and the task plane.
+    linkage : sequence of sympy.Matrix, optional
+        Drawn links: polylines, ``(k, d)`` matrices of points (m) joined in order
+        (:func:`~geomotion.mechanics.linkage.linkage_points`).
     """
 
     name: str
@@ -158,6 +161,7 @@ class Mechanism:
     embedding: sp.Matrix | None = None
     chart_range: tuple[float, float, float, float] | None = None
     task_range: tuple[float, float, float, float] | None = None
+    linkage: Sequence[sp.Matrix] = ()
 
     def __post_init__(self) -> None:
         n = len(self.coordinates)
@@ -196,6 +200,7 @@ class Mechanism:
             )
             for b in self.bodies
         ]
+        self._linkage = [CompiledArray(self.coordinates, line) for line in self.linkage]
         self._constraints = [
             (c, CompiledArray(self.coordinates, sp.Matrix([c.expression])))
             for c in self.constraints

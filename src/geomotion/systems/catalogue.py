@@ -148,6 +148,7 @@ def _prismatic_leg(p: Mapping[str, float]) -> Mechanism:
         task_label="tip",
         chart_range=(0.0, np.pi, 0.3, 1.5),
         task_range=(-1.5, 1.5, -0.2, 1.5),
+        linkage=(sp.Matrix([[0, 0], [tip[0], tip[1]]]),),
         effort_label="joint effort",
         effort_units=("N·m", "N"),
     )
@@ -253,6 +254,7 @@ def _minitaur(p: Mapping[str, float]) -> Mechanism:
     rho = l1 * sp.cos(psi) + sp.sqrt(l2**2 - l1**2 * sp.sin(psi) ** 2)
     toe = sp.Matrix([rho * sp.cos(phi), rho * sp.sin(phi)])
     jac = toe.jacobian([t1, t2])
+    knees = [l1 * sp.Matrix([[sp.cos(t), sp.sin(t)]]) for t in (t1, t2)]
     return Mechanism(
         name="minitaur",
         description=CATALOGUE["minitaur"].description,
@@ -271,6 +273,7 @@ def _minitaur(p: Mapping[str, float]) -> Mechanism:
         task_label="toe",
         chart_range=(-1.6, 0.6, -2.7, -0.5),
         task_range=(-0.25, 0.25, -0.32, -0.12),
+        linkage=tuple(sp.Matrix.vstack(sp.zeros(1, 2), knee, toe.T) for knee in knees),
         effort_label="motor torque",
         effort_units=("N·m", "N·m"),
     )
