@@ -75,7 +75,6 @@ def _figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
         fill_alpha=0.0,
         line_color="#555555",
         line_width=1.0,
-        legend_label="metric ellipses",
         visible=False,
         name="metric-ellipses",
     )
