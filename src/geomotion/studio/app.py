@@ -232,10 +232,17 @@ def serve_studio(
     """
     import panel as pn
 
+    from geomotion.studio.fixed_base_page import fixed_base_page
+
     pn.extension(inline=True)
     port = port or free_port()
     return pn.serve(
-        {"studio": lambda: pn.Tabs(("locomotion", locomotion_page(system)))},
+        {
+            "studio": lambda: pn.Tabs(
+                ("locomotion", locomotion_page(system)),
+                ("fixed base", fixed_base_page()),
+            )
+        },
         port=port,
         address="127.0.0.1",
         show=open_browser,
