@@ -135,3 +135,10 @@ def test_the_served_studio_with_both_tabs_needs_no_cdn() -> None:
     sources = re.findall(r'src="([^"]+)"', html)
     assert sources and all(not s.startswith(("http:", "https:", "//")) for s in sources)
     assert "cdn" not in html.lower()
+
+
+def test_the_table_can_follow_the_plan(tab) -> None:  # type: ignore[no-untyped-def]
+    # the page shows the plan first and solves the other costs on the next tick
+    assert tab.drag([0.1, -0.06], [-0.2, -0.24], compare=False)
+    assert list(tab.plans) == ["torque"] and tab.plans["torque"] is tab.session.result
+    assert list(tab.compare()) == list(PLAN_COSTS) and tab.plans["torque"] is tab.session.result

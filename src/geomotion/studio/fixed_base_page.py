@@ -105,9 +105,10 @@ def _plan_figure(tab: FixedBaseTab, sources: dict[str, Any]) -> tuple[Any, dict[
     draw = PointDrawTool(renderers=[markers], add=False)  # type: ignore[list-item]
     fig.add_tools(draw)
     fig.toolbar.active_drag = draw
-    fig.legend.location = "bottom_left"
-    fig.legend.background_fill_alpha = 0.75
-    fig.legend.label_text_font_size = "9pt"
+    legend = fig.legend[0]
+    fig.add_layout(legend, "below")  # outside the frame: never over a marker
+    legend.orientation, legend.ncols = "horizontal", 3
+    legend.label_text_font_size = "9pt"
     return fig, handles
 
 
@@ -183,6 +184,43 @@ def _widgets(tab: FixedBaseTab, system: str) -> dict[str, Any]:
     }  # fmt: skip
 
 
+def _next_tick(callback: Any) -> None:
+    """Run ``callback`` on the server's next tick (after this change is sent), or now."""
+    import panel as pn
+
+    document = pn.state.curdoc
+    if document is None or document.session_context is None:
+        callback()
+    else:
+        document.add_next_tick_callback(callback)
+
+
+def _layout(
+    plan_fig: Any,
+    effort_fig: Any,
+    w: dict[str, Any],
+    alert: Any,
+    readout: Any,
+    table: Any,
+    command: Any,
+) -> Any:
+    """The tab: the plan figure, player and command left; widgets, efforts and tables right."""
+    import panel as pn
+
+    controls = pn.Column(
+        pn.Row(w["system"], w["toml"], w["cost"], w["duration"]),
+        pn.Row(pn.pane.Markdown("ellipses:", width=60), w["field"], w["add"], w["remove"]),
+        alert,
+        effort_fig,
+        pn.Row(readout, pn.pane.Markdown(
+            "drag the squares (start, via, goal); select a via point and press Backspace to "
+            "delete it. The plan is re-solved on release.", width=300)),
+        table,
+    )  # fmt: skip
+    left = pn.Column(pn.pane.Bokeh(plan_fig), w["player"], command)
+    return pn.Row(left, controls)
+
+
 def fixed_base_page(system: str = "minitaur") -> Any:
     """The fixed-base tab as a Panel layout (one per browser session).
 
@@ -225,6 +263,8 @@ def fixed_base_page(system: str = "minitaur") -> Any:
         except GeomotionError as exc:
             sources["ellipses"].data = empty
             tab.message = str(exc)
+        what = {"metric": "metric (unit-energy velocity)", "everted": "everted (unit-effort)"}
+        plan_fig.legend.items[0].label = {"value": f"{what.get(kind, 'no')} ellipses"}
 
     def refresh(new_system: bool = False) -> None:
         sources["points"].data = tab.points()
@@ -247,8 +287,15 @@ def fixed_base_page(system: str = "minitaur") -> Any:
         shown = tab.points()
         if list(new.get("x", [])) == shown["x"] and list(new.get("y", [])) == shown["y"]:
             return
-        tab.drag(new.get("x", []), new.get("y", []))
+        taken = tab.drag(new.get("x", []), new.get("y", []), compare=False)
         refresh()
+        if taken:  # the plan is shown first; the other costs' plans follow on the next tick
+            table.object += "\n\n*the other costs: solving…*"
+            _next_tick(compare_costs)
+
+    def compare_costs() -> None:
+        tab.compare()
+        table.object = comparison_markdown(tab.session, tab.plans)
 
     def on_choice(event: Any) -> None:
         if event.obj is w["system"] or event.obj is w["toml"]:
@@ -280,15 +327,4 @@ def fixed_base_page(system: str = "minitaur") -> Any:
     w["field"].param.watch(on_field, "value")
     w["player"].param.watch(lambda event: show_frame(event.new), "value")
     refresh(new_system=True)
-    controls = pn.Column(
-        pn.Row(w["system"], w["toml"], w["cost"], w["duration"]),
-        pn.Row(pn.pane.Markdown("ellipses:", width=60), w["field"], w["add"], w["remove"]),
-        alert,
-        effort_fig,
-        pn.Row(readout, pn.pane.Markdown(
-            "drag the squares (start, via, goal); select a via point and press Backspace to "
-            "delete it. The plan is re-solved on release.", width=300)),
-        table,
-    )  # fmt: skip
-    left = pn.Column(pn.pane.Bokeh(plan_fig), w["player"], command)
-    return pn.Row(left, controls)
+    return _layout(plan_fig, effort_fig, w, alert, readout, table, command)

@@ -115,12 +115,25 @@ class FixedBaseTab:
         self.message = ""
         self.plans = self.session.compare()
 
-    def _took(self, taken: bool) -> bool:
+    def _took(self, taken: bool, compare: bool = True) -> bool:
         """After an edit: the message, and the other costs' plans when it was taken."""
         self.message = self.session.message
-        if taken:
-            self.plans = self.session.compare()
+        if taken and compare:
+            self.compare()
+        elif taken:  # until compare(): the session's own plan only
+            self.plans = {self.session.cost: self.session.result}
         return taken
+
+    def compare(self) -> dict[str, Any]:
+        """Plan every cost for the current points (the side-by-side table's numbers).
+
+        Returns
+        -------
+        dict
+            :meth:`FixedBaseSession.compare`, kept in :attr:`plans`.
+        """
+        self.plans = self.session.compare()
+        return self.plans
 
     def choose(
         self,
@@ -156,13 +169,15 @@ class FixedBaseTab:
             return self._took(True)
         return self._took(self.session.edit(cost=cost, duration=duration))
 
-    def drag(self, xs: Any, ys: Any) -> bool:
+    def drag(self, xs: Any, ys: Any, compare: bool = True) -> bool:
         """The points as the page now has them: start first, goal last, via points between.
 
         Parameters
         ----------
         xs, ys : sequence of float
             Coordinates of the markers in order (a deleted via marker is a removed via point).
+        compare : bool
+            Also plan the other costs now (else call :meth:`compare` when convenient).
 
         Returns
         -------
@@ -177,7 +192,8 @@ class FixedBaseTab:
         if len(pts) < 2:
             self.message = "a plan needs its start and goal: they cannot be deleted"
             return False
-        return self._took(self.session.edit(start=pts[0], goal=pts[-1], via=list(pts[1:-1])))
+        taken = self.session.edit(start=pts[0], goal=pts[-1], via=list(pts[1:-1]))
+        return self._took(taken, compare)
 
     def add_via(self) -> bool:
         """Add a via point on the plan's last segment.

@@ -1,0 +1,79 @@
+"""Studio benchmark: the fixed-base tab's re-solve latency when a dragged goal is released.
+
+Run with ``python benchmarks/studio_fixed_base.py [--systems a,b] [--repeats N]``. For each
+system it moves the goal ``N`` times (small steps around its default goal) through
+:meth:`geomotion.studio.fixed_base_tab.FixedBaseTab.drag` — what the page does on release — and
+prints the median and worst time until the new plan is shown (the plan of the chosen cost,
+:func:`geomotion.planning.plan`, and the figure data: path, links at five instants, efforts and
+the animation's frames), the median time of that plan alone, and the time until the
+side-by-side table is complete (the three other costs' plans, which the page solves on the next
+tick, after the plan is drawn). Server side only: the browser's round trip and drawing come on
+top (a few ms on 127.0.0.1).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from geomotion.studio.fixed_base_tab import FixedBaseTab
+
+
+def _figure_data(tab: FixedBaseTab) -> None:
+    """Everything the page's refresh asks of the tab after a re-solve."""
+    tab.points()
+    tab.path()
+    tab.instants()
+    tab.efforts()
+    tab.frames()
+
+
+def _time_releases(tab: FixedBaseTab, repeats: int) -> dict[str, list[float]]:
+    """Times (s) of ``repeats`` releases of the goal a little way from where it starts."""
+    session = tab.session
+    base = session.goal.copy()
+    span = np.ptp(session.waypoints(), axis=0).max()
+    times: dict[str, list[float]] = {"plan": [], "shown": [], "table": []}
+    for k in range(repeats):
+        goal = base + 0.05 * span * np.array([np.cos(k + 1.0), np.sin(k + 1.0)])
+        xs, ys = [session.start[0], goal[0]], [session.start[1], goal[1]]
+        t0 = time.perf_counter()
+        if not tab.drag(xs, ys, compare=False):
+            raise SystemExit(f"{session.system}: {tab.message}")
+        _figure_data(tab)
+        times["shown"].append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        tab.compare()
+        times["table"].append(times["shown"][-1] + time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        session.plan()
+        times["plan"].append(time.perf_counter() - t0)
+    return times
+
+
+def main() -> None:
+    """Print the latency table."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--systems", default="minitaur,two-link-arm")
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+    print(
+        "| system | plan alone, median (ms) | plan shown, median (ms) | worst (ms) | "
+        "table complete, median (ms) |"
+    )
+    print("|---|---|---|---|---|")
+    for name in args.systems.split(","):
+        tab = FixedBaseTab(name)  # warm-up: the mechanism built, every cost's NLP built once
+        times = _time_releases(tab, args.repeats)
+        print(
+            f"| {name} | {1e3 * np.median(times['plan']):.0f} | "
+            f"{1e3 * np.median(times['shown']):.0f} | {1e3 * max(times['shown']):.0f} | "
+            f"{1e3 * np.median(times['table']):.0f} |",
+            flush=True,
+        )
+
+
+if __name__ == "__main__":
+    main()
