@@ -141,3 +141,36 @@ def test_an_unreachable_goal_shows_the_message_and_puts_the_marker_back(page) ->
     )
     page.get_by_text("outside the reachable annulus").first.wait_for(timeout=30_000)
     _wait(lambda: _points(page) == kept)
+
+
+def _data(page, name: str, column: str) -> list:  # type: ignore[no-untyped-def, type-arg]
+    script = "([n, c]) => Array.from(Bokeh.documents[0].get_model_by_name(n).data_source.data[c])"
+    return page.evaluate(script, [name, column])  # type: ignore[no-any-return]
+
+
+def test_the_animation_plays_the_links_along_the_plan(page) -> None:  # type: ignore[no-untyped-def]
+    first = json.dumps(_data(page, "animation-links", "xs"))
+    page.locator("button.play").first.click()
+    try:
+        _wait(lambda: json.dumps(_data(page, "animation-links", "xs")) != first, timeout=30)
+    finally:
+        page.locator("button.pause").first.click()
+
+
+def test_the_ellipse_layer_switches_between_metric_everted_and_off(page) -> None:  # type: ignore[no-untyped-def]
+    everted = _data(page, "plan-ellipses", "width")
+    assert everted
+    page.get_by_role("button", name="metric", exact=True).click()
+    _wait(lambda: _data(page, "plan-ellipses", "width") not in ([], everted))
+    page.get_by_role("button", name="off", exact=True).click()
+    _wait(lambda: _data(page, "plan-ellipses", "width") == [])
+    page.get_by_role("button", name="everted", exact=True).click()
+    _wait(lambda: _data(page, "plan-ellipses", "width") == everted)
+
+
+def test_a_via_point_is_added_from_the_button(page) -> None:  # type: ignore[no-untyped-def]
+    page.get_by_role("button", name="add via point").click()
+    _wait(lambda: len(_points(page)["x"]) == 3)
+    page.locator("tr", has_text=re.compile(r"passage times \(s\)\s+0, \S+, 1")).first.wait_for()
+    page.get_by_role("button", name="remove via point").click()
+    _wait(lambda: len(_points(page)["x"]) == 2)

@@ -88,7 +88,7 @@ def _plan_figure(tab: FixedBaseTab, sources: dict[str, Any]) -> tuple[Any, dict[
     fig.line("x", "y", source=sources["path"], line_width=3, color="#d62728", legend_label="plan")
     fig.multi_line(
         "xs", "ys", source=sources["frame_links"], line_color="black", line_width=4.5,
-        legend_label="animation",
+        legend_label="animation", name="animation-links",
     )  # fmt: skip
     fig.scatter("x", "y", source=sources["frame_tip"], size=9, color="black", marker="circle")
     markers = fig.scatter(

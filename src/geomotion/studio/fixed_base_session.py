@@ -31,6 +31,8 @@ DEFAULT_TASK_POINTS: dict[str, tuple[tuple[float, float], tuple[float, float]]] 
 }
 #: fractions of the chart's span of the default start and goal either side of its centre
 _CHART_OFFSET = (0.25, 0.2)
+#: decimals of those default points
+_DEFAULT_DECIMALS = 3
 
 
 def _points_text(point: ArrayLike) -> str:
@@ -113,11 +115,10 @@ class FixedBaseSession:
         box = np.asarray(self.mechanism.chart_range or (-1.0, 1.0, -1.0, 1.0), dtype=float)
         centre = np.array([box[0] + box[1], box[2] + box[3]]) / 2
         offset = np.array(_CHART_OFFSET) * np.array([box[1] - box[0], box[3] - box[2]])
-        q = np.array([centre - offset, centre + offset])
-        if self.space == "task":
-            x = self.mechanism.forward_kinematics(q)
-            return x[0], x[1]
-        return q[0], q[1]
+        q = np.round(np.array([centre - offset, centre + offset]), _DEFAULT_DECIMALS)
+        x = self.mechanism.forward_kinematics(q) if self.space == "task" else q
+        x = np.round(x, _DEFAULT_DECIMALS)  # short numbers on the command line
+        return x[0], x[1]
 
     # --- the plan ------------------------------------------------------------------------
 
