@@ -2,8 +2,8 @@
 
 A :class:`~geomotion.mechanics.mechanism.Mechanism` may declare ``linkage``: polylines whose
 points (base, joints, tip) are functions of the coordinates — a serial chain's base, joints and
-tip, the Minitaur's hip, knees and toe, the prismatic leg's pivot and tip. The studio and the
-figures draw the mechanism from these points instead of recomputing its kinematics.
+tip, the Minitaur's hip, knees and toe, the prismatic leg's pivot and tip. The studio draws the
+mechanism from these points instead of recomputing its kinematics.
 """
 
 from __future__ import annotations

@@ -85,7 +85,10 @@ def _plan_figure(tab: FixedBaseTab, sources: dict[str, Any]) -> tuple[Any, dict[
         line_width=2.5,
         legend_label="links at 5 instants",
     )
-    fig.line("x", "y", source=sources["path"], line_width=3, color="#d62728", legend_label="plan")
+    fig.line(
+        "x", "y", source=sources["path"], line_width=3, color="#d62728", legend_label="plan",
+        name="plan-path",
+    )  # fmt: skip
     fig.multi_line(
         "xs", "ys", source=sources["frame_links"], line_color="black", line_width=4.5,
         legend_label="animation", name="animation-links",
