@@ -181,3 +181,23 @@ def test_a_toml_locomotor_and_a_saved_fit_work_in_the_tab(tmp_path) -> None:
         motion = tab.motion()
         assert motion.to_scale is (system == str(chain))
         assert "geomotion displacement " + system in tab.session.cli_command()
+
+
+def test_the_studio_opens_the_tab_of_the_system_it_is_given(tmp_path) -> None:
+    from geomotion.errors import GeomotionError, UnknownSystemError
+    from geomotion.studio.app import studio_tab
+
+    assert studio_tab("minitaur") == "fixed base" and studio_tab("gimbal") == "fixed base"
+    assert studio_tab("low-re-swimmer") == "locomotion"
+    chain = tmp_path / "eel.toml"
+    chain.write_text(VISCOUS_CHAIN)
+    assert studio_tab(str(chain)) == "locomotion"
+    with pytest.raises(UnknownSystemError, match="the studio shows the locomotors"):
+        studio_tab("puck-and-spider")
+    arm = tmp_path / "arm3.toml"
+    arm.write_text(
+        'name = "arm3"\n'
+        + "".join("[[links]]\nlength = 1.0\nmass = 1.0\n" for _ in range(3))
+    )
+    with pytest.raises(GeomotionError, match="two-coordinate"):
+        studio_tab(str(arm))

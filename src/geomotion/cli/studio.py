@@ -17,15 +17,16 @@ __all__ = ["studio"]
 @click.option("--no-browser", is_flag=True, help="do not open the page in a browser")
 @friendly
 def studio(system: str, port: int, no_browser: bool) -> None:
-    """Design gaits in the browser: drag control points over the constraint curvature.
+    """Design gaits and plans in the browser (a locomotion tab and a fixed-base tab).
 
-    Serves a page on 127.0.0.1 (no network, no CDN) until Ctrl-C. Examples:
-    ``geomotion studio``; ``geomotion studio floating-snake --port 5006 --no-browser``.
+    SYSTEM (default low-re-swimmer) is a locomotor, a fixed-base mechanism, a .toml file or a
+    saved fit; its tab opens first. Serves a page on 127.0.0.1 (no network, no CDN) until
+    Ctrl-C. Examples: ``geomotion studio``; ``geomotion studio minitaur``;
+    ``geomotion studio floating-snake --port 5006 --no-browser``.
     """
-    from geomotion.studio.app import free_port, serve_studio
-    from geomotion.studio.locomotion_session import LocomotionSession
+    from geomotion.studio.app import free_port, serve_studio, studio_tab
 
-    LocomotionSession(system)  # an unknown or unsuitable system is one error line, before serving
+    studio_tab(system)  # an unknown or unsuitable system is one error line, before serving
     port = port or free_port()
     server = serve_studio(system, port=port, open_browser=not no_browser)
     click.echo(f"geomotion studio at http://127.0.0.1:{port}/studio (Ctrl-C stops it)")

@@ -14,7 +14,50 @@ from typing import Any
 
 from geomotion.studio.locomotion_view import locomotion_page
 
-__all__ = ["free_port", "locomotion_page", "serve_studio"]
+__all__ = ["free_port", "serve_studio", "studio_tab"]
+
+
+def studio_tab(system: str) -> str:
+    """Which tab shows ``system``: ``"fixed base"`` for a mechanism, else ``"locomotion"``.
+
+    Parameters
+    ----------
+    system : str
+        A catalogue name, a ``.toml`` file (a chain or a locomotor) or a saved fit.
+
+    Returns
+    -------
+    str
+        Raises the library's error (one line) when neither tab can show it.
+    """
+    from geomotion.errors import GeomotionError, UnknownSystemError
+    from geomotion.studio.fixed_base_session import FixedBaseSession
+    from geomotion.studio.locomotion_session import LocomotionSession
+    from geomotion.systems.catalogue import CATALOGUE
+    from geomotion.systems.locomotors import LOCOMOTORS
+
+    if system in LOCOMOTORS or system.endswith((".npz", ".json")):
+        LocomotionSession(system)
+        return "locomotion"
+    try:
+        FixedBaseSession(system)
+    except GeomotionError as fixed:
+        try:
+            LocomotionSession(system)
+        except GeomotionError as moving:
+            if isinstance(fixed, UnknownSystemError) and isinstance(moving, UnknownSystemError):
+                raise UnknownSystemError(
+                    f"unknown system {system!r}; the studio shows the locomotors "
+                    f"({', '.join(LOCOMOTORS)}), the fixed-base mechanisms "
+                    f"({', '.join(sorted(CATALOGUE))}), a .toml file or a saved fit"
+                ) from None
+            if isinstance(fixed, UnknownSystemError):
+                raise moving from None
+            if isinstance(moving, UnknownSystemError):
+                raise fixed from None
+            raise type(fixed)(f"{fixed}; as a locomotor: {moving}") from None
+        return "locomotion"
+    return "fixed base"
 
 
 def serve_studio(
@@ -25,7 +68,8 @@ def serve_studio(
     Parameters
     ----------
     system : str
-        The locomotor shown first.
+        The system shown first: a locomotor (locomotion tab) or a fixed-base mechanism (the
+        fixed-base tab opens first).
     port : int
         TCP port (0: a free one).
     open_browser : bool
@@ -44,13 +88,22 @@ def serve_studio(
     import panel as pn
     from threadpoolctl import threadpool_limits
 
+    from geomotion.studio.fixed_base_page import fixed_base_page
+
     # the page's hot paths are many small matrix products: one BLAS thread each (multithreaded
     # OpenBLAS is several times slower on them when the machine is busy)
     threadpool_limits(limits=1, user_api="blas")
+    fixed_base = studio_tab(system) == "fixed base"
     pn.extension(inline=True)
     port = port or free_port()
     return pn.serve(
-        {"studio": lambda: pn.Tabs(("locomotion", locomotion_page(system)))},
+        {
+            "studio": lambda: pn.Tabs(
+                ("locomotion", locomotion_page() if fixed_base else locomotion_page(system)),
+                ("fixed base", fixed_base_page(system) if fixed_base else fixed_base_page()),
+                active=1 if fixed_base else 0,
+            )
+        },
         port=port,
         address="127.0.0.1",
         show=open_browser,
