@@ -106,9 +106,6 @@ def test_dragging_a_point_with_the_mouse_shows_the_librarys_readout(page) -> Non
     expected = _session_for(page).readout().efficiency
     assert not _close(before, expected)
     _wait(lambda: _close(_efficiency_shown(page), expected))
-    shot = os.environ.get("GEOMOTION_STUDIO_SCREENSHOT")
-    if shot:
-        page.screenshot(path=shot, full_page=True)
 
 
 def test_a_point_outside_the_bounds_shows_the_message_in_the_page(page) -> None:  # type: ignore[no-untyped-def]
@@ -162,9 +159,13 @@ def test_the_animation_plays_the_body_and_its_trace(page) -> None:  # type: igno
     page.get_by_role("button", name="animate").click()
     _wait(lambda: len(page.evaluate(body)) > 0)
     first = page.evaluate(body)
-    page.locator("button.play").first.click()
+    page.locator("button.play:visible").first.click()
     _wait(lambda: page.evaluate(body) != first, timeout=30)
-    page.locator("button.pause").first.click()
+    time.sleep(1.5)  # a stretch of trace
+    page.locator("button.pause:visible").first.click()
+    shot = os.environ.get("GEOMOTION_STUDIO_SCREENSHOT")
+    if shot:  # the drawn gait, its optimum and the animation
+        page.screenshot(path=shot, full_page=True)
 
 
 def test_the_exported_csv_read_back_by_the_cli_gives_the_pages_numbers(page, tmp_path) -> None:  # type: ignore[no-untyped-def]

@@ -150,11 +150,11 @@ def _data(page, name: str, column: str) -> list:  # type: ignore[no-untyped-def,
 
 def test_the_animation_plays_the_links_along_the_plan(page) -> None:  # type: ignore[no-untyped-def]
     first = json.dumps(_data(page, "animation-links", "xs"))
-    page.locator("button.play").first.click()
+    page.locator("button.play:visible").first.click()
     try:
         _wait(lambda: json.dumps(_data(page, "animation-links", "xs")) != first, timeout=30)
     finally:
-        page.locator("button.pause").first.click()
+        page.locator("button.pause:visible").first.click()
 
 
 def test_the_ellipse_layer_switches_between_metric_everted_and_off(page) -> None:  # type: ignore[no-untyped-def]
