@@ -196,8 +196,7 @@ def test_the_studio_opens_the_tab_of_the_system_it_is_given(tmp_path) -> None:
         studio_tab("puck-and-spider")
     arm = tmp_path / "arm3.toml"
     arm.write_text(
-        'name = "arm3"\n'
-        + "".join("[[links]]\nlength = 1.0\nmass = 1.0\n" for _ in range(3))
+        'name = "arm3"\n' + "".join("[[links]]\nlength = 1.0\nmass = 1.0\n" for _ in range(3))
     )
     with pytest.raises(GeomotionError, match="two-coordinate"):
         studio_tab(str(arm))
