@@ -212,6 +212,13 @@ SYSTEMS = [
 WORDS = ["", "nope", "NaN", "x y", "\u00e9\u00e8", "-", "--json"]
 
 
+def _command(name: str) -> click.Command:
+    """The ``geomotion`` subcommand ``name`` (loaded on demand)."""
+    command = main.get_command(click.Context(main), name)
+    assert command is not None, name
+    return command
+
+
 def _pool(param: click.Parameter) -> list[str] | None:
     """The hostile values for one parameter (None: the fuzzer leaves it alone)."""
     if isinstance(param, click.Argument):
@@ -248,7 +255,7 @@ def options(command: str) -> list[tuple[str, list[str]]]:
     list of (str, list of str)
     """
     out = []
-    for param in main.commands[command].params:
+    for param in _command(command).params:
         pool = _pool(param)
         if pool is None:
             continue
@@ -298,7 +305,7 @@ def argv(command: str, changes: tuple[tuple[str, str], ...], as_json: bool) -> l
     list of str
     """
     args = list(BASE[command])
-    takes_system = any(isinstance(p, click.Argument) for p in main.commands[command].params)
+    takes_system = any(isinstance(p, click.Argument) for p in _command(command).params)
     for key, value in changes:
         if key == "SYSTEM":
             if takes_system:

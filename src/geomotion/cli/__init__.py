@@ -15,14 +15,109 @@ from pathlib import Path
 
 import click
 
-from geomotion.cli import empirical, fixed_base, impact, jumping, locomotion, studio
 from geomotion.cli.common import OutputFolder, echo_summary, emit, friendly
 from geomotion.cli.errors import CommandGroup
 
-__all__ = ["main"]
+__all__ = ["COMMANDS", "main"]
+
+#: the chapters' commands: module, attribute and the first line of its help. A command's module
+#: (and the library it needs) is imported only when that command runs, so ``geomotion --help``
+#: and every command load no other chapter; ``tests/cli`` keep each summary equal to the
+#: command's own first line.
+COMMANDS: dict[str, tuple[str, str, str]] = {
+    "bounce": (
+        "geomotion.cli.impact",
+        "bounce",
+        "Post-bounce state of a tethered puck (ch. 5). Angles are typed in degrees.",
+    ),
+    "bounce-sweep": (
+        "geomotion.cli.impact",
+        "bounce_sweep",
+        "Impulse-model bounces over a range of offset angle, tether angle or inertia ratio.",
+    ),
+    "connection": (
+        "geomotion.cli.locomotion",
+        "connection",
+        "Local connection A (ξ = −A ṙ), reduced metric and constraint curvature at one shape.",
+    ),
+    "costs": (
+        "geomotion.cli.fixed_base",
+        "costs",
+        "Costs (∫‖τ‖², IC_τ, IC_F, path length, ∫‖q̈‖²) of a sampled trajectory of SYSTEM.",
+    ),
+    "displacement": (
+        "geomotion.cli.locomotion",
+        "displacement",
+        "Net displacement of one gait cycle: exact (SE(2) reconstruction) and Stokes (∬ D).",
+    ),
+    "ellipses": (
+        "geomotion.cli.fixed_base",
+        "ellipses",
+        "Ellipse (Tissot) field of SYSTEM's metric or everted metric over a grid.",
+    ),
+    "field": (
+        "geomotion.cli.locomotion",
+        "field",
+        "A field over shape space: connection, constraint curvature (CCF) or metric.",
+    ),
+    "fit": (
+        "geomotion.cli.empirical",
+        "fit",
+        "Fit a local connection and a power metric to measured test motions (ch. 7).",
+    ),
+    "gait": (
+        "geomotion.cli.locomotion",
+        "gait",
+        "Optimise a gait for maximum displacement or efficiency (§4.6) from the geometry.",
+    ),
+    "geodesic": (
+        "geomotion.cli.fixed_base",
+        "geodesic",
+        "Geodesic of SYSTEM's mass matrix: between two configurations, or from a velocity.",
+    ),
+    "jump": (
+        "geomotion.cli.jumping",
+        "jump",
+        "Simulate one jump of the spider model (ch. 6): vault, unsupported phase, flight.",
+    ),
+    "jump-sweep": (
+        "geomotion.cli.jumping",
+        "jump_sweep",
+        "Sweep α1 × ρ: jump type and launch angle of the vault and the hypothetical jump.",
+    ),
+    "pacing": (
+        "geomotion.cli.locomotion",
+        "pacing",
+        "Pace a fixed gait curve (fig. 4.11): only the timing along it is optimised.",
+    ),
+    "plan": (
+        "geomotion.cli.fixed_base",
+        "plan_command",
+        "Optimal start–stop or via-point trajectory of SYSTEM (catalogue name or TOML file).",
+    ),
+    "racetrack": (
+        "geomotion.cli.fixed_base",
+        "racetrack",
+        "Pacing a point mass around a racetrack (fig. 2.1) for each cost.",
+    ),
+    "studio": (
+        "geomotion.cli.studio",
+        "studio",
+        "Design gaits and plans in the browser (a locomotion tab and a fixed-base tab).",
+    ),
+    "track": (
+        "geomotion.cli.fixed_base",
+        "track",
+        "Plan a trajectory, then simulate PD tracking of it without feed-forward (§3.4.3).",
+    ),
+}
 
 
-@click.group(cls=CommandGroup, context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(
+    cls=CommandGroup,
+    lazy_commands=COMMANDS,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
 @click.version_option(package_name="geomotion")
 @click.option(
     "--verbose",
@@ -91,25 +186,6 @@ def report(out: str, quick: bool, no_progress: bool, as_json: bool) -> None:
         emit({"index": str(path), "sections": numbers})
         return
     click.echo(f"report written to {path}")
-
-
-main.add_command(fixed_base.plan_command)
-main.add_command(fixed_base.geodesic)
-main.add_command(fixed_base.costs)
-main.add_command(fixed_base.ellipses)
-main.add_command(fixed_base.racetrack)
-main.add_command(fixed_base.track)
-main.add_command(impact.bounce)
-main.add_command(impact.bounce_sweep)
-main.add_command(jumping.jump)
-main.add_command(jumping.jump_sweep)
-main.add_command(studio.studio)
-main.add_command(locomotion.connection)
-main.add_command(locomotion.displacement)
-main.add_command(locomotion.pacing)
-main.add_command(locomotion.gait)
-main.add_command(locomotion.field)
-main.add_command(empirical.fit)
 
 
 if __name__ == "__main__":  # pragma: no cover

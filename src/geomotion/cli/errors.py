@@ -19,14 +19,14 @@ import re
 import signal
 import sys
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import Any, NoReturn
 
 import click
 
 from geomotion.errors import GeomotionError
 
-__all__ = ["CommandGroup", "in_option_names", "one_line"]
+__all__ = ["CommandGroup", "command_summary", "in_option_names", "one_line"]
 
 #: environment variable that lets an unexpected exception show its traceback
 DEBUG_VARIABLE = "GEOMOTION_DEBUG"
@@ -74,6 +74,26 @@ def in_option_names(message: str, command: click.Command | None) -> str:
     return re.sub(r"`([A-Za-z_][A-Za-z0-9_]*)`", lambda m: flags.get(m[1], m[0]), message)
 
 
+def command_summary(command: click.Command) -> str:
+    """A command's whole one-line summary: the first line of its help.
+
+    Parameters
+    ----------
+    command : click.Command
+        Any command.
+
+    Returns
+    -------
+    str
+        Its ``short_help`` if set, else the first line of its help (not cut at ``(ch. 5).``
+        as click's own short help is).
+    """
+    if command.short_help:
+        return command.short_help
+    lines = (command.help or "").strip().splitlines()
+    return lines[0].strip() if lines else ""
+
+
 def _fail(message: str, status: int) -> NoReturn:
     click.echo(f"error: {one_line(message)}", err=True)
     sys.exit(status)
@@ -84,7 +104,86 @@ def _terminate(signum: int, frame: Any) -> None:
 
 
 class CommandGroup(click.Group):
-    """A :class:`click.Group` whose commands fail with one ``error:`` line."""
+    """A :class:`click.Group` whose commands fail with one ``error:`` line, loaded on demand.
+
+    Parameters
+    ----------
+    *args
+        As :class:`click.Group`.
+    lazy_commands : mapping, optional
+        ``name → (module, attribute, summary)``: commands imported only when run (or asked for
+        their help), so that ``geomotion --help`` and each command load only their own chapter;
+        the group's help lists them with ``summary`` (tests keep it equal to the command's own).
+    **kwargs
+        As :class:`click.Group`.
+    """
+
+    def __init__(
+        self,
+        *args: Any,
+        lazy_commands: Mapping[str, tuple[str, str, str]] | None = None,
+        **kwargs: Any,
+    ) -> None:
+        super().__init__(*args, **kwargs)
+        self.lazy_commands = dict(lazy_commands or {})
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        """Every command's name, loaded or not, sorted.
+
+        Parameters
+        ----------
+        ctx : click.Context
+            The group's context.
+
+        Returns
+        -------
+        list of str
+        """
+        return sorted(set(super().list_commands(ctx)) | set(self.lazy_commands))
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        """The command ``cmd_name``, importing its module on first use.
+
+        Parameters
+        ----------
+        ctx : click.Context
+            The group's context.
+        cmd_name : str
+            The command's name.
+
+        Returns
+        -------
+        click.Command or None
+        """
+        if cmd_name not in self.commands and cmd_name in self.lazy_commands:
+            import importlib
+
+            module, attribute, _ = self.lazy_commands[cmd_name]
+            self.add_command(getattr(importlib.import_module(module), attribute), cmd_name)
+        return super().get_command(ctx, cmd_name)
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        """The command list, with the summaries of commands not yet loaded.
+
+        Parameters
+        ----------
+        ctx : click.Context
+            The group's context.
+        formatter : click.HelpFormatter
+            Where the help is written.
+        """
+        rows = []
+        for name in self.list_commands(ctx):
+            loaded = self.commands.get(name)
+            if loaded is not None:
+                if loaded.hidden:
+                    continue
+                rows.append((name, command_summary(loaded)))
+            else:
+                rows.append((name, self.lazy_commands[name][2]))
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
 
     def main(  # type: ignore[override]
         self,
