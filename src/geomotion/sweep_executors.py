@@ -125,11 +125,16 @@ def _failure(
 def _init_worker(parent: int) -> None:
     """Set up a local worker: Ctrl-C is the parent's; SIGTERM or its parent's death end it.
 
+    Its BLAS runs on one thread (:mod:`geomotion.blas`): the pool already uses the cores.
+
     A worker whose parent was killed (``kill -9``) exits within a second instead of waiting
     for work forever.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's handler (a fork copies it)
+    from geomotion.blas import limit_blas_threads
+
+    limit_blas_threads()  # each worker one BLAS thread (geomotion.blas)
 
     def watch() -> None:
         while os.getppid() == parent:

@@ -126,6 +126,9 @@ COMMANDS: dict[str, tuple[str, str, str]] = {
 )
 def main(verbose: bool) -> None:
     """Geometric motion planning of inertial robots."""
+    from geomotion.blas import limit_blas_threads
+
+    limit_blas_threads()  # one BLAS thread unless GEOMOTION_BLAS_THREADS says otherwise
     if verbose:
         from geomotion.native_output import SOLVER_LOG_VARIABLE
 

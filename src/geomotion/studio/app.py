@@ -82,17 +82,17 @@ def serve_studio(
 
     Notes
     -----
-    Limits BLAS to one thread in this process (threadpoolctl): the page's readouts are many
-    small matrix products, which multithreaded OpenBLAS slows down on a busy machine.
+    Limits BLAS to one thread in this process (:func:`geomotion.blas.limit_blas_threads`):
+    the page's readouts are many small matrix products, which multithreaded OpenBLAS slows
+    down on a busy machine.
     """
     import panel as pn
-    from threadpoolctl import threadpool_limits
 
+    from geomotion.blas import limit_blas_threads
     from geomotion.studio.fixed_base_page import fixed_base_page
 
-    # the page's hot paths are many small matrix products: one BLAS thread each (multithreaded
-    # OpenBLAS is several times slower on them when the machine is busy)
-    threadpool_limits(limits=1, user_api="blas")
+    # the page's hot paths are many small matrix products: one BLAS thread (geomotion.blas)
+    limit_blas_threads()
     fixed_base = studio_tab(system) == "fixed base"
     pn.extension(inline=True)
     port = port or free_port()
