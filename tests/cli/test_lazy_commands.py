@@ -42,3 +42,15 @@ def test_geomotion_help_loads_no_chapter_and_no_heavy_library() -> None:
     )
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_a_planning_submodule_loads_without_the_planners_integrators() -> None:
+    probe = (
+        "import sys\n"
+        "import geomotion.planning.result, geomotion.planning\n"
+        "print([m for m in ('scipy.integrate', 'geomotion.planning.tracking') if m in sys.modules])\n"
+        "geomotion.planning.simulate_tracking\n"
+        "print('geomotion.planning.tracking' in sys.modules)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert out.stdout.split("\n")[:2] == ["[]", "True"]

@@ -7,7 +7,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.integrate import solve_bvp, solve_ivp
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SolverError
@@ -209,6 +208,8 @@ def geodesic_ivp(
     t_eval = np.linspace(0.0, duration, samples)
     try:
         with np.errstate(over="ignore", invalid="ignore"):
+            from scipy.integrate import solve_ivp  # on first use: a light import geometry
+
             sol = solve_ivp(
                 rhs,
                 (0.0, duration),
@@ -310,6 +311,8 @@ def geodesic_bvp(
 
     def bc(ya: FloatArray, yb: FloatArray) -> FloatArray:
         return np.concatenate([ya[:n] - qa, yb[:n] - qb])
+
+    from scipy.integrate import solve_bvp  # on first use: a light import geometry
 
     sol = solve_bvp(rhs, bc, s, np.concatenate([q_guess.T, v_guess.T]), tol=tol, max_nodes=20000)
     if not sol.success:

@@ -51,9 +51,7 @@ from collections.abc import Callable
 from typing import Any, Literal
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike
-from scipy.integrate import solve_ivp
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, NotPositiveDefiniteError, SolverError
@@ -127,6 +125,7 @@ def _plant(
     has_friction = bool(np.any(viscous > 0) or np.any(coulomb > 0))
     has_coulomb = bool(np.any(coulomb > 0))
     joint_torques = system.actuator_matrix is None  # B = I: τ = u
+    import scipy.linalg  # here, not at import: `geomotion plan` needs no SciPy to start
 
     def rhs(_t: float, y: FloatArray, qc: FloatArray, vc: FloatArray) -> FloatArray:
         q = y[:n]
@@ -194,6 +193,8 @@ def _integrate(
     for attempt, options in enumerate(attempts):
         try:
             with np.errstate(over="ignore", invalid="ignore"):
+                from scipy.integrate import solve_ivp  # on first use (light import)
+
                 sol = solve_ivp(
                     rhs,
                     (float(times[0]), float(times[-1])),
