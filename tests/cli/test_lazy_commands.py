@@ -48,7 +48,8 @@ def test_a_planning_submodule_loads_without_the_planners_integrators() -> None:
     probe = (
         "import sys\n"
         "import geomotion.planning.result, geomotion.planning\n"
-        "print([m for m in ('scipy.integrate', 'geomotion.planning.tracking') if m in sys.modules])\n"
+        "heavy = ('scipy.integrate', 'geomotion.planning.tracking')\n"
+        "print([m for m in heavy if m in sys.modules])\n"
         "geomotion.planning.simulate_tracking\n"
         "print('geomotion.planning.tracking' in sys.modules)\n"
     )
