@@ -43,6 +43,11 @@ _CASADI_MODULE: dict[str, Any] = {
 class CompiledArray:
     """A sympy array expression of the coordinates, compiled to NumPy and CasADi.
 
+    The NumPy evaluators are generated source (``lambdify``), kept in an on-disk cache keyed by
+    the expression (:mod:`geomotion.mechanics.evaluator_cache`), so that a second process
+    loads them instead of generating them again; a derivative's entries are only derived when
+    a cache misses or CasADi needs them.
+
     Parameters
     ----------
     symbols : sequence of sympy.Symbol
@@ -56,17 +61,63 @@ class CompiledArray:
     """
 
     def __init__(self, symbols: Sequence[sp.Symbol], expression: Any, shared: bool = False) -> None:
+        from geomotion.mechanics.evaluator_cache import expression_key
+
         self.symbols = tuple(symbols)
         self.shared = shared
         arr = sp.Array(expression)
         self.shape: tuple[int, ...] = tuple(int(s) for s in arr.shape)
-        flat = [sp.sympify(e) for e in arr.reshape(len(arr)).tolist()] if len(arr) else []
-        self._flat = flat
-        self._numpy: list[Callable[..., Any]] = (
+        self._entries: list[sp.Expr] | None = (
+            [sp.sympify(e) for e in arr.reshape(len(arr)).tolist()] if len(arr) else []
+        )
+        self._parent: CompiledArray | None = None
+        self.key = expression_key(self.symbols, self._entries, shared)
+        self._numpy = self._load_numpy()
+
+    @classmethod
+    def _derivative_of(cls, parent: CompiledArray) -> CompiledArray:
+        """``∂parent/∂q`` whose entries are derived only when needed."""
+        out = cls.__new__(cls)
+        out.symbols, out.shared = parent.symbols, parent.shared
+        out.shape = parent.shape + (len(parent.symbols),)
+        out._entries, out._parent = None, parent
+        out.key = parent.key + ".d"
+        out._numpy = out._load_numpy()
+        return out
+
+    @property
+    def _flat(self) -> list[sp.Expr]:
+        """The flattened sympy entries (row-major), derived on first use for a derivative."""
+        if self._entries is None:
+            parent = self._parent
+            assert parent is not None
+            derived = sp.derive_by_array(sp.Array(parent._flat), self.symbols)  # (n, size)
+            n = len(self.symbols)
+            self._entries = [derived[k, i] for i in range(len(parent._flat)) for k in range(n)]
+        return self._entries
+
+    @property
+    def size(self) -> int:
+        """Number of entries."""
+        return int(np.prod(self.shape, dtype=int)) if self.shape else 1
+
+    def _load_numpy(self) -> list[Callable[..., Any]]:
+        """The NumPy evaluators: from the cache, else generated (and cached)."""
+        from geomotion.mechanics.evaluator_cache import load_functions, store_functions
+
+        if self.size == 0:
+            return []
+        cached = load_functions(self.key)
+        if cached is not None:
+            return cached
+        flat = self._flat
+        functions = (
             [sp.lambdify(self.symbols, flat, modules="numpy", cse=True)]
-            if shared and flat
+            if self.shared
             else [sp.lambdify(self.symbols, e, modules="numpy", cse=True) for e in flat]
         )
+        store_functions(self.key, functions)
+        return functions
 
     @property
     def entries(self) -> list[sp.Expr]:
@@ -78,8 +129,8 @@ class CompiledArray:
         arr = np.asarray(q, dtype=float)
         batch = arr.shape[:-1]
         parts = [arr[..., i] for i in range(arr.shape[-1])]
-        out = np.empty(batch + (len(self._flat),))
-        if self.shared and self._flat:
+        out = np.empty(batch + (self.size,))
+        if self.shared and self._numpy:
             for index, value in enumerate(self._numpy[0](*parts)):
                 out[..., index] = value  # a constant entry broadcasts in the assignment
         else:
@@ -109,7 +160,7 @@ class CompiledArray:
             A ``(rows, cols)`` matrix for 1-D and 2-D shapes.
         """
         parts = [q[i] for i in range(len(self.symbols))]
-        values = list(self._casadi(*parts)) if self._flat else []
+        values = list(self._casadi(*parts)) if self.size else []
         if len(self.shape) == 1:
             return ca.vertcat(*values)
         rows, cols = self.shape
@@ -123,9 +174,4 @@ class CompiledArray:
         CompiledArray
             Shape ``self.shape + (n,)``.
         """
-        derived = sp.derive_by_array(sp.Array(self._flat), self.symbols)  # (n, size)
-        size = len(self._flat)
-        n = len(self.symbols)
-        entries = [[derived[k, i] for k in range(n)] for i in range(size)]
-        shaped = sp.Array(entries).reshape(*(self.shape + (n,)))
-        return CompiledArray(self.symbols, shaped, shared=self.shared)
+        return CompiledArray._derivative_of(self)
