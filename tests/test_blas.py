@@ -59,3 +59,29 @@ def test_a_bad_count_is_one_error_line() -> None:
     assert len(run.stderr.strip().splitlines()) == 1
     with pytest.raises(InvalidParameterError, match="threads"):
         limit_blas_threads(0)
+
+
+def test_a_front_door_runs_its_small_matrix_work_on_one_blas_thread(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    from threadpoolctl import threadpool_info, threadpool_limits
+
+    from geomotion.locomotion import CircleGait, displacement
+    from geomotion.locomotion.models import locomotion_model
+
+    for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.delenv("GEOMOTION_BLAS_THREADS", raising=False)
+    connection = locomotion_model("low-re-swimmer").connection
+    seen: set[int] = set()
+
+    class Spy:
+        def __getattr__(self, name):  # type: ignore[no-untyped-def]
+            return getattr(connection, name)
+
+        def values(self, r):  # type: ignore[no-untyped-def]
+            seen.update(i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas")
+            return connection.values(r)
+
+    with threadpool_limits(limits=2, user_api="blas"):
+        displacement(Spy(), CircleGait([0.0, 0.0], 1.0))
+        after = {i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"}
+    assert seen == {1} and after == {2}

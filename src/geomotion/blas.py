@@ -14,12 +14,20 @@ who has set ``OPENBLAS_NUM_THREADS`` / ``OMP_NUM_THREADS`` / ``MKL_NUM_THREADS``
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 from geomotion.errors import InvalidParameterError
 
-__all__ = ["BLAS_THREADS_VARIABLE", "DEFAULT_BLAS_THREADS", "limit_blas_threads"]
+__all__ = [
+    "BLAS_THREADS_VARIABLE",
+    "DEFAULT_BLAS_THREADS",
+    "limit_blas_threads",
+    "small_matrix_kernel",
+]
 
 #: environment variable that sets geomotion's BLAS thread count
 BLAS_THREADS_VARIABLE = "GEOMOTION_BLAS_THREADS"
@@ -27,6 +35,8 @@ BLAS_THREADS_VARIABLE = "GEOMOTION_BLAS_THREADS"
 DEFAULT_BLAS_THREADS = 1
 #: the variables the BLAS libraries read when they load
 _LIBRARY_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+F = TypeVar("F", bound=Callable[..., Any])
 
 
 def limit_blas_threads(threads: int | None = None) -> int | None:
@@ -67,3 +77,51 @@ def limit_blas_threads(threads: int | None = None) -> int | None:
 
         threadpool_limits(limits=threads, user_api="blas")
     return threads
+
+
+def _configured() -> int | None:
+    """The thread count geomotion should use, or ``None`` to leave the user's setting alone."""
+    if BLAS_THREADS_VARIABLE not in os.environ and any(n in os.environ for n in _LIBRARY_VARIABLES):
+        return None
+    try:
+        count = int(os.environ.get(BLAS_THREADS_VARIABLE, str(DEFAULT_BLAS_THREADS)))
+    except ValueError:
+        return None  # the command line reports a bad value; a library call is not refused
+    return count if count >= 1 else None
+
+
+@functools.lru_cache(maxsize=1)
+def _controller() -> Any:
+    from threadpoolctl import ThreadpoolController
+
+    return ThreadpoolController()
+
+
+def small_matrix_kernel(func: F) -> F:
+    """Run ``func`` with geomotion's BLAS thread count (one unless configured otherwise).
+
+    For the library's front doors whose work is many small matrix products (tabulations,
+    fields, reconstruction, the gait optimizer): called from Python they get the same
+    protection as the command line, for about 12 µs per call (a cached threadpoolctl
+    controller); the previous limits are restored on return.
+
+    Parameters
+    ----------
+    func : callable
+        The front door.
+
+    Returns
+    -------
+    callable
+        ``func`` wrapped.
+    """
+
+    @functools.wraps(func)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        count = _configured()
+        if count is None:
+            return func(*args, **kwargs)
+        with _controller().limit(limits=count, user_api="blas"):
+            return func(*args, **kwargs)
+
+    return wrapper  # type: ignore[return-value]

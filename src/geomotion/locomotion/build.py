@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from geomotion._typing import FloatArray
+from geomotion.blas import small_matrix_kernel
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion._arguments import checked_flag, checked_span
 from geomotion.locomotion._limits import check_grid_nodes
@@ -94,6 +95,7 @@ def _key(locomotor: Locomotor, axes: tuple[FloatArray, ...]) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 
 
+@small_matrix_kernel
 def tabulate(
     locomotor: Locomotor,
     axes: tuple[FloatArray, ...],
@@ -333,6 +335,7 @@ def _checked_locomotor(value: object) -> Locomotor:
     return value
 
 
+@small_matrix_kernel
 def minimum_perturbation_connection(
     base: Connection, span: tuple[float, float], grid: int = FRAME_GRID
 ) -> ShiftedConnection:

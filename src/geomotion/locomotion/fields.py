@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
+from geomotion.blas import small_matrix_kernel
 from geomotion.errors import InvalidParameterError
 from geomotion.locomotion._arguments import checked_array, checked_model, checked_span
 from geomotion.locomotion._limits import check_grid_nodes
@@ -336,6 +337,7 @@ def _lattice(shape_range: tuple[float, float], count: int) -> FloatArray:
     return np.stack(np.meshgrid(ticks, ticks, indexing="ij"), axis=-1).reshape(-1, 2)
 
 
+@small_matrix_kernel
 def shape_field(
     model: LocomotionModel,
     kind: str,

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from geomotion._typing import FloatArray
+from geomotion.blas import small_matrix_kernel
 from geomotion.errors import GeomotionError, InvalidParameterError, SolverError
 from geomotion.limits import check_size
 from geomotion.locomotion._arguments import checked_connection, checked_span
@@ -135,6 +136,7 @@ def _active_bounds(curve: FloatArray, lo: float, hi: float) -> list[dict[str, An
     ]
 
 
+@small_matrix_kernel
 def optimize_gait(
     connection: Connection,
     initial: PacedGait,

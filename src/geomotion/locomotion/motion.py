@@ -31,6 +31,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from geomotion._typing import FloatArray
+from geomotion.blas import small_matrix_kernel
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.limits import check_size
 from geomotion.locomotion.connection import approximation_errors
@@ -258,6 +259,7 @@ def _checked_counts(cycles: Any, frames_per_cycle: Any) -> tuple[int, int]:
     return cycles, frames_per_cycle
 
 
+@small_matrix_kernel
 def body_motion(
     model: Any,
     gait: Gait,

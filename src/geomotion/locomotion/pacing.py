@@ -26,6 +26,7 @@ import casadi as ca
 import numpy as np
 
 from geomotion._typing import FloatArray
+from geomotion.blas import small_matrix_kernel
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry import MetricField
 from geomotion.geometry.christoffel import quadratic_christoffel
@@ -188,6 +189,7 @@ def _resample(phase: FloatArray, rate: FloatArray, period: float, count: int) ->
     return np.interp(np.arange(count) * period / count, t, nodes)
 
 
+@small_matrix_kernel
 def pace_gait(
     metric: MetricField,
     gait: Gait,

@@ -22,6 +22,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from geomotion._typing import FloatArray
+from geomotion.blas import small_matrix_kernel
 from geomotion.errors import SolverError
 from geomotion.locomotion.connection import Connection, approximation_errors
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
@@ -179,6 +180,7 @@ def _magnus_piece(
 DISPLACEMENT_RTOL = 1e-10
 
 
+@small_matrix_kernel
 def exact_displacement(
     connection: Connection, gait: Gait, *, rtol: float = DISPLACEMENT_RTOL, atol: float = 1e-12
 ) -> FloatArray:
@@ -417,6 +419,7 @@ class DisplacementResult(ClosedForm):
         return "\n".join(lines)
 
 
+@small_matrix_kernel
 def displacement(
     connection: Connection, gait: Gait, *, waypoints: int | None = None
 ) -> DisplacementResult:
