@@ -69,6 +69,9 @@ def test_a_corrupt_or_foreign_cache_file_is_ignored_and_written_again(tmp_path) 
     files = sorted((cache / "evaluators").glob("*.json"))
     files[0].write_text("{not json")
     files[1].write_text(json.dumps({"key": "another", "sources": ["raise SystemExit"]}))
+    truncated = json.loads(files[2].read_text())
+    truncated["sources"] = truncated["sources"][:0]
+    files[2].write_text(json.dumps(truncated))  # its own key, but no functions in it
     _run(cache, tmp_path / "again.npz")
     assert _same(tmp_path / "cold.npz", tmp_path / "again.npz")
     assert json.loads(files[0].read_text())["key"] == files[0].stem

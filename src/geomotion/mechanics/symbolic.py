@@ -108,8 +108,8 @@ class CompiledArray:
         if self.size == 0:
             return []
         cached = load_functions(self.key)
-        if cached is not None:
-            return cached
+        if cached is not None and len(cached) == (1 if self.shared else self.size):
+            return cached  # (a file with another count of functions is not this array's)
         flat = self._flat
         functions = (
             [sp.lambdify(self.symbols, flat, modules="numpy", cse=True)]
