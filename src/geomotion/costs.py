@@ -51,6 +51,7 @@ __all__ = [
     "trajectory_costs",
     "sampled_trajectory_costs",
     "read_samples_csv",
+    "samples_csv",
     "path_length",
     "joint_spline_energy",
     "inertial_cost",
@@ -490,3 +491,28 @@ def _csv_numbers(fields: list[str]) -> list[float] | str:
             return f"field {column} ({field[:20]!r}) is not a finite number"
         out.append(value)
     return out
+
+
+def samples_csv(t: ArrayLike, q: ArrayLike) -> str:
+    """Samples ``t, q1, …, qn`` as the CSV text :func:`read_samples_csv` reads.
+
+    Parameters
+    ----------
+    t : array_like, shape=(m,)
+        Times, s.
+    q : array_like, shape=(m, n)
+        Configurations (rad or m per coordinate).
+
+    Returns
+    -------
+    str
+        A header ``t,q1,…,qn`` and one row per sample, every number written to round-trip.
+    """
+    times = np.asarray(t, dtype=float).ravel()
+    values = np.asarray(q, dtype=float).reshape(times.size, -1)
+    header = ",".join(["t"] + [f"q{k + 1}" for k in range(values.shape[1])])
+    rows = (
+        ",".join(repr(float(v)) for v in (time, *row))
+        for time, row in zip(times, values, strict=True)
+    )
+    return header + "\n" + "\n".join(rows) + "\n"

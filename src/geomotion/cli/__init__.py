@@ -140,10 +140,7 @@ def main(verbose: bool) -> None:
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def systems(file: str | None, as_json: bool) -> None:
-    """List the catalogue of systems with their parameters, or the --param names of a TOML FILE.
-
-    Examples: ``geomotion systems``; ``geomotion systems my_chain.toml --json``.
-    """
+    """List the catalogue of systems with their parameters, or the --param names of a TOML FILE."""
     from geomotion.systems import list_systems
 
     if file is not None:

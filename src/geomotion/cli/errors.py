@@ -160,7 +160,12 @@ class CommandGroup(click.Group):
 
             module, attribute, _ = self.lazy_commands[cmd_name]
             self.add_command(getattr(importlib.import_module(module), attribute), cmd_name)
-        return super().get_command(ctx, cmd_name)
+        command = super().get_command(ctx, cmd_name)
+        if command is not None and command.epilog is None:
+            from geomotion.cli.examples import examples_epilog
+
+            command.epilog = examples_epilog(cmd_name)  # the examples end its --help
+        return command
 
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         """The command list, with the summaries of commands not yet loaded.

@@ -10,6 +10,7 @@ import click
 from geomotion.cli.common import (
     FIGURE_FILE,
     F,
+    OutputFile,
     apply_options,
     echo_summary,
     emit,
@@ -88,6 +89,20 @@ def _plan_options(func: F) -> F:
     return apply_options(options, func)
 
 
+#: samples of a plan or a tracked motion written by ``--out`` (start and end included)
+OUT_SAMPLES = 401
+CSV_FILE = OutputFile(suffixes=(".csv",))
+
+
+def _write_samples(path: str, t: Any, q: Any) -> None:
+    """Write ``t, q1, …, qn`` as ``costs --csv`` reads them, atomically."""
+    from geomotion.costs import samples_csv
+    from geomotion.outputs import atomic_write
+
+    with atomic_write(path) as handle:
+        handle.write(samples_csv(t, q))
+
+
 def _print(result: Result, as_json: bool) -> None:
     """Print ``result.to_dict()`` as JSON, or its ``summary()``."""
     if as_json:
@@ -136,6 +151,11 @@ def _plan_keywords(
     is_flag=True,
     help="also solve the independent full-dynamics baseline (torque cost, no vias)",
 )
+@click.option(
+    "--out",
+    type=CSV_FILE,
+    help=f"write the trajectory as CSV t,q1,…,qn ({OUT_SAMPLES} samples; costs --csv reads it)",
+)
 @click.option("--plot", type=FIGURE_FILE, help="write a figure (PNG/PDF/SVG)")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
@@ -143,6 +163,7 @@ def plan_command(
     system: str,
     params: Sequence[str],
     baseline: bool,
+    out: str | None,
     plot: str | None,
     as_json: bool,
     **options: Any,
@@ -155,11 +176,14 @@ def plan_command(
     result: PlanResult | PlanComparison = (
         plan_with_baseline(mechanism, **keywords) if baseline else plan(mechanism, **keywords)
     )
+    planned = result.plan if isinstance(result, PlanComparison) else result
+    if out:
+        t, q, _, _ = planned.dense(OUT_SAMPLES)
+        _write_samples(out, t, q)
     if plot:
         from geomotion.planning.ellipses import plan_ellipses
         from geomotion.plots.fixed_base.plan import plot_plan
 
-        planned = result.plan if isinstance(result, PlanComparison) else result
         save_figure(plot_plan(planned, plan_ellipses(planned)), plot)
     _print(result, as_json)
 
@@ -354,6 +378,12 @@ def racetrack(
 @click.option(
     "--coulomb", type=float, default=0.0, show_default=True, help="Coulomb joint friction, N·m"
 )
+@click.option(
+    "--out",
+    type=CSV_FILE,
+    help="write the tracked motion as CSV t,q1,…,qn (the simulation's samples; costs --csv "
+    "reads it)",
+)
 @click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
@@ -365,6 +395,7 @@ def track(
     kd: float,
     viscous: float,
     coulomb: float,
+    out: str | None,
     plot: str | None,
     as_json: bool,
     **options: Any,
@@ -381,6 +412,8 @@ def track(
         coulomb_friction=coulomb,
         **_plan_keywords(**options),
     )
+    if out:
+        _write_samples(out, result.tracking.t, result.tracking.q)
     if plot:
         from geomotion.plots.fixed_base.tracking import plot_tracking
 

@@ -21,8 +21,7 @@ def studio(system: str, port: int, no_browser: bool) -> None:
 
     SYSTEM (default low-re-swimmer) is a locomotor, a fixed-base mechanism, a .toml file or a
     saved fit; its tab opens first. Serves a page on 127.0.0.1 (no network, no CDN) until
-    Ctrl-C. Examples: ``geomotion studio``; ``geomotion studio minitaur``;
-    ``geomotion studio floating-snake --port 5006 --no-browser``.
+    Ctrl-C.
     """
     from geomotion.studio.app import free_port, serve_studio, studio_tab
 
