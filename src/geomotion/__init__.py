@@ -65,7 +65,7 @@ from geomotion.errors import (
     UnreachableError,
 )
 
-__version__ = "0.1.0"
+__version__ = "0.2.0.dev0"
 
 _SUBPACKAGES = (
     "geometry",
