@@ -55,3 +55,14 @@ def test_a_planning_submodule_loads_without_the_planners_integrators() -> None:
     )
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     assert out.stdout.split("\n")[:2] == ["[]", "True"]
+
+
+def test_the_locomotion_commands_load_no_optimizer_to_start() -> None:
+    probe = (
+        "import sys\n"
+        "import geomotion.cli.locomotion\n"
+        "heavy = ('geomotion.locomotion.gait_optimizer', 'geomotion.locomotion.pacing', 'casadi')\n"
+        "print([m for m in heavy if m in sys.modules])\n"
+    )
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

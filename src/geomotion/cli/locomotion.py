@@ -23,11 +23,8 @@ from geomotion.cli.common import (
     save_figure,
 )
 from geomotion.errors import InvalidParameterError, SolverError
+from geomotion.locomotion import defaults as lib  # the options' defaults (a light module)
 from geomotion.locomotion._limits import check_optimizer_waypoints
-from geomotion.locomotion.fields import FIELD_GRID
-from geomotion.locomotion.gait_optimizer import GAIT_TOL, GAIT_WAYPOINTS
-from geomotion.locomotion.pacing import PACING_NODES, PACING_PERIOD, PACING_WAYPOINTS
-from geomotion.locomotion.reconstruction import COST_WAYPOINTS
 
 __all__ = ["connection", "displacement", "pacing", "gait", "field"]
 
@@ -259,7 +256,7 @@ def _build_gait(
 @click.option(
     "--waypoints",
     type=int,
-    default=COST_WAYPOINTS,
+    default=lib.COST_WAYPOINTS,
     show_default=True,
     help="waypoints (evenly spaced in time) for the gait costs",
 )
@@ -309,13 +306,13 @@ def displacement(
     help="pathlength: constant metric speed; inertial: minimum ∫‖τ‖² at fixed period",
 )
 @click.option(
-    "--period", type=float, default=PACING_PERIOD, show_default=True, help="gait period T, s"
+    "--period", type=float, default=lib.PACING_PERIOD, show_default=True, help="gait period T, s"
 )
-@click.option("--nodes", type=int, default=PACING_NODES, show_default=True, help="pacing nodes")
+@click.option("--nodes", type=int, default=lib.PACING_NODES, show_default=True, help="pacing nodes")
 @click.option(
     "--waypoints",
     type=int,
-    default=PACING_WAYPOINTS,
+    default=lib.PACING_WAYPOINTS,
     show_default=True,
     help="waypoints evenly in time",
 )
@@ -417,14 +414,14 @@ def _initial_gait(text: str, shape_range: tuple[float, float], count: int) -> An
 @click.option(
     "--waypoints",
     type=int,
-    default=GAIT_WAYPOINTS,
+    default=lib.GAIT_WAYPOINTS,
     show_default=True,
     help="waypoints N of the first solve (then doubled until --tol is met)",
 )
 @click.option(
     "--tol",
     type=float,
-    default=GAIT_TOL,
+    default=lib.GAIT_TOL,
     show_default=True,
     help="stop doubling the waypoints when the objective changes by less than this (relative)",
 )
@@ -541,7 +538,7 @@ def gait(
     help="body-velocity component (connection, ccf)",
 )
 @click.option(
-    "--grid", type=int, default=FIELD_GRID, show_default=True, help="points per shape axis"
+    "--grid", type=int, default=lib.FIELD_GRID, show_default=True, help="points per shape axis"
 )
 @click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON (the grid values)")

@@ -27,6 +27,7 @@ from geomotion.locomotion._arguments import checked_array, checked_model, checke
 from geomotion.locomotion._limits import check_grid_nodes
 from geomotion.locomotion.connection import ConnectionValues, shape_grid
 from geomotion.locomotion.curvature import constraint_curvature, shape_pairs
+from geomotion.locomotion.defaults import FIELD_GRID  # re-exported
 from geomotion.locomotion.embedding import MetricSurface, metric_surface
 from geomotion.locomotion.models import LocomotionModel
 from geomotion.results import ClosedForm, require_finite
@@ -49,8 +50,6 @@ __all__ = [
 
 #: row of ``A`` (and of ``D``) for each body-velocity component
 COMPONENTS: dict[str, int] = {"x": 0, "y": 1, "theta": 2}
-#: grid points per shape axis of a field (``geomotion field``'s default)
-FIELD_GRID = 41
 #: what :func:`shape_field` evaluates
 FIELD_KINDS = ("connection", "ccf", "metric")
 #: ellipses per axis drawn for a metric field: 7 × 7 from a 21-point grid, else 5 × 5

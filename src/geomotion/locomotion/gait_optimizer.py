@@ -41,6 +41,11 @@ from geomotion.locomotion._limits import (
     check_optimizer_waypoints,
 )
 from geomotion.locomotion.connection import Connection, approximation_errors
+from geomotion.locomotion.defaults import (  # re-exported
+    GAIT_MAX_WAYPOINTS,
+    GAIT_TOL,
+    GAIT_WAYPOINTS,
+)
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gait_nlp import BOUND_TOL, gait_magnitude, solve_gait_within_bounds
 from geomotion.locomotion.gait_problem import GaitProblem, self_intersects
@@ -76,14 +81,6 @@ GAIT_COSTS = ("pathlength", "inertial")
 GAIT_METHODS = ("nlp", "soap-bubble")
 #: the body frame gaits are optimised in by default (the dissertation's, §4.6)
 GAIT_FRAME = "minimum-perturbation"
-#: waypoints of the optimizer's starting gait (``geomotion gait``'s default)
-GAIT_WAYPOINTS = 16
-#: relative change of the objective under waypoint doubling at which refinement stops
-GAIT_TOL = 1e-4
-#: most waypoints the refinement uses unless asked for more (up to the ceiling of 64,
-#: ``GEOMOTION_MAX_GAIT_WAYPOINTS``): a 64-waypoint solve of a bound-pressing inertial optimum
-#: took minutes on this 2-core machine (dense SLSQP), 32 waypoints seconds
-GAIT_MAX_WAYPOINTS = 32
 
 
 _CHOICES = {

@@ -33,6 +33,11 @@ from geomotion.geometry.christoffel import quadratic_christoffel
 from geomotion.limits import check_size
 from geomotion.locomotion._arguments import checked_gait, checked_metric_field
 from geomotion.locomotion._limits import MAX_PACING_NODES, check_waypoints
+from geomotion.locomotion.defaults import (  # re-exported
+    PACING_NODES,
+    PACING_PERIOD,
+    PACING_WAYPOINTS,
+)
 from geomotion.locomotion.gait_costs import GaitCosts, gait_costs
 from geomotion.locomotion.gaits import Gait
 from geomotion.locomotion.paced_gait import PacedGait
@@ -49,16 +54,10 @@ __all__ = [
     "pace_gait",
 ]
 
-#: cycle duration ``T`` of a pacing, s
-PACING_PERIOD = 1.0
 #: admissible periods, s: the pacing scales exactly with ``T`` (rates ``∝ 1/T``, ``∫‖τ‖² ∝ T⁻³``),
 #: so beyond this range only the floating-point range is exercised (``T = 1e308`` underflowed
 #: the rates to zero and IPOPT's bounds to NaN)
 PACING_PERIOD_RANGE = (1e-6, 1e6)
-#: collocation nodes of the pacing problem
-PACING_NODES = 128
-#: waypoints, evenly spaced in time, at which the paced gait is reported
-PACING_WAYPOINTS = 64
 
 
 @dataclass(frozen=True)

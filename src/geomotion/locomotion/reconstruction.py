@@ -26,6 +26,7 @@ from geomotion.blas import small_matrix_kernel
 from geomotion.errors import SolverError
 from geomotion.locomotion.connection import Connection, approximation_errors
 from geomotion.locomotion.curvature import constraint_curvature, lie_bracket, shape_pairs
+from geomotion.locomotion.defaults import COST_WAYPOINTS  # re-exported
 from geomotion.locomotion.gaits import Gait
 from geomotion.results import ClosedForm, require_finite
 from geomotion.serialization import jsonable
@@ -42,9 +43,6 @@ __all__ = [
     "se2_inverse",
     "stokes_displacement",
 ]
-
-#: waypoints (evenly spaced in time) of the gait costs ``geomotion displacement`` reports
-COST_WAYPOINTS = 64
 
 
 def se2_compose(a: FloatArray, b: FloatArray) -> FloatArray:
