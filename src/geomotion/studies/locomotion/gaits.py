@@ -363,12 +363,13 @@ def _flow_against_nlp(numbers: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _stokes_against_exact(numbers: dict[str, Any]) -> None:
+def _stokes_against_exact(numbers: dict[str, Any], max_waypoints: int | None = None) -> None:
     """The Stokes objective ∬D/cost (eqs. 4.18–4.19) against the exact one, in two frames.
 
     The low-Re swimmer's maximum-efficiency gait is optimised twice from the same start, for
     the exact efficiency and for the dissertation's Stokes estimate of it; the shortfall of the
     Stokes gait's *exact* efficiency measures what the approximation costs a designer.
+    ``max_waypoints=16`` (the quick report) solves once at 16 waypoints.
     """
     from geomotion.locomotion import PacedGait
     from geomotion.locomotion.gait_optimizer import optimize_gait
@@ -377,8 +378,8 @@ def _stokes_against_exact(numbers: dict[str, Any]) -> None:
     start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 16)
     for frame in STOKES_FRAMES:
         conn = locomotion_model("low-re-swimmer", frame=frame).connection
-        exact = optimize_gait(conn, start)
-        stokes = optimize_gait(conn, start, objective="stokes")
+        exact = optimize_gait(conn, start, max_waypoints=max_waypoints)
+        stokes = optimize_gait(conn, start, objective="stokes", max_waypoints=max_waypoints)
         numbers[f"stokes_objective/{frame}"] = {
             "exact_optimum_efficiency": exact.efficiency,
             "stokes_optimum_efficiency": stokes.efficiency,
@@ -545,7 +546,7 @@ def gait_optimizer_study(quick: bool = False) -> Section:
         figures += _optimise_case(case, rows, numbers, 16 if quick else None)
     scaling = _scaling_rows(numbers)
     flow = _flow_against_nlp(numbers)
-    _stokes_against_exact(numbers)
+    _stokes_against_exact(numbers, 16 if quick else None)
     names = [case[0] for case in cases]
     claims = _gait_claims(numbers, names)
     numbers["runtime_s"] = time.perf_counter() - t0
