@@ -54,3 +54,18 @@ def test_animate_loads_every_frame_and_the_player_steps_through_them(view) -> No
     assert len(view.world_sources["trace"].data["x"]) == 11
     view._edited(view.tab.drag(*(view.tab.session.points * 0.9).T))
     assert "press animate" in view.world.title.text
+
+
+def test_a_slow_readout_is_computed_off_the_loop_and_coalesced() -> None:
+    from geomotion.studio.locomotion_tab import readout_markdown
+
+    slow = _LocomotionView("serpenoid-low-re")
+    assert slow._readout_seconds > 0.0
+    slow._readout_seconds = 1.0  # as measured on a slow system: the next readouts go off the loop
+    points = slow.tab.session.points
+    slow._edited(slow.tab.drag(*(points * 0.95).T))
+    assert slow.readouts.busy and slow.readout.object.startswith("*updating…*")
+    slow._edited(slow.tab.drag(*(points * 0.9).T))  # arrives while the first is computed
+    slow.readouts.join(60)  # the first, whose done starts the coalesced second
+    slow.readouts.join(60)
+    assert slow.readout.object == readout_markdown(slow.tab.session)  # the latest drawing's

@@ -39,12 +39,13 @@ class BackgroundJob:
         self._schedule = schedule
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
+        self._active = False  # from start until the work has returned (done may start another)
         self._last = 0.0
 
     @property
     def busy(self) -> bool:
-        """Whether work is running."""
-        return self._thread is not None and self._thread.is_alive()
+        """Whether work is running (false again once it has returned, before ``done`` runs)."""
+        return self._active
 
     def start(
         self,
@@ -72,6 +73,7 @@ class BackgroundJob:
         """
         if self.busy:
             return False
+        self._active = True
         self._stop.clear()
         self._last = 0.0
 
@@ -88,8 +90,10 @@ class BackgroundJob:
                 result = work(report)
             except BaseException as exc:  # handed to the page, never lost in the thread
                 error = exc
+                self._active = False
                 self._schedule(lambda: done(None, error))
                 return
+            self._active = False
             self._schedule(lambda: done(result, None))
 
         self._thread = threading.Thread(target=run, name="geomotion-studio-job", daemon=True)
@@ -108,5 +112,6 @@ class BackgroundJob:
         timeout : float, optional
             Longest wait, s.
         """
-        if self._thread is not None:
-            self._thread.join(timeout)
+        thread = self._thread
+        if thread is not None:
+            thread.join(timeout)

@@ -19,8 +19,28 @@ from typing import Any
 from geomotion.studio.background import BackgroundJob, JobStopped
 from geomotion.studio.locomotion_tab import GAIT_PRESETS, LocomotionTab, readout_markdown
 
-__all__ = ["locomotion_page"]
+__all__ = ["LIVE_READOUT_SECONDS", "locomotion_page", "readout_markdown_pending"]
 
+
+def readout_markdown_pending(text: str) -> str:
+    """A readout table marked as being updated (its numbers are those of the previous drawing).
+
+    Parameters
+    ----------
+    text : str
+        The readout shown now.
+
+    Returns
+    -------
+    str
+    """
+    note = "*updating…*"
+    return text if text.startswith(note) else f"{note}\n\n{text}"
+
+
+#: readouts slower than this, s, are computed in the background (the three-link systems are
+#: well under it; the low-Re serpenoid and the contact snake above)
+LIVE_READOUT_SECONDS = 0.15
 #: widths of the figure and of the control column, px
 _FIGURE_WIDTH = 620
 _CONTROLS_WIDTH = 430
@@ -194,6 +214,9 @@ class _LocomotionView:
         self.fig, self.sources = _shape_figure(self.tab)
         self.doc = pn.state.curdoc  # the page's document: updates from the worker go to it
         self.job = BackgroundJob(self._schedule)
+        self.readouts = BackgroundJob(self._schedule)  # slow systems: readouts off the loop
+        self._readout_seconds = 0.0  # how long the last readout took
+        self._stale = False  # an edit arrived while a readout was being computed
         w = _CONTROLS_WIDTH
         self.readout = pn.pane.Markdown(readout_markdown(self.tab.session), width=w)
         self.alert = pn.pane.Alert("", alert_type="danger", visible=False, width=w)
@@ -420,9 +443,42 @@ class _LocomotionView:
         self.sources["points"].data = self.tab.points()
         self.sources["curve"].data = self.tab.curve()
         self.sources["best"].data = self.tab.optimum_curve()
-        self.readout.object = readout_markdown(self.tab.session)
+        self._update_readout()
         self.alert.object, self.alert.visible = self.tab.message, bool(self.tab.message)
         self.command.object = f"```\n{self.tab.session.cli_command()}\n```"
+
+    def _update_readout(self) -> None:
+        """The readout of the drawn gait: at once when it is fast, else in the background.
+
+        A readout slower than :data:`LIVE_READOUT_SECONDS` (the serpenoids) is computed off the
+        event loop so that dragging stays smooth; edits made meanwhile are coalesced into one
+        more readout of the latest drawing.
+        """
+        import time
+
+        if self._readout_seconds <= LIVE_READOUT_SECONDS and not self.readouts.busy:
+            start = time.perf_counter()
+            self.readout.object = readout_markdown(self.tab.session)
+            self._readout_seconds = time.perf_counter() - start
+            return
+        if self.readouts.busy:
+            self._stale = True
+            return
+        self._stale = False
+
+        def work(report: Any) -> tuple[str, float]:
+            start = time.perf_counter()
+            text = readout_markdown(self.tab.session)
+            return text, time.perf_counter() - start
+
+        def done(result: Any, error: BaseException | None) -> None:
+            if result is not None:
+                self.readout.object, self._readout_seconds = result
+            if self._stale:
+                self._update_readout()
+
+        self.readout.object = readout_markdown_pending(self.readout.object)
+        self.readouts.start(work, done)
 
     def layout(self) -> Any:
         """The tab's Panel layout.
