@@ -21,6 +21,7 @@ from geomotion.studio.fixed_base_tab import (
     comparison_markdown,
     plan_markdown,
 )
+from geomotion.studio.glyphs import legend_below
 
 __all__ = ["fixed_base_page"]
 
@@ -108,10 +109,7 @@ def _plan_figure(tab: FixedBaseTab, sources: dict[str, Any]) -> tuple[Any, dict[
     draw = PointDrawTool(renderers=[markers], add=False)  # type: ignore[list-item]
     fig.add_tools(draw)
     fig.toolbar.active_drag = draw
-    legend = fig.legend[0]
-    fig.add_layout(legend, "below")  # outside the frame: never over a marker
-    legend.orientation, legend.ncols = "horizontal", 3
-    legend.label_text_font_size = "9pt"
+    legend_below(fig, ncols=3)  # outside the frame: never over a marker
     return fig, handles
 
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from geomotion.errors import GeomotionError
 from geomotion.studio.fixed_base_session import FixedBaseSession
+from geomotion.studio.glyphs import ellipse_glyphs
 
 __all__ = [
     "ANIMATION_FRAMES",
@@ -31,8 +32,6 @@ ANIMATION_FRAMES = 61
 LINK_INSTANTS = 5
 #: samples of the drawn path and of the effort profiles
 PATH_SAMPLES = 201
-#: largest ellipse's semi-major axis, in lattice spacings
-ELLIPSE_FILL = 0.45
 #: colours of the start, via and goal markers
 POINT_COLOURS = {"start": "#2ca02c", "via": "#9467bd", "goal": "#d62728"}
 
@@ -330,7 +329,7 @@ class FixedBaseTab:
         return [f"{m.effort_label} {i + 1} ({units[i]})" for i in range(m.dim)]
 
     def ellipses(self, kind: str = "everted") -> dict[str, list[float]]:
-        """The ellipse field, scaled so the largest fills :data:`ELLIPSE_FILL` of a cell.
+        """The ellipse field, the largest filling ``glyphs.ELLIPSE_FILL`` of a lattice cell.
 
         Parameters
         ----------
@@ -344,16 +343,7 @@ class FixedBaseTab:
             (rad), as Bokeh's ellipse glyph takes them.
         """
         grid = self.session.ellipses(kind)
-        f = grid.field
-        scale = ELLIPSE_FILL * grid.spacing / float(np.max(f.semi_major))
-        centres = np.asarray(f.centers, dtype=float).reshape(-1, 2)
-        return {
-            "x": centres[:, 0].tolist(),
-            "y": centres[:, 1].tolist(),
-            "width": (2.0 * scale * np.ravel(f.semi_major)).tolist(),
-            "height": (2.0 * scale * np.ravel(f.semi_minor)).tolist(),
-            "angle": np.ravel(f.angle).tolist(),
-        }
+        return ellipse_glyphs(grid.field, grid.spacing)
 
     def window(self) -> tuple[float, float, float, float]:
         """The figure's ranges: the system's window, the path and the links, padded.

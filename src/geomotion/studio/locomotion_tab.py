@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from geomotion.errors import GeomotionError
+from geomotion.studio.glyphs import ellipse_glyphs
 from geomotion.studio.locomotion_session import LocomotionSession
 
 __all__ = [
@@ -29,9 +30,8 @@ __all__ = [
 CURVE_SAMPLES = 257
 #: grid of the constraint-curvature heat map, per axis
 HEAT_MAP_GRID = 61
-#: ellipses per axis of the metric layer, and the largest one's semi-major axis in grid cells
+#: ellipses per axis of the metric layer
 ELLIPSE_GRID = 9
-ELLIPSE_FILL = 0.45
 #: cycles of the body's motion the animation shows
 MOTION_CYCLES = 3
 #: gait presets: semi-axes as fractions of the shape box's half-width, and the tilt (rad);
@@ -325,12 +325,4 @@ class LocomotionTab:
         inset = 0.5 * (hi - lo) / ELLIPSE_GRID
         _, mesh = shape_grid([(lo + inset, hi - inset)] * 2, ELLIPSE_GRID)
         centres = mesh.reshape(-1, 2)
-        field = ellipse_field(centres, conn.metric(centres))
-        scale = ELLIPSE_FILL * 2.0 * inset / float(np.max(field.semi_major))
-        return {
-            "x": centres[:, 0].tolist(),
-            "y": centres[:, 1].tolist(),
-            "width": (2.0 * scale * field.semi_major).tolist(),
-            "height": (2.0 * scale * field.semi_minor).tolist(),
-            "angle": np.asarray(field.angle, dtype=float).tolist(),
-        }
+        return ellipse_glyphs(ellipse_field(centres, conn.metric(centres)), 2.0 * inset)

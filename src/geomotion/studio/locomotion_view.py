@@ -17,6 +17,7 @@ import json
 from typing import Any
 
 from geomotion.studio.background import BackgroundJob, JobStopped
+from geomotion.studio.glyphs import legend_below
 from geomotion.studio.locomotion_tab import GAIT_PRESETS, LocomotionTab, readout_markdown
 
 __all__ = ["LIVE_READOUT_SECONDS", "locomotion_page", "readout_markdown_pending"]
@@ -120,7 +121,7 @@ def _shape_figure(tab: LocomotionTab) -> tuple[Any, dict[str, Any]]:
     fig.add_tools(draw)
     fig.toolbar.active_tap = draw
     fig.toolbar.active_drag = draw
-    _legend_below(fig)
+    legend_below(fig)
     _label(fig, sources, tab)
     return fig, sources
 
@@ -187,19 +188,8 @@ def _world_figure() -> tuple[Any, dict[str, Any]]:
         line_width=3,
         legend_label="body frame (x red, y green)",
     )
-    _legend_below(fig)
+    legend_below(fig)
     return fig, sources
-
-
-def _legend_below(fig: Any) -> None:
-    """Move a figure's legend under the plot, in rows, so that it hides no data."""
-    legend = fig.legend[0]
-    fig.center.remove(legend)
-    legend.orientation = "horizontal"
-    legend.location = "center"
-    legend.label_text_font_size = "9pt"
-    legend.spacing = 12
-    fig.add_layout(legend, "below")
 
 
 class _LocomotionView:
