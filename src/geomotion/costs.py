@@ -38,7 +38,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import decompose_trajectory, metric_speed
 from geomotion.geometry.peak import refined_maximum
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.results import ClosedForm
 from geomotion.serialization import dataclass_dict
 from geomotion.systems import as_mechanism
@@ -69,12 +69,12 @@ def _nodes(
     return t, w, q, qd, qdd
 
 
-def path_length(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
+def path_length(system: FixedBaseSystem, traj: Trajectory, points: int = 6) -> float:
     """Metric path length ``∫ √(q̇ᵀ M q̇) dt`` (eq. 3.9).
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The mechanism (metric ``M(q)``).
     traj : Trajectory or PiecewiseTrajectory
         The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
@@ -109,12 +109,12 @@ def joint_spline_energy(traj: Trajectory, points: int = 6) -> float:
     return float(w @ np.sum(qdd**2, axis=-1))
 
 
-def inertial_cost(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
+def inertial_cost(system: FixedBaseSystem, traj: Trajectory, points: int = 6) -> float:
     """IC_F ``= ∫ (a_t² + (κ_g v²)²) dt`` (eqs. 2.18, 3.11) through the tangential–normal frame.
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The mechanism (metric ``M(q)``).
     traj : Trajectory or PiecewiseTrajectory
         The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
@@ -130,12 +130,12 @@ def inertial_cost(system: Mechanism, traj: Trajectory, points: int = 6) -> float
     return float(w @ decompose_trajectory(system, q, qd, qdd).inertial_cost_rate)
 
 
-def torque_squared(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
+def torque_squared(system: FixedBaseSystem, traj: Trajectory, points: int = 6) -> float:
     """``∫ ‖u‖² dt`` with ``u`` from inverse dynamics ``τ = M q̈ + C q̇ = Bᵀ u`` (eq. 3.12).
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The mechanism (metric ``M(q)``, actuator map ``B(q)``).
     traj : Trajectory or PiecewiseTrajectory
         The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
@@ -151,12 +151,12 @@ def torque_squared(system: Mechanism, traj: Trajectory, points: int = 6) -> floa
     return float(w @ np.sum(system.actuator_effort(q, qd, qdd) ** 2, axis=-1))
 
 
-def ic_tau(system: Mechanism, traj: Trajectory, points: int = 6) -> float:
+def ic_tau(system: FixedBaseSystem, traj: Trajectory, points: int = 6) -> float:
     """IC_τ ``= ∫ [a_t, κ_g v²] J W Jᵀ [a_t, κ_g v²]ᵀ dt`` through the everted metric (eq. 3.6).
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The mechanism (metric ``M(q)``, effort weight ``W(q)``).
     traj : Trajectory or PiecewiseTrajectory
         The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
@@ -177,7 +177,7 @@ _PEAK_STEPS = 16  # grid steps per knot interval for max‖u‖ …
 _PEAK_CELLS = 256  # … and at least this many over the trajectory (a single interval wiggles)
 
 
-def peak_effort(system: Mechanism, traj: Trajectory) -> tuple[float, float]:
+def peak_effort(system: FixedBaseSystem, traj: Trajectory) -> tuple[float, float]:
     """Largest actuator effort ``max‖u(t)‖`` along ``traj`` and when it happens.
 
     A grid of 16 equal steps per knot interval (at least 256 over the trajectory), every local
@@ -186,7 +186,7 @@ def peak_effort(system: Mechanism, traj: Trajectory) -> tuple[float, float]:
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The mechanism (metric ``M(q)``, actuator map ``B(q)``).
     traj : Trajectory or PiecewiseTrajectory
         The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
@@ -316,12 +316,12 @@ class SampledCosts(ClosedForm):
         return _name_value_lines(self.to_dict())
 
 
-def trajectory_costs(system: Mechanism, traj: Trajectory, points: int = 6) -> TrajectoryCosts:
+def trajectory_costs(system: FixedBaseSystem, traj: Trajectory, points: int = 6) -> TrajectoryCosts:
     """Evaluate every cost of ``traj`` on ``system``.
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The mechanism (metric ``M(q)``).
     traj : Trajectory or PiecewiseTrajectory
         The trajectory, ``q`` of ``shape=(K, n)`` at its knots.
@@ -355,7 +355,11 @@ def trajectory_costs(system: Mechanism, traj: Trajectory, points: int = 6) -> Tr
 
 
 def sampled_trajectory_costs(
-    system: Mechanism, samples: ArrayLike, *, at_rest_ends: bool = False, source: str = "samples"
+    system: FixedBaseSystem,
+    samples: ArrayLike,
+    *,
+    at_rest_ends: bool = False,
+    source: str = "samples",
 ) -> SampledCosts:
     """Costs of a trajectory given as samples ``(t, q_1, …, q_n)`` (rows).
 
@@ -365,7 +369,7 @@ def sampled_trajectory_costs(
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The mechanism.
     samples : array_like, shape=(m, n + 1)
         Time (s) then the ``n`` coordinates, one row per sample.

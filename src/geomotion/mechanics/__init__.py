@@ -8,6 +8,7 @@ moving-base system (its docstring lists what to declare): :class:`LinkChain` (an
 
 from geomotion.mechanics.chains import Link, planar_serial_chain, two_link_inverse_kinematics
 from geomotion.mechanics.coupled_serpenoid import CoupledSerpenoid
+from geomotion.mechanics.fixed_base import FixedBaseSystem
 from geomotion.mechanics.link_chain import ChainLink, CoupledFluidChain, LinkChain
 from geomotion.mechanics.locomotor import Locomotor
 from geomotion.mechanics.mechanism import Body, Mechanism, PathConstraint, mass_matrix_of_bodies
@@ -22,6 +23,7 @@ __all__ = [
     "CompiledArray",
     "CoupledFluidChain",
     "CoupledSerpenoid",
+    "FixedBaseSystem",
     "Link",
     "LinkChain",
     "Locomotor",

@@ -8,37 +8,38 @@ mechanism from these points instead of recomputing its kinematics.
 
 from __future__ import annotations
 
+import numpy as np
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.geometry import as_points
-from geomotion.mechanics.mechanism import Mechanism
+from geomotion.mechanics.fixed_base import FixedBaseSystem
 
 __all__ = ["has_linkage", "linkage_points"]
 
 
-def has_linkage(system: Mechanism) -> bool:
+def has_linkage(system: FixedBaseSystem) -> bool:
     """Whether a mechanism declares links to draw.
 
     Parameters
     ----------
-    system : Mechanism
-        The mechanism.
+    system : FixedBaseSystem
+        The mechanism or robot.
 
     Returns
     -------
     bool
     """
-    return bool(system.linkage)
+    return bool(system.linkage_points(np.zeros(system.dim)))
 
 
-def linkage_points(system: Mechanism, q: ArrayLike) -> list[FloatArray]:
+def linkage_points(system: FixedBaseSystem, q: ArrayLike) -> list[FloatArray]:
     """Positions of a mechanism's drawn polylines at configurations ``q``.
 
     Parameters
     ----------
-    system : Mechanism
-        The mechanism (its ``linkage``).
+    system : FixedBaseSystem
+        The mechanism (its ``linkage``) or robot (its joint chain).
     q : array_like, shape=(..., n)
         Configurations (rad or m per coordinate).
 
@@ -48,5 +49,4 @@ def linkage_points(system: Mechanism, q: ArrayLike) -> list[FloatArray]:
         One polyline per entry of ``linkage``, its ``k`` points in order, m; empty for a
         mechanism without links.
     """
-    pts = as_points(q, system.dim)
-    return [line(pts) for line in system._linkage]  # compiled in Mechanism.__post_init__
+    return system.linkage_points(as_points(q, system.dim))

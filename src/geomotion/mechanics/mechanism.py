@@ -18,9 +18,9 @@ import sympy as sp
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
-from geomotion.errors import InvalidParameterError, SingularConfigurationError
-from geomotion.geometry import as_points, check_spd
-from geomotion.geometry.christoffel import inverse_dynamics
+from geomotion.errors import InvalidParameterError
+from geomotion.geometry import as_points
+from geomotion.mechanics.fixed_base import FixedBaseSystem
 from geomotion.mechanics.symbolic import CompiledArray
 from geomotion.validation import finite_scalar, non_negative_scalar
 
@@ -108,7 +108,7 @@ def mass_matrix_of_bodies(bodies: Sequence[Body], coordinates: Sequence[sp.Symbo
 
 
 @dataclass
-class Mechanism:
+class Mechanism(FixedBaseSystem):
     """A fixed-base mechanism with the mass matrix as metric.
 
     Parameters
@@ -321,32 +321,6 @@ class Mechanism:
             return None
         return self._embed(as_points(q, self.dim))[..., :, 0]
 
-    def solve_inverse_kinematics(self, x: ArrayLike) -> FloatArray:
-        """Joint coordinates for a task-space point, ``shape=(n,)``.
-
-        Parameters
-        ----------
-        x : array_like, shape=(d,)
-            Task-space point, m.
-
-        Returns
-        -------
-        ndarray, shape=(n,)
-            A configuration with ``x(q) = x`` (the catalogue's branch).
-        """
-        if self.inverse_kinematics is None:
-            raise InvalidParameterError(
-                f"system {self.name!r} has no inverse kinematics: give joint coordinates instead"
-            )
-        point = np.asarray(x, dtype=float).reshape(-1)
-        if point.shape != (self.task_dim,) or not np.all(np.isfinite(point)):
-            raise InvalidParameterError(
-                f"task point for {self.name!r} must be {self.task_dim} finite numbers"
-            )
-        q = np.asarray(self.inverse_kinematics(point), dtype=float)
-        self.validate(q, what=f"the inverse kinematics of {tuple(point.tolist())}")
-        return q
-
     # --- actuation ----------------------------------------------------------------------
     def actuator(self, q: ArrayLike) -> FloatArray:
         """Actuator matrix ``B(q)`` with ``τ = Bᵀ u``, ``shape=(..., n, n)``.
@@ -365,66 +339,6 @@ class Mechanism:
         if self._actuator is None:
             return np.broadcast_to(np.eye(self.dim), pts.shape[:-1] + (self.dim, self.dim))
         return self._actuator(pts)
-
-    def effort_weight(self, q: ArrayLike) -> FloatArray:
-        """``W = (BᵀB)⁻¹`` with actuator effort ``‖u‖² = τᵀ W τ``, ``shape=(..., n, n)``.
-
-        Parameters
-        ----------
-        q : array_like, shape=(..., n)
-            Configurations (rad or m per coordinate).
-
-        Returns
-        -------
-        ndarray, shape=(..., n, n)
-            ``W(q)`` of the everted metric ``J W Jᵀ`` (eqs. 3.6, 3.12).
-        """
-        b = self.actuator(q)
-        return np.asarray(np.linalg.inv(np.swapaxes(b, -1, -2) @ b), dtype=float)
-
-    def generalized_force(self, q: ArrayLike, qdot: ArrayLike, qddot: ArrayLike) -> FloatArray:
-        """Inverse dynamics ``τ = M q̈ + C(q, q̇) q̇`` (eq. 2.1), ``shape=(..., n)``.
-
-        Parameters
-        ----------
-        q : array_like, shape=(..., n)
-            Configurations (rad or m per coordinate).
-        qdot : array_like, shape=(..., n)
-            Joint velocities.
-        qddot : array_like, shape=(..., n)
-            Joint accelerations.
-
-        Returns
-        -------
-        ndarray, shape=(..., n)
-            Generalised forces (N·m or N per coordinate).
-        """
-        return inverse_dynamics(self, q, qdot, qddot)
-
-    def actuator_effort(self, q: ArrayLike, qdot: ArrayLike, qddot: ArrayLike) -> FloatArray:
-        """Actuator inputs ``u = B⁻ᵀ τ`` along a trajectory, ``shape=(..., n)``.
-
-        Parameters
-        ----------
-        q : array_like, shape=(..., n)
-            Configurations (rad or m per coordinate).
-        qdot : array_like, shape=(..., n)
-            Joint velocities.
-        qddot : array_like, shape=(..., n)
-            Joint accelerations.
-
-        Returns
-        -------
-        ndarray, shape=(..., n)
-            Actuator inputs (e.g. motor torques, N·m) of the inverse dynamics, eq. (3.12).
-        """
-        tau = self.generalized_force(q, qdot, qddot)
-        if self._actuator is None:
-            return tau
-        b = self.actuator(q)
-        return np.asarray(
-            np.linalg.solve(np.swapaxes(b, -1, -2), tau[..., None])[..., 0], dtype=float
-        )
 
     # --- CasADi -------------------------------------------------------------------------
     def casadi_metric(self, q: Any) -> Any:
@@ -467,10 +381,7 @@ class Mechanism:
             Generalised force ``τ`` (eq. 2.1).
         """
         if not self._bodies or not from_bodies:
-            m = self.casadi_metric(q)
-            mq = m @ qd
-            coriolis = ca.jacobian(mq, q) @ qd - 0.5 * ca.gradient(ca.dot(qd, mq), q)
-            return m @ qdd + coriolis
+            return super().casadi_generalized_force(q, qd, qdd)
         tau = 0
         for body, position, angle in self._bodies:
             # directional derivatives: v = J q̇, a = J q̈ + J̇ q̇, force Jᵀ(m a) by reverse mode
@@ -551,36 +462,31 @@ class Mechanism:
         pts = as_points(q, self.dim)
         return [(c, compiled(pts)[..., 0, 0]) for c, compiled in self._constraints]
 
-    def validate(self, q: ArrayLike, what: str = "configuration", tol: float = 1e-9) -> None:
-        """Raise unless ``q`` satisfies the path constraints and ``M(q)`` is SPD.
+    @property
+    def path_constraints(self) -> Sequence[PathConstraint]:
+        """The declared path constraints."""
+        return self.constraints
+
+    @property
+    def direct_joint_torques(self) -> bool:
+        """Whether ``B = I`` (no actuator map declared)."""
+        return self.actuator_matrix is None
+
+    def linkage_points(self, q: ArrayLike) -> list[FloatArray]:
+        """Positions of the drawn polylines (``linkage``) at ``q``.
 
         Parameters
         ----------
         q : array_like, shape=(..., n)
             Configurations (rad or m per coordinate).
-        what : str
-            Name of ``q`` in error messages.
-        tol : float
-            Allowed constraint violation, in the constraint's units.
 
-        Raises
-        ------
-        SingularConfigurationError
-            A constraint is violated (e.g. a singular linkage pose).
-        NotPositiveDefiniteError
-            ``M`` is not SPD at some point.
+        Returns
+        -------
+        list of ndarray, each shape=(..., k, d)
+            One polyline per entry of ``linkage``, m.
         """
         pts = as_points(q, self.dim)
-        for constraint, value in self.constraint_values(pts):
-            span = max(1.0, abs(constraint.lower), abs(constraint.upper)) * tol
-            bad = (value < constraint.lower - span) | (value > constraint.upper + span)
-            if np.any(bad):
-                worst = float(np.asarray(value)[bad].flat[0])
-                raise SingularConfigurationError(
-                    f"{what} violates '{constraint.name}' of {self.name} "
-                    f"({worst:.4g} not in [{constraint.lower:.4g}, {constraint.upper:.4g}])"
-                )
-        check_spd(self.metric(pts), f"mass matrix of {self.name} at {what}")
+        return [line(pts) for line in self._linkage]
 
     def summary(self) -> dict[str, Any]:
         """JSON-safe description: name, description, coordinates, parameters.

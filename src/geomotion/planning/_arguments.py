@@ -26,6 +26,7 @@ from geomotion.validation import (
 )
 
 __all__ = [
+    "velocity_limits",
     "COORDINATE_LIMIT",
     "DURATION_RANGE",
     "KNOTS_LIMIT",
@@ -153,6 +154,36 @@ def point_list(values: Any, name: str, size: int) -> list[FloatArray]:
             f"`{name}` must be a sequence of points, got {type(values).__name__}"
         )
     return [joint_point(value, f"{name}[{i}]", size) for i, value in enumerate(values)]
+
+
+def velocity_limits(value: Any, system: Any) -> FloatArray:
+    """Joint speed limits ``shape=(n,)``, the system's own ``velocity_limit`` by default.
+
+    ``value`` is one number or n numbers > 0 (``inf`` for none).
+
+    Parameters
+    ----------
+    value : float, array_like or None
+        rad/s or m/s.
+    system : FixedBaseSystem
+        The planned system.
+
+    Returns
+    -------
+    ndarray, shape=(n,)
+    """
+    n = system.dim
+    if value is None:
+        return np.asarray(system.velocity_limit, dtype=float)
+    limits = as_float_array(value, "max_velocity")
+    if limits.ndim == 0:
+        limits = np.full(n, float(limits))
+    if limits.shape != (n,) or np.any(np.isnan(limits)) or np.any(limits <= 0):
+        raise InvalidParameterError(
+            f"`max_velocity` must be one positive number or {n} (inf for none), got "
+            f"{np.asarray(value).tolist()!r:.80}"
+        )
+    return np.asarray(limits, dtype=float)
 
 
 def joint_limits(value: Any, name: str, size: int, default: float) -> FloatArray:

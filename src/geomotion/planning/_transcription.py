@@ -21,13 +21,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from geomotion._typing import FloatArray
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.trajectory import gauss_legendre, hermite_basis
 
 __all__ = ["NodeModel", "Variables", "Transcription", "fixed_transcription", "free_transcription"]
 
 
-def _integrand(system: Mechanism, cost: str) -> ca.Function:
+def _integrand(system: FixedBaseSystem, cost: str) -> ca.Function:
     """The cost integrand ``L(y)`` at one instant, ``y = (q, q̇, q̈)``.
 
     Common subexpressions (the trigonometry shared by ``J`` and ``J̇ q̇``, …) are merged with
@@ -42,6 +42,9 @@ def _integrand(system: Mechanism, cost: str) -> ca.Function:
     else:
         tau = system.casadi_generalized_force(q, qd, qdd)
         if cost == "torque":
+            gravity = system.casadi_gravity_torque(q)
+            if gravity is not None:  # the actuators hold the weight too; IC_F stays inertial
+                tau = tau + gravity
             b = system.casadi_actuator(q)
             u = tau if isinstance(b, ca.DM) else ca.solve(b.T, tau)
             value = ca.sumsqr(u)
@@ -90,7 +93,7 @@ class NodeModel:
         ``(q, μ) ↦ triu ∇²(μᵀ g)(q)``; None when every constraint is linear in ``q``.
     """
 
-    def __init__(self, system: Mechanism, cost: str) -> None:
+    def __init__(self, system: FixedBaseSystem, cost: str) -> None:
         n = system.dim
         self.size = 3 * n
         self.value = _integrand(system, cost)
@@ -413,6 +416,7 @@ def fixed_transcription(
     quad: int,
     cost: str,
     jit: bool,
+    max_velocity: FloatArray | None = None,
 ) -> Transcription:
     """Transcription with fixed interval lengths (``lengths[s]`` on segment ``s``).
 
@@ -443,6 +447,9 @@ def fixed_transcription(
         The plan cost (a constant Hessian for ``joint-spline``).
     jit : bool
         Compile the node functions.
+    max_velocity : ndarray, shape=(n,), optional
+        Speed limits, also enforced at the quadrature nodes (linear constraints; the knots'
+        velocities are bounded as variables).
 
     Returns
     -------
@@ -480,6 +487,13 @@ def fixed_transcription(
         ubg += node.upper * c_nodes
         if node.constraint_hessian is not None:
             g_maps = [_local_hessian_map(lm, np.ones(quad + 1)) for lm in per_segment_q]
+    if max_velocity is not None and np.any(np.isfinite(max_velocity)):
+        limited = np.flatnonzero(np.isfinite(max_velocity))
+        rows = n + limited  # q̇ at the nodes: rows n … 2n−1 of y
+        lv = np.concatenate([per_segment[s][:, rows] for s in seg_of])
+        constraints.append(variables.linear(lv, np.repeat(knot_cols, quad, axis=0)))
+        lbg += (-max_velocity[limited]).tolist() * nodes
+        ubg += max_velocity[limited].tolist() * nodes
     sparsity, scatter = _hessian_scatter(knot_cols, variables)
     node_hessian = _compiled(node.hessian, jit).map(nodes)
     g_hessian = (

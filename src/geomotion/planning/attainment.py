@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.mechanics import Mechanism, PathConstraint
+from geomotion.mechanics import FixedBaseSystem, PathConstraint
 from geomotion.trajectory import AnyTrajectory
 
 __all__ = ["SINGULAR_METRIC_RATIO", "singular_contact"]
@@ -35,7 +35,9 @@ SINGULAR_METRIC_RATIO = 1e-14
 _PRESS_TOLERANCE = 1e-3
 
 
-def _constraint_value(system: Mechanism, constraint: PathConstraint, q: FloatArray) -> FloatArray:
+def _constraint_value(
+    system: FixedBaseSystem, constraint: PathConstraint, q: FloatArray
+) -> FloatArray:
     for candidate, value in system.constraint_values(q):
         if candidate is constraint:
             return np.asarray(value, dtype=float)
@@ -43,7 +45,7 @@ def _constraint_value(system: Mechanism, constraint: PathConstraint, q: FloatArr
 
 
 def _onto_bound(
-    system: Mechanism, constraint: PathConstraint, q: FloatArray, bound: float
+    system: FixedBaseSystem, constraint: PathConstraint, q: FloatArray, bound: float
 ) -> FloatArray:
     """``q`` moved onto ``g(q) = bound`` by Newton steps along a finite-difference ∇g."""
     point = np.array(q, dtype=float)
@@ -59,19 +61,19 @@ def _onto_bound(
     return point
 
 
-def _metric_ratio(system: Mechanism, q: FloatArray) -> float:
+def _metric_ratio(system: FixedBaseSystem, q: FloatArray) -> float:
     with np.errstate(all="ignore"):
         eig = np.linalg.eigvalsh(system.metric(q[None])[0])
     top = float(np.max(np.abs(eig)))
     return float(eig[0] / top) if top > 0 and np.all(np.isfinite(eig)) else 0.0
 
 
-def singular_contact(system: Mechanism, traj: AnyTrajectory) -> str | None:
+def singular_contact(system: FixedBaseSystem, traj: AnyTrajectory) -> str | None:
     """Why the plan ``traj`` is not attained (module docstring), or None when it is.
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The planned mechanism, with its path constraints.
     traj : Trajectory or PiecewiseTrajectory
         The optimised trajectory, ``q`` of ``shape=(K, n)`` at its knots.

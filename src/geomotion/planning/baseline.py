@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.native_output import captured_native_output
 from geomotion.planning._arguments import require_finite_result
 from geomotion.planning.optimal import min_jerk_guess, plan, resolve_waypoints
@@ -78,7 +78,7 @@ class BaselineResult(ResultMixin):
 
 
 def _hermite_simpson_interval(
-    system: Mechanism, h: float, big_n: int
+    system: FixedBaseSystem, h: float, big_n: int
 ) -> tuple[ca.Function, list[tuple[Any, float, float]]]:
     """Cost and defects of one Hermite–Simpson interval of length ``h``, mapped over ``big_n``.
 
@@ -88,7 +88,10 @@ def _hermite_simpson_interval(
     """
     n = system.dim
     q, v, u = ca.SX.sym("q", n), ca.SX.sym("v", n), ca.SX.sym("u", n)
-    bias = system.casadi_generalized_force(q, v, ca.SX.zeros(n), from_bodies=False)
+    bias = system.casadi_bias(q, v)
+    gravity = system.casadi_gravity_torque(q)
+    if gravity is not None:
+        bias = bias + gravity
     b = system.casadi_actuator(q)
     force = u if isinstance(b, ca.DM) else b.T @ u
     qdd = ca.solve(system.casadi_metric(q), force - bias)
@@ -117,7 +120,7 @@ def _hermite_simpson_interval(
 
 
 def plan_full_dynamics(
-    system: Mechanism,
+    system: FixedBaseSystem,
     *,
     start: ArrayLike | None = None,
     goal: ArrayLike | None = None,
@@ -134,7 +137,7 @@ def plan_full_dynamics(
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         The mechanism, or its name (:func:`~geomotion.systems.get_system`).
     start, goal : array_like, shape=(d,), optional
         Task-space endpoints, m; or give ``start_q``/``goal_q``.
@@ -166,7 +169,7 @@ def plan_full_dynamics(
 
 
 def _solve_baseline(
-    system: Mechanism, waypoints: FloatArray, duration: float, knots: int, tol: float
+    system: FixedBaseSystem, waypoints: FloatArray, duration: float, knots: int, tol: float
 ) -> BaselineResult:
     """Build and solve the Hermite–Simpson NLP of :func:`plan_full_dynamics`."""
     n = system.dim
@@ -294,12 +297,12 @@ class PlanComparison:
         )
 
 
-def plan_with_baseline(system: Mechanism, **options: Any) -> PlanComparison:
+def plan_with_baseline(system: FixedBaseSystem, **options: Any) -> PlanComparison:
     """Plan a start–stop trajectory and solve the full-dynamics baseline of the same problem.
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         The mechanism, or its name (:func:`~geomotion.systems.get_system`).
     **options
         Keywords of :func:`geomotion.planning.plan` (no via points). The baseline uses the

@@ -24,7 +24,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import GeomotionError, InvalidParameterError
 from geomotion.geometry import EllipseField, ellipse_field
 from geomotion.limits import check_size
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning._arguments import COORDINATE_LIMIT, require_finite_result
 from geomotion.results import ClosedForm
 from geomotion.systems import as_mechanism
@@ -67,7 +67,7 @@ TASK_GRID_LIMIT = 200
 is solved by inverse kinematics (about 0.2 ms), so 200 × 200 take about 8 s."""
 
 
-def ellipse_forms(system: Mechanism, q: ArrayLike, kind: str, space: str) -> FloatArray:
+def ellipse_forms(system: FixedBaseSystem, q: ArrayLike, kind: str, space: str) -> FloatArray:
     """Quadratic forms whose unit ellipses are drawn.
 
     ``metric``: ``M`` (unit kinetic-energy velocities). ``everted``: ``M W M`` (accelerations
@@ -77,8 +77,8 @@ def ellipse_forms(system: Mechanism, q: ArrayLike, kind: str, space: str) -> Flo
 
     Parameters
     ----------
-    system : Mechanism
-        Mechanism providing ``M(q)``, ``W(q)`` and (for ``space="task"``) ``Jx(q)``.
+    system : FixedBaseSystem
+        FixedBaseSystem providing ``M(q)``, ``W(q)`` and (for ``space="task"``) ``Jx(q)``.
     q : array_like, shape=(..., n)
         Configurations (rad or m per coordinate).
     kind : {"metric", "everted"}
@@ -108,12 +108,12 @@ def ellipse_forms(system: Mechanism, q: ArrayLike, kind: str, space: str) -> Flo
     return out
 
 
-def chart_metric_ellipses(system: Mechanism, q: ArrayLike) -> EllipseField:
+def chart_metric_ellipses(system: FixedBaseSystem, q: ArrayLike) -> EllipseField:
     """Metric (unit kinetic-energy velocity) ellipses ``δqᵀ M δq = 1`` at joint points ``q``.
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         A two-coordinate mechanism.
     q : array_like, shape=(..., 2)
         Chart points, which are also the ellipse centres.
@@ -127,12 +127,12 @@ def chart_metric_ellipses(system: Mechanism, q: ArrayLike) -> EllipseField:
     return ellipse_field(pts, ellipse_forms(system, pts, "metric", "joint"))
 
 
-def task_everted_ellipses(system: Mechanism, q: ArrayLike) -> EllipseField:
+def task_everted_ellipses(system: FixedBaseSystem, q: ArrayLike) -> EllipseField:
     """Task-space torque ellipses ``aᵀ (Jx⁻ᵀ M W M Jx⁻¹) a = 1`` at configurations ``q``.
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         A two-coordinate mechanism with a planar task space.
     q : array_like, shape=(m, 2)
         Configurations; the ellipses are centred at ``FK(q)``.
@@ -149,12 +149,12 @@ def task_everted_ellipses(system: Mechanism, q: ArrayLike) -> EllipseField:
     )
 
 
-def embedded_points(system: Mechanism, q: ArrayLike) -> FloatArray:
+def embedded_points(system: FixedBaseSystem, q: ArrayLike) -> FloatArray:
     """3-D positions of chart points of a system with an embedding (sphere, gimbal).
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         A system whose ``embed`` is defined.
     q : array_like, shape=(..., n)
         Configurations.
@@ -175,7 +175,7 @@ def embedded_points(system: Mechanism, q: ArrayLike) -> FloatArray:
     return xyz
 
 
-def surface_everted_forms(system: Mechanism, q: ArrayLike) -> FloatArray:
+def surface_everted_forms(system: FixedBaseSystem, q: ArrayLike) -> FloatArray:
     """Everted forms ``S⁻ᵀ M W M S⁻¹`` of a sphere-like system in (east, north) coordinates.
 
     ``S = diag(R cos lat, R)`` maps ``(q̇_lon, q̇_lat)`` to the (east, north) velocity of the mass on
@@ -184,7 +184,7 @@ def surface_everted_forms(system: Mechanism, q: ArrayLike) -> FloatArray:
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         A system with coordinates (longitude, latitude) and an embedding (sphere, gimbal).
     q : array_like, shape=(..., 2)
         (longitude, latitude), rad.
@@ -205,7 +205,7 @@ def surface_everted_forms(system: Mechanism, q: ArrayLike) -> FloatArray:
 
 
 def _inverse_kinematics_where_reachable(
-    system: Mechanism, points: FloatArray
+    system: FixedBaseSystem, points: FloatArray
 ) -> tuple[FloatArray, FloatArray]:
     """Configurations of task points, ``shape=(m, n)``, and which were reachable."""
     q_list, keep_list = [], []
@@ -220,13 +220,13 @@ def _inverse_kinematics_where_reachable(
 
 
 def task_lattice_configurations(
-    system: Mechanism, xs: ArrayLike, ys: ArrayLike
+    system: FixedBaseSystem, xs: ArrayLike, ys: ArrayLike
 ) -> tuple[FloatArray, float]:
     """Reachable configurations of a task-space lattice and the lattice spacing.
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         A mechanism with a planar task space and inverse kinematics.
     xs, ys : array_like, shape=(k,)
         Lattice abscissae and ordinates, m (rows of ``ys``, each scanned along ``xs``).
@@ -311,12 +311,12 @@ class EllipseGrid(ClosedForm):
         )
 
 
-def chart_axis_labels(system: Mechanism, space: str) -> tuple[str, str]:
+def chart_axis_labels(system: FixedBaseSystem, space: str) -> tuple[str, str]:
     """Axis labels, with units, of a two-coordinate system's joint chart or task plane.
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The system (its coordinate names and units, or its task label).
     space : {"joint", "task"}
         Which chart.
@@ -332,7 +332,7 @@ def chart_axis_labels(system: Mechanism, space: str) -> tuple[str, str]:
     return (f"{names[0]} ({units[0]})", f"{names[1]} ({units[1]})")
 
 
-def _lattice_box(system: Mechanism, space: str, ranges: ArrayLike | None) -> FloatArray:
+def _lattice_box(system: FixedBaseSystem, space: str, ranges: ArrayLike | None) -> FloatArray:
     window = system.chart_range if space == "joint" else system.task_range
     source = ranges if ranges is not None else window
     box = None if source is None else as_float_array(source, "ranges")
@@ -346,7 +346,7 @@ def _lattice_box(system: Mechanism, space: str, ranges: ArrayLike | None) -> Flo
 
 
 def ellipse_grid(
-    system: Mechanism,
+    system: FixedBaseSystem,
     kind: str = "metric",
     space: str = "joint",
     grid: int = DEFAULT_ELLIPSE_GRID,
@@ -359,7 +359,7 @@ def ellipse_grid(
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         A two-coordinate mechanism (with a planar task space for ``space="task"``), or its name.
     kind : {"metric", "everted"}
         See :func:`ellipse_forms`.

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.geometry import GeodesicPath, geodesic_bvp, geodesic_ivp
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning._arguments import joint_point, require_finite_result
 from geomotion.systems import as_mechanism
 from geomotion.validation import positive_scalar
@@ -82,7 +82,7 @@ class GeodesicResult:
 
 
 def geodesic(
-    system: Mechanism,
+    system: FixedBaseSystem,
     start_q: ArrayLike,
     *,
     goal_q: ArrayLike | None = None,
@@ -96,7 +96,7 @@ def geodesic(
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         The mechanism whose mass matrix is the metric, or its name.
     start_q : array_like, shape=(n,)
         Start configuration.
@@ -144,13 +144,13 @@ def geodesic(
     return require_finite_result(GeodesicResult(system.name, path), "the geodesic")
 
 
-def _chart_margin(system: Mechanism) -> Callable[[FloatArray], float] | None:
+def _chart_margin(system: FixedBaseSystem) -> Callable[[FloatArray], float] | None:
     """``q ->`` the smallest distance to a path-constraint bound (None without constraints).
 
     The same constraints :func:`~geomotion.planning.plan` enforces (the sphere's poles, the
     Minitaur's convex kite), so an initial-value geodesic obeys the same chart rules.
     """
-    if not system.constraints:
+    if not system.path_constraints:
         return None
 
     def margin(q: FloatArray) -> float:
@@ -160,6 +160,6 @@ def _chart_margin(system: Mechanism) -> Callable[[FloatArray], float] | None:
     return margin
 
 
-def _chart_label(system: Mechanism) -> str:
-    names = ", ".join(f"'{c.name}'" for c in system.constraints)
+def _chart_label(system: FixedBaseSystem) -> str:
+    names = ", ".join(f"'{c.name}'" for c in system.path_constraints)
     return f"the chart of {system.name} ({names})" if names else f"the chart of {system.name}"

@@ -49,13 +49,14 @@ from geomotion._typing import FloatArray
 from geomotion.costs import trajectory_costs
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.geometry import christoffel, geodesic_bvp
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.native_output import captured_native_output
 from geomotion.planning._arguments import (
     joint_limits,
     joint_point,
     point_list,
     require_finite_result,
+    velocity_limits,
 )
 from geomotion.planning._transcription import (
     NodeModel,
@@ -84,7 +85,7 @@ _OK = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 
 
 def resolve_waypoints(
-    system: Mechanism,
+    system: FixedBaseSystem,
     start: ArrayLike | None,
     goal: ArrayLike | None,
     start_q: ArrayLike | None,
@@ -96,7 +97,7 @@ def resolve_waypoints(
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         The mechanism, or its name.
     start, goal : array_like, shape=(d,) or None
         Task-space endpoints, m (solved by inverse kinematics).
@@ -233,7 +234,7 @@ def _check_inputs(
 
 
 def plan(
-    system: Mechanism,
+    system: FixedBaseSystem,
     *,
     start: ArrayLike | None = None,
     goal: ArrayLike | None = None,
@@ -247,6 +248,7 @@ def plan(
     knots: int = DEFAULT_KNOTS,
     lower: ArrayLike | None = None,
     upper: ArrayLike | None = None,
+    max_velocity: ArrayLike | None = None,
     quadrature_points: int = 4,
     tol: float = 1e-10,
     max_iter: int = 1000,
@@ -256,7 +258,7 @@ def plan(
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         The mechanism, or its name (:func:`~geomotion.systems.get_system`).
     start, goal : array_like, shape=(d,), optional
         Task-space endpoints, m (solved by inverse kinematics); or give ``start_q``/``goal_q``.
@@ -274,6 +276,10 @@ def plan(
         default 2000).
     lower, upper : array_like, shape=(n,), optional
         Joint bounds enforced at every knot.
+    max_velocity : float or array_like, shape=(n,), optional
+        Joint speed limits ``|q̇_i| ≤ max_velocity_i`` (rad/s or m/s) enforced at every knot
+        and quadrature node; default the system's own (a URDF's velocity limits; none for the
+        dissertation's mechanisms). ``inf`` lifts a limit.
     quadrature_points : int
         Gauss–Legendre nodes per interval in the objective (≥ 4: integrates ‖q̈‖² of a quintic
         exactly; 3 nodes cannot see one alternating acceleration mode).
@@ -309,6 +315,7 @@ def plan(
         raise InvalidParameterError("every lower joint bound must be below its upper bound")
     if np.any(waypoints < lo - 1e-12) or np.any(waypoints > hi + 1e-12):
         raise InvalidParameterError("a waypoint lies outside the joint bounds")
+    vmax = velocity_limits(max_velocity, system)
     if cost == "pathlength":
         result = _pathlength_plan(system, waypoints, duration, knots, seg_fixed)
     else:
@@ -316,7 +323,7 @@ def plan(
             jit = os.environ.get("GEOMOTION_JIT", "").strip().lower() in ("1", "true", "yes", "on")
         with captured_native_output():
             result = _optimal_plan(
-                system, waypoints, duration, knots, cost, seg_fixed, lo, hi,
+                system, waypoints, duration, knots, cost, seg_fixed, (lo, hi, vmax),
                 quadrature_points, tol, max_iter, bool(jit),
             )  # fmt: skip
     return require_finite_result(result, f"the {cost} plan of {system.name}")
@@ -341,21 +348,22 @@ def _bounds_and_guess(
     duration: float,
     knots: int,
     seg_fixed: FloatArray | None,
-    lo: FloatArray,
-    hi: FloatArray,
+    bounds: tuple[FloatArray, FloatArray, FloatArray],
     intervals: list[int],
 ) -> tuple[FloatArray, FloatArray, FloatArray, NDArray[np.int64]]:
     """Bounds ``lbx, ubx`` and start ``x_guess`` of ``X``, and the knots of the waypoints.
 
     Waypoints are pinned by equal bounds, and so are the start–stop velocities; with free via
-    times the segment durations ``d_s`` follow the knot values in ``X``.
+    times the segment durations ``d_s`` follow the knot values in ``X``. ``bounds`` are the
+    joint bounds and speed limits.
     """
+    lo, hi, vmax = bounds
     n = lo.size
     segments = len(waypoints) - 1
     lbQ = np.tile(lo[:, None], (1, knots))
     ubQ = np.tile(hi[:, None], (1, knots))
-    lbV = np.full((n, knots), -np.inf)
-    ubV = np.full((n, knots), np.inf)
+    lbV = np.tile(-vmax[:, None], (1, knots))
+    ubV = np.tile(vmax[:, None], (1, knots))
     fixed_knots = np.concatenate([[0], np.cumsum(intervals)])
     for kn, wp in zip(fixed_knots, waypoints, strict=True):
         lbQ[:, kn] = ubQ[:, kn] = wp
@@ -423,14 +431,13 @@ def _ipopt_solver(
 
 
 def _optimal_plan(
-    system: Mechanism,
+    system: FixedBaseSystem,
     waypoints: FloatArray,
     duration: float,
     knots: int,
     cost: str,
     seg_fixed: FloatArray | None,
-    lo: FloatArray,
-    hi: FloatArray,
+    bounds: tuple[FloatArray, FloatArray, FloatArray],
     quad: int,
     tol: float,
     max_iter: int,
@@ -441,7 +448,7 @@ def _optimal_plan(
     intervals = _allocate_intervals(knots - 1, seg_fixed, len(waypoints) - 1)
     big_n = knots - 1
     lbx, ubx, x_guess, fixed_knots = _bounds_and_guess(
-        waypoints, duration, knots, seg_fixed, lo, hi, intervals
+        waypoints, duration, knots, seg_fixed, bounds, intervals
     )
     # X = (q_0 … q_{K−1}, v_0 …, a_0 …[, d_1 … d_S]); the end values of interval i:
     variables = Variables(lbx, ubx)
@@ -456,7 +463,9 @@ def _optimal_plan(
         nlp = free_transcription(node, variables, knot_cols, intervals, quad, duration, jit)
     else:
         lengths = seg_fixed / np.array(intervals)
-        nlp = fixed_transcription(node, variables, knot_cols, intervals, lengths, quad, cost, jit)
+        nlp = fixed_transcription(
+            node, variables, knot_cols, intervals, lengths, quad, cost, jit, bounds[2]
+        )
     x0 = x_guess[variables.free]
     solver, scale = _ipopt_solver(nlp, variables, x0, tol, max_iter)
     build_time = time.perf_counter() - t_build
@@ -499,20 +508,21 @@ def _optimal_plan(
         solve_time_s=solve_time,
         build_time_s=build_time,
         iterations=int(stats.get("iter_count", -1)),
+        max_velocity=None if np.all(np.isinf(bounds[2])) else bounds[2],
         success=unattained is None,
         message=status if unattained is None else f"not attained: {unattained} (IPOPT: {status})",
         attained=unattained is None,
     )
 
 
-def _validate_path(system: Mechanism, traj: AnyTrajectory) -> None:
+def _validate_path(system: FixedBaseSystem, traj: AnyTrajectory) -> None:
     t = traj.sample(801)
     q, _qd, _qdd = traj.evaluate(t)
     system.validate(q, what="the planned path", tol=1e-3)
 
 
 def _pathlength_plan(
-    system: Mechanism,
+    system: FixedBaseSystem,
     waypoints: FloatArray,
     duration: float,
     knots: int,

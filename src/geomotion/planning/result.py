@@ -11,7 +11,7 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.costs import TrajectoryCosts
 from geomotion.errors import InvalidParameterError
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.trajectory import AnyTrajectory
 from geomotion.validation import as_float_array
 
@@ -69,13 +69,18 @@ def check_duration_and_knots(duration: float, knots: int) -> tuple[float, int]:
     return check_plan_duration(value), check_knots(knots)
 
 
+def _limits(values: FloatArray) -> list[float | None]:
+    """Limits as JSON numbers, None where a joint has none (inf)."""
+    return [float(v) if math.isfinite(v) else None for v in values]
+
+
 @dataclass(frozen=True)
 class PlanResult:
     """An optimised trajectory and its costs.
 
     Attributes
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The planned mechanism.
     cost : str
         The minimised cost, one of :data:`PLAN_COSTS`.
@@ -102,9 +107,11 @@ class PlanResult:
         False when the plan presses on a path-constraint bound where the mass matrix is
         singular (:mod:`geomotion.planning.attainment`): the cost's infimum lies at that
         singularity and no admissible plan reaches it; ``message`` then says where.
+    max_velocity : ndarray, shape=(n,), or None
+        The joint speed limits enforced (rad/s or m/s, ``inf`` for none), None without any.
     """
 
-    system: Mechanism
+    system: FixedBaseSystem
     cost: str
     duration: float
     knots: int
@@ -119,6 +126,7 @@ class PlanResult:
     success: bool
     message: str
     attained: bool = True
+    max_velocity: FloatArray | None = None
 
     @property
     def t(self) -> FloatArray:
@@ -158,6 +166,18 @@ class PlanResult:
         t = self.trajectory.sample(count)
         q, qd, qdd = self.trajectory.evaluate(t)
         return t, q, qd, qdd
+
+    @property
+    def peak_velocity(self) -> FloatArray:
+        """Largest ``|q̇_i|`` of each joint over 2001 samples, ``shape=(n,)``, rad/s or m/s."""
+        _t, _q, qd, _qdd = self.dense(2001)
+        return np.asarray(np.abs(qd).max(axis=0), dtype=float)
+
+    @property
+    def peak_joint_effort(self) -> FloatArray:
+        """Largest ``|u_i|`` of each actuator over 2001 samples, ``shape=(n,)``."""
+        _t, q, qd, qdd = self.dense(2001)
+        return np.asarray(np.abs(self.system.actuator_effort(q, qd, qdd)).max(axis=0))
 
     @property
     def max_elevation(self) -> float | None:
@@ -228,6 +248,9 @@ class PlanResult:
             "attained": bool(self.attained),
             "message": self.message,
             "parameters": {k: float(v) for k, v in self.system.params.items()},
+            "max_velocity": None if self.max_velocity is None else _limits(self.max_velocity),
+            "peak_velocity": self.peak_velocity.tolist(),
+            "peak_joint_effort": self.peak_joint_effort.tolist(),
         }
 
     def summary(self) -> str:

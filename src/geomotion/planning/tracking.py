@@ -56,7 +56,7 @@ from numpy.typing import ArrayLike
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, NotPositiveDefiniteError, SolverError
 from geomotion.geometry.christoffel import quadratic_christoffel
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning._arguments import (
     check_tracking_samples,
     count_argument,
@@ -113,7 +113,7 @@ class _Diverged(Exception):
 
 
 def _plant(
-    system: Mechanism,
+    system: FixedBaseSystem,
     kp: FloatArray,
     kd: FloatArray,
     viscous: FloatArray,
@@ -124,7 +124,7 @@ def _plant(
     n = system.dim
     has_friction = bool(np.any(viscous > 0) or np.any(coulomb > 0))
     has_coulomb = bool(np.any(coulomb > 0))
-    joint_torques = system.actuator_matrix is None  # B = I: τ = u
+    joint_torques = system.direct_joint_torques  # B = I: τ = u
     import scipy.linalg  # here, not at import: `geomotion plan` needs no SciPy to start
 
     def rhs(_t: float, y: FloatArray, qc: FloatArray, vc: FloatArray) -> FloatArray:
@@ -158,7 +158,7 @@ def _plant(
     return rhs
 
 
-def _where(system: Mechanism, t: FloatArray, y: FloatArray) -> str:
+def _where(system: FixedBaseSystem, t: FloatArray, y: FloatArray) -> str:
     """Where an integration stopped: time, configuration and the smallest eigenvalue of M."""
     if t.size == 0:
         return "its start"
@@ -171,7 +171,7 @@ def _where(system: Mechanism, t: FloatArray, y: FloatArray) -> str:
 
 
 def _integrate(
-    system: Mechanism,
+    system: FixedBaseSystem,
     rhs: Callable[[float, FloatArray, FloatArray, FloatArray], FloatArray],
     y0: FloatArray,
     times: FloatArray,
@@ -226,19 +226,19 @@ def _integrate(
     return np.asarray(sol.y.T, dtype=float)
 
 
-def _plan_effort(system: Mechanism, traj: AnyTrajectory, times: FloatArray) -> FloatArray:
+def _plan_effort(system: FixedBaseSystem, traj: AnyTrajectory, times: FloatArray) -> FloatArray:
     q, qd, qdd = traj.evaluate(times)
     return np.asarray(system.actuator_effort(q, qd, qdd), dtype=float)
 
 
-def _planned_torque_squared(system: Mechanism, traj: AnyTrajectory, points: int = 6) -> float:
+def _planned_torque_squared(system: FixedBaseSystem, traj: AnyTrajectory, points: int = 6) -> float:
     nodes, weights = traj.quadrature(points)
     effort = _plan_effort(system, traj, nodes)
     return float(weights @ np.sum(effort**2, axis=-1))
 
 
 def simulate_tracking(
-    system: Mechanism,
+    system: FixedBaseSystem,
     trajectory: PlanResult | Trajectory | PiecewiseTrajectory,
     *,
     commands: int = DEFAULT_COMMANDS,
@@ -257,7 +257,7 @@ def simulate_tracking(
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         The plant (its full forward dynamics ``M q̈ + C q̇ = Bᵀu − friction``), or its name.
     trajectory : PlanResult or Trajectory or PiecewiseTrajectory
         What is tracked; a plan's ``.trajectory`` is used and its ``.cost`` is the label.
@@ -381,8 +381,10 @@ def _parameter_record(
 
 
 def _tracked(
-    system: Mechanism, trajectory: PlanResult | Trajectory | PiecewiseTrajectory, label: str | None
-) -> tuple[Mechanism, AnyTrajectory, str]:
+    system: FixedBaseSystem,
+    trajectory: PlanResult | Trajectory | PiecewiseTrajectory,
+    label: str | None,
+) -> tuple[FixedBaseSystem, AnyTrajectory, str]:
     """The system, the trajectory to track and the run's name, checked against ``system``."""
     system = as_mechanism(system)
     if isinstance(trajectory, PlanResult):
@@ -426,7 +428,7 @@ def _command_stream(
 
 
 def _run(
-    system: Mechanism,
+    system: FixedBaseSystem,
     rhs: Callable[[float, FloatArray, FloatArray, FloatArray], FloatArray],
     traj: AnyTrajectory,
     t_cmd: FloatArray,
@@ -486,7 +488,7 @@ def _run(
 
 
 def _errors(
-    system: Mechanism, traj: AnyTrajectory, t: FloatArray, q: FloatArray, u: FloatArray
+    system: FixedBaseSystem, traj: AnyTrajectory, t: FloatArray, q: FloatArray, u: FloatArray
 ) -> dict[str, Any]:
     """The plan at the samples and the tracking errors (fields of :class:`TrackingResult`)."""
     t0, duration = float(traj.t[0]), float(traj.duration)
@@ -519,7 +521,7 @@ def _errors(
 
 
 def plan_and_track(
-    system: Mechanism,
+    system: FixedBaseSystem,
     *,
     commands: int = DEFAULT_COMMANDS,
     kp: ArrayLike = DEFAULT_KP,
@@ -532,7 +534,7 @@ def plan_and_track(
 
     Parameters
     ----------
-    system : Mechanism or str
+    system : FixedBaseSystem or str
         The mechanism (planned and simulated), or its name.
     commands : int
         Joint-angle commands over the duration (zero-order hold).

@@ -291,7 +291,7 @@ class FixedBaseSession:
         q : ndarray, shape=(count, 2)
             Configurations.
         u : ndarray, shape=(count, 2)
-            Actuator efforts (inverse dynamics, :meth:`Mechanism.actuator_effort`), in the
+            Actuator efforts (inverse dynamics, :meth:`FixedBaseSystem.actuator_effort`), in the
             system's effort units.
         """
         t, q, qd, qdd = self.result.dense(count)

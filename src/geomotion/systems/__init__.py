@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from geomotion.errors import InvalidParameterError, UnknownSystemError
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.systems.catalogue import CATALOGUE, CatalogueEntry, build_system
 from geomotion.systems.listing import SystemInfo, SystemListing, list_systems
 from geomotion.systems.spec import chain_from_spec, load_system_file
@@ -21,13 +21,16 @@ __all__ = [
     "SystemListing",
     "as_mechanism",
     "get_system",
+    "is_robot_name",
     "list_systems",
     "load_system_file",
 ]
 
 
-def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanism:
-    """A fixed-base mechanism by catalogue name, or a user chain from a ``.toml`` file path.
+def get_system(name: str, params: Mapping[str, float] | None = None) -> FixedBaseSystem:
+    """A fixed-base system by name: a mechanism, a ``.toml`` chain, or a robot (URDF).
+
+    Robots are the :data:`~geomotion.robots.ROBOTS` names and ``.urdf`` paths.
 
     Parameters
     ----------
@@ -42,13 +45,15 @@ def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanis
 
     Returns
     -------
-    Mechanism
+    FixedBaseSystem
+        A :class:`~geomotion.mechanics.Mechanism`, or a :class:`~geomotion.robots.Robot`
+        (with its catalogue frames; ``params`` may set ``gravity``, m/s²).
 
     Raises
     ------
     UnknownSystemError
-        ``name`` is neither a catalogue mechanism nor a readable file; a locomotor's name is
-        refused with a pointer to :func:`~geomotion.systems.locomotors.get_locomotor`.
+        ``name`` is neither a catalogue mechanism, a robot nor a readable file; a locomotor's
+        name is refused with a pointer to :func:`~geomotion.systems.locomotors.get_locomotor`.
     InvalidParameterError
         An unknown or out-of-range parameter (for a TOML file the message lists the names it
         accepts); a file's value out of range is a
@@ -60,6 +65,8 @@ def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanis
         )
     if name in CATALOGUE:
         return build_system(name, params)
+    if is_robot_name(name):
+        return _robot(name, params)
     from geomotion.systems.locomotors import LOCOMOTORS
 
     if name in LOCOMOTORS:
@@ -74,14 +81,52 @@ def get_system(name: str, params: Mapping[str, float] | None = None) -> Mechanis
                 f"{type(params).__name__}"
             )
         return load_system_file(name, params)
+    from geomotion.robots.catalogue import ROBOTS
+
     known = ", ".join(sorted(CATALOGUE))
     raise UnknownSystemError(
-        f"unknown system {name!r}; known mechanisms: {known} (or a .toml file); the "
+        f"unknown system {name!r}; known mechanisms: {known} (or a .toml file); robots: "
+        f"{', '.join(ROBOTS)} (or a .urdf file); the "
         f"locomotors ({', '.join(sorted(LOCOMOTORS))}) are loaded with get_locomotor"
     )
 
 
-def as_mechanism(system: Any, name: str = "system") -> Mechanism:
+def is_robot_name(name: str) -> bool:
+    """Whether ``name`` names a catalogue robot or a ``.urdf`` file.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    bool
+    """
+    from geomotion.robots.catalogue import ROBOTS
+
+    return name in ROBOTS or name.lower().endswith(".urdf")
+
+
+def _robot(name: str, params: Mapping[str, float] | None) -> FixedBaseSystem:
+    """A robot with its catalogue frames; ``params`` may only set ``gravity``."""
+    from geomotion.robots import load_robot
+
+    if params is not None and not isinstance(params, Mapping):
+        raise InvalidParameterError(
+            f"`params` must be a mapping of parameter names to numbers, got {type(params).__name__}"
+        )
+    extra = set(params or {}) - {"gravity"}
+    if extra:
+        raise InvalidParameterError(
+            f"unknown parameter(s) {', '.join(sorted(extra))} for robot {name!r}; a robot "
+            "takes gravity (m/s²); frames and locks are load_robot's arguments"
+        )
+    if params and "gravity" in params:
+        return load_robot(name, gravity=params["gravity"])
+    return load_robot(name)
+
+
+def as_mechanism(system: Any, name: str = "system") -> FixedBaseSystem:
     """``system`` itself if it is a :class:`Mechanism`; a catalogue name or TOML path resolved.
 
     Every fixed-base front door accepts either, so ``plan("minitaur", …)`` works like
@@ -89,14 +134,14 @@ def as_mechanism(system: Any, name: str = "system") -> Mechanism:
 
     Parameters
     ----------
-    system : Mechanism or str
-        A mechanism, or a name of :func:`geomotion.systems.get_system`.
+    system : FixedBaseSystem or str
+        A mechanism or robot, or a name of :func:`geomotion.systems.get_system`.
     name : str
         The argument's name, for the message.
 
     Returns
     -------
-    Mechanism
+    FixedBaseSystem
 
     Raises
     ------
@@ -104,7 +149,7 @@ def as_mechanism(system: Any, name: str = "system") -> Mechanism:
         Anything else (the message names ``name``); an unknown name raises
         :class:`~geomotion.errors.UnknownSystemError`.
     """
-    if isinstance(system, Mechanism):
+    if isinstance(system, FixedBaseSystem):
         return system
     if isinstance(system, str):
         return get_system(system)

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning.ellipses import (
     task_everted_ellipses,
     task_lattice_configurations,
@@ -36,7 +36,7 @@ __all__ = [
 
 def draw_minitaur(
     ax: Axes,
-    system: Mechanism,
+    system: FixedBaseSystem,
     q: ArrayLike,
     alpha: float = 1.0,
     label: str | None = None,
@@ -47,7 +47,7 @@ def draw_minitaur(
     Parameters
     ----------
     ax : Axes
-    system : Mechanism
+    system : FixedBaseSystem
         The ``minitaur`` catalogue system (parameters ``L1``, ``L2``).
     q : array_like, shape=(2,)
         Motor angles ``(θ1, θ2)``, rad.
@@ -287,7 +287,7 @@ def _workspace_circle(ax: Axes, radius: float, **style: Any) -> None:
 
 
 def minitaur_paths_figure(
-    system: Mechanism,
+    system: FixedBaseSystem,
     plans: Sequence[PlanResult],
     labels: Sequence[str],
     styles: Sequence[Mapping[str, Any]],
@@ -302,7 +302,7 @@ def minitaur_paths_figure(
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The ``minitaur`` system.
     plans : sequence of PlanResult
     labels, styles : sequence
@@ -405,7 +405,7 @@ def minitaur_paths_figure(
 
 
 def prismatic_leg_figure(
-    system: Mechanism,
+    system: FixedBaseSystem,
     plans: Sequence[PlanResult],
     labels: Sequence[str],
     styles: Sequence[Mapping[str, Any]],
@@ -418,7 +418,7 @@ def prismatic_leg_figure(
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The ``prismatic-leg`` system.
     plans : sequence of PlanResult
         Via-point plans through the same waypoints.

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.geometry import ellipse_field
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning.ellipses import (
     chart_metric_ellipses,
     embedded_points,
@@ -194,7 +194,7 @@ def plot_globe(
 
 def plot_sphere_chart(
     ax: Axes,
-    system: Mechanism,
+    system: FixedBaseSystem,
     curves: Sequence[Curve],
     lon_range: tuple[float, float],
     lat_range: tuple[float, float],
@@ -206,7 +206,7 @@ def plot_sphere_chart(
     Parameters
     ----------
     ax : Axes
-    system : Mechanism
+    system : FixedBaseSystem
         The sphere-like system whose metric is drawn.
     curves : sequence of Curve
         Chart points ``shape=(m, 2)``.
@@ -253,7 +253,7 @@ def plot_sphere_chart(
 
 
 def sphere_geodesic_figure(
-    system: Mechanism,
+    system: FixedBaseSystem,
     chart_line: FloatArray,
     geodesic: FloatArray,
     view: tuple[float, float] = (0.0, 0.45),
@@ -264,7 +264,7 @@ def sphere_geodesic_figure(
 
     Parameters
     ----------
-    system : Mechanism
+    system : FixedBaseSystem
         The ``sphere`` system.
     chart_line, geodesic : ndarray, shape=(m, 2)
         The two curves in (longitude, latitude), rad.
@@ -342,7 +342,7 @@ def sphere_geodesic_figure(
 
 
 def sphere_gimbal_figure(
-    gimbal: Mechanism,
+    gimbal: FixedBaseSystem,
     curves: Sequence[Curve],
     curves_3d: Sequence[Curve],
     effort_series: Sequence[tuple[str, FloatArray, FloatArray, Mapping[str, Any]]],
@@ -357,7 +357,7 @@ def sphere_gimbal_figure(
 
     Parameters
     ----------
-    gimbal : Mechanism
+    gimbal : FixedBaseSystem
         The ``gimbal`` system (its metric and everted ellipses are drawn).
     curves : sequence of Curve
         Paths in the (yaw, pitch) = (longitude, latitude) chart.

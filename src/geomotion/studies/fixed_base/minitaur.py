@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning.baseline import BaselineResult, plan_full_dynamics
 from geomotion.planning.optimal import plan
 from geomotion.planning.result import PlanResult
@@ -32,7 +32,7 @@ DISSERTATION_REDUCTION_FACTOR = 1.6
 _LABELS = ("geodesic (straight line, min ∫a_t²)", "biased geodesic (min ∫‖τ‖²)")
 
 
-def _describe(leg: Mechanism, p: PlanResult, y0: float) -> dict[str, Any]:
+def _describe(leg: FixedBaseSystem, p: PlanResult, y0: float) -> dict[str, Any]:
     """Costs and shape of one plan: toe path, arch height, closest approach to the hip."""
     _t, q, _qd, _qdd = p.dense(1601)
     x = leg.forward_kinematics(q)
@@ -55,7 +55,7 @@ def _describe(leg: Mechanism, p: PlanResult, y0: float) -> dict[str, Any]:
 
 
 def _main_table(
-    leg: Mechanism,
+    leg: FixedBaseSystem,
     d_geo: dict[str, Any],
     d_tq: dict[str, Any],
     start: Sequence[float],
@@ -102,7 +102,7 @@ def _main_table(
 
 
 def _convergence_table(
-    leg: Mechanism,
+    leg: FixedBaseSystem,
     tq: PlanResult,
     d_tq: dict[str, Any],
     knots: int,
@@ -214,7 +214,7 @@ def minitaur_claims(numbers: dict[str, Any]) -> list[Claim]:
 
 
 def _figures(
-    leg: Mechanism,
+    leg: FixedBaseSystem,
     plans: list[PlanResult],
     baseline: BaselineResult | None,
     numbers: dict[str, Any],

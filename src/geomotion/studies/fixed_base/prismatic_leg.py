@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning.optimal import plan
 from geomotion.planning.result import PlanResult
 from geomotion.plots.fixed_base import prismatic_leg_figure
@@ -46,7 +46,7 @@ _HEADER = [
 ]
 
 
-def _measure(leg: Mechanism, p: PlanResult) -> tuple[list[Any], dict[str, Any]]:
+def _measure(leg: FixedBaseSystem, p: PlanResult) -> tuple[list[Any], dict[str, Any]]:
     """Table row and numbers of one interpolation."""
     _t, q, _qd, _qdd = p.dense(1601)
     x = leg.forward_kinematics(q)
@@ -78,7 +78,7 @@ def _measure(leg: Mechanism, p: PlanResult) -> tuple[list[Any], dict[str, Any]]:
 
 
 def _shape_checks(
-    leg: Mechanism, plans: dict[str, PlanResult], points: Sequence[FloatArray]
+    leg: FixedBaseSystem, plans: dict[str, PlanResult], points: Sequence[FloatArray]
 ) -> dict[str, Any]:
     """Straight segments of the shortest path, the joint spline's radius, the winners."""
     pl = plans["pathlength"]

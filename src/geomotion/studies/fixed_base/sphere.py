@@ -12,7 +12,7 @@ import numpy as np
 from geomotion._typing import FloatArray
 from geomotion.costs import trajectory_costs
 from geomotion.geometry import GeodesicPath, geodesic_bvp, metric_speed
-from geomotion.mechanics import Mechanism
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning.baseline import BaselineResult, plan_full_dynamics
 from geomotion.planning.ellipses import embedded_points
 from geomotion.planning.optimal import plan
@@ -29,7 +29,7 @@ __all__ = ["sphere_geodesic_study", "sphere_gimbal_study"]
 
 
 def _geodesic_numbers(
-    sphere: Mechanism, a: FloatArray, b: FloatArray, line_len: float, geo: GeodesicPath
+    sphere: FixedBaseSystem, a: FloatArray, b: FloatArray, line_len: float, geo: GeodesicPath
 ) -> dict[str, Any]:
     pa, pb = embedded_points(sphere, a), embedded_points(sphere, b)
     radius = float(np.linalg.norm(pa))
@@ -196,7 +196,7 @@ _LABELS = (
 
 
 def _start_stop(
-    system: Mechanism, cost: str, qa: FloatArray, qb: FloatArray, duration: float, knots: int
+    system: FixedBaseSystem, cost: str, qa: FloatArray, qb: FloatArray, duration: float, knots: int
 ) -> PlanResult:
     return plan(system, start_q=qa, goal_q=qb, duration=duration, cost=cost, knots=knots)
 
@@ -205,14 +205,14 @@ def _start_stop(
 class _GimbalCase:
     """The three plans of fig. 3.1 and the optional full-dynamics baseline."""
 
-    sphere: Mechanism
-    gimbal: Mechanism
+    sphere: FixedBaseSystem
+    gimbal: FixedBaseSystem
     duration: float
     knots: int
     plans: tuple[PlanResult, PlanResult, PlanResult]
     baseline: BaselineResult | None
 
-    def run(self, system: Mechanism, cost: str, qa: FloatArray, qb: FloatArray) -> PlanResult:
+    def run(self, system: FixedBaseSystem, cost: str, qa: FloatArray, qb: FloatArray) -> PlanResult:
         return _start_stop(system, cost, qa, qb, self.duration, self.knots)
 
     def gimbal_cost(self, p: PlanResult) -> float:
