@@ -136,3 +136,33 @@ def test_the_effort_weight_follows_the_callers_joint_order():
     integrand = np.einsum("ki,i,ki->k", mine.u, w, mine.u)
     trapezoid = float(np.sum(np.diff(mine.t) * (integrand[1:] + integrand[:-1]) / 2))
     assert trapezoid == pytest.approx(mine.reported_cost, rel=1e-9)
+
+
+def test_drake_and_pinocchio_read_the_panda_alike():
+    # two independent URDF parsers; the prismatic fingers are locked at 0 by each in its own way
+    from importlib import metadata
+    from pathlib import Path
+
+    from geomotion.robots.drake_peer import _build_plant, _import_pydrake, _prepared_urdf
+
+    try:
+        robots = metadata.distribution("example-robot-data").locate_file(
+            "cmeel.prefix/share/example-robot-data/robots"
+        )
+    except metadata.PackageNotFoundError:
+        pytest.skip("example-robot-data is not installed")
+    text = Path(str(robots), "panda_description/urdf/panda.urdf").read_text(encoding="utf-8")
+    names = [f"panda_joint{i}" for i in (3, 1, 2, 7, 4, 6, 5)]  # shuffled on purpose
+    scorer = PinocchioScorer(text, names)
+    prepared, root = _prepared_urdf(text, names)
+    plant, iq, iv, _ia = _build_plant(_import_pydrake(), prepared, root, names, 9.81)
+    context = plant.CreateDefaultContext()
+    rng = np.random.default_rng(3)
+    for q in rng.uniform(-1.5, -0.1, (3, 7)):
+        x = np.zeros(7)
+        x[iq] = q
+        plant.SetPositions(context, x)
+        m_drake = plant.CalcMassMatrix(context)[np.ix_(iv, iv)]
+        np.testing.assert_allclose(scorer.mass_matrix(q), m_drake, atol=1e-10)
+        g_drake = -plant.CalcGravityGeneralizedForces(context)[iv]
+        np.testing.assert_allclose(scorer.gravity_torque(q), g_drake, atol=1e-9)

@@ -75,6 +75,8 @@ class DrakeSolution(ResultMixin):
         IPOPT's status.
     state_spline : object
         Drake's ``PiecewisePolynomial`` of the state in Drake's order (not in ``to_dict``).
+    q_index, v_index : tuple of int
+        Where caller joint ``i`` sits in Drake's position and velocity vectors.
     """
 
     joint_names: tuple[str, ...]
@@ -89,8 +91,8 @@ class DrakeSolution(ResultMixin):
     success: bool
     message: str
     state_spline: Any = field(repr=False, compare=False)
-    q_index: FloatArray = field(repr=False, compare=False)
-    v_index: FloatArray = field(repr=False, compare=False)
+    q_index: tuple[int, ...] = field(repr=False, compare=False)
+    v_index: tuple[int, ...] = field(repr=False, compare=False)
 
     _dict_exclude = ("state_spline", "q_index", "v_index")
 
@@ -116,8 +118,8 @@ class DrakeSolution(ResultMixin):
         nq = int(self.state_spline.rows()) // 2
         x = np.asarray(self.state_spline.vector_values(times))
         xdot = np.asarray(self.state_spline.derivative(1).vector_values(times))
-        q_at = self.q_index.astype(int)
-        v_at = nq + self.v_index.astype(int)
+        q_at = np.asarray(self.q_index, dtype=int)
+        v_at = nq + np.asarray(self.v_index, dtype=int)
         return x[q_at].T.copy(), x[v_at].T.copy(), xdot[v_at].T.copy()
 
     def summary(self) -> str:
@@ -466,6 +468,6 @@ def _solution(
         success=bool(result.is_success()),
         message=str(result.get_solver_details().ConvertStatusToString()),
         state_spline=dircol.ReconstructStateTrajectory(result),
-        q_index=iq.astype(float),
-        v_index=iv.astype(float),
+        q_index=tuple(int(i) for i in iq),
+        v_index=tuple(int(i) for i in iv),
     )
