@@ -6,6 +6,10 @@ package (:data:`ROBOTS`: ``panda``, ``ur5``, …) or a file of your own — and 
 gravity torque come from ``adam-robotics`` (CasADi, exact derivatives), so every fixed-base
 front door (``plan``, ``track``, costs, ellipses) works on it as on the dissertation's
 mechanisms.
+
+Two checks that share nothing with the model: :mod:`geomotion.robots.rescoring` re-scores a
+trajectory with Pinocchio, and :mod:`geomotion.robots.drake_peer` solves the same start–stop
+problem with Drake (both imported on use: ``pip install 'geomotion[robots,peers]'``).
 """
 
 from geomotion.robots.catalogue import ROBOTS, RobotEntry, example_robot_data_folder, load_robot
