@@ -15,11 +15,11 @@ from geomotion.cli.common import (
     echo_summary,
     emit,
     friendly,
-    load_system,
     parse_required,
     parse_vector,
     save_figure,
 )
+from geomotion.cli.robots import load_fixed_base, robot_options
 from geomotion.planning.ellipses import DEFAULT_ELLIPSE_GRID, ELLIPSE_KINDS, ELLIPSE_SPACES
 from geomotion.planning.geodesics import DEFAULT_GEODESIC_DURATION
 from geomotion.planning.racetrack import (
@@ -43,8 +43,8 @@ __all__ = ["plan_command", "geodesic", "costs", "ellipses", "racetrack", "track"
 def _plan_options(func: F) -> F:
     options = [
         click.argument("system"),
-        click.option("--start", help="start in task space, X,Y (m)"),
-        click.option("--goal", help="goal in task space, X,Y (m)"),
+        click.option("--start", help="start in task space, X,Y (m; X,Y,Z for a robot)"),
+        click.option("--goal", help="goal in task space, X,Y (m; X,Y,Z for a robot)"),
         click.option("--start-q", help="start in joint space, Q1,Q2,… (rad or m)"),
         click.option("--goal-q", help="goal in joint space, Q1,Q2,…"),
         click.option("--via", multiple=True, help="via point in task space X,Y (repeat, in order)"),
@@ -79,6 +79,13 @@ def _plan_options(func: F) -> F:
         ),
         click.option("--lower", help="lower joint bounds Q1,Q2,…"),
         click.option("--upper", help="upper joint bounds Q1,Q2,…"),
+        click.option(
+            "--max-velocity",
+            help="joint speed limits V or V1,V2,… (rad/s or m/s) [default: a robot's URDF limits]",
+        ),
+        click.option(
+            "--no-velocity-limits", is_flag=True, help="lift every joint speed limit (robots)"
+        ),
         click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)"),
         click.option(
             "--jit",
@@ -86,7 +93,7 @@ def _plan_options(func: F) -> F:
             help="compile the NLP's functions with the C compiler (cached on disk)",
         ),
     ]
-    return apply_options(options, func)
+    return robot_options(apply_options(options, func))
 
 
 #: samples of a plan or a tracked motion written by ``--out`` (start and end included)
@@ -124,10 +131,18 @@ def _plan_keywords(
     knots: int,
     lower: str | None,
     upper: str | None,
+    max_velocity: str | None = None,
+    no_velocity_limits: bool = False,
     jit: bool = False,
 ) -> dict[str, Any]:
     """The keywords of :func:`geomotion.planning.plan` from the parsed plan options."""
+    from geomotion.errors import InvalidParameterError
+
+    if max_velocity is not None and no_velocity_limits:
+        raise InvalidParameterError("give --max-velocity or --no-velocity-limits, not both")
+    speeds = parse_vector(max_velocity, "--max-velocity")
     return {
+        "max_velocity": float("inf") if no_velocity_limits else speeds,
         "start": parse_vector(start, "--start"),
         "goal": parse_vector(goal, "--goal"),
         "start_q": parse_vector(start_q, "--start-q"),
@@ -171,7 +186,7 @@ def plan_command(
     """Optimal start–stop or via-point trajectory of SYSTEM (catalogue name or TOML file)."""
     from geomotion.planning import PlanComparison, PlanResult, plan, plan_with_baseline
 
-    mechanism = load_system(system, params)
+    mechanism = load_fixed_base(system, params, options)
     keywords = _plan_keywords(**options)
     result: PlanResult | PlanComparison = (
         plan_with_baseline(mechanism, **keywords) if baseline else plan(mechanism, **keywords)
@@ -201,6 +216,7 @@ def plan_command(
     help="integration time for --velocity, s",
 )
 @click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)")
+@robot_options
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def geodesic(
@@ -211,12 +227,13 @@ def geodesic(
     duration: float,
     params: tuple[str, ...],
     as_json: bool,
+    **robot: Any,
 ) -> None:
     """Geodesic of SYSTEM's mass matrix: between two configurations, or from a velocity."""
     from geomotion.planning import geodesic as geodesic_of
 
     result = geodesic_of(
-        load_system(system, params),
+        load_fixed_base(system, params, robot),
         parse_required(start_q, "--start-q"),
         goal_q=None if goal_q is None else parse_required(goal_q, "--goal-q"),
         velocity=None if velocity is None else parse_required(velocity, "--velocity"),
@@ -236,15 +253,21 @@ def geodesic(
 )
 @click.option("--at-rest", is_flag=True, help="impose zero velocity and acceleration at both ends")
 @click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)")
+@robot_options
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
 def costs(
-    system: str, csv_path: str, at_rest: bool, params: tuple[str, ...], as_json: bool
+    system: str,
+    csv_path: str,
+    at_rest: bool,
+    params: tuple[str, ...],
+    as_json: bool,
+    **robot: Any,
 ) -> None:
     """Costs (∫‖τ‖², IC_τ, IC_F, path length, ∫‖q̈‖²) of a sampled trajectory of SYSTEM."""
     from geomotion.costs import read_samples_csv, sampled_trajectory_costs
 
-    mech = load_system(system, params)
+    mech = load_fixed_base(system, params, robot)
     raw = read_samples_csv(csv_path)
     result = sampled_trajectory_costs(mech, raw, at_rest_ends=at_rest, source=csv_path)
     _print(result, as_json)
@@ -271,6 +294,7 @@ def costs(
 )
 @click.option("--range", "ranges", help="X0,X1,Y0,Y1 of the grid (default: around the system)")
 @click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)")
+@robot_options
 @click.option("--plot", type=FIGURE_FILE, help="write a figure")
 @click.option("--json", "as_json", is_flag=True, help="print JSON")
 @friendly
@@ -283,12 +307,13 @@ def ellipses(
     params: tuple[str, ...],
     plot: str | None,
     as_json: bool,
+    **robot: Any,
 ) -> None:
     """Ellipse (Tissot) field of SYSTEM's metric or everted metric over a grid."""
     from geomotion.planning import ellipse_grid
 
     result = ellipse_grid(
-        load_system(system, params),
+        load_fixed_base(system, params, robot),
         kind=kind,
         space=space,
         grid=grid,
@@ -404,7 +429,7 @@ def track(
     from geomotion.planning import plan_and_track
 
     result = plan_and_track(
-        load_system(system, params),
+        load_fixed_base(system, params, options),
         commands=commands,
         kp=kp,
         kd=kd,

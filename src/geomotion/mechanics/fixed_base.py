@@ -296,6 +296,22 @@ class FixedBaseSystem(ABC):
         return ca.jacobian(mq, q) @ qd - 0.5 * ca.gradient(ca.dot(qd, mq), q)
 
     @property
+    def prefers_compiled(self) -> bool:
+        """Whether planning compiles the node functions by default (large models; no here)."""
+        return False
+
+    def model_key(self) -> str | None:
+        """A stable identity of the physics, keying compiled functions on disk (None: none).
+
+        Returns
+        -------
+        str or None
+            Systems whose symbolic derivatives are slow to build (URDF robots) return one, so
+            a later process loads the compiled planner functions without building them.
+        """
+        return None
+
+    @property
     def velocity_limit(self) -> FloatArray:
         """Joint velocity limits, ``shape=(n,)``, rad/s or m/s (``inf``: none; none here)."""
         return np.full(self.dim, np.inf)

@@ -175,7 +175,12 @@ def velocity_limits(value: Any, system: Any) -> FloatArray:
     n = system.dim
     if value is None:
         return np.asarray(system.velocity_limit, dtype=float)
-    limits = as_float_array(value, "max_velocity")
+    raw = np.asarray(value)
+    if raw.dtype.kind not in "iuf":  # bools, strings and objects are not speeds
+        raise InvalidParameterError(
+            f"`max_velocity` must be a number or {n} numbers (rad/s or m/s), got {value!r:.60}"
+        )
+    limits = raw.astype(float)
     if limits.ndim == 0:
         limits = np.full(n, float(limits))
     if limits.shape != (n,) or np.any(np.isnan(limits)) or np.any(limits <= 0):

@@ -6,14 +6,9 @@ planner; :func:`~geomotion.planning.optimal.plan` is the front door.
 
 from __future__ import annotations
 
-import hashlib
-import os
-import subprocess
-import tempfile
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
+from functools import cached_property
 from typing import Any
 
 import casadi as ca
@@ -22,6 +17,7 @@ from numpy.typing import NDArray
 
 from geomotion._typing import FloatArray
 from geomotion.mechanics import FixedBaseSystem
+from geomotion.planning._jit import compiled, compiled_by_key
 from geomotion.trajectory import gauss_legendre, hermite_basis
 
 __all__ = ["NodeModel", "Variables", "Transcription", "fixed_transcription", "free_transcription"]
@@ -75,7 +71,8 @@ class NodeModel:
     variables) mapped over all quadrature nodes: the integrand's Hessian costs CasADi 3n
     directional sweeps of one node instead of ``6n + 1`` sweeps of a whole interval (four
     nodes), an order of magnitude fewer operations. All are SX functions (CasADi's
-    interpreter); :func:`_compiled` turns one into machine code.
+    interpreter); :meth:`compiled` turns one into machine code
+    (:mod:`geomotion.planning._jit`).
 
     Attributes
     ----------
@@ -96,13 +93,11 @@ class NodeModel:
     def __init__(self, system: FixedBaseSystem, cost: str) -> None:
         n = system.dim
         self.size = 3 * n
-        self.value = _integrand(system, cost)
-        y = ca.SX.sym("y", self.size)
-        value = self.value(y)
-        hess, grad = ca.hessian(value, y)
-        upper = _upper(hess, self.size)
-        self.hessian = ca.Function("node_hessian", [y], ca.cse([upper]))
-        self.derivatives = ca.Function("node_derivatives", [y], ca.cse([grad, upper]))
+        self._system, self._cost = system, cost
+        model = system.model_key()
+        self._key = (
+            None if model is None else f"{model}\0{cost}\0{ca.CasadiMeta.version()}\0node-v1"
+        )
         qc = ca.SX.sym("q", n)
         triples = system.casadi_constraints(qc)
         self.constraints: ca.Function | None = None
@@ -119,63 +114,53 @@ class NodeModel:
                     "node_g_hessian", [qc, mu], ca.cse([_upper(g_hess, n)])
                 )
 
+    @cached_property
+    def value(self) -> ca.Function:
+        """``y ↦ L(y)``."""
+        return _integrand(self._system, self._cost)
 
-def _jit_folder() -> Path:
-    """Where compiled functions are cached: ``$GEOMOTION_JIT_CACHE`` or the user cache."""
-    folder = os.environ.get("GEOMOTION_JIT_CACHE")
-    if folder:
-        return Path(folder)
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "geomotion" / "jit"
+    @cached_property
+    def _second_order(self) -> tuple[ca.Function, ca.Function]:
+        y = ca.SX.sym("y", self.size)
+        hess, grad = ca.hessian(self.value(y), y)
+        upper = _upper(hess, self.size)
+        return (
+            ca.Function("node_hessian", [y], ca.cse([upper])),
+            ca.Function("node_derivatives", [y], ca.cse([grad, upper])),
+        )
 
+    @property
+    def hessian(self) -> ca.Function:
+        """``y ↦ triu ∇²L(y)``."""
+        return self._second_order[0]
 
-def _compiled(fn: ca.Function, jit: bool, differentiable: bool = False) -> ca.Function:
-    """``fn`` itself, or with ``jit`` the same function compiled to machine code.
+    @property
+    def derivatives(self) -> ca.Function:
+        """``y ↦ (∇L(y), triu ∇²L(y))``."""
+        return self._second_order[1]
 
-    The C source CasADi generates for ``fn`` is compiled once (``$CC``, default ``gcc``,
-    ``-O2``: 0.3–1 s for a node Hessian) into a shared library named after the SHA-256 of the
-    source and flags, cached under :func:`_jit_folder`; later plans of the same system and cost
-    load it at once. The compiled function evaluates bit-for-bit like the interpreted one, some
-    10–20× faster. CasADi cannot differentiate compiled code: ``differentiable`` compiles the
-    first-order forward and reverse derivatives along (CasADi finds them by name), otherwise the
-    function must not be differentiated. If compiling fails the interpreted function is used,
-    with a warning.
-    """
-    if not jit:
-        return fn
-    generator = ca.CodeGenerator(f"{fn.name()}.c")
-    generator.add(fn)
-    if differentiable:
-        generator.add(fn.forward(1))
-        generator.add(fn.reverse(1))
-    source = generator.dump()
-    compiler = os.environ.get("CC", "gcc")
-    flags = ["-O2", "-shared", "-fPIC"]
-    key = hashlib.sha256("\0".join([source, compiler, *flags]).encode()).hexdigest()[:24]
-    folder = _jit_folder()
-    library = folder / f"{fn.name()}_{key}.so"
-    if not library.exists():
-        try:
-            folder.mkdir(parents=True, exist_ok=True)
-            with tempfile.TemporaryDirectory(dir=folder) as tmp:
-                c_file = Path(tmp) / f"{fn.name()}.c"
-                c_file.write_text(source)
-                built = Path(tmp) / "library.so"
-                subprocess.run(
-                    [compiler, *flags, str(c_file), "-o", str(built), "-lm"],
-                    check=True,
-                    capture_output=True,
-                    timeout=600,
-                )
-                os.replace(built, library)  # atomic: concurrent plans never see a partial file
-        except (OSError, subprocess.SubprocessError) as error:
-            warnings.warn(
-                f"could not compile {fn.name()} ({error}); interpreting it instead",
-                RuntimeWarning,
-                stacklevel=2,
+    def compiled(self, what: str, jit: bool) -> ca.Function:
+        """``value``, ``hessian`` or ``derivatives``, compiled with ``jit``.
+
+        A system with a model key (a URDF robot) has its compiled functions cached under that
+        key, so a warm process never differentiates symbolically.
+
+        Parameters
+        ----------
+        what : {'value', 'hessian', 'derivatives'}
+        jit : bool
+
+        Returns
+        -------
+        casadi.Function
+        """
+        names = {"value": "integrand", "hessian": "node_hessian", "derivatives": "node_derivatives"}
+        differentiable = what == "value"
+        if jit and self._key is not None:
+            return compiled_by_key(
+                names[what], self._key, lambda: getattr(self, what), differentiable
             )
-            return fn
-    return ca.external(fn.name(), str(library))
+        return compiled(getattr(self, what), jit, differentiable)
 
 
 def _node_coefficients(quad: int, h: Any) -> list[list[list[Any]]]:
@@ -466,7 +451,7 @@ def fixed_transcription(
     nodes = count * quad
     y = ca.reshape(variables.linear(lnode, np.repeat(knot_cols, quad, axis=0)), n3, nodes)
     weights = ca.DM((lengths[seg_of][:, None] * w_nodes[None, :]).ravel())
-    objective = ca.mtimes(_compiled(node.value, jit, differentiable=True).map(nodes)(y), weights)
+    objective = ca.mtimes(node.compiled("value", jit).map(nodes)(y), weights)
     f_maps = [
         _local_hessian_map(lm, w_nodes * h) for lm, h in zip(per_segment, lengths, strict=True)
     ]
@@ -495,11 +480,11 @@ def fixed_transcription(
         lbg += (-max_velocity[limited]).tolist() * nodes
         ubg += max_velocity[limited].tolist() * nodes
     sparsity, scatter = _hessian_scatter(knot_cols, variables)
-    node_hessian = _compiled(node.hessian, jit).map(nodes)
+    node_hessian = node.compiled("hessian", jit).map(nodes)
     g_hessian = (
         None
         if node.constraint_hessian is None
-        else _compiled(node.constraint_hessian, jit).map(c_nodes)
+        else compiled(node.constraint_hessian, jit).map(c_nodes)
     )
 
     def hessian(sigma: Any, lam_g: Any) -> Any:
@@ -580,8 +565,8 @@ def free_transcription(
     ]
     sparsity, scatter = _hessian_scatter(z_cols, variables)
     points = model.points.map(count)
-    derivatives = _compiled(node.derivatives, jit).map(count * quad)
-    blocks = _compiled(model.hessian, jit).map(count)
+    derivatives = node.compiled("derivatives", jit).map(count * quad)
+    blocks = compiled(model.hessian, jit).map(count)
     m_local = model.constraint_count
 
     def hessian(sigma: Any, lam_g: Any) -> Any:

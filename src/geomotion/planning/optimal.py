@@ -18,7 +18,7 @@ NLP Hessian (:func:`_local_hessian_map`, :func:`_hessian_scatter`). With free vi
 times the node values depend on the interval lengths too and the chain rule is applied per
 interval (:class:`_IntervalModel`). Knot values fixed by their bounds are constants, not NLP
 variables (:class:`Variables`). ``jit=True`` compiles the node functions to machine code
-(:func:`_compiled`, cached on disk), several times faster again.
+(:mod:`geomotion.planning._jit`, cached on disk), several times faster again.
 
 Costs (integrands)
 ------------------
@@ -58,6 +58,7 @@ from geomotion.planning._arguments import (
     require_finite_result,
     velocity_limits,
 )
+from geomotion.planning._jit import compiler_available
 from geomotion.planning._transcription import (
     NodeModel,
     Transcription,
@@ -290,9 +291,11 @@ def plan(
     jit : bool, optional
         Compile the per-node cost functions to machine code with a C compiler (``$CC``, default
         ``gcc``), cached on disk (``$GEOMOTION_JIT_CACHE``, default ``~/.cache/geomotion/jit``):
-        the same result, several times faster to solve, at the price of a compilation of about a
-        second per function the first time a system/cost pair is planned. Default: on when the
-        environment variable ``GEOMOTION_JIT`` is ``1``, else off.
+        the same result, several times faster to solve, at the price of a compilation the first
+        time a system/cost pair is planned (about a second for the dissertation's mechanisms,
+        ≈ 25 s for a 7-joint arm; a robot's cache is keyed by its model, so a warm process
+        skips the symbolic build too). Default: ``GEOMOTION_JIT`` (``1``/``0``) when set, else
+        on for URDF robots (when a compiler exists) and off for the others.
 
     Returns
     -------
@@ -320,13 +323,21 @@ def plan(
         result = _pathlength_plan(system, waypoints, duration, knots, seg_fixed)
     else:
         if jit is None:
-            jit = os.environ.get("GEOMOTION_JIT", "").strip().lower() in ("1", "true", "yes", "on")
+            jit = _default_jit(system)
         with captured_native_output():
             result = _optimal_plan(
                 system, waypoints, duration, knots, cost, seg_fixed, (lo, hi, vmax),
                 quadrature_points, tol, max_iter, bool(jit),
             )  # fmt: skip
     return require_finite_result(result, f"the {cost} plan of {system.name}")
+
+
+def _default_jit(system: FixedBaseSystem) -> bool:
+    """``$GEOMOTION_JIT`` when set (1/true/yes/on), else the system's preference."""
+    setting = os.environ.get("GEOMOTION_JIT", "").strip().lower()
+    if setting:
+        return setting in ("1", "true", "yes", "on")
+    return system.prefers_compiled and compiler_available()
 
 
 def _solver_options(

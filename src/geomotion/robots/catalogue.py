@@ -31,18 +31,24 @@ class RobotEntry:
         Path below example-robot-data's ``robots`` folder.
     tip : str
         End-effector link.
+    dof : int
+        Number of joints planned for (listed without loading the URDF).
     root : str or None
         Fixed base link (None: the URDF's root).
     locked : mapping of str to float
         Joints held fixed and their values (rad or m); joints off the root–tip path are
         locked at 0 anyway.
+    home : tuple of float or None
+        Reference posture for inverse kinematics (None: the middle of the limits).
     """
 
     description: str
     urdf: str
     tip: str
+    dof: int
     root: str | None = None
     locked: Mapping[str, float] = field(default_factory=dict)
+    home: tuple[float, ...] | None = None
 
 
 ROBOTS: dict[str, RobotEntry] = {
@@ -50,37 +56,46 @@ ROBOTS: dict[str, RobotEntry] = {
         "Franka Emika Panda, 7 arm joints (fingers locked closed), tip at the hand's TCP",
         "panda_description/urdf/panda.urdf",
         tip="panda_hand_tcp",
+        dof=7,
+        home=(0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785),
     ),
     "ur5": RobotEntry(
         "Universal Robots UR5, 6 joints, tip at tool0",
         "ur_description/urdf/ur5_robot.urdf",
         tip="tool0",
+        dof=6,
+        home=(0.0, -1.571, 1.571, -1.571, -1.571, 0.0),
     ),
     "ur3": RobotEntry(
         "Universal Robots UR3, 6 joints, tip at tool0",
         "ur_description/urdf/ur3_robot.urdf",
         tip="tool0",
+        dof=6,
     ),
     "ur10": RobotEntry(
         "Universal Robots UR10, 6 joints, tip at tool0",
         "ur_description/urdf/ur10_robot.urdf",
         tip="tool0",
+        dof=6,
     ),
     "z1": RobotEntry(
         "Unitree Z1 arm, 6 joints (gripper locked), tip at link06",
         "z1_description/urdf/z1.urdf",
         tip="link06",
+        dof=6,
     ),
     "solo-leg": RobotEntry(
         "Solo-12 quadruped's front-left leg (HAA, HFE, KFE) with the body held fixed",
         "solo_description/robots/solo12.urdf",
         tip="FL_FOOT",
+        dof=3,
         root="base_link",
     ),
     "double-pendulum": RobotEntry(
         "a two-link pendulum (2 revolute joints, no limits)",
         "double_pendulum_description/urdf/double_pendulum.urdf",
         tip="link2",
+        dof=2,
     ),
 }
 
@@ -226,8 +241,11 @@ def load_robot(
     """
     name = str(source)
     entry = ROBOTS.get(name)
+    home = None
     if entry is not None:
         path = example_robot_data_folder() / entry.urdf
+        as_catalogued = tip is None and root is None and joints is None and not lock
+        home = entry.home if as_catalogued else None  # the home pose is of the catalogue chain
         tip = tip if tip is not None else entry.tip
         root = root if root is not None else entry.root
         lock = {**entry.locked, **(lock or {})}
@@ -258,4 +276,5 @@ def load_robot(
         locked=locked,
         gravity=gravity,
         effort_weighted=effort_weighted,
+        home=home,
     )

@@ -16,6 +16,7 @@ order of ``joints`` (by default the movable joints from root to tip, as the tree
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
@@ -136,7 +137,12 @@ class Robot(FixedBaseSystem):
     effort_weighted : bool
         Weight each joint torque by its URDF effort limit, ``W = diag(1/τ_max²)``: the
         actuator input is then ``u = τ/τ_max`` (a fraction of the limit, ``B = diag(τ_max)``).
+    home : sequence of float, optional
+        The reference posture of inverse kinematics, rad or m (default: the middle of each
+        joint's limits, 0 for an unlimited joint).
     """
+
+    ik_solver: Any = None  # the inverse-kinematics NLP, built on first use
 
     def __init__(
         self,
@@ -149,6 +155,7 @@ class Robot(FixedBaseSystem):
         locked: Mapping[str, float],
         gravity: float = STANDARD_GRAVITY_ROBOTS,
         effort_weighted: bool = False,
+        home: Sequence[float] | None = None,
     ) -> None:
         self.urdf = description
         self.name = name
@@ -162,7 +169,7 @@ class Robot(FixedBaseSystem):
         self.coordinate_names = self.joint_names
         self.coordinate_units = tuple("m" if j.kind == "prismatic" else "rad" for j in self.joints)
         self.params = {"gravity": self.gravity}
-        self.inverse_kinematics = None
+        self.inverse_kinematics = self._tip_inverse_kinematics
         self.task_label = tip
         self.effort_label = "effort / limit" if effort_weighted else "joint torque"
         self.effort_units = tuple(
@@ -183,7 +190,26 @@ class Robot(FixedBaseSystem):
                 f"`effort_weighted` needs an effort limit on every joint; {name} has none on "
                 f"{', '.join(missing)}"
             )
+        self.home = self._home(home)
         self._build()
+
+    def _home(self, home: Sequence[float] | None) -> FloatArray:
+        lower, upper = self.position_limits
+        if home is None:
+            bounded = np.isfinite(lower) & np.isfinite(upper)
+            middle = 0.5 * (np.where(bounded, lower, 0.0) + np.where(bounded, upper, 0.0))
+            return np.clip(middle, lower, upper)
+        values = np.asarray(home, dtype=float)
+        if values.shape != (self.dim,) or np.any(values < lower) or np.any(values > upper):
+            raise InvalidParameterError(
+                f"`home` of {self.name} must be {self.dim} joint positions inside the limits"
+            )
+        return values
+
+    def _tip_inverse_kinematics(self, point: FloatArray) -> FloatArray:
+        from geomotion.robots.kinematics import solve_tip_position
+
+        return solve_tip_position(self, point)
 
     # --- the dynamics ---------------------------------------------------------------------
     def _build(self) -> None:
@@ -388,6 +414,31 @@ class Robot(FixedBaseSystem):
             m, in the root frame.
         """
         return [self._chain(as_points(q, self.dim))]
+
+    @property
+    def prefers_compiled(self) -> bool:
+        """True: a robot's node Hessian is large, compiled code solves 5–10× faster."""
+        return True
+
+    def model_key(self) -> str:
+        """SHA-256 of the reduced URDF, joints, tip, gravity, weighting and library versions.
+
+        Returns
+        -------
+        str
+        """
+        from importlib import metadata
+
+        parts = [
+            self.reduced_urdf,
+            ",".join(self.joint_names),
+            self.tip,
+            repr(self.gravity),
+            str(self.effort_weighted),
+            metadata.version("adam-robotics"),
+            ca.CasadiMeta.version(),
+        ]
+        return hashlib.sha256("\0".join(parts).encode()).hexdigest()
 
     @property
     def path_constraints(self) -> tuple[JointLimit, ...]:

@@ -12,7 +12,8 @@ __all__ = ["SystemInfo", "SystemListing", "list_systems"]
 class SystemInfo:
     """One named system: its description and default parameters (SI units, angles in rad).
 
-    ``kind`` is ``"mechanism"`` (fixed base: ``plan``, ``geodesic``, …), ``"locomotor"``
+    ``kind`` is ``"mechanism"`` (fixed base: ``plan``, ``geodesic``, …), ``"robot"`` (a
+    URDF robot, the same commands), ``"locomotor"``
     (moving base: ``connection``, ``gait``, …), ``"puck"`` (``bounce``) or ``"jumper"``
     (``jump``); ``frame`` is a locomotor's default body frame.
     """
@@ -38,6 +39,8 @@ class SystemInfo:
         if self.kind == "locomotor":
             row["locomotor"] = True
             row["frame"] = self.frame
+        if self.kind == "robot":
+            row["robot"] = True
         return row
 
 
@@ -72,7 +75,8 @@ class SystemListing:
             )
             lines.append(f"{s.name:<24} {s.description}  [{params}]")
         lines.append(
-            "(or the path of a .toml file describing a planar serial chain or a locomotor)"
+            "(or the path of a .toml file describing a planar serial chain or a locomotor, or of "
+            "a .urdf file)"
         )
         return "\n".join(lines)
 
@@ -96,6 +100,17 @@ def list_systems() -> SystemListing:
         SystemInfo(e.name, e.description, {k: float(v) for k, v in e.defaults.items()}, "mechanism")
         for e in CATALOGUE.values()
     ]
+    from geomotion.robots.catalogue import ROBOTS
+
+    for name, robot in ROBOTS.items():
+        rows.append(
+            SystemInfo(
+                name,
+                f"{robot.description} (URDF robot from example-robot-data)",
+                {"gravity": 9.81, "joints": float(robot.dof)},
+                "robot",
+            )
+        )
     puck = Puck()
     rows.append(
         SystemInfo(

@@ -1,0 +1,155 @@
+"""Compiling the planner's node functions to machine code, cached on disk.
+
+The C source CasADi generates for a function is compiled once (``$CC``, default ``gcc``) into a
+shared library under :func:`jit_folder`. A library is named either after the SHA-256 of its
+source and flags, or — when the system states a model key (a URDF robot) — after that key, so
+that a later process loads it without building the symbolic function at all (for the Panda's
+torque cost that skips 3 s of differentiation). Large sources (the Hessian of a 7-joint robot,
+4 MB of C) are compiled with ``-Og``: the same speed as ``-O2`` here (12 ms for 196 node
+Hessians) at a tenth of the compile time (19 s against 220 s); small ones with ``-O2``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import tempfile
+import warnings
+from collections.abc import Callable
+from pathlib import Path
+
+import casadi as ca
+
+__all__ = ["compiled", "compiled_by_key", "jit_folder", "compiler_available"]
+
+_LARGE_SOURCE = 500_000  # characters of C above which -Og replaces -O2
+
+
+def jit_folder() -> Path:
+    """Where compiled functions are cached: ``$GEOMOTION_JIT_CACHE`` or the user cache.
+
+    Returns
+    -------
+    Path
+    """
+    folder = os.environ.get("GEOMOTION_JIT_CACHE")
+    if folder:
+        return Path(folder)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "geomotion" / "jit"
+
+
+def compiler_available() -> bool:
+    """Whether the C compiler (``$CC``, default ``gcc``) is on the path.
+
+    Returns
+    -------
+    bool
+    """
+    import shutil
+
+    return shutil.which(os.environ.get("CC", "gcc")) is not None
+
+
+def _source(fn: ca.Function, differentiable: bool) -> str:
+    generator = ca.CodeGenerator(f"{fn.name()}.c")
+    generator.add(fn)
+    if differentiable:
+        generator.add(fn.forward(1))
+        generator.add(fn.reverse(1))
+    return str(generator.dump())
+
+
+def _flags(source: str) -> list[str]:
+    return ["-Og" if len(source) > _LARGE_SOURCE else "-O2", "-shared", "-fPIC"]
+
+
+def _build(source: str, name: str, library: Path) -> bool:
+    """Compile ``source`` into ``library`` (atomically); False with a warning on failure."""
+    compiler = os.environ.get("CC", "gcc")
+    try:
+        library.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryDirectory(dir=library.parent) as tmp:
+            c_file = Path(tmp) / f"{name}.c"
+            c_file.write_text(source)
+            built = Path(tmp) / "library.so"
+            subprocess.run(
+                [compiler, *_flags(source), str(c_file), "-o", str(built), "-lm"],
+                check=True,
+                capture_output=True,
+                timeout=900,
+            )
+            os.replace(built, library)  # concurrent plans never see a partial file
+    except (OSError, subprocess.SubprocessError) as error:
+        warnings.warn(
+            f"could not compile {name} ({error}); interpreting it instead",
+            RuntimeWarning,
+            stacklevel=3,
+        )
+        return False
+    return True
+
+
+def compiled(fn: ca.Function, jit: bool, differentiable: bool = False) -> ca.Function:
+    """``fn`` itself, or with ``jit`` the same function compiled to machine code.
+
+    The library is named after the SHA-256 of the source, compiler and flags. The compiled
+    function evaluates like the interpreted one, some 10–20× faster. CasADi cannot
+    differentiate compiled code: ``differentiable`` compiles the first-order forward and reverse
+    derivatives along (CasADi finds them by name). If compiling fails the interpreted function
+    is used, with a warning.
+
+    Parameters
+    ----------
+    fn : casadi.Function
+    jit : bool
+        Compile (else return ``fn``).
+    differentiable : bool
+        Compile the first-order derivatives along.
+
+    Returns
+    -------
+    casadi.Function
+    """
+    if not jit:
+        return fn
+    source = _source(fn, differentiable)
+    compiler = os.environ.get("CC", "gcc")
+    digest = hashlib.sha256("\0".join([source, compiler, *_flags(source)]).encode())
+    library = jit_folder() / f"{fn.name()}_{digest.hexdigest()[:24]}.so"
+    if library.exists() or _build(source, fn.name(), library):
+        return ca.external(fn.name(), str(library))
+    return fn
+
+
+def compiled_by_key(
+    name: str, key: str, build: Callable[[], ca.Function], differentiable: bool = False
+) -> ca.Function:
+    """The compiled function named ``name`` of the model ``key``, built only on a miss.
+
+    Parameters
+    ----------
+    name : str
+        The function's name (as ``build()`` names it).
+    key : str
+        Identity of the model and of everything the function depends on.
+    build : callable
+        ``() -> casadi.Function``, called only when no library exists for ``key``.
+    differentiable : bool
+        Compile the first-order derivatives along.
+
+    Returns
+    -------
+    casadi.Function
+        The compiled function (or, if compiling fails, the interpreted one).
+    """
+    compiler = os.environ.get("CC", "gcc")
+    digest = hashlib.sha256(f"{key}\0{compiler}\0{differentiable}".encode()).hexdigest()[:24]
+    library = jit_folder() / f"{name}_model_{digest}.so"
+    if library.exists():
+        return ca.external(name, str(library))
+    fn = build()
+    if _build(_source(fn, differentiable), name, library):
+        return ca.external(name, str(library))
+    return fn
