@@ -10,7 +10,6 @@ import pytest
 pin = pytest.importorskip("pinocchio")
 pytest.importorskip("adam")
 
-from geomotion.errors import GeomotionError, SpecificationError  # noqa: E402
 from geomotion.robots import ROBOTS, example_robot_data_folder, load_robot  # noqa: E402
 
 TOL = 1e-10
