@@ -312,6 +312,15 @@ class FixedBaseSystem(ABC):
         return None
 
     @property
+    def joint_bounds(self) -> tuple[FloatArray, FloatArray] | None:
+        """Box bounds on the coordinates that are also path constraints (None: none).
+
+        The planner bounds the knot values by them and adds them at the quadrature nodes only
+        if the solution crosses one between knots (a URDF's joint limits).
+        """
+        return None
+
+    @property
     def velocity_limit(self) -> FloatArray:
         """Joint velocity limits, ``shape=(n,)``, rad/s or m/s (``inf``: none; none here)."""
         return np.full(self.dim, np.inf)

@@ -20,6 +20,8 @@ from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning._jit import compiled, compiled_by_key
 from geomotion.trajectory import gauss_legendre, hermite_basis
 
+_PARALLEL = ("thread", 2)  # node Hessians of arms (n ≥ 4) in two threads: ≈ 1.3–2× faster
+
 __all__ = ["NodeModel", "Variables", "Transcription", "fixed_transcription", "free_transcription"]
 
 
@@ -90,7 +92,7 @@ class NodeModel:
         ``(q, μ) ↦ triu ∇²(μᵀ g)(q)``; None when every constraint is linear in ``q``.
     """
 
-    def __init__(self, system: FixedBaseSystem, cost: str) -> None:
+    def __init__(self, system: FixedBaseSystem, cost: str, path_constraints: bool = True) -> None:
         n = system.dim
         self.size = 3 * n
         self._system, self._cost = system, cost
@@ -99,7 +101,7 @@ class NodeModel:
             None if model is None else f"{model}\0{cost}\0{ca.CasadiMeta.version()}\0node-v1"
         )
         qc = ca.SX.sym("q", n)
-        triples = system.casadi_constraints(qc)
+        triples = system.casadi_constraints(qc) if path_constraints else []
         self.constraints: ca.Function | None = None
         self.constraint_hessian: ca.Function | None = None
         self.lower: list[float] = [t[1] for t in triples]
@@ -480,7 +482,7 @@ def fixed_transcription(
         lbg += (-max_velocity[limited]).tolist() * nodes
         ubg += max_velocity[limited].tolist() * nodes
     sparsity, scatter = _hessian_scatter(knot_cols, variables)
-    node_hessian = node.compiled("hessian", jit).map(nodes)
+    node_hessian = node.compiled("hessian", jit).map(nodes, *_PARALLEL if n >= 4 else ())
     g_hessian = (
         None
         if node.constraint_hessian is None

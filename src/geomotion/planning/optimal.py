@@ -36,6 +36,7 @@ where ``A = q̈ + Γ(q̇, q̇)`` is the covariant acceleration.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import time
 from collections.abc import Sequence
@@ -48,7 +49,6 @@ from numpy.typing import ArrayLike, NDArray
 from geomotion._typing import FloatArray
 from geomotion.costs import trajectory_costs
 from geomotion.errors import InvalidParameterError, SolverError
-from geomotion.geometry import christoffel, geodesic_bvp
 from geomotion.mechanics import FixedBaseSystem
 from geomotion.native_output import captured_native_output
 from geomotion.planning._arguments import (
@@ -67,6 +67,7 @@ from geomotion.planning._transcription import (
     free_transcription,
 )
 from geomotion.planning.attainment import singular_contact
+from geomotion.planning.pathlength_plan import pathlength_plan, validate_path
 from geomotion.planning.result import (
     DEFAULT_DURATION,
     DEFAULT_KNOTS,
@@ -76,7 +77,7 @@ from geomotion.planning.result import (
     check_duration_and_knots,
 )
 from geomotion.systems import as_mechanism
-from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
+from geomotion.trajectory import Trajectory
 from geomotion.validation import as_float_array, bounded_scalar, whole_number
 
 __all__ = ["PLAN_COSTS", "PlanResult", "plan", "resolve_waypoints"]
@@ -318,17 +319,21 @@ def plan(
         raise InvalidParameterError("every lower joint bound must be below its upper bound")
     if np.any(waypoints < lo - 1e-12) or np.any(waypoints > hi + 1e-12):
         raise InvalidParameterError("a waypoint lies outside the joint bounds")
+    if system.joint_bounds is not None:  # both apply: the user's bounds and the system's limits
+        lo, hi = np.maximum(lo, system.joint_bounds[0]), np.minimum(hi, system.joint_bounds[1])
     vmax = velocity_limits(max_velocity, system)
     if cost == "pathlength":
-        result = _pathlength_plan(system, waypoints, duration, knots, seg_fixed)
+        result = pathlength_plan(system, waypoints, duration, knots, seg_fixed)
     else:
         if jit is None:
             jit = _default_jit(system)
+        arguments = (system, waypoints, duration, knots, cost, seg_fixed, (lo, hi, vmax),
+                     quadrature_points, tol, max_iter, bool(jit))  # fmt: skip
         with captured_native_output():
-            result = _optimal_plan(
-                system, waypoints, duration, knots, cost, seg_fixed, (lo, hi, vmax),
-                quadrature_points, tol, max_iter, bool(jit),
-            )  # fmt: skip
+            if system.joint_bounds is None:
+                result = _optimal_plan(*arguments)
+            else:
+                result = _bounded_plan(arguments)
     return require_finite_result(result, f"the {cost} plan of {system.name}")
 
 
@@ -453,6 +458,8 @@ def _optimal_plan(
     tol: float,
     max_iter: int,
     jit: bool = False,
+    *,
+    path_constraints: bool = True,
 ) -> PlanResult:
     t_build = time.perf_counter()
     n = system.dim
@@ -469,7 +476,7 @@ def _optimal_plan(
         + ((np.arange(big_n)[:, None] + k // 3) * n)[:, :, None]
         + np.arange(n)[None, None, :]
     ).reshape(big_n, 6 * n)
-    node = NodeModel(system, cost)
+    node = NodeModel(system, cost, path_constraints)
     if seg_fixed is None:
         nlp = free_transcription(node, variables, knot_cols, intervals, quad, duration, jit)
     else:
@@ -505,7 +512,7 @@ def _optimal_plan(
     traj = Trajectory(t_knots, q_sol, v_sol, a_sol)
     unattained = singular_contact(system, traj)
     if unattained is None:
-        _validate_path(system, traj)
+        validate_path(system, traj)
     return PlanResult(
         system=system,
         cost=cost,
@@ -526,62 +533,33 @@ def _optimal_plan(
     )
 
 
-def _validate_path(system: FixedBaseSystem, traj: AnyTrajectory) -> None:
-    t = traj.sample(801)
-    q, _qd, _qdd = traj.evaluate(t)
-    system.validate(q, what="the planned path", tol=1e-3)
+def _bounded_plan(arguments: tuple[Any, ...]) -> PlanResult:  # the arguments of _optimal_plan
+    """A plan of a system with joint bounds: bounded at the knots, at the nodes if needed.
+
+    The bounds at the knots are variable bounds (free for IPOPT); as path constraints at every
+    quadrature node they would double the solve time of a 7-joint arm while rarely active. So
+    the plan is solved with knot bounds first, and only if it crosses a bound between knots
+    (on 801 samples, beyond 1e-9 of the bound's scale) is it solved again with the bounds at
+    every node too; times and iterations of both solves are summed.
+    """
+    system = arguments[0]
+    first = _optimal_plan(*arguments, path_constraints=False)
+    t = first.trajectory.sample(801)
+    q = first.trajectory.evaluate(t)[0]
+    if _bounds_hold(system, q):
+        return first
+    second = _optimal_plan(*arguments, path_constraints=True)
+    return dataclasses.replace(
+        second,
+        solve_time_s=first.solve_time_s + second.solve_time_s,
+        build_time_s=first.build_time_s + second.build_time_s,
+        iterations=first.iterations + second.iterations,
+    )
 
 
-def _pathlength_plan(
-    system: FixedBaseSystem,
-    waypoints: FloatArray,
-    duration: float,
-    knots: int,
-    seg_fixed: FloatArray | None,
-) -> PlanResult:
-    t_solve = time.perf_counter()
-    segments = len(waypoints) - 1
-    lengths = np.array(
-        [geodesic_bvp(system, waypoints[s], waypoints[s + 1]).length for s in range(segments)]
-    )
-    # minimum Σ ∫ a_t² = Σ 12 Lᵢ² / Tᵢ³ under Σ Tᵢ = T gives Tᵢ ∝ √Lᵢ
-    seg_d = duration * np.sqrt(lengths) / np.sqrt(lengths).sum() if seg_fixed is None else seg_fixed
-    intervals = _allocate_intervals(knots - 1, seg_d, segments)
-    pieces = []
-    t0 = 0.0
-    for s in range(segments):
-        d = float(seg_d[s])
-        tau = np.linspace(0.0, 1.0, intervals[s] + 1)
-        sigma = 3 * tau**2 - 2 * tau**3
-        dsigma = (6 * tau - 6 * tau**2) / d
-        ddsigma = (6 - 12 * tau) / d**2
-        # the geodesic at the paced parameters; q'' from the geodesic equation itself
-        path = geodesic_bvp(system, waypoints[s], waypoints[s + 1], nodes=61, tol=1e-10, at=sigma)
-        q, qprime = path.q, path.qdot
-        gamma = christoffel(system.metric(q), system.metric_derivative(q))
-        qsecond = -np.einsum("kijl,kj,kl->ki", gamma, qprime, qprime)
-        qd = qprime * dsigma[:, None]
-        qdd = qsecond * dsigma[:, None] ** 2 + qprime * ddsigma[:, None]
-        pieces.append(Trajectory(t0 + d * tau, q, qd, qdd))
-        t0 += d
-    traj: AnyTrajectory = pieces[0] if segments == 1 else PiecewiseTrajectory(tuple(pieces))
-    solve_time = time.perf_counter() - t_solve
-    _validate_path(system, traj)
-    passage = np.concatenate([[0.0], np.cumsum(seg_d)])
-    costs = trajectory_costs(system, traj)
-    return PlanResult(
-        system=system,
-        cost="pathlength",
-        duration=duration,
-        knots=knots,
-        trajectory=traj,
-        waypoints=waypoints,
-        passage_times=passage,
-        costs=costs,
-        objective=float(lengths.sum()),
-        solve_time_s=solve_time,
-        build_time_s=0.0,
-        iterations=0,
-        success=True,
-        message="geodesic boundary-value problems solved",
-    )
+def _bounds_hold(system: FixedBaseSystem, q: FloatArray) -> bool:
+    for constraint, value in system.constraint_values(q):
+        span = max(1.0, abs(constraint.lower), abs(constraint.upper)) * 1e-9
+        if np.any(value < constraint.lower - span) or np.any(value > constraint.upper + span):
+            return False
+    return True

@@ -15,10 +15,9 @@ order of ``joints`` (by default the movable joints from root to tip, as the tree
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import math
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
@@ -31,6 +30,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError
 from geomotion.geometry import as_points
 from geomotion.mechanics.fixed_base import FixedBaseSystem
+from geomotion.robots._casadi import Batched, adam_model
 from geomotion.robots.urdf import UrdfDescription, UrdfJoint
 
 __all__ = ["JointLimit", "Robot", "STANDARD_GRAVITY_ROBOTS"]
@@ -55,57 +55,6 @@ class JointLimit:
     index: int
     lower: float
     upper: float
-
-
-class _Batched:
-    """A CasADi function of column vectors evaluated on NumPy batches ``(..., k)``."""
-
-    def __init__(self, fn: ca.Function, out_shape: tuple[int, ...]) -> None:
-        self.fn = fn
-        self.out_shape = out_shape
-        self._maps: dict[int, ca.Function] = {}
-
-    def __call__(self, *arrays: FloatArray) -> FloatArray:
-        batch = arrays[0].shape[:-1]
-        count = int(np.prod(batch, dtype=np.int64))
-        if count == 0:
-            return np.zeros(batch + self.out_shape)
-        mapped = self._maps.get(count)
-        if mapped is None:
-            mapped = self.fn.map(count) if count > 1 else self.fn
-            if len(self._maps) > 16:
-                self._maps.clear()
-            self._maps[count] = mapped
-        args = [np.ascontiguousarray(a.reshape(count, a.shape[-1]).T) for a in arrays]
-        out = np.asarray(mapped(*args), dtype=float).reshape(-1, count)
-        return np.ascontiguousarray(out.T).reshape(batch + self.out_shape)
-
-
-@contextlib.contextmanager
-def _quiet_urdf_parser() -> Iterator[None]:
-    """Silence urdf_parser_py's per-attribute complaints (e.g. Franka's ``<dynamics D=…>``)."""
-    from urdf_parser_py.xml_reflection import core
-
-    saved = core.on_error
-    core.on_error = lambda _message: None
-    try:
-        yield
-    finally:
-        core.on_error = saved
-
-
-def _adam(text: str, joints: Sequence[str], gravity: float) -> Any:
-    """Adam's CasADi model of the reduced URDF ``text`` moving ``joints``."""
-    try:
-        from adam.casadi import KinDynComputations
-    except ImportError:  # pragma: no cover - the robots extra is part of the README's install
-        raise InvalidParameterError(
-            "URDF robots need adam-robotics: pip install 'geomotion[robots]'"
-        ) from None
-    with _quiet_urdf_parser():
-        return KinDynComputations(
-            text, list(joints), gravity=np.array([0.0, 0.0, -gravity, 0.0, 0.0, 0.0])
-        )
 
 
 def _row_major(matrix: Any) -> Any:
@@ -214,7 +163,7 @@ class Robot(FixedBaseSystem):
     # --- the dynamics ---------------------------------------------------------------------
     def _build(self) -> None:
         n = self.dim
-        kd = _adam(self.reduced_urdf, self.joint_names, self.gravity)
+        kd = adam_model(self.reduced_urdf, self.joint_names, self.gravity)
         base = ca.DM.eye(4)
         q, qd, qdd = ca.SX.sym("q", n), ca.SX.sym("qd", n), ca.SX.sym("qdd", n)
         mass = ca.SX(kd.mass_matrix(base, q))[6:, 6:]
@@ -230,19 +179,19 @@ class Robot(FixedBaseSystem):
         self._gravity_fn = ca.Function("robot_g", [q], [gravity])
         self._position_fn = ca.Function("robot_x", [q], [position])
         self._rotation_fn = ca.Function("robot_R", [q], [_row_major(pose[:3, :3])])
-        self._metric = _Batched(ca.Function("M_rows", [q], [_row_major(mass)]), (n, n))
-        self._dmetric = _Batched(ca.Function("dM_rows", [q], [_row_major(dmass)]), (n, n, n))
-        self._tau = _Batched(self._tau_fn, (n,))
-        self._gravity = _Batched(self._gravity_fn, (n,))
-        self._position = _Batched(self._position_fn, (3,))
-        self._rotation = _Batched(self._rotation_fn, (3, 3))
+        self._metric = Batched(ca.Function("M_rows", [q], [_row_major(mass)]), (n, n))
+        self._dmetric = Batched(ca.Function("dM_rows", [q], [_row_major(dmass)]), (n, n, n))
+        self._tau = Batched(self._tau_fn, (n,))
+        self._gravity = Batched(self._gravity_fn, (n,))
+        self._position = Batched(self._position_fn, (3,))
+        self._rotation = Batched(self._rotation_fn, (3, 3))
         chain = [ca.DM.zeros(3)] + [
             ca.SX(kd.forward_kinematics(j.child, base, q))[:3, 3] for j in self.joints
         ]
         chain.append(position)
-        self._chain = _Batched(ca.Function("chain", [q], [ca.vertcat(*chain)]), (len(chain), 3))
+        self._chain = Batched(ca.Function("chain", [q], [ca.vertcat(*chain)]), (len(chain), 3))
         jac = ca.jacobian(position, q)
-        self._jacobian = _Batched(ca.Function("Jx_rows", [q], [_row_major(jac)]), (3, n))
+        self._jacobian = Batched(ca.Function("Jx_rows", [q], [_row_major(jac)]), (3, n))
         self._check_masses()
 
     def _check_masses(self) -> None:
@@ -439,6 +388,11 @@ class Robot(FixedBaseSystem):
             ca.CasadiMeta.version(),
         ]
         return hashlib.sha256("\0".join(parts).encode()).hexdigest()
+
+    @property
+    def joint_bounds(self) -> tuple[FloatArray, FloatArray]:
+        """The URDF's position limits (knot bounds first, node constraints where needed)."""
+        return self.position_limits
 
     @property
     def path_constraints(self) -> tuple[JointLimit, ...]:

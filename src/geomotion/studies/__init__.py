@@ -18,11 +18,20 @@ def all_studies() -> list[Study]:
     -------
     list of Study
     """
-    from geomotion.studies import contact_snake, fixed_base, impact, jumping, locomotion, tracking
+    from geomotion.studies import (
+        contact_snake,
+        fixed_base,
+        impact,
+        jumping,
+        locomotion,
+        robots,
+        tracking,
+    )
 
     studies = [
         *fixed_base.STUDIES,
         *tracking.STUDIES,
+        *robots.STUDIES,
         *locomotion.STUDIES,
         *contact_snake.STUDIES,
         *impact.STUDIES,
