@@ -196,11 +196,25 @@ def plan_command(
         t, q, _, _ = planned.dense(OUT_SAMPLES)
         _write_samples(out, t, q)
     if plot:
-        from geomotion.planning.ellipses import plan_ellipses
-        from geomotion.plots.fixed_base.plan import plot_plan
-
-        save_figure(plot_plan(planned, plan_ellipses(planned)), plot)
+        save_figure(_plan_figure(planned), plot)
     _print(result, as_json)
+
+
+def _plan_figure(planned: Any) -> Any:
+    """The plan's figure: planar (ch. 3's) or, for a 3-D end effector, the robot's."""
+    if planned.system.task_dim == 3:
+        from geomotion.planning.task_ellipsoids import task_ellipsoids
+        from geomotion.plots.fixed_base.robot import plot_robot_motions
+
+        instants = planned.trajectory.evaluate(planned.trajectory.sample(7))[0]
+        ellipsoids = task_ellipsoids(planned.system, instants, "everted")
+        title = f"{planned.system.name}: {planned.cost} plan, T = {planned.duration:g} s"
+        return plot_robot_motions(planned.system, {planned.cost: planned.trajectory}, ellipsoids,
+                                  title)  # fmt: skip
+    from geomotion.planning.ellipses import plan_ellipses
+    from geomotion.plots.fixed_base.plan import plot_plan
+
+    return plot_plan(planned, plan_ellipses(planned))
 
 
 @click.command()

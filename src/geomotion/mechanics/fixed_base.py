@@ -300,6 +300,11 @@ class FixedBaseSystem(ABC):
         """Whether planning compiles the node functions by default (large models; no here)."""
         return False
 
+    @property
+    def barrier_strategy(self) -> str:
+        """IPOPT's ``mu_strategy`` for this system's plans (``adaptive`` here)."""
+        return "adaptive"
+
     def model_key(self) -> str | None:
         """A stable identity of the physics, keying compiled functions on disk (None: none).
 

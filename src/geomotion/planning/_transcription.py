@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cached_property
 from typing import Any
 
 import casadi as ca
@@ -16,153 +15,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from geomotion._typing import FloatArray
-from geomotion.mechanics import FixedBaseSystem
-from geomotion.planning._jit import compiled, compiled_by_key
+from geomotion.planning._jit import compiled
+from geomotion.planning._node import NodeModel, _symmetric, _upper
 from geomotion.trajectory import gauss_legendre, hermite_basis
 
-_PARALLEL = ("thread", 2)  # node Hessians of arms (n ≥ 4) in two threads: ≈ 1.3–2× faster
-
-__all__ = ["NodeModel", "Variables", "Transcription", "fixed_transcription", "free_transcription"]
-
-
-def _integrand(system: FixedBaseSystem, cost: str) -> ca.Function:
-    """The cost integrand ``L(y)`` at one instant, ``y = (q, q̇, q̈)``.
-
-    Common subexpressions (the trigonometry shared by ``J`` and ``J̇ q̇``, …) are merged with
-    ``ca.cse`` before anything is differentiated, which roughly halves the expression and every
-    derivative of it.
-    """
-    n = system.dim
-    y = ca.SX.sym("y", 3 * n)
-    q, qd, qdd = y[:n], y[n : 2 * n], y[2 * n :]
-    if cost == "joint-spline":
-        value = ca.sumsqr(qdd)
-    else:
-        tau = system.casadi_generalized_force(q, qd, qdd)
-        if cost == "torque":
-            gravity = system.casadi_gravity_torque(q)
-            if gravity is not None:  # the actuators hold the weight too; IC_F stays inertial
-                tau = tau + gravity
-            b = system.casadi_actuator(q)
-            u = tau if isinstance(b, ca.DM) else ca.solve(b.T, tau)
-            value = ca.sumsqr(u)
-        else:  # geodesic: Aᵀ M A = τᵀ M⁻¹ τ
-            value = ca.dot(tau, ca.solve(system.casadi_metric(q), tau))
-    return ca.Function("integrand", [y], [ca.cse(value)])
-
-
-def _upper(matrix: Any, size: int) -> Any:
-    """The upper triangle of a symmetric ``size × size`` matrix, in ``np.triu_indices`` order."""
-    rows, cols = np.triu_indices(size)
-    return ca.vertcat(*[matrix[int(r), int(c)] for r, c in zip(rows, cols, strict=True)])
-
-
-def _symmetric(upper: Any, size: int) -> Any:
-    """The symmetric matrix whose upper triangle is ``upper`` (``np.triu_indices`` order)."""
-    rows, cols = np.triu_indices(size)
-    entries: list[list[Any]] = [[0] * size for _ in range(size)]
-    for index, (r, c) in enumerate(zip(rows, cols, strict=True)):
-        entries[r][c] = entries[c][r] = upper[index]
-    return ca.vertcat(*[ca.horzcat(*row) for row in entries])
-
-
-class NodeModel:
-    """The integrand, path constraints and their exact derivatives at one quadrature node.
-
-    Every NLP function is assembled from these small functions of ``y = (q, q̇, q̈)`` (3n
-    variables) mapped over all quadrature nodes: the integrand's Hessian costs CasADi 3n
-    directional sweeps of one node instead of ``6n + 1`` sweeps of a whole interval (four
-    nodes), an order of magnitude fewer operations. All are SX functions (CasADi's
-    interpreter); :meth:`compiled` turns one into machine code
-    (:mod:`geomotion.planning._jit`).
-
-    Attributes
-    ----------
-    size : int
-        ``3n``.
-    value : Function
-        ``y ↦ L(y)``.
-    hessian : Function
-        ``y ↦ triu ∇²L(y)`` (``np.triu_indices(3n)`` order).
-    derivatives : Function
-        ``y ↦ (∇L(y), triu ∇²L(y))``.
-    constraints : Function or None
-        ``q ↦ g(q)``, the mechanism's path constraints; ``lower, upper`` are their bounds.
-    constraint_hessian : Function or None
-        ``(q, μ) ↦ triu ∇²(μᵀ g)(q)``; None when every constraint is linear in ``q``.
-    """
-
-    def __init__(self, system: FixedBaseSystem, cost: str, path_constraints: bool = True) -> None:
-        n = system.dim
-        self.size = 3 * n
-        self._system, self._cost = system, cost
-        model = system.model_key()
-        self._key = (
-            None if model is None else f"{model}\0{cost}\0{ca.CasadiMeta.version()}\0node-v1"
-        )
-        qc = ca.SX.sym("q", n)
-        triples = system.casadi_constraints(qc) if path_constraints else []
-        self.constraints: ca.Function | None = None
-        self.constraint_hessian: ca.Function | None = None
-        self.lower: list[float] = [t[1] for t in triples]
-        self.upper: list[float] = [t[2] for t in triples]
-        if triples:
-            g = ca.vertcat(*[t[0] for t in triples])
-            self.constraints = ca.Function("node_g", [qc], [g])
-            mu = ca.SX.sym("mu", g.shape[0])
-            g_hess = ca.hessian(ca.dot(mu, g), qc)[0]
-            if g_hess.nnz():
-                self.constraint_hessian = ca.Function(
-                    "node_g_hessian", [qc, mu], ca.cse([_upper(g_hess, n)])
-                )
-
-    @cached_property
-    def value(self) -> ca.Function:
-        """``y ↦ L(y)``."""
-        return _integrand(self._system, self._cost)
-
-    @cached_property
-    def _second_order(self) -> tuple[ca.Function, ca.Function]:
-        y = ca.SX.sym("y", self.size)
-        hess, grad = ca.hessian(self.value(y), y)
-        upper = _upper(hess, self.size)
-        return (
-            ca.Function("node_hessian", [y], ca.cse([upper])),
-            ca.Function("node_derivatives", [y], ca.cse([grad, upper])),
-        )
-
-    @property
-    def hessian(self) -> ca.Function:
-        """``y ↦ triu ∇²L(y)``."""
-        return self._second_order[0]
-
-    @property
-    def derivatives(self) -> ca.Function:
-        """``y ↦ (∇L(y), triu ∇²L(y))``."""
-        return self._second_order[1]
-
-    def compiled(self, what: str, jit: bool) -> ca.Function:
-        """``value``, ``hessian`` or ``derivatives``, compiled with ``jit``.
-
-        A system with a model key (a URDF robot) has its compiled functions cached under that
-        key, so a warm process never differentiates symbolically.
-
-        Parameters
-        ----------
-        what : {'value', 'hessian', 'derivatives'}
-        jit : bool
-
-        Returns
-        -------
-        casadi.Function
-        """
-        names = {"value": "integrand", "hessian": "node_hessian", "derivatives": "node_derivatives"}
-        differentiable = what == "value"
-        if jit and self._key is not None:
-            return compiled_by_key(
-                names[what], self._key, lambda: getattr(self, what), differentiable
-            )
-        return compiled(getattr(self, what), jit, differentiable)
+__all__ = ["Variables", "Transcription", "fixed_transcription", "free_transcription"]
 
 
 def _node_coefficients(quad: int, h: Any) -> list[list[list[Any]]]:
@@ -482,7 +339,7 @@ def fixed_transcription(
         lbg += (-max_velocity[limited]).tolist() * nodes
         ubg += max_velocity[limited].tolist() * nodes
     sparsity, scatter = _hessian_scatter(knot_cols, variables)
-    node_hessian = node.compiled("hessian", jit).map(nodes, *_PARALLEL if n >= 4 else ())
+    node_hessian = node.compiled("hessian", jit).map(nodes)
     g_hessian = (
         None
         if node.constraint_hessian is None

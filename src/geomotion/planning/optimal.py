@@ -59,8 +59,8 @@ from geomotion.planning._arguments import (
     velocity_limits,
 )
 from geomotion.planning._jit import compiler_available
+from geomotion.planning._node import NodeModel
 from geomotion.planning._transcription import (
-    NodeModel,
     Transcription,
     Variables,
     fixed_transcription,
@@ -401,7 +401,12 @@ def _bounds_and_guess(
 
 
 def _ipopt_solver(
-    nlp: Transcription, variables: Variables, x0: FloatArray, tol: float, max_iter: int
+    nlp: Transcription,
+    variables: Variables,
+    x0: FloatArray,
+    tol: float,
+    max_iter: int,
+    barrier: str = "adaptive",
 ) -> tuple[Any, float]:
     """IPOPT on the scaled NLP, with the exact Hessian of :class:`Transcription`.
 
@@ -432,7 +437,7 @@ def _ipopt_solver(
         # 15 stalled iterations (about half of all) for an error of 1e-6 with any barrier
         # parameter. Stop after 3 instead, but only once the objective has settled to
         # tol/100 and complementarity is down to 10·tol (the final barrier parameter).
-        "ipopt.mu_strategy": "adaptive",
+        "ipopt.mu_strategy": barrier,
         "ipopt.acceptable_iter": 3,
         "ipopt.acceptable_obj_change_tol": 1e-2 * tol,
         "ipopt.acceptable_compl_inf_tol": 10 * tol,
@@ -485,7 +490,7 @@ def _optimal_plan(
             node, variables, knot_cols, intervals, lengths, quad, cost, jit, bounds[2]
         )
     x0 = x_guess[variables.free]
-    solver, scale = _ipopt_solver(nlp, variables, x0, tol, max_iter)
+    solver, scale = _ipopt_solver(nlp, variables, x0, tol, max_iter, system.barrier_strategy)
     build_time = time.perf_counter() - t_build
     args: dict[str, Any] = {"x0": x0, "lbx": lbx[variables.free], "ubx": ubx[variables.free]}
     if nlp.lbg:

@@ -310,6 +310,33 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
         "region integral in the plane, winding-weighted if the gait crosses itself). Path length: "
         "∫√(γ'ᵀMγ')dt for a cycle of unit duration.",
     ),
+    (
+        "URDF robots: dynamics and gravity",
+        "adam-robotics gives M(q) (CRBA), C q̇ and g(q) (RNEA) as CasADi functions with the base "
+        "held fixed (identity pose, zero twist; the joint block of its floating-base model), so "
+        "the NLP's derivatives are exact; Pinocchio, loading the original URDF and locking "
+        "joints itself, checks them to 1e-10 in the tests. Gravity is (0, 0, −9.81) m/s² in the "
+        "URDF's root frame unless given (adam's default is 9.80665). The geometry is inertial; "
+        "the torque cost is ∫‖τ‖² with τ = M q̈ + C q̇ + g(q); without gravity ∫‖τ‖² = IC_τ.",
+    ),
+    (
+        "URDF robots: joints, locks and limits",
+        "The coordinates are the movable joints from the root link to the tip link in tree "
+        "order; every other movable joint is locked (at 0 or the given value) by folding its "
+        "motion into a fixed origin. Mimic joints on the chain are refused unless locked, "
+        "floating and planar ones refused; a continuous joint is revolute without position "
+        "limits. A <limit> with lower = upper means no position limit, velocity or effort 0 "
+        "means none. Position limits bound the knots (and every quadrature node if the optimum "
+        "crosses one between knots); velocity limits bound the knots and every quadrature "
+        "node — at the knots alone the optimum zigzags between them.",
+    ),
+    (
+        "URDF robots: tip targets",
+        "A tip position is resolved before the plan by the joint solution nearest the home pose "
+        "within the joint limits (IPOPT); a target farther from the first joint than the sum of "
+        "the distances between consecutive joints is refused as beyond reach, one within reach "
+        "but not attainable inside the limits with the nearest miss.",
+    ),
 ]
 
 ERRATA: list[tuple[str, str]] = [

@@ -30,12 +30,18 @@ def studio_tab(system: str) -> str:
     str
         Raises the library's error (one line) when neither tab can show it.
     """
-    from geomotion.errors import GeomotionError, UnknownSystemError
+    from geomotion.errors import GeomotionError, InvalidParameterError, UnknownSystemError
     from geomotion.studio.fixed_base_session import FixedBaseSession
     from geomotion.studio.locomotion_session import LocomotionSession
+    from geomotion.systems import is_robot_name
     from geomotion.systems.catalogue import CATALOGUE
     from geomotion.systems.locomotors import LOCOMOTORS
 
+    if is_robot_name(system):
+        raise InvalidParameterError(
+            f"the studio has no tab for URDF robots ({system!r}) yet: plan them with "
+            f"`geomotion plan {system} …` (--plot draws the paths in 3-D)"
+        )
     if system in LOCOMOTORS or system.endswith((".npz", ".json")):
         LocomotionSession(system)
         return "locomotion"
