@@ -11,7 +11,7 @@ from click.testing import CliRunner  # noqa: E402
 
 from geomotion.cli import main  # noqa: E402
 from geomotion.costs import trajectory_costs  # noqa: E402
-from geomotion.errors import UnreachableError  # noqa: E402
+from geomotion.errors import GeomotionError, UnreachableError  # noqa: E402
 from geomotion.planning import plan  # noqa: E402
 from geomotion.robots import ROBOTS, load_robot  # noqa: E402
 from geomotion.robots.kinematics import reach_bound, solve_tip_position  # noqa: E402
@@ -154,3 +154,53 @@ def test_cli_refuses_bad_robot_input_in_one_line(args, message):
     assert result.exit_code == 2
     assert message in result.output
     assert result.output.count("\n") == 1 and result.output.startswith("error: ")
+
+
+def _pendulum_file(tmp_path, effort):
+    from tests.robots._peer_urdfs import pendulum
+
+    path = tmp_path / "pendulum.urdf"
+    path.write_text(pendulum().replace('effort="100"', f'effort="{effort}"'))
+    return str(path)
+
+
+def test_effort_limits_bind_where_the_optimum_would_exceed_them(tmp_path):
+    free = load_robot(_pendulum_file(tmp_path, 1e6))
+    common = {"start_q": [0.0], "goal_q": [2.0], "duration": 0.6, "knots": 30, "cost": "torque"}
+    unconstrained = plan(free, **common)
+    peak = float(unconstrained.peak_joint_effort[0])
+    limit = 0.8 * peak
+    bounded_robot = load_robot(_pendulum_file(tmp_path, limit))
+    bounded = plan(bounded_robot, **common)
+    assert bounded.max_effort.tolist() == [pytest.approx(limit)]
+    assert bounded.peak_joint_effort[0] <= limit * 1.01  # enforced at the nodes
+    assert bounded.costs.torque_squared > unconstrained.costs.torque_squared
+    lifted = plan(bounded_robot, max_effort=np.inf, **common)
+    assert lifted.costs.torque_squared == pytest.approx(unconstrained.costs.torque_squared)
+    assert lifted.to_dict()["max_effort"] is None
+
+
+def test_effort_limits_with_free_via_times_are_checked(tmp_path):
+    robot = load_robot(_pendulum_file(tmp_path, 2.0))
+    with pytest.raises(GeomotionError, match="effort limit"):
+        plan(robot, start_q=[0.0], via_q=[[1.0]], goal_q=[2.0], duration=0.6, knots=30)
+
+
+def test_the_full_dynamics_baseline_agrees_with_gravity():
+    from geomotion.planning import plan_with_baseline
+
+    result = plan_with_baseline("double-pendulum", start_q=[0.0, 0.0], goal_q=[1.0, -1.0],
+                                knots=30)  # fmt: skip
+    assert result.ratio == pytest.approx(1.0, abs=1e-3)  # ∫‖u‖² with g(q), two transcriptions
+    with pytest.raises(GeomotionError, match="no speed or effort limits"):
+        plan_with_baseline("solo-leg", start_q=[0, 0.8, -1.6], goal_q=[0.3, 0.2, -0.6],
+                           max_velocity=4.0, knots=20)  # fmt: skip
+
+
+def test_ellipses_command_gives_tip_ellipsoids_for_robots(tmp_path):
+    result = CliRunner().invoke(main, ["ellipses", "ur5", "--kind", "everted", "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert len(data["semi_axes"][0]) == 3 and data["kind"] == "everted"
+    bad = CliRunner().invoke(main, ["ellipses", "minitaur", "--at-q", "0,1"])
+    assert bad.exit_code == 2 and "--at-q is for robots" in bad.output

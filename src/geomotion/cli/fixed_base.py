@@ -86,6 +86,11 @@ def _plan_options(func: F) -> F:
         click.option(
             "--no-velocity-limits", is_flag=True, help="lift every joint speed limit (robots)"
         ),
+        click.option(
+            "--no-effort-limits",
+            is_flag=True,
+            help="lift the URDF effort limits (robots; enforced where the optimum reaches them)",
+        ),
         click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)"),
         click.option(
             "--jit",
@@ -133,6 +138,7 @@ def _plan_keywords(
     upper: str | None,
     max_velocity: str | None = None,
     no_velocity_limits: bool = False,
+    no_effort_limits: bool = False,
     jit: bool = False,
 ) -> dict[str, Any]:
     """The keywords of :func:`geomotion.planning.plan` from the parsed plan options."""
@@ -143,6 +149,7 @@ def _plan_keywords(
     speeds = parse_vector(max_velocity, "--max-velocity")
     return {
         "max_velocity": float("inf") if no_velocity_limits else speeds,
+        "max_effort": float("inf") if no_effort_limits else None,
         "start": parse_vector(start, "--start"),
         "goal": parse_vector(goal, "--goal"),
         "start_q": parse_vector(start_q, "--start-q"),
@@ -307,6 +314,11 @@ def costs(
     "--grid", type=int, default=DEFAULT_ELLIPSE_GRID, show_default=True, help="points per axis"
 )
 @click.option("--range", "ranges", help="X0,X1,Y0,Y1 of the grid (default: around the system)")
+@click.option(
+    "--at-q",
+    multiple=True,
+    help="robot: end-effector ellipsoids at joint positions Q1,Q2,… (repeat; default: home)",
+)
 @click.option("--param", "params", multiple=True, help="system parameter NAME=VALUE (SI)")
 @robot_options
 @click.option("--plot", type=FIGURE_FILE, help="write a figure")
@@ -318,16 +330,28 @@ def ellipses(
     space: str,
     grid: int,
     ranges: str | None,
+    at_q: tuple[str, ...],
     params: tuple[str, ...],
     plot: str | None,
     as_json: bool,
     **robot: Any,
 ) -> None:
-    """Ellipse (Tissot) field of SYSTEM's metric or everted metric over a grid."""
+    """Ellipse (Tissot) field of SYSTEM's metric or everted metric over a grid.
+
+    For a robot (a 3-D end effector): the end-effector ellipsoids at --at-q configurations.
+    """
     from geomotion.planning import ellipse_grid
 
+    mechanism = load_fixed_base(system, params, robot)
+    if mechanism.task_dim == 3:
+        _tip_ellipsoids(mechanism, kind, at_q, plot, as_json)
+        return
+    if at_q:
+        from geomotion.errors import InvalidParameterError
+
+        raise InvalidParameterError("--at-q is for robots (a 3-D end effector)")
     result = ellipse_grid(
-        load_fixed_base(system, params, robot),
+        mechanism,
         kind=kind,
         space=space,
         grid=grid,
@@ -337,6 +361,21 @@ def ellipses(
         from geomotion.plots.fixed_base.ellipses import plot_ellipse_grid
 
         save_figure(plot_ellipse_grid(result).figure, plot)
+    _print(result, as_json)
+
+
+def _tip_ellipsoids(
+    mechanism: Any, kind: str, at_q: Sequence[str], plot: str | None, as_json: bool
+) -> None:
+    """The robot branch of ``ellipses``: tip ellipsoids at the given configurations."""
+    from geomotion.planning.task_ellipsoids import task_ellipsoids
+
+    poses = [parse_required(q, "--at-q") for q in at_q] or [mechanism.home]
+    result = task_ellipsoids(mechanism, poses, kind)
+    if plot:
+        from geomotion.plots.fixed_base.robot import plot_tip_ellipsoids
+
+        save_figure(plot_tip_ellipsoids(mechanism, result), plot)
     _print(result, as_json)
 
 

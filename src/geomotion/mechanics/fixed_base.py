@@ -331,6 +331,11 @@ class FixedBaseSystem(ABC):
         return np.full(self.dim, np.inf)
 
     @property
+    def input_limit(self) -> FloatArray:
+        """Bounds on ``|u_i|``, ``shape=(n,)`` (``inf``: none; none here)."""
+        return np.full(self.dim, np.inf)
+
+    @property
     def has_gravity(self) -> bool:
         """Whether the actuators also carry a gravity torque ``g(q)``."""
         return False

@@ -156,7 +156,9 @@ def point_list(values: Any, name: str, size: int) -> list[FloatArray]:
     return [joint_point(value, f"{name}[{i}]", size) for i, value in enumerate(values)]
 
 
-def velocity_limits(value: Any, system: Any) -> FloatArray:
+def velocity_limits(
+    value: Any, system: Any, name: str = "max_velocity", default: Any = None
+) -> FloatArray:
     """Joint speed limits ``shape=(n,)``, the system's own ``velocity_limit`` by default.
 
     ``value`` is one number or n numbers > 0 (``inf`` for none).
@@ -164,9 +166,13 @@ def velocity_limits(value: Any, system: Any) -> FloatArray:
     Parameters
     ----------
     value : float, array_like or None
-        rad/s or m/s.
+        rad/s or m/s (or the units of ``name``).
     system : FixedBaseSystem
         The planned system.
+    name : str
+        The argument's name (``max_velocity``, ``max_effort``).
+    default : array_like, optional
+        The limits when ``value`` is None (default the system's ``velocity_limit``).
 
     Returns
     -------
@@ -174,18 +180,16 @@ def velocity_limits(value: Any, system: Any) -> FloatArray:
     """
     n = system.dim
     if value is None:
-        return np.asarray(system.velocity_limit, dtype=float)
+        return np.asarray(system.velocity_limit if default is None else default, dtype=float)
     raw = np.asarray(value)
     if raw.dtype.kind not in "iuf":  # bools, strings and objects are not speeds
-        raise InvalidParameterError(
-            f"`max_velocity` must be a number or {n} numbers (rad/s or m/s), got {value!r:.60}"
-        )
+        raise InvalidParameterError(f"`{name}` must be a number or {n} numbers, got {value!r:.60}")
     limits = raw.astype(float)
     if limits.ndim == 0:
         limits = np.full(n, float(limits))
     if limits.shape != (n,) or np.any(np.isnan(limits)) or np.any(limits <= 0):
         raise InvalidParameterError(
-            f"`max_velocity` must be one positive number or {n} (inf for none), got "
+            f"`{name}` must be one positive number or {n} (inf for none), got "
             f"{np.asarray(value).tolist()!r:.80}"
         )
     return np.asarray(limits, dtype=float)

@@ -152,6 +152,29 @@ class NodeModel:
             ca.Function("node_derivatives", [y], ca.cse([grad, upper])),
         )
 
+    @cached_property
+    def _effort(self) -> tuple[ca.Function, ca.Function]:
+        """``y ↦ u(y)`` (the actuator inputs, gravity included) and ``(y, μ) ↦ triu ∇²(μᵀu)``."""
+        y = ca.SX.sym("y", self.size)
+        effort = _residual(self._system, "torque", y)
+        assert effort is not None  # the torque cost is a least-squares cost
+        mu = ca.SX.sym("mu", effort.shape[0])
+        hess = ca.hessian(ca.dot(mu, effort), y)[0]
+        return (
+            ca.Function("node_effort", [y], [ca.cse(effort)]),
+            ca.Function("node_effort_hessian", [y, mu], ca.cse([_upper(hess, self.size)])),
+        )
+
+    @property
+    def effort(self) -> ca.Function:
+        """``y ↦ u(y)``, for effort limits."""
+        return self._effort[0]
+
+    @property
+    def effort_hessian(self) -> ca.Function:
+        """``(y, μ) ↦ triu ∇²(μᵀ u)(y)``."""
+        return self._effort[1]
+
     @property
     def hessian(self) -> ca.Function:
         """``y ↦ triu ∇²L(y)``."""
@@ -170,15 +193,21 @@ class NodeModel:
 
         Parameters
         ----------
-        what : {'value', 'hessian', 'derivatives'}
+        what : {'value', 'hessian', 'derivatives', 'effort', 'effort_hessian'}
         jit : bool
 
         Returns
         -------
         casadi.Function
         """
-        names = {"value": "integrand", "hessian": "node_hessian", "derivatives": "node_derivatives"}
-        differentiable = what == "value"
+        names = {
+            "value": "integrand",
+            "hessian": "node_hessian",
+            "derivatives": "node_derivatives",
+            "effort": "node_effort",
+            "effort_hessian": "node_effort_hessian",
+        }
+        differentiable = what in ("value", "effort")  # CasADi differentiates these
         if jit and self._key is not None:
             return compiled_by_key(
                 names[what], self._key, lambda: getattr(self, what), differentiable

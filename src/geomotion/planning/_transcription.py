@@ -261,6 +261,7 @@ def fixed_transcription(
     cost: str,
     jit: bool,
     max_velocity: FloatArray | None = None,
+    max_effort: FloatArray | None = None,
 ) -> Transcription:
     """Transcription with fixed interval lengths (``lengths[s]`` on segment ``s``).
 
@@ -294,6 +295,9 @@ def fixed_transcription(
     max_velocity : ndarray, shape=(n,), optional
         Speed limits, also enforced at the quadrature nodes (linear constraints; the knots'
         velocities are bounded as variables).
+    max_effort : ndarray, shape=(n,), optional
+        Bounds on ``|u_i|`` at the quadrature nodes (nonlinear constraints with their exact
+        Hessian); None for none.
 
     Returns
     -------
@@ -338,6 +342,12 @@ def fixed_transcription(
         constraints.append(variables.linear(lv, np.repeat(knot_cols, quad, axis=0)))
         lbg += (-max_velocity[limited]).tolist() * nodes
         ubg += max_velocity[limited].tolist() * nodes
+    effort_terms = _effort_constraints(node, y, max_effort, jit, len(lbg), nodes)
+    if effort_terms is not None:
+        constraints.append(effort_terms[0])
+        lbg += effort_terms[1]
+        ubg += effort_terms[2]
+    e_maps = [_local_hessian_map(lm, np.ones(quad)) for lm in per_segment]
     sparsity, scatter = _hessian_scatter(knot_cols, variables)
     node_hessian = node.compiled("hessian", jit).map(nodes)
     g_hessian = (
@@ -353,12 +363,41 @@ def fixed_transcription(
             mu = ca.reshape(lam_g[: len(node.lower) * c_nodes], len(node.lower), c_nodes)
             pieces = _segment_columns(g_hessian(qn, mu), intervals, quad + 1)
             local += ca.horzcat(*[ca.mtimes(c, p) for c, p in zip(g_maps, pieces, strict=True)])
+        if effort_terms is not None:
+            pieces = _segment_columns(effort_terms[3](lam_g), intervals, quad)
+            local += ca.horzcat(*[ca.mtimes(c, p) for c, p in zip(e_maps, pieces, strict=True)])
         return ca.MX(sparsity, ca.mtimes(scatter, ca.vec(local)))
 
-    linear = node.constraint_hessian is None
+    linear = node.constraint_hessian is None and effort_terms is None
     return Transcription(
         objective, constraints, lbg, ubg, hessian, linear, linear and cost == "joint-spline"
     )
+
+
+def _effort_constraints(
+    node: NodeModel, y: Any, max_effort: FloatArray | None, jit: bool, offset: int, nodes: int
+) -> tuple[Any, list[float], list[float], Any] | None:
+    """``|u_i| ≤ max_effort_i`` at every quadrature node: rows, bounds and their Hessian.
+
+    The rows follow the ``offset`` constraints before them; the returned function maps the
+    multipliers ``λ_g`` to the node Hessians ``triu ∇²(μ_jᵀ u)(y_j)`` (one column per node).
+    """
+    if max_effort is None or not np.any(np.isfinite(max_effort)):
+        return None
+    n = node.size // 3
+    limited = np.flatnonzero(np.isfinite(max_effort)).tolist()
+    effort = node.compiled("effort", jit).map(nodes)(y)  # (n, nodes)
+    rows = ca.vec(effort[limited, :])
+    hessian = node.compiled("effort_hessian", jit).map(nodes)
+    count = len(limited) * nodes
+
+    def node_hessians(lam_g: Any) -> Any:
+        mu = ca.MX.zeros(n, nodes)
+        mu[limited, :] = ca.reshape(lam_g[offset : offset + count], len(limited), nodes)
+        return hessian(y, mu)
+
+    bound = max_effort[limited]
+    return rows, (-bound).tolist() * nodes, bound.tolist() * nodes, node_hessians
 
 
 def free_transcription(

@@ -253,8 +253,13 @@ class PlanComparison:
 
     @property
     def ratio(self) -> float:
-        """IC_τ of the plan over the baseline's ``∫‖u‖² dt`` (1 when both find the optimum)."""
-        return self.plan.costs.ic_tau / self.baseline.torque_squared
+        """IC_τ of the plan over the baseline's ``∫‖u‖² dt`` (1 when both find the optimum).
+
+        With gravity the plan's ``∫‖u‖² dt`` (IC_τ is the inertial part only).
+        """
+        costs = self.plan.costs
+        mine = costs.torque_squared if self.plan.system.has_gravity else costs.ic_tau
+        return mine / self.baseline.torque_squared
 
     @property
     def success(self) -> bool:
@@ -291,9 +296,10 @@ class PlanComparison:
         str
         """
         b = self.baseline
+        label = "∫‖τ‖²" if self.plan.system.has_gravity else "IC_τ"
         return (
             f"{self.plan.summary()}\n"
-            f"  baseline ∫‖τ‖²   {b.torque_squared:.6g} (IC_τ/baseline {self.ratio:.6f})"
+            f"  baseline ∫‖τ‖²   {b.torque_squared:.6g} ({label}/baseline {self.ratio:.6f})"
         )
 
 
@@ -321,6 +327,12 @@ def plan_with_baseline(system: FixedBaseSystem, **options: Any) -> PlanCompariso
     if any(isinstance(v, Sized) and not isinstance(v, str) and len(v) > 0 for v in vias):
         raise InvalidParameterError("--baseline handles start–stop plans without via points")
     result = plan(system, **options)
+    if result.max_velocity is not None or result.max_effort is not None:
+        raise InvalidParameterError(
+            "the full-dynamics baseline has no speed or effort limits: plan with "
+            "--no-velocity-limits --no-effort-limits (max_velocity=inf, max_effort=inf), or "
+            "compare a robot with Drake (geomotion.robots.comparison)"
+        )
     base = plan_full_dynamics(
         result.system,
         start_q=result.waypoints[0],

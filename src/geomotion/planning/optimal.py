@@ -251,6 +251,7 @@ def plan(
     lower: ArrayLike | None = None,
     upper: ArrayLike | None = None,
     max_velocity: ArrayLike | None = None,
+    max_effort: ArrayLike | None = None,
     quadrature_points: int = 4,
     tol: float = 1e-10,
     max_iter: int = 1000,
@@ -282,6 +283,10 @@ def plan(
         Joint speed limits ``|q̇_i| ≤ max_velocity_i`` (rad/s or m/s) enforced at every knot
         and quadrature node; default the system's own (a URDF's velocity limits; none for the
         dissertation's mechanisms). ``inf`` lifts a limit.
+    max_effort : float or array_like, shape=(n,), optional
+        Limits ``|u_i| ≤ max_effort_i`` on the actuator inputs (N·m or N; a fraction of the
+        limit when effort-weighted), enforced at every quadrature node when the unconstrained
+        optimum exceeds them; default the system's own (a URDF's effort limits).
     quadrature_points : int
         Gauss–Legendre nodes per interval in the objective (≥ 4: integrates ‖q̈‖² of a quintic
         exactly; 3 nodes cannot see one alternating acceleration mode).
@@ -322,6 +327,7 @@ def plan(
     if system.joint_bounds is not None:  # both apply: the user's bounds and the system's limits
         lo, hi = np.maximum(lo, system.joint_bounds[0]), np.minimum(hi, system.joint_bounds[1])
     vmax = velocity_limits(max_velocity, system)
+    emax = velocity_limits(max_effort, system, "max_effort", system.input_limit)
     if cost == "pathlength":
         result = pathlength_plan(system, waypoints, duration, knots, seg_fixed)
     else:
@@ -330,10 +336,10 @@ def plan(
         arguments = (system, waypoints, duration, knots, cost, seg_fixed, (lo, hi, vmax),
                      quadrature_points, tol, max_iter, bool(jit))  # fmt: skip
         with captured_native_output():
-            if system.joint_bounds is None:
+            if system.joint_bounds is None and not np.any(np.isfinite(emax)):
                 result = _optimal_plan(*arguments)
             else:
-                result = _bounded_plan(arguments)
+                result = _bounded_plan(arguments, emax)
     return require_finite_result(result, f"the {cost} plan of {system.name}")
 
 
@@ -465,6 +471,7 @@ def _optimal_plan(
     jit: bool = False,
     *,
     path_constraints: bool = True,
+    max_effort: FloatArray | None = None,
 ) -> PlanResult:
     t_build = time.perf_counter()
     n = system.dim
@@ -487,7 +494,7 @@ def _optimal_plan(
     else:
         lengths = seg_fixed / np.array(intervals)
         nlp = fixed_transcription(
-            node, variables, knot_cols, intervals, lengths, quad, cost, jit, bounds[2]
+            node, variables, knot_cols, intervals, lengths, quad, cost, jit, bounds[2], max_effort
         )
     x0 = x_guess[variables.free]
     solver, scale = _ipopt_solver(nlp, variables, x0, tol, max_iter, system.barrier_strategy)
@@ -538,27 +545,48 @@ def _optimal_plan(
     )
 
 
-def _bounded_plan(arguments: tuple[Any, ...]) -> PlanResult:  # the arguments of _optimal_plan
-    """A plan of a system with joint bounds: bounded at the knots, at the nodes if needed.
+def _bounded_plan(arguments: tuple[Any, ...], max_effort: FloatArray) -> PlanResult:
+    """A plan of a system with joint bounds or effort limits: constraints added where crossed.
 
-    The bounds at the knots are variable bounds (free for IPOPT); as path constraints at every
-    quadrature node they would double the solve time of a 7-joint arm while rarely active. So
-    the plan is solved with knot bounds first, and only if it crosses a bound between knots
-    (on 801 samples, beyond 1e-9 of the bound's scale) is it solved again with the bounds at
-    every node too; times and iterations of both solves are summed.
+    The joint bounds at the knots are variable bounds (free for IPOPT); as path constraints at
+    every quadrature node, and the effort limits as nonlinear constraints there, they would
+    double the solve time of a 7-joint arm while rarely active. So the plan is solved with knot
+    bounds only, and only if it crosses a joint bound (on 801 samples, beyond 1e-9 of the
+    bound's scale) or an effort limit (beyond 1e-6 relative) is it solved again with those
+    constraints at every node (warm-started at the same guess); times and iterations of all
+    solves are summed. With free via times the effort limits are checked, not enforced.
     """
     system = arguments[0]
-    first = _optimal_plan(*arguments, path_constraints=False)
-    t = first.trajectory.sample(801)
-    q = first.trajectory.evaluate(t)[0]
-    if _bounds_hold(system, q):
-        return first
-    second = _optimal_plan(*arguments, path_constraints=True)
+    nodes, efforts = False, False
+    solves: list[PlanResult] = []
+    while True:
+        result = _optimal_plan(
+            *arguments, path_constraints=nodes, max_effort=max_effort if efforts else None
+        )
+        solves.append(result)
+        q, qd, qdd = result.trajectory.evaluate(result.trajectory.sample(801))
+        over_bounds = system.joint_bounds is not None and not _bounds_hold(system, q)
+        peak = np.abs(system.actuator_effort(q, qd, qdd)).max(axis=0)
+        over_effort = bool(np.any(peak > max_effort * (1 + 1e-6)))
+        if (over_bounds and not nodes) or (
+            over_effort and not efforts and arguments[5] is not None
+        ):
+            nodes, efforts = nodes or over_bounds, efforts or over_effort
+            continue
+        break
+    if over_effort and arguments[5] is None:
+        worst = int(np.argmax(peak / max_effort))
+        raise InvalidParameterError(
+            f"the plan needs {peak[worst]:.4g} on {system.coordinate_names[worst]}, above its "
+            f"effort limit {max_effort[worst]:.4g}; effort limits are enforced with fixed via "
+            "times (give --via-time), or lift them (max_effort=inf, --no-effort-limits)"
+        )
     return dataclasses.replace(
-        second,
-        solve_time_s=first.solve_time_s + second.solve_time_s,
-        build_time_s=first.build_time_s + second.build_time_s,
-        iterations=first.iterations + second.iterations,
+        result,
+        solve_time_s=sum(r.solve_time_s for r in solves),
+        build_time_s=sum(r.build_time_s for r in solves),
+        iterations=sum(r.iterations for r in solves),
+        max_effort=None if not np.any(np.isfinite(max_effort)) else max_effort,
     )
 
 

@@ -109,6 +109,8 @@ class PlanResult:
         singularity and no admissible plan reaches it; ``message`` then says where.
     max_velocity : ndarray, shape=(n,), or None
         The joint speed limits enforced (rad/s or m/s, ``inf`` for none), None without any.
+    max_effort : ndarray, shape=(n,), or None
+        The limits on ``|u_i|`` that applied (enforced where the optimum reached them).
     """
 
     system: FixedBaseSystem
@@ -127,6 +129,7 @@ class PlanResult:
     message: str
     attained: bool = True
     max_velocity: FloatArray | None = None
+    max_effort: FloatArray | None = None
 
     @property
     def t(self) -> FloatArray:
@@ -250,6 +253,7 @@ class PlanResult:
             "parameters": {k: float(v) for k, v in self.system.params.items()},
             "max_velocity": None if self.max_velocity is None else _limits(self.max_velocity),
             "peak_velocity": self.peak_velocity.tolist(),
+            "max_effort": None if self.max_effort is None else _limits(self.max_effort),
             "peak_joint_effort": self.peak_joint_effort.tolist(),
         }
 

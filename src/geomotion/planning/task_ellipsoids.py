@@ -57,6 +57,20 @@ class TaskEllipsoids(ClosedForm):
         """Semi-axis lengths, ``shape=(K, d)``, longest first."""
         return np.asarray(np.linalg.norm(self.axes, axis=-2), dtype=float)
 
+    def summary(self) -> str:
+        """One line per configuration: the tip position and the semi-axes.
+
+        Returns
+        -------
+        str
+        """
+        unit = "m/s per unit √(q̇ᵀMq̇)" if self.kind == "metric" else "m/s² per unit effort"
+        lines = [f"{self.kind} ellipsoids of the end effector (semi-axes in {unit})"]
+        for centre, axes in zip(self.centres, self.semi_axes, strict=True):
+            where = ", ".join(f"{v:.4g}" for v in centre)
+            lines.append(f"  at ({where}) m: " + ", ".join(f"{a:.4g}" for a in axes))
+        return "\n".join(lines)
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe record.
 

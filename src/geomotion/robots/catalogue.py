@@ -127,8 +127,17 @@ def example_robot_data_folder() -> Path:
     return folder
 
 
-@lru_cache(maxsize=16)
 def _description(path: str) -> UrdfDescription:
+    """The parsed URDF, cached while the file is unchanged (its size and modification time)."""
+    try:
+        stat = Path(path).stat()
+    except OSError:
+        return UrdfDescription.from_file(path)  # raises the readable error
+    return _parsed(path, stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=16)
+def _parsed(path: str, _mtime_ns: int, _size: int) -> UrdfDescription:
     return UrdfDescription.from_file(path)
 
 

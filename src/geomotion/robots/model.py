@@ -236,6 +236,11 @@ class Robot(FixedBaseSystem):
         """The URDF's joint effort limits, ``shape=(n,)``, N·m or N (``inf``: none)."""
         return np.array([j.effort for j in self.joints], dtype=float)
 
+    @property
+    def input_limit(self) -> FloatArray:
+        """``|u_i|`` bounds: the URDF effort limits, or 1 when effort-weighted (``u = τ/τ_max``)."""
+        return np.ones(self.dim) if self.effort_weighted else self.effort_limit
+
     @cached_property
     def position_limits(self) -> tuple[FloatArray, FloatArray]:
         """The URDF's joint position limits ``(lower, upper)``, each ``shape=(n,)``."""

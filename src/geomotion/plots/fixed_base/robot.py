@@ -17,7 +17,7 @@ from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning.task_ellipsoids import TaskEllipsoids
 from geomotion.trajectory import AnyTrajectory
 
-__all__ = ["plot_robot_motions"]
+__all__ = ["plot_robot_motions", "plot_tip_ellipsoids"]
 
 _COLOURS = ("C0", "C3", "C2", "C1", "C4", "C5")
 
@@ -108,4 +108,42 @@ def plot_robot_motions(
         ax.grid(alpha=0.3)
     if title:
         fig.suptitle(title)
+    return fig
+
+
+def plot_tip_ellipsoids(system: FixedBaseSystem, ellipsoids: TaskEllipsoids) -> Figure:
+    """The arm at each configuration of ``ellipsoids`` with its end-effector ellipsoid.
+
+    Parameters
+    ----------
+    system : FixedBaseSystem
+        The robot (its linkage).
+    ellipsoids : TaskEllipsoids
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = Figure(figsize=(6.4, 5.6), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    drawn = []
+    for q, colour in zip(ellipsoids.q, _COLOURS * len(ellipsoids.q), strict=False):
+        for line in system.linkage_points(q):
+            ax.plot(*line.T, color=colour, lw=1.5, marker="o", ms=3)
+            drawn.append(line)
+    points = np.concatenate(drawn)
+    span = float(np.ptp(points, axis=0).max())
+    scale = _draw_ellipsoids(ax, ellipsoids, span)
+    unit = "m/s" if ellipsoids.kind == "metric" else "m/s²"
+    ax.plot([], [], color="0.55", lw=6, alpha=0.4,
+            label=f"{ellipsoids.kind} ellipsoids ({scale.replace('m/s²', unit)})")  # fmt: skip
+    centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
+    for setter, middle in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre, strict=True):
+        setter(middle - 0.55 * span, middle + 0.55 * span)
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(f"{system.name}: end-effector {ellipsoids.kind} ellipsoids")
     return fig
