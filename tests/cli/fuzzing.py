@@ -60,6 +60,14 @@ def _workspace() -> Path:
     with zipfile.ZipFile(root / "wrong.npz", "w") as archive:
         archive.writestr("x.npy", b"nothing")
     np.savez(root / "arrays.npz", a=np.zeros(3))
+    (root / "garbage.urdf").write_text("<robot><link name='a'>")
+    (root / "empty.urdf").write_text("")
+    (root / "nomass.urdf").write_text(
+        "<robot name='r'><link name='base'/><link name='arm'><inertial><inertia ixx='1' "
+        "iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link><joint name='j' "
+        "type='revolute'><parent link='base'/><child link='arm'/><axis xyz='0 1 0'/>"
+        "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>"
+    )
     (root / "a_file").write_text("")
     (root / "a_folder").mkdir()
     return root
@@ -193,6 +201,8 @@ SYSTEMS = [
     "sphere",
     "low-re-swimmer",
     "contact-snake",
+    "double-pendulum",
+    "solo-leg",
     *(
         str(WORK / name)
         for name in (
@@ -206,6 +216,10 @@ SYSTEMS = [
             "arrays.npz",
             "missing.toml",
             "binary.csv",
+            "garbage.urdf",
+            "empty.urdf",
+            "nomass.urdf",
+            "missing.urdf",
         )
     ),
 ]

@@ -336,12 +336,10 @@ def fixed_transcription(
         if node.constraint_hessian is not None:
             g_maps = [_local_hessian_map(lm, np.ones(quad + 1)) for lm in per_segment_q]
     if max_velocity is not None and np.any(np.isfinite(max_velocity)):
-        limited = np.flatnonzero(np.isfinite(max_velocity))
-        rows = n + limited  # q̇ at the nodes: rows n … 2n−1 of y
-        lv = np.concatenate([per_segment[s][:, rows] for s in seg_of])
-        constraints.append(variables.linear(lv, np.repeat(knot_cols, quad, axis=0)))
-        lbg += (-max_velocity[limited]).tolist() * nodes
-        ubg += max_velocity[limited].tolist() * nodes
+        rows, lower, upper = _speed_rows(max_velocity, per_segment, seg_of, variables, knot_cols)
+        constraints.append(rows)
+        lbg += lower
+        ubg += upper
     effort_terms = _effort_constraints(node, y, max_effort, jit, len(lbg), nodes)
     if effort_terms is not None:
         constraints.append(effort_terms[0])
@@ -372,6 +370,25 @@ def fixed_transcription(
     return Transcription(
         objective, constraints, lbg, ubg, hessian, linear, linear and cost == "joint-spline"
     )
+
+
+def _speed_rows(
+    max_velocity: FloatArray,
+    per_segment: list[FloatArray],
+    seg_of: NDArray[np.int64],
+    variables: Variables,
+    knot_cols: NDArray[np.int64],
+) -> tuple[Any, list[float], list[float]]:
+    """``|q̇_i| ≤ max_velocity_i`` at every quadrature node: linear rows and their bounds."""
+    n = max_velocity.size
+    quad = per_segment[0].shape[0]
+    limited = np.flatnonzero(np.isfinite(max_velocity))
+    rows = n + limited  # q̇ at the nodes: rows n … 2n−1 of y
+    lv = np.concatenate([per_segment[s][:, rows] for s in seg_of])
+    nodes = lv.shape[0]
+    bound = max_velocity[limited]
+    rows_x = variables.linear(lv, np.repeat(knot_cols, quad, axis=0))
+    return rows_x, (-bound).tolist() * nodes, bound.tolist() * nodes
 
 
 def _effort_constraints(
