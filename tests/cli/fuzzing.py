@@ -96,6 +96,9 @@ BASE: dict[str, list[str]] = {
         "--commands",
         "40",
     ],
+    # a URDF robot (the double pendulum: no compile-heavy model) through the robot options
+    "plan/robot": ["double-pendulum", "--start-q", "0,0", "--goal-q", "1,-1", "--knots", "12"],
+    "ellipses/robot": ["solo-leg", "--kind", "everted", "--at-q", "0,0.8,-1.6"],
     "bounce": ["--tether-angle", "0", "--offset", "-90"],
     "bounce-sweep": ["--vary", "offset", "--points", "11"],
     "jump": ["--front-leg-angle", "60", "--stiffness", "10"],
@@ -227,8 +230,8 @@ WORDS = ["", "nope", "NaN", "x y", "\u00e9\u00e8", "-", "--json"]
 
 
 def _command(name: str) -> click.Command:
-    """The ``geomotion`` subcommand ``name`` (loaded on demand)."""
-    command = main.get_command(click.Context(main), name)
+    """The ``geomotion`` subcommand ``name`` (loaded on demand; ``plan/robot`` is ``plan``)."""
+    command = main.get_command(click.Context(main), name.split("/")[0])
     assert command is not None, name
     return command
 
@@ -329,7 +332,7 @@ def argv(command: str, changes: tuple[tuple[str, str], ...], as_json: bool) -> l
             at = args.index(key)
             del args[at : at + 2]
         args += [key] if value == "<flag>" else [key, value]
-    return [command, *args, *(["--json"] if as_json else [])]
+    return [command.split("/")[0], *args, *(["--json"] if as_json else [])]
 
 
 @dataclass(frozen=True)
