@@ -51,6 +51,9 @@ def _motions(name: str, knots: int, quick: bool) -> tuple[Any, dict[str, AnyTraj
         motions["biased geodesic without gravity"] = plan(
             weightless, cost="torque", jit=False, **common
         ).trajectory
+        motions["biased geodesic, no speed limits"] = plan(
+            robot, cost="torque", max_velocity=np.inf, **common
+        ).trajectory
     motions["joint-space quintic"] = quintic_trajectory(start, goal, _DURATION)
     return robot, motions, weightless
 
@@ -82,7 +85,7 @@ def robot_claims(rows: dict[str, list[list[Any]]], equality: float) -> list[Clai
     """
     claims = []
     for name, table in rows.items():
-        costs = {row[0]: row[1] for row in table}
+        costs = {row[0]: row[1] for row in table if row[5] <= 1.05}  # within the speed limits
         best = min(costs, key=costs.__getitem__)
         claims.append(
             Claim.holds(
@@ -160,7 +163,9 @@ def robot_arms_study(quick: bool = False) -> Section:
         f"arm moves rest to rest from its home pose in T = {_DURATION:g} s with its URDF "
         "velocity limits (enforced at the knots and quadrature nodes) and joint limits. "
         "∫‖τ‖² (g) includes the weight the motors hold; (no g) is the inertial part, the "
-        "dissertation's geometry. Peak speed over the limit is on 2001 samples."
+        "dissertation's geometry. Peak speed over the limit is on 2001 samples; the plan "
+        "without speed limits shows why they are essential (and is left out of the "
+        "comparison of torque costs, which is among motions within the limits)."
     )
     all_rows: dict[str, list[list[Any]]] = {}
     equality = float("nan")
@@ -168,11 +173,12 @@ def robot_arms_study(quick: bool = False) -> Section:
         robot, motions, weightless = _motions(name, knots, quick)
         rows = _rows(robot, weightless, motions)
         all_rows[name] = rows
-        section.tables.append(Table(f"{name}: the same move, four plans", _HEADER, rows))
+        section.tables.append(Table(f"{name}: the same move, {len(rows)} plans", _HEADER, rows))
         biased = motions["biased geodesic"]
         instants = biased.evaluate(np.linspace(0.0, _DURATION, 7))[0]
         ellipsoids = task_ellipsoids(robot, instants, "everted")
-        figure = plot_robot_motions(robot, motions, ellipsoids, f"{name}: start–stop, T = 1 s")
+        drawn = {k: v for k, v in motions.items() if "no speed limits" not in k}
+        figure = plot_robot_motions(robot, drawn, ellipsoids, f"{name}: start–stop, T = 1 s")
         section.figures.append(
             FigureItem(
                 f"fig_robot_{name}",
