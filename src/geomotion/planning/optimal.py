@@ -523,7 +523,7 @@ def _optimal_plan(
     t_knots = np.concatenate([[0.0], np.cumsum(h_sol)])
     traj = Trajectory(t_knots, q_sol, v_sol, a_sol)
     unattained = singular_contact(system, traj)
-    if unattained is None:
+    if unattained is None and path_constraints:  # else the caller checks (_bounded_plan)
         validate_path(system, traj)
     return PlanResult(
         system=system,
