@@ -32,6 +32,7 @@ EXAMPLES: dict[str, tuple[str, ...]] = {
     "ellipses": (
         "geomotion ellipses minitaur --kind everted --space task --plot everted.png",
         "geomotion ellipses two-link-arm --grid 9 --json",
+        "geomotion ellipses ur5 --kind everted --at-q 0,-1.571,1.571,-1.571,-1.571,0 --json",
     ),
     "field": (
         "geomotion field high-re-swimmer-coupled --kind ccf --component x --plot ccf_x.png",
@@ -64,6 +65,7 @@ EXAMPLES: dict[str, tuple[str, ...]] = {
     "plan": (
         "geomotion plan minitaur --start 0.1,-0.2 --goal -0.1,-0.22 --json",
         "geomotion plan two-link-arm --start-q 0,0 --goal-q 1,1 --cost geodesic --out plan.csv",
+        "geomotion plan panda --start 0.307,0,0.487 --goal 0.4,0.3,0.3 --plot panda.png",
     ),
     "racetrack": (
         "geomotion racetrack --json",
