@@ -204,3 +204,10 @@ def test_ellipses_command_gives_tip_ellipsoids_for_robots(tmp_path):
     assert len(data["semi_axes"][0]) == 3 and data["kind"] == "everted"
     bad = CliRunner().invoke(main, ["ellipses", "minitaur", "--at-q", "0,1"])
     assert bad.exit_code == 2 and "--at-q is for robots" in bad.output
+
+
+def test_a_paced_pathlength_plan_that_breaks_a_speed_limit_is_refused():
+    with pytest.raises(GeomotionError, match="paced, not optimised.*panda_joint1"):
+        plan("panda", start_q=HOME, goal_q=GOAL, cost="pathlength", duration=0.3, knots=20)
+    slow = plan("panda", start_q=HOME, goal_q=GOAL, cost="pathlength", duration=3.0, knots=20)
+    assert np.all(slow.peak_velocity <= load_robot("panda").velocity_limit)

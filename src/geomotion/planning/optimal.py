@@ -67,7 +67,7 @@ from geomotion.planning._transcription import (
     free_transcription,
 )
 from geomotion.planning.attainment import singular_contact
-from geomotion.planning.pathlength_plan import pathlength_plan, validate_path
+from geomotion.planning.pathlength_plan import check_paced_limits, pathlength_plan, validate_path
 from geomotion.planning.result import (
     DEFAULT_DURATION,
     DEFAULT_KNOTS,
@@ -330,6 +330,7 @@ def plan(
     emax = velocity_limits(max_effort, system, "max_effort", system.input_limit)
     if cost == "pathlength":
         result = pathlength_plan(system, waypoints, duration, knots, seg_fixed)
+        check_paced_limits(result, vmax, emax)
     else:
         if jit is None:
             jit = _default_jit(system)

@@ -12,12 +12,13 @@ import numpy as np
 
 from geomotion._typing import FloatArray
 from geomotion.costs import trajectory_costs
+from geomotion.errors import InvalidParameterError
 from geomotion.geometry import christoffel, geodesic_bvp
 from geomotion.mechanics import FixedBaseSystem
 from geomotion.planning.result import PlanResult
 from geomotion.trajectory import AnyTrajectory, PiecewiseTrajectory, Trajectory
 
-__all__ = ["pathlength_plan", "validate_path"]
+__all__ = ["check_paced_limits", "pathlength_plan", "validate_path"]
 
 
 def validate_path(system: FixedBaseSystem, traj: AnyTrajectory) -> None:
@@ -109,3 +110,27 @@ def pathlength_plan(
         success=True,
         message="geodesic boundary-value problems solved",
     )
+
+
+def check_paced_limits(result: PlanResult, vmax: FloatArray, emax: FloatArray) -> None:
+    """Refuse a ``pathlength`` plan (paced, not optimised) that breaks a speed or effort limit.
+
+    Parameters
+    ----------
+    result : PlanResult
+        The paced plan.
+    vmax, emax : ndarray, shape=(n,)
+        Speed and effort limits (``inf``: none).
+    """
+    for peak, limit, what, lift in (
+        (result.peak_velocity, vmax, "speed", "max_velocity=inf, --no-velocity-limits"),
+        (result.peak_joint_effort, emax, "effort", "max_effort=inf, --no-effort-limits"),
+    ):
+        over = peak > limit * (1 + 1e-9)
+        if np.any(over):
+            worst = int(np.argmax(np.where(over, peak / limit, 0.0)))
+            raise InvalidParameterError(
+                f"the pathlength plan is paced, not optimised, and needs {peak[worst]:.4g} "
+                f"{what} on {result.system.coordinate_names[worst]} (limit {limit[worst]:.4g}): "
+                f"choose another cost, a longer duration, or lift the limits ({lift})"
+            )
