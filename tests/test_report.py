@@ -35,3 +35,14 @@ def test_readme_lists_every_erratum_and_has_two_setup_commands():
         "bash scripts/test.sh          # lint (ruff), type check (mypy), and the "
         "test suite (pytest)",
     ]
+
+
+def test_report_writes_vector_figures_beside_the_pngs(tmp_path):
+    from geomotion.studies.fixed_base import STUDIES
+
+    build_report(tmp_path, quick=True, progress=False, studies=STUDIES[:1], vector=("svg", "pdf"))
+    pngs = sorted((tmp_path / "figures").glob("*.png"))
+    assert pngs
+    for png in pngs:
+        assert png.with_suffix(".svg").read_bytes().startswith(b"<?xml")
+        assert png.with_suffix(".pdf").read_bytes().startswith(b"%PDF")

@@ -201,6 +201,7 @@ def build_report(
     quick: bool = False,
     progress: bool = True,
     studies: list[Study] | None = None,
+    vector: tuple[str, ...] = (),
 ) -> tuple[Path, dict[str, Any]]:
     """Run the studies and write ``index.html``, ``figures/*.png`` and ``report.json``.
 
@@ -213,6 +214,8 @@ def build_report(
         Show a tqdm progress bar on stderr.
     studies : list of Study, optional
         Defaults to :func:`geomotion.studies.all_studies`.
+    vector : tuple of {'pdf', 'svg'}
+        Also write every figure in these vector formats beside its PNG (``figures/NAME.svg``).
 
     Returns
     -------
@@ -242,6 +245,9 @@ def build_report(
                 figures[item.name] = data
                 with atomic_write(fig_dir / f"{item.name}.png", "wb") as handle:
                     handle.write(data)
+                for kind in vector:
+                    with atomic_write(fig_dir / f"{item.name}.{kind}", "wb") as handle:
+                        item.figure.savefig(handle, format=kind, bbox_inches="tight")
                 plt.close(item.figure)
             done.append((entry.chapter, section, seconds))
             numbers[section.title] = {

@@ -170,15 +170,25 @@ def systems(file: str | None, as_json: bool) -> None:
     help="output folder (index.html, figures, report.json)",
 )
 @click.option("--quick", is_flag=True, help="fewer knots and sweeps (a smoke test)")
+@click.option(
+    "--vector",
+    type=click.Choice(["pdf", "svg"]),
+    multiple=True,
+    help="also write each figure as PDF or SVG beside its PNG (repeat for both)",
+)
 @click.option("--no-progress", is_flag=True, help="hide the progress bar")
 @click.option("--json", "as_json", is_flag=True, help="print the report's numbers as JSON")
 @friendly
-def report(out: str, quick: bool, no_progress: bool, as_json: bool) -> None:
+def report(
+    out: str, quick: bool, vector: tuple[str, ...], no_progress: bool, as_json: bool
+) -> None:
     """Run the dissertation's studies and write a self-contained HTML report."""
     from geomotion.report import build_report
 
     try:
-        path, numbers = build_report(Path(out), quick=quick, progress=not no_progress)
+        path, numbers = build_report(
+            Path(out), quick=quick, progress=not no_progress, vector=tuple(vector)
+        )
     except KeyboardInterrupt as exc:  # the finished studies are written; say where
         click.echo(f"error: {exc or 'interrupted'}; the finished ones are in {out}", err=True)
         sys.exit(130)
