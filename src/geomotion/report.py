@@ -65,7 +65,7 @@ th, td { border: 1px solid #ccc; padding: .3em .7em; text-align: right; }
 th { background: #eef2f6; } td:first-child, th:first-child { text-align: left; }
 figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
 figcaption { font-size: 0.9em; color: #444; margin-top: .4em; }
-.toc li { margin: .15em 0; } .meta { color: #666; font-size: 0.9em; }
+.toc { list-style: none; padding-left: 1em; } .toc li { margin: .15em 0; } .meta { color: #666; font-size: 0.9em; }
 .incomplete { background: #fff3cd; border: 1px solid #e0b84c; padding: .5em .8em; }
 .note { background: #f7f7f2; border-left: 4px solid #bb9; padding: .5em 1em; }
 .reproduced { color: #1a7f37; } .reproduced-with-correction { color: #9a6700; }
@@ -108,13 +108,13 @@ def render_html(
             if incomplete
             else []
         ),
-        "<h2>Contents</h2><ol class='toc'>",
+        "<h2>Contents</h2><ul class='toc'>",
         "<li><a href='#scorecard'>Scorecard</a></li>",
     ]
-    for i, (_chapter, section, _sec) in enumerate(sections):
-        out.append(f"<li><a href='#s{i}'>{html.escape(section.title)}</a></li>")
+    for i, (_chapter, section, _sec) in enumerate(sections):  # numbered as their headings
+        out.append(f"<li>{i + 1}. <a href='#s{i}'>{html.escape(section.title)}</a></li>")
     out.append("<li><a href='#choices'>Modelling choices</a></li>")
-    out.append("<li><a href='#errata'>Errata</a></li></ol>")
+    out.append("<li><a href='#errata'>Errata</a></li></ul>")
     out.extend(_scorecard(sections))
     chapter_shown = None
     for i, (chapter, section, seconds) in enumerate(sections):
@@ -175,7 +175,7 @@ def _scorecard(sections: list[tuple[str, Section, float]]) -> list[str]:
 def _section(index: int, section: Section, seconds: float, figures: dict[str, bytes]) -> list[str]:
     """One section: title, timing, paragraphs, claims, tables, figures."""
     out = [
-        f"<h3 id='s{index}'>{html.escape(section.title)}</h3>",
+        f"<h3 id='s{index}'>{index + 1}. {html.escape(section.title)}</h3>",
         f"<p class='meta'>computed in {seconds:.1f} s</p>",
     ]
     out.extend(f"<p>{paragraph}</p>" for paragraph in section.paragraphs)
