@@ -65,7 +65,8 @@ th, td { border: 1px solid #ccc; padding: .3em .7em; text-align: right; }
 th { background: #eef2f6; } td:first-child, th:first-child { text-align: left; }
 figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
 figcaption { font-size: 0.9em; color: #444; margin-top: .4em; }
-.toc { list-style: none; padding-left: 1em; } .toc li { margin: .15em 0; } .meta { color: #666; font-size: 0.9em; }
+.toc { list-style: none; padding-left: 1em; } .toc li { margin: .15em 0; }
+.meta { color: #666; font-size: 0.9em; }
 .incomplete { background: #fff3cd; border: 1px solid #e0b84c; padding: .5em .8em; }
 .note { background: #f7f7f2; border-left: 4px solid #bb9; padding: .5em 1em; }
 .reproduced { color: #1a7f37; } .reproduced-with-correction { color: #9a6700; }
