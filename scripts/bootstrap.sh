@@ -10,7 +10,7 @@ fi
 stamp=.venv/.geomotion-installed
 if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ] || [ constraints.txt -nt "$stamp" ]; then
   .venv/bin/python -m pip install -q --upgrade pip
-  .venv/bin/python -m pip install -q -c constraints.txt -e ".[test,studio,browser-test,robots,peers,docs]"
+  .venv/bin/python -m pip install -q -c constraints.txt -e ".[test,studio,browser-test,cluster,robots,peers,docs]"
   touch "$stamp"
 fi
 # the studio's browser tests drive Debian's chromium (no browser download): install it if missing

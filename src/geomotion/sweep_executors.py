@@ -192,11 +192,19 @@ def _quiet_dask() -> Iterator[None]:
         restore()
 
 
-def _dask_executor(target: Any, timeout: float) -> tuple[Executor, Any]:
+def _distributed() -> Any:
+    """The ``distributed`` package, or one clear error naming the extra that installs it."""
     try:
-        from distributed import Client
-    except ImportError as exc:  # pragma: no cover - dask is a dependency
-        raise GeomotionError("Dask sweeps need the 'distributed' package") from exc
+        import distributed
+    except ImportError as exc:
+        raise GeomotionError(
+            "Dask cluster sweeps need the cluster extra: pip install 'geomotion[cluster]'"
+        ) from exc
+    return distributed
+
+
+def _dask_executor(target: Any, timeout: float) -> tuple[Executor, Any]:
+    Client = _distributed().Client
     if isinstance(target, Client):
         return target.get_executor(), None
     check_scheduler_address(str(target))
@@ -228,6 +236,7 @@ def check_scheduler_address(address: str) -> str:
     InvalidParameterError
         Saying what is wrong with it.
     """
+    _distributed()
     from distributed.comm.addressing import parse_address, parse_host_port
     from distributed.comm.registry import backends
 
