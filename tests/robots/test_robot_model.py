@@ -142,3 +142,32 @@ def test_summary_is_json_safe():
     json.dumps(data, allow_nan=False)
     assert data["velocity_limit"] == [None, None]  # exporters' 0 means "not given"
     assert data["tip"] == "link2"
+
+
+def test_joints_without_origin_or_axis_take_the_urdf_defaults(tmp_path):
+    inertia = '<inertia ixx="0.02" iyy="0.03" izz="0.01" ixy="0" ixz="0" iyz="0"/>'
+    text = f"""<robot name="bare"><link name="base"/>
+      <link name="a"><inertial><origin xyz="0 0.1 -0.2"/><mass value="1.2"/>{inertia}
+      </inertial></link>
+      <link name="b"><inertial><mass value="0.7"/>{inertia}</inertial></link>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+        <limit lower="-2" upper="2" effort="9" velocity="3"/></joint>
+      <joint name="j2" type="continuous"><parent link="a"/><child link="b"/>
+        <origin xyz="0 0 -0.4" rpy="0.3 0 0"/><axis xyz="0 1 0"/></joint>
+    </robot>"""
+    path = tmp_path / "bare.urdf"
+    path.write_text(text)
+    robot = load_robot(str(path))  # j1 rotates about x at the base origin (URDF defaults)
+    model = pin.buildModelFromXML(text.replace('type="continuous"', 'type="revolute"').replace(
+        '<axis xyz="0 1 0"/></joint>', '<axis xyz="0 1 0"/><limit lower="-9" upper="9" '
+        'effort="1" velocity="1"/></joint>'))  # fmt: skip
+    model.gravity.linear = np.array([0.0, 0.0, -9.81])
+    data = model.createData()
+    for q in ([0.3, -0.8], [1.1, 2.0]):
+        mp = pin.crba(model, data, np.array(q))
+        np.testing.assert_allclose(robot.metric(q), np.triu(mp) + np.triu(mp, 1).T, atol=TOL)
+        np.testing.assert_allclose(
+            robot.gravity_torque(q),
+            pin.computeGeneralizedGravity(model, data, np.array(q)),
+            atol=TOL,
+        )

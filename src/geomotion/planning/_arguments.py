@@ -185,8 +185,8 @@ def velocity_limits(
     if raw.dtype.kind not in "iuf":  # bools, strings and objects are not speeds
         raise InvalidParameterError(f"`{name}` must be a number or {n} numbers, got {value!r:.60}")
     limits = raw.astype(float)
-    if limits.ndim == 0:
-        limits = np.full(n, float(limits))
+    if limits.size == 1:  # one number for every joint (also as a one-element list)
+        limits = np.full(n, float(limits.ravel()[0]))
     if limits.shape != (n,) or np.any(np.isnan(limits)) or np.any(limits <= 0):
         raise InvalidParameterError(
             f"`{name}` must be one positive number or {n} (inf for none), got "

@@ -329,9 +329,12 @@ class UrdfDescription:
             URDF XML.
         """
         root = ET.fromstring(ET.tostring(self._root))
-        for inertial in root.iter("inertial"):  # URDF's default origin, spelt out for adam
-            if inertial.find("origin") is None:
-                ET.SubElement(inertial, "origin", {"xyz": "0 0 0", "rpy": "0 0 0"})
+        for element in [*root.iter("inertial"), *root.findall("joint")]:
+            if element.find("origin") is None:  # URDF's defaults, spelt out for adam
+                ET.SubElement(element, "origin", {"xyz": "0 0 0", "rpy": "0 0 0"})
+        for joint in root.findall("joint"):
+            if joint.get("type") in MOVABLE_KINDS and joint.find("axis") is None:
+                ET.SubElement(joint, "axis", {"xyz": "1 0 0"})
         elements = {e.get("name"): e for e in root.findall("joint")}
         for name, joint in self.joints.items():
             if name in moving or joint.kind == "fixed":
