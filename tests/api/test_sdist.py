@@ -33,6 +33,10 @@ def test_sdist_has_the_tests_constraints_scripts_and_data(tmp_path):
         "tests/robots/test_robot_model.py",
         "src/geomotion/data/synthetic_snake_connection.csv",
         "src/geomotion/py.typed",
+        "docs/conf.py",
+        "docs/tutorials/plot_08_urdf_robots.py",
+        "scripts/docs.sh",
     ):
         assert needed in names, needed
     assert not any("__pycache__" in name for name in names)
+    assert not any(name.startswith(("docs/_build/", "docs/tutorials_gallery/")) for name in names)
