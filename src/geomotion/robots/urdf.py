@@ -332,9 +332,9 @@ class UrdfDescription:
         for element in [*root.iter("inertial"), *root.findall("joint")]:
             if element.find("origin") is None:  # URDF's defaults, spelt out for adam
                 ET.SubElement(element, "origin", {"xyz": "0 0 0", "rpy": "0 0 0"})
-        for joint in root.findall("joint"):
-            if joint.get("type") in MOVABLE_KINDS and joint.find("axis") is None:
-                ET.SubElement(joint, "axis", {"xyz": "1 0 0"})
+        for joint_element in root.findall("joint"):
+            if joint_element.get("type") in MOVABLE_KINDS and joint_element.find("axis") is None:
+                ET.SubElement(joint_element, "axis", {"xyz": "1 0 0"})
         elements = {e.get("name"): e for e in root.findall("joint")}
         for name, joint in self.joints.items():
             if name in moving or joint.kind == "fixed":
