@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["jsonable", "dataclass_dict", "non_finite_paths"]
+__all__ = ["jsonable", "dataclass_dict", "non_finite_paths", "limits_or_none"]
 
 
 def jsonable(value: Any) -> Any:
@@ -115,3 +115,17 @@ def non_finite_paths(data: Any, prefix: str = "") -> list[str]:
             paths += non_finite_paths(value, f"{prefix}[{i}]")
         return paths
     return []
+
+
+def limits_or_none(values: Any) -> list[float | None]:
+    """Per-joint limits as JSON numbers, ``None`` where a joint has none (±inf).
+
+    Parameters
+    ----------
+    values : array_like, shape=(n,)
+
+    Returns
+    -------
+    list of float or None
+    """
+    return [float(v) if math.isfinite(v) else None for v in values]

@@ -26,7 +26,7 @@ from geomotion.validation import (
 )
 
 __all__ = [
-    "velocity_limits",
+    "per_joint_limits",
     "COORDINATE_LIMIT",
     "DURATION_RANGE",
     "KNOTS_LIMIT",
@@ -156,10 +156,10 @@ def point_list(values: Any, name: str, size: int) -> list[FloatArray]:
     return [joint_point(value, f"{name}[{i}]", size) for i, value in enumerate(values)]
 
 
-def velocity_limits(
+def per_joint_limits(
     value: Any, system: Any, name: str = "max_velocity", default: Any = None
 ) -> FloatArray:
-    """Joint speed limits ``shape=(n,)``, the system's own ``velocity_limit`` by default.
+    """Per-joint limits ``shape=(n,)`` (speeds, efforts); the system's ``velocity_limit`` default.
 
     ``value`` is one number or n numbers > 0 (``inf`` for none).
 

@@ -54,9 +54,9 @@ from geomotion.native_output import captured_native_output
 from geomotion.planning._arguments import (
     joint_limits,
     joint_point,
+    per_joint_limits,
     point_list,
     require_finite_result,
-    velocity_limits,
 )
 from geomotion.planning._jit import compiler_available
 from geomotion.planning._node import NodeModel
@@ -326,8 +326,8 @@ def plan(
         raise InvalidParameterError("a waypoint lies outside the joint bounds")
     if system.joint_bounds is not None:  # both apply: the user's bounds and the system's limits
         lo, hi = np.maximum(lo, system.joint_bounds[0]), np.minimum(hi, system.joint_bounds[1])
-    vmax = velocity_limits(max_velocity, system)
-    emax = velocity_limits(max_effort, system, "max_effort", system.input_limit)
+    vmax = per_joint_limits(max_velocity, system)
+    emax = per_joint_limits(max_effort, system, "max_effort", system.input_limit)
     if cost == "pathlength":
         result = pathlength_plan(system, waypoints, duration, knots, seg_fixed)
         check_paced_limits(result, vmax, emax)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -12,6 +13,7 @@ from geomotion._typing import FloatArray
 from geomotion.costs import TrajectoryCosts
 from geomotion.errors import InvalidParameterError
 from geomotion.mechanics import FixedBaseSystem
+from geomotion.serialization import limits_or_none
 from geomotion.trajectory import AnyTrajectory
 from geomotion.validation import as_float_array
 
@@ -67,11 +69,6 @@ def check_duration_and_knots(duration: float, knots: int) -> tuple[float, int]:
     if integral and not isinstance(knots, bool) and knots < 3:
         raise InvalidParameterError(f"knots must be an integer ≥ 3, got {knots}")
     return check_plan_duration(value), check_knots(knots)
-
-
-def _limits(values: FloatArray) -> list[float | None]:
-    """Limits as JSON numbers, None where a joint has none (inf)."""
-    return [float(v) if math.isfinite(v) else None for v in values]
 
 
 @dataclass(frozen=True)
@@ -170,17 +167,22 @@ class PlanResult:
         q, qd, qdd = self.trajectory.evaluate(t)
         return t, q, qd, qdd
 
+    @cached_property
+    def _peaks(self) -> tuple[FloatArray, FloatArray]:
+        """``max_t |q̇_i|`` and ``max_t |u_i|`` on one set of 2001 samples."""
+        _t, q, qd, qdd = self.dense(2001)
+        effort = self.system.actuator_effort(q, qd, qdd)
+        return np.abs(qd).max(axis=0), np.asarray(np.abs(effort).max(axis=0), dtype=float)
+
     @property
     def peak_velocity(self) -> FloatArray:
         """Largest ``|q̇_i|`` of each joint over 2001 samples, ``shape=(n,)``, rad/s or m/s."""
-        _t, _q, qd, _qdd = self.dense(2001)
-        return np.asarray(np.abs(qd).max(axis=0), dtype=float)
+        return self._peaks[0]
 
     @property
     def peak_joint_effort(self) -> FloatArray:
         """Largest ``|u_i|`` of each actuator over 2001 samples, ``shape=(n,)``."""
-        _t, q, qd, qdd = self.dense(2001)
-        return np.asarray(np.abs(self.system.actuator_effort(q, qd, qdd)).max(axis=0))
+        return self._peaks[1]
 
     @property
     def max_elevation(self) -> float | None:
@@ -251,9 +253,11 @@ class PlanResult:
             "attained": bool(self.attained),
             "message": self.message,
             "parameters": {k: float(v) for k, v in self.system.params.items()},
-            "max_velocity": None if self.max_velocity is None else _limits(self.max_velocity),
+            "max_velocity": None
+            if self.max_velocity is None
+            else limits_or_none(self.max_velocity),
             "peak_velocity": self.peak_velocity.tolist(),
-            "max_effort": None if self.max_effort is None else _limits(self.max_effort),
+            "max_effort": None if self.max_effort is None else limits_or_none(self.max_effort),
             "peak_joint_effort": self.peak_joint_effort.tolist(),
         }
 

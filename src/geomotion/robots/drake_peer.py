@@ -39,6 +39,7 @@ from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
 from geomotion.native_output import captured_native_output
 from geomotion.results import ResultMixin
+from geomotion.robots.rescoring import effort_weight_matrix
 from geomotion.validation import bounded_scalar, whole_number
 
 __all__ = ["DrakeSolution", "drake_start_stop"]
@@ -246,22 +247,6 @@ def _vector(value: ArrayLike, name: str, n: int) -> FloatArray:
     return arr
 
 
-def _effort_weight(weight: ArrayLike | None, n: int) -> FloatArray:
-    """``W`` of shape ``(n, n)`` from None (identity), a diagonal ``(n,)`` or a matrix."""
-    if weight is None:
-        return np.eye(n)
-    w = np.asarray(weight, dtype=float)
-    if w.shape == (n,):
-        w = np.diag(w)
-    if w.shape != (n, n) or not np.all(np.isfinite(w)):
-        raise InvalidParameterError(
-            f"effort_weight: expected a finite shape ({n},) or ({n}, {n}) array, got {w.shape}"
-        )
-    if not np.allclose(w, w.T) or np.linalg.eigvalsh(0.5 * (w + w.T)).min() < 0.0:
-        raise InvalidParameterError("effort_weight: must be symmetric positive semi-definite")
-    return 0.5 * (w + w.T)
-
-
 @contextlib.contextmanager
 def _ipopt_log() -> Iterator[str]:
     """A temporary file name for IPOPT's ``output_file`` (removed afterwards)."""
@@ -317,7 +302,7 @@ def _checked_problem(
         duration=bounded_scalar(duration, "duration", 1e-6, 1e6, "s"),
         knots=whole_number(knots, "knots", 3),
         vmax=vmax,
-        weight=_effort_weight(effort_weight, n),
+        weight=effort_weight_matrix(effort_weight, n, "effort_weight"),
         gravity=bounded_scalar(gravity, "gravity", 0.0, 1e3, "m/s²"),
     )
 

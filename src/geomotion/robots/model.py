@@ -32,6 +32,7 @@ from geomotion.geometry import as_points
 from geomotion.mechanics.fixed_base import FixedBaseSystem
 from geomotion.robots._casadi import Batched, adam_model
 from geomotion.robots.urdf import UrdfDescription, UrdfJoint
+from geomotion.serialization import limits_or_none
 
 __all__ = ["JointLimit", "Robot", "STANDARD_GRAVITY_ROBOTS"]
 
@@ -574,13 +575,8 @@ class Robot(FixedBaseSystem):
             "locked": dict(self.locked),
             "gravity": self.gravity,
             "effort_weighted": self.effort_weighted,
-            "position_lower": _json_limits(lower),
-            "position_upper": _json_limits(upper),
-            "velocity_limit": _json_limits(self.velocity_limit),
-            "effort_limit": _json_limits(self.effort_limit),
+            "position_lower": limits_or_none(lower),
+            "position_upper": limits_or_none(upper),
+            "velocity_limit": limits_or_none(self.velocity_limit),
+            "effort_limit": limits_or_none(self.effort_limit),
         }
-
-
-def _json_limits(values: FloatArray) -> list[float | None]:
-    """Limits as JSON numbers, ``None`` where there is none (±inf)."""
-    return [float(v) if math.isfinite(v) else None for v in values]

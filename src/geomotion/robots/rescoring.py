@@ -26,7 +26,7 @@ from geomotion.errors import InvalidParameterError
 from geomotion.results import ClosedForm, ResultMixin
 from geomotion.validation import bounded_scalar, whole_number
 
-__all__ = ["PinocchioScorer", "TrajectoryScore", "score_trajectory"]
+__all__ = ["effort_weight_matrix", "PinocchioScorer", "TrajectoryScore", "score_trajectory"]
 
 #: the extra that installs Pinocchio (the ``pin`` wheel)
 PINOCCHIO_EXTRA = "robots"
@@ -82,8 +82,23 @@ def _simpson_weights(t: FloatArray) -> FloatArray:
     return w
 
 
-def _weight_matrix(weight: ArrayLike | None, n: int) -> FloatArray:
-    """``W`` of shape ``(n, n)`` from None (identity), a diagonal ``(n,)`` or a matrix."""
+def effort_weight_matrix(weight: ArrayLike | None, n: int, name: str = "weight") -> FloatArray:
+    """``W`` of shape ``(n, n)`` from None (identity), a diagonal ``(n,)`` or a matrix.
+
+    Parameters
+    ----------
+    weight : array_like or None
+        The effort weight of ``∫ uᵀ W u dt``.
+    n : int
+        Number of joints.
+    name : str
+        The argument's name in the messages.
+
+    Returns
+    -------
+    ndarray, shape=(n, n)
+        Symmetric positive semi-definite (its symmetric part).
+    """
     if weight is None:
         return np.eye(n)
     w = np.asarray(weight, dtype=float)
@@ -91,11 +106,11 @@ def _weight_matrix(weight: ArrayLike | None, n: int) -> FloatArray:
         w = np.diag(w)
     if w.shape != (n, n) or not np.all(np.isfinite(w)):
         raise InvalidParameterError(
-            f"weight: expected a finite shape ({n},) or ({n}, {n}) array, got {w.shape}"
+            f"{name}: expected a finite shape ({n},) or ({n}, {n}) array, got {w.shape}"
         )
     if not np.allclose(w, w.T) or np.linalg.eigvalsh(0.5 * (w + w.T)).min() < 0.0:
-        raise InvalidParameterError("weight: must be symmetric positive semi-definite")
-    return w
+        raise InvalidParameterError(f"{name}: must be symmetric positive semi-definite")
+    return 0.5 * (w + w.T)
 
 
 def _checked_times(t: ArrayLike) -> FloatArray:
@@ -322,7 +337,7 @@ class PinocchioScorer:
             The cost, N²·m²·s with the identity weight.
         """
         times = _checked_times(t)
-        w = _weight_matrix(weight, self.dim)
+        w = effort_weight_matrix(weight, self.dim)
         tau = self.inverse_dynamics(q, qd, qdd)
         if tau.shape != (times.size, self.dim):
             raise InvalidParameterError(
