@@ -30,6 +30,20 @@ def initial(radius=1.0, count=16, centre=(0.0, 0.0)):
     return PacedGait.from_gait(CircleGait(list(centre), radius, clockwise=True), count)
 
 
+def test_vectorised_prefix_and_suffix_products_are_the_sequential_ones():
+    from geomotion.locomotion.gait_problem import _products
+    from geomotion.locomotion.reconstruction import se2_compose
+
+    poses = np.random.default_rng(4).normal(size=(40, 3)) * [0.3, 0.2, 1.5]
+    prefix, suffix = _products(poses)
+    expected_prefix, expected_suffix = np.zeros((41, 3)), np.zeros((41, 3))
+    for k in range(40):
+        expected_prefix[k + 1] = se2_compose(expected_prefix[k], poses[k])
+        expected_suffix[39 - k] = se2_compose(poses[39 - k], expected_suffix[40 - k])
+    np.testing.assert_allclose(prefix, expected_prefix, atol=1e-13)
+    np.testing.assert_allclose(suffix, expected_suffix, atol=1e-13)
+
+
 @pytest.mark.parametrize("name", ["low-re-swimmer", "floating-snake"])
 def test_exact_gradients_against_finite_differences(name):
     conn = build_connection(get_locomotor(name))

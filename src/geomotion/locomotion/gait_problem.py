@@ -36,7 +36,6 @@ from geomotion.locomotion.reconstruction import (
     DISPLACEMENT_RTOL,
     magnus_nodes,
     magnus_twists,
-    se2_compose,
     se2_exp,
 )
 from geomotion.locomotion.shifted_connection import own_frame_connection
@@ -104,8 +103,34 @@ def _mapped_torque_function(connection: Connection, count: int) -> ca.Function:
     """:func:`_torque_function` mapped over ``count`` nodes, built once per connection."""
     built = _TORQUE_FUNCTIONS.setdefault(connection, {})
     if count not in built:
-        built[count] = _torque_function(connection).map(count)
+        built[count] = _compiled_torque_function(connection).map(count)
     return built[count]
+
+
+_COMPILED_TORQUE: WeakKeyDictionary[Connection, ca.Function] = WeakKeyDictionary()
+#: CasADi instructions above which the torque function is compiled (the three-link swimmers'
+#: closed-form metrics have ≈ 10⁴: interpreted 7.7 ms per 128 nodes, compiled 0.44 ms)
+_COMPILE_ABOVE = 2000
+
+
+def _compiled_torque_function(connection: Connection) -> ca.Function:
+    """:func:`_torque_function`, compiled to machine code when large (cached on disk).
+
+    Compiling takes ≈ 2 s once per model (the library is kept under
+    :func:`~geomotion.planning._jit.jit_folder`, named after the source); a later process loads
+    it in ≈ 25 ms. ``GEOMOTION_JIT=0`` keeps CasADi's interpreter, ``=1`` compiles any size.
+    """
+    if connection not in _COMPILED_TORQUE:
+        from geomotion.planning._jit import compiled, jit_wanted
+
+        fn = _torque_function(connection)
+        large = (
+            isinstance(fn, ca.Function)
+            and fn.is_a("SXFunction")
+            and (fn.n_instructions() > _COMPILE_ABOVE)
+        )
+        _COMPILED_TORQUE[connection] = compiled(fn, jit_wanted(large))
+    return _COMPILED_TORQUE[connection]
 
 
 def _exp_jacobian(v: FloatArray) -> FloatArray:
@@ -243,12 +268,7 @@ class GaitProblem:
         d_right = 0.5 * h * eye + _C * h**2 * br
         poses = se2_exp(omega)
         dexp = _exp_jacobian(omega)
-        prefix = np.zeros((s + 1, 3))
-        for k in range(s):
-            prefix[k + 1] = se2_compose(prefix[k], poses[k])
-        suffix = np.zeros((s + 1, 3))
-        for k in range(s - 1, -1, -1):
-            suffix[k] = se2_compose(poses[k], suffix[k + 1])
+        prefix, suffix = _products(poses)
         g = prefix[s]
         # ∂g/∂P_k for g = L_k · P_k · R_k (pose coordinates)
         lt = prefix[:s, 2]
@@ -420,12 +440,14 @@ class GaitProblem:
         # ∂cross/∂r at node j and j+1; the centroid's share is −1/q per node on both
         d_rel = orientation * np.stack([nxt[:, 1], -nxt[:, 0]], axis=1)
         d_nxt = orientation * np.stack([-rel[:, 1], rel[:, 0]], axis=1)
-        jac = np.zeros((q, q, 2))
-        idx = np.arange(q)
-        jac[idx, idx] += d_rel
-        jac[idx, (idx + 1) % q] += d_nxt
-        jac -= (d_rel + d_nxt)[:, None, :] / q
-        return cross, np.einsum("cqk,qm->cmk", jac, self._q0)
+        # the Jacobian through r = Q0 w, without forming the (Q, Q, 2) one in r: O(Q N n)
+        q0 = self._q0
+        jac = (
+            d_rel[:, None, :] * q0[:, :, None]
+            + d_nxt[:, None, :] * np.roll(q0, -1, axis=0)[:, :, None]
+        )
+        jac -= ((d_rel + d_nxt) / q)[:, None, :] * q0.sum(axis=0)[None, :, None]
+        return cross, jac
 
     def curve(self, w: FloatArray) -> FloatArray:
         """The gait at the quadrature nodes.
@@ -521,3 +543,36 @@ class GaitProblem:
             t = t - d1 / d2
         value = float((trig_matrices(self.count, np.array([t]))[0] @ w)[0, k])
         return t, max(value - hi, lo - value)
+
+
+def _products(poses: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Every prefix ``P_0 ⋯ P_{k−1}`` and suffix ``P_k ⋯ P_{S−1}`` of a product of SE(2) poses.
+
+    Vectorised: the prefix angles are a cumulative sum Θ_k and its translations the cumulative
+    sum of ``R(Θ_j) p_j``; the suffix is ``prefix_k⁻¹ · g`` with ``g`` the whole product, i.e.
+    ``(R(−Θ_k)(t_g − t_k), θ_g − Θ_k)``.
+
+    Parameters
+    ----------
+    poses : ndarray, shape=(S, 3)
+        ``(x, y, θ)`` of each factor (m, m, rad).
+
+    Returns
+    -------
+    prefix, suffix : ndarray, shape=(S + 1, 3)
+        ``prefix[0]`` and ``suffix[S]`` are the identity; ``prefix[S] = suffix[0]`` is the product.
+    """
+    s = poses.shape[0]
+    theta = np.concatenate([[0.0], np.cumsum(poses[:, 2])])
+    c, n = np.cos(theta[:-1]), np.sin(theta[:-1])
+    moved = np.stack([c * poses[:, 0] - n * poses[:, 1], n * poses[:, 0] + c * poses[:, 1]], 1)
+    prefix = np.zeros((s + 1, 3))
+    prefix[1:, :2] = np.cumsum(moved, axis=0)
+    prefix[:, 2] = theta
+    rest = prefix[s, :2] - prefix[:, :2]
+    ct, st = np.cos(theta), np.sin(theta)
+    suffix = np.stack(
+        [ct * rest[:, 0] + st * rest[:, 1], -st * rest[:, 0] + ct * rest[:, 1], theta[s] - theta], 1
+    )
+    suffix[s] = 0.0
+    return prefix, suffix

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import casadi as ca
 
-__all__ = ["compiled", "compiled_by_key", "jit_folder", "compiler_available"]
+__all__ = ["compiled", "compiled_by_key", "compiler_available", "jit_folder", "jit_wanted"]
 
 _LARGE_SOURCE = 500_000  # characters of C above which -Og replaces -O2
 
@@ -50,6 +50,25 @@ def compiler_available() -> bool:
     import shutil
 
     return shutil.which(os.environ.get("CC", "gcc")) is not None
+
+
+def jit_wanted(prefers: bool) -> bool:
+    """Whether to compile: ``$GEOMOTION_JIT`` when set (1/true/yes/on), else ``prefers``.
+
+    Either way only when a C compiler is available to build what is not cached yet.
+
+    Parameters
+    ----------
+    prefers : bool
+        The caller's default (a large function evaluated often).
+
+    Returns
+    -------
+    bool
+    """
+    setting = os.environ.get("GEOMOTION_JIT", "").strip().lower()
+    wanted = setting in ("1", "true", "yes", "on") if setting else prefers
+    return wanted and compiler_available()
 
 
 def _source(fn: ca.Function, differentiable: bool) -> str:

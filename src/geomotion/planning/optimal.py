@@ -37,7 +37,6 @@ where ``A = q̈ + Γ(q̇, q̇)`` is the covariant acceleration.
 from __future__ import annotations
 
 import dataclasses
-import os
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -58,7 +57,7 @@ from geomotion.planning._arguments import (
     point_list,
     require_finite_result,
 )
-from geomotion.planning._jit import compiler_available
+from geomotion.planning._jit import jit_wanted
 from geomotion.planning._node import NodeModel
 from geomotion.planning._transcription import (
     Transcription,
@@ -346,10 +345,7 @@ def plan(
 
 def _default_jit(system: FixedBaseSystem) -> bool:
     """``$GEOMOTION_JIT`` when set (1/true/yes/on), else the system's preference."""
-    setting = os.environ.get("GEOMOTION_JIT", "").strip().lower()
-    if setting:
-        return setting in ("1", "true", "yes", "on")
-    return system.prefers_compiled and compiler_available()
+    return jit_wanted(system.prefers_compiled)
 
 
 def _solver_options(
