@@ -28,37 +28,71 @@ Errata (eqs. 7.3–7.6 as printed)
   describes; that (and ``∫ P dt`` by eq. 7.1) is ``E_cost = ∫ √(dαᵀ M_p dα)``.
 """
 
-from __future__ import annotations
+from typing import TYPE_CHECKING
 
-from geomotion.empirical.cartographic import CartographicMap, cartographic_map, spring_network
-from geomotion.empirical.fit import (
-    fit_connection,
-    fit_from_csv,
-    fit_power_metric,
-    fit_samples,
-)
-from geomotion.empirical.fitted import (
-    FIT_FRAME,
-    FIT_GRID,
-    FitRun,
-    FittedBody,
-    fit_dataset,
-    fitted_connection,
-)
-from geomotion.empirical.model import FIT_FORMAT, EmpiricalFit
-from geomotion.empirical.synthetic import (
-    CONNECTION_COLUMNS,
-    POWER_COLUMNS,
-    ConnectionSamples,
-    PowerSamples,
-    make_shipped_datasets,
-    read_connection_csv,
-    read_power_csv,
-    shipped_dataset,
-    synthetic_samples,
-    write_connection_csv,
-    write_power_csv,
-)
+from geomotion._lazy import lazy_exports
+
+#: public name → defining module; each loads on first use (geomotion._lazy)
+_EXPORTS = {
+    "CONNECTION_COLUMNS": "geomotion.empirical.synthetic",
+    "FIT_FORMAT": "geomotion.empirical.model",
+    "FIT_FRAME": "geomotion.empirical.fitted",
+    "FIT_GRID": "geomotion.empirical.fitted",
+    "FitRun": "geomotion.empirical.fitted",
+    "FittedBody": "geomotion.empirical.fitted",
+    "POWER_COLUMNS": "geomotion.empirical.synthetic",
+    "CartographicMap": "geomotion.empirical.cartographic",
+    "ConnectionSamples": "geomotion.empirical.synthetic",
+    "EmpiricalFit": "geomotion.empirical.model",
+    "PowerSamples": "geomotion.empirical.synthetic",
+    "cartographic_map": "geomotion.empirical.cartographic",
+    "fit_connection": "geomotion.empirical.fit",
+    "fit_dataset": "geomotion.empirical.fitted",
+    "fitted_connection": "geomotion.empirical.fitted",
+    "fit_from_csv": "geomotion.empirical.fit",
+    "fit_power_metric": "geomotion.empirical.fit",
+    "fit_samples": "geomotion.empirical.fit",
+    "make_shipped_datasets": "geomotion.empirical.synthetic",
+    "read_connection_csv": "geomotion.empirical.synthetic",
+    "read_power_csv": "geomotion.empirical.synthetic",
+    "shipped_dataset": "geomotion.empirical.synthetic",
+    "spring_network": "geomotion.empirical.cartographic",
+    "synthetic_samples": "geomotion.empirical.synthetic",
+    "write_connection_csv": "geomotion.empirical.synthetic",
+    "write_power_csv": "geomotion.empirical.synthetic",
+}
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
+
+if TYPE_CHECKING:  # the static view of the lazy names, for mypy and editors
+    from geomotion.empirical.cartographic import CartographicMap, cartographic_map, spring_network
+    from geomotion.empirical.fit import (
+        fit_connection,
+        fit_from_csv,
+        fit_power_metric,
+        fit_samples,
+    )
+    from geomotion.empirical.fitted import (
+        FIT_FRAME,
+        FIT_GRID,
+        FitRun,
+        FittedBody,
+        fit_dataset,
+        fitted_connection,
+    )
+    from geomotion.empirical.model import FIT_FORMAT, EmpiricalFit
+    from geomotion.empirical.synthetic import (
+        CONNECTION_COLUMNS,
+        POWER_COLUMNS,
+        ConnectionSamples,
+        PowerSamples,
+        make_shipped_datasets,
+        read_connection_csv,
+        read_power_csv,
+        shipped_dataset,
+        synthetic_samples,
+        write_connection_csv,
+        write_power_csv,
+    )
 
 __all__ = [
     "CONNECTION_COLUMNS",

@@ -13,7 +13,7 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize
+from scipy.optimize import Bounds, minimize
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
@@ -203,6 +203,45 @@ def solve_gait_nlp(
         norm = scale / cost0
         return -eta / norm, -deta.ravel() / norm
 
+    constraints = _constraints(
+        problem, shape, orientation, extra_times, direction != "theta" and objective != "stokes"
+    )
+    count = [0]
+
+    def callback(intermediate_result: Any) -> None:
+        count[0] += 1
+        if report is not None:
+            report(count[0], -float(intermediate_result.fun))
+
+    sol = minimize(
+        fun,
+        w0.ravel(),
+        jac=True,
+        method="SLSQP",
+        # the waypoints lie on the curve, so the box holds for them too; as simple bounds it
+        # also holds along SLSQP's line search, whose trial steps could otherwise leave the
+        # model's domain (a 4-wavelength serpenoid was sent to 10⁴ rad/m)
+        bounds=Bounds(np.full(w0.size, lo), np.full(w0.size, hi)),
+        constraints=constraints,
+        options={"maxiter": int(max_iterations), "ftol": 1e-10},
+        callback=callback,
+    )
+    return sol.x.reshape(shape), int(sol.nit), bool(sol.success), str(sol.message)
+
+
+def _constraints(
+    problem: GaitProblem,
+    shape: tuple[int, ...],
+    orientation: float,
+    extra_times: FloatArray | None,
+    no_rotation: bool,
+) -> list[dict[str, Any]]:
+    """SLSQP's constraints: star-shaped, inside the bounds, no net rotation.
+
+    The bounds hold at the quadrature nodes and at ``extra_times``; the zero net rotation only
+    with ``no_rotation``.
+    """
+    lo, hi = problem.bounds
     curve_at = problem.bound_matrix(problem.bound_times(extra_times))  # (K n, N n), constant
     bound_jacobian = np.vstack([curve_at, -curve_at])
     constraints: list[dict[str, Any]] = [
@@ -219,7 +258,7 @@ def solve_gait_nlp(
             "jac": lambda x: bound_jacobian,
         },
     ]
-    if direction != "theta" and objective != "stokes":
+    if no_rotation:
         constraints.append(
             {
                 "type": "eq",
@@ -227,20 +266,4 @@ def solve_gait_nlp(
                 "jac": lambda x: problem.displacement(x.reshape(shape))[1][2].reshape(1, -1),
             }
         )
-    count = [0]
-
-    def callback(intermediate_result: Any) -> None:
-        count[0] += 1
-        if report is not None:
-            report(count[0], -float(intermediate_result.fun))
-
-    sol = minimize(
-        fun,
-        w0.ravel(),
-        jac=True,
-        method="SLSQP",
-        constraints=constraints,
-        options={"maxiter": int(max_iterations), "ftol": 1e-10},
-        callback=callback,
-    )
-    return sol.x.reshape(shape), int(sol.nit), bool(sol.success), str(sol.message)
+    return constraints

@@ -22,11 +22,16 @@ fold counts as the fold.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.mechanics import FixedBaseSystem, PathConstraint
+from geomotion.mechanics import FixedBaseSystem
 from geomotion.trajectory import AnyTrajectory
+
+if TYPE_CHECKING:  # a mechanism's constraint (sympy), not loaded for a robot's plan
+    from geomotion.mechanics import PathConstraint
 
 __all__ = ["SINGULAR_METRIC_RATIO", "singular_contact"]
 

@@ -5,14 +5,16 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
-import sympy as sp
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, UnknownSystemError, UnreachableError
-from geomotion.mechanics import Body, Link, Mechanism, PathConstraint, planar_serial_chain
 from geomotion.validation import finite_scalar
+
+if TYPE_CHECKING:  # sympy and the mechanisms load when a system is built, not on import
+    from geomotion.mechanics import Mechanism
 
 __all__ = [
     "CatalogueEntry",
@@ -66,6 +68,10 @@ antiparallel), the toe at least √(L2² − L1²) from the hip."""
 
 
 def _point_mass(p: Mapping[str, float]) -> Mechanism:
+    import sympy as sp
+
+    from geomotion.mechanics import Body, Mechanism
+
     x, y = sp.symbols("x y", real=True)
     m = p["m"]
     return Mechanism(
@@ -88,6 +94,10 @@ def _point_mass(p: Mapping[str, float]) -> Mechanism:
 
 
 def _sphere_like(p: Mapping[str, float], radius_key: str, gimbal: bool) -> Mechanism:
+    import sympy as sp
+
+    from geomotion.mechanics import Body, Mechanism, PathConstraint
+
     lon, lat = sp.symbols("lon lat", real=True)
     m, r = p["m"], p[radius_key]
     margin = p["pole_margin"]
@@ -117,6 +127,10 @@ def _sphere_like(p: Mapping[str, float], radius_key: str, gimbal: bool) -> Mecha
 
 
 def _prismatic_leg(p: Mapping[str, float]) -> Mechanism:
+    import sympy as sp
+
+    from geomotion.mechanics import Body, Mechanism, PathConstraint
+
     theta, r = sp.symbols("theta r", real=True)
     m = p["m"]
     tip = sp.Matrix([r * sp.cos(theta), r * sp.sin(theta)])
@@ -239,6 +253,10 @@ def _kite_constraint_name(psi_max: float) -> str:
 
 
 def _minitaur(p: Mapping[str, float]) -> Mechanism:
+    import sympy as sp
+
+    from geomotion.mechanics import Body, Mechanism, PathConstraint
+
     t1, t2 = sp.symbols("theta1 theta2", real=True)
     l1, l2, m, psi_min = p["L1"], p["L2"], p["m"], p["psi_min"]
     psi_max = p["psi_max"]
@@ -280,6 +298,8 @@ def _minitaur(p: Mapping[str, float]) -> Mechanism:
 
 
 def _two_link(p: Mapping[str, float]) -> Mechanism:
+    from geomotion.mechanics import Link, planar_serial_chain
+
     links = [
         Link(
             p["L1"],

@@ -5,10 +5,12 @@ from __future__ import annotations
 import tomllib
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from geomotion.errors import InvalidParameterError, SpecificationError
-from geomotion.mechanics import Link, Mechanism, planar_serial_chain
+
+if TYPE_CHECKING:  # sympy loads when a chain is built
+    from geomotion.mechanics import Mechanism
 
 __all__ = ["load_system_file", "chain_from_spec", "number_field"]
 
@@ -73,6 +75,8 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
     Mechanism
         A planar serial chain (:func:`~geomotion.mechanics.planar_serial_chain`).
     """
+    from geomotion.mechanics import Link, planar_serial_chain
+
     if not isinstance(spec, Mapping):
         what = type(spec).__name__
         raise SpecificationError(f"{source}: a system spec must be a table, got {what}")
