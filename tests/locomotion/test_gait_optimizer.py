@@ -261,3 +261,35 @@ def test_a_raising_progress_callback_stops_the_optimisation(low_re):
         optimize_gait(low_re, initial(1.0, 8), progress=stop_at_three)
     with pytest.raises(InvalidParameterError, match="progress"):
         optimize_gait(low_re, initial(1.0, 8), progress=3)
+
+
+def test_a_trial_step_outside_the_models_domain_is_penalised_not_raised():
+    from geomotion.errors import SingularConfigurationError
+    from geomotion.locomotion.gait_nlp import _PENALTY, _outside_domain
+
+    def model(x):
+        if x[0] > 1:
+            raise InvalidParameterError("shape values must be within ±80")
+        if x[0] < -1:
+            raise SingularConfigurationError("the locked inertia is singular")
+        if x[0] == 0:
+            raise ZeroDivisionError("a genuine bug is not hidden")
+        return float(x[0]), np.ones_like(x)
+
+    guarded = _outside_domain(lambda x: (_PENALTY, np.zeros_like(x)))(model)
+    assert guarded(np.array([0.5]))[0] == 0.5
+    assert guarded(np.array([2.0]))[0] == _PENALTY
+    assert guarded(np.array([-2.0]))[0] == _PENALTY
+    with pytest.raises(ZeroDivisionError):
+        guarded(np.array([0.0]))
+
+
+def test_four_wavelength_serpenoid_whose_line_search_left_the_domain_is_optimised():
+    # SLSQP's line search tried a curve at 10⁴ rad/m (the model refuses beyond ±80) and the
+    # optimisation raised; the step is now rejected by the penalty and the optimum found
+    from geomotion.studies.contact_snake import optimise_contact_case
+
+    case = optimise_contact_case("normal", 4.0, 4.0)
+    for objective in ("displacement", "efficiency"):
+        assert case[objective]["moved"] > 0.01
+        assert np.all(np.abs(np.asarray(case[objective]["waypoints"])) <= 8.0 + 1e-6)

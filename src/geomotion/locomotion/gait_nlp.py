@@ -13,10 +13,10 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
-from scipy.optimize import Bounds, minimize
+from scipy.optimize import minimize
 
 from geomotion._typing import FloatArray
-from geomotion.errors import InvalidParameterError
+from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.locomotion.gait_problem import GaitProblem
 from geomotion.locomotion.paced_gait import PacedGait
 
@@ -45,6 +45,34 @@ def gait_magnitude(g: FloatArray, direction: str) -> float:
 
 #: how far (relative to the shape range) the continuous gait may leave its bounds unreported
 BOUND_TOL = 1e-9
+#: SLSQP's objective (and the zero-rotation residual) at a trial point outside the model's
+#: domain: far above any attainable value (the objective is a ratio to the start's, ≈ −1), so
+#: the line search steps back
+_PENALTY = 1e6
+
+
+def _outside_domain(
+    fallback: Callable[[FloatArray], Any],
+) -> Callable[[Callable[[FloatArray], Any]], Callable[[FloatArray], Any]]:
+    """Evaluate ``fallback`` instead where the model refuses the trial shapes.
+
+    SLSQP's line search may try a step whose curve leaves the connection's domain (a
+    locomotor refuses shapes beyond ten times its range; a singular locked inertia); the
+    iterates it accepts never do (the penalty rejects such steps, and the start is checked).
+    """
+
+    def wrap(function: Callable[[FloatArray], Any]) -> Callable[[FloatArray], Any]:
+        def guarded(x: FloatArray) -> Any:
+            try:
+                return function(x)
+            except (InvalidParameterError, SingularConfigurationError):
+                return fallback(x)
+
+        return guarded
+
+    return wrap
+
+
 #: rounds of adding the phases where the curve bulged beyond a bound between nodes
 _BOUND_ROUNDS = 3
 
@@ -168,7 +196,6 @@ def solve_gait_nlp(
     success : bool
     status : str
     """
-    lo, hi = problem.bounds
     scale = gait_magnitude(initial_g, direction)
     sign = float(np.sign(initial_g[2])) if direction == "theta" else 1.0
     orientation = float(np.sign(PacedGait(w0, 1.0).as_gait().signed_area()) or 1.0)
@@ -192,6 +219,7 @@ def solve_gait_nlp(
             value, grad = problem.stokes(w)
             return sign * float(value[component]), sign * grad[component]
 
+    @_outside_domain(lambda x: (_PENALTY, np.zeros_like(x)))
     def fun(x: FloatArray) -> tuple[float, FloatArray]:
         w = x.reshape(shape)
         d, dd = moved(w)
@@ -218,10 +246,6 @@ def solve_gait_nlp(
         w0.ravel(),
         jac=True,
         method="SLSQP",
-        # the waypoints lie on the curve, so the box holds for them too; as simple bounds it
-        # also holds along SLSQP's line search, whose trial steps could otherwise leave the
-        # model's domain (a 4-wavelength serpenoid was sent to 10⁴ rad/m)
-        bounds=Bounds(np.full(w0.size, lo), np.full(w0.size, hi)),
         constraints=constraints,
         options={"maxiter": int(max_iterations), "ftol": 1e-10},
         callback=callback,
@@ -259,11 +283,11 @@ def _constraints(
         },
     ]
     if no_rotation:
-        constraints.append(
-            {
-                "type": "eq",
-                "fun": lambda x: np.array([problem.displacement(x.reshape(shape))[0][2]]),
-                "jac": lambda x: problem.displacement(x.reshape(shape))[1][2].reshape(1, -1),
-            }
+        rotation = _outside_domain(lambda x: np.array([_PENALTY]))(
+            lambda x: np.array([problem.displacement(x.reshape(shape))[0][2]])
         )
+        rotation_jacobian = _outside_domain(lambda x: np.zeros((1, x.size)))(
+            lambda x: problem.displacement(x.reshape(shape))[1][2].reshape(1, -1)
+        )
+        constraints.append({"type": "eq", "fun": rotation, "jac": rotation_jacobian})
     return constraints
