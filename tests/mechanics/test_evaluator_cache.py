@@ -86,3 +86,34 @@ def test_a_read_only_cache_folder_costs_only_time(tmp_path) -> None:  # type: ig
         _run(cache, tmp_path / "ro.npz")
     finally:
         (cache / "evaluators").chmod(0o700)
+
+
+def test_cached_evaluators_load_with_their_recorded_globals_alone(tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    import sympy as sp
+
+    from geomotion.mechanics import evaluator_cache
+    from geomotion.mechanics.symbolic import CompiledArray
+
+    monkeypatch.setenv("GEOMOTION_CACHE", str(tmp_path))
+    x, y = sp.symbols("x y", real=True)
+    expression = sp.Matrix(
+        [
+            sp.Abs(x) * sp.sqrt(1 + y**2),
+            sp.atan2(y, x) + sp.Heaviside(x - 0.5),
+            sp.Piecewise((x**2, x > 0), (sp.cos(y), True)),
+            sp.re(sp.exp(sp.I * x)),
+        ]
+    )
+    generated = CompiledArray((x, y), expression)
+    stored = json.loads(next(tmp_path.joinpath("evaluators").glob("*.json")).read_text())
+    assert set(stored["globals"]) >= {"sqrt", "arctan2"}  # and how to rebuild each
+    # a second load must not build sympy's lambdify namespace (that imports NumPy's extras)
+    monkeypatch.setattr(evaluator_cache, "_NAMESPACE", None)
+    monkeypatch.setattr(evaluator_cache, "_namespace", lambda: pytest.fail("namespace built"))
+    loaded = evaluator_cache.load_functions(generated.key)
+    assert loaded is not None and len(loaded) == 4
+    points = np.random.default_rng(1).normal(size=(50, 2))
+    for fn, entry in zip(loaded, generated._numpy, strict=True):
+        np.testing.assert_array_equal(
+            fn(points[:, 0], points[:, 1]), entry(points[:, 0], points[:, 1])
+        )

@@ -19,15 +19,17 @@ from __future__ import annotations
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.interpolate import NdBSpline, make_interp_spline
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.mechanics.locomotor import Locomotor
+
+if TYPE_CHECKING:  # SciPy's splines load with the first table
+    from scipy.interpolate import NdBSpline
 
 __all__ = [
     "Connection",
@@ -272,6 +274,8 @@ def shape_grid(
 
 def _tensor_spline(axes: Sequence[FloatArray], values: FloatArray, degree: int = 3) -> NdBSpline:
     """Interpolating tensor-product spline of ``values (grid..., ...)`` (cubic by default)."""
+    from scipy.interpolate import NdBSpline, make_interp_spline  # on first use (start-up)
+
     coef = values
     knots = []
     for axis, x in enumerate(axes):

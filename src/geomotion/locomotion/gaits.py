@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import CubicSpline
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError
@@ -510,6 +509,8 @@ class SplineGait(Gait):
         self.dim = self.samples.shape[1]
         count = self.samples.shape[0]
         t = np.arange(count + 1) / count
+        from scipy.interpolate import CubicSpline  # on first use: 0.3 s of start-up otherwise
+
         self._spline = CubicSpline(
             t, np.vstack([self.samples, self.samples[:1]]), bc_type="periodic"
         )

@@ -5,8 +5,11 @@ subexpressions, and the symbolic derivatives before it) takes most of a command'
 0.7 s for the Minitaur and 1 s for a three-link swimmer's Jacobians. The generated *source* of
 each function is stored under a key: the SHA-256 of the expressions (``srepr``), the symbols,
 the ``shared`` flag and the versions of sympy and of this generator; a derivative's key is its
-parent's with ``.d`` appended, so its entries need not even be derived to look it up. A later
-process executes the stored source in the namespace ``lambdify`` itself uses.
+parent's with ``.d`` appended, so its entries need not even be derived to look it up. With the
+source go the globals it uses, each as where it comes from (``numpy.sin``, ``builtins.abs``, the
+constant ``1j``), checked at store time to be the very objects ``lambdify``'s namespace gives;
+a later process executes the source with those globals alone, without building sympy's
+namespace (which imports NumPy's lazily loaded submodules: 0.17 s).
 
 The files are geomotion's own output in the user's cache folder (``$GEOMOTION_CACHE/
 evaluators``, else ``$XDG_CACHE_HOME/geomotion/evaluators``, default ``~/.cache/...``), written
@@ -35,7 +38,7 @@ __all__ = [
 #: set to 0 to generate every evaluator afresh (and store none)
 EVALUATOR_CACHE_VARIABLE = "GEOMOTION_EVALUATOR_CACHE"
 #: bump when the way evaluators are generated changes
-_GENERATOR_VERSION = 1
+_GENERATOR_VERSION = 2
 
 
 def evaluator_cache_folder() -> Path:
@@ -102,6 +105,59 @@ def _namespace() -> dict[str, Any]:
 _NAMESPACE: dict[str, Any] | None = None
 
 
+def _origins(names: set[str]) -> dict[str, list[str]] | None:
+    """Where each global of generated code comes from, or None if one is not reproducible.
+
+    ``[module, attribute]`` for ``numpy``, ``numpy.linalg`` and ``builtins`` attributes (the
+    very object ``lambdify``'s namespace holds), ``["module", name]`` for a module itself and
+    ``["complex", repr]`` for a constant such as ``I``.
+    """
+    import builtins
+
+    import numpy
+
+    namespace = _namespace()
+    out: dict[str, list[str]] = {}
+    for name in sorted(names):
+        value = namespace.get(name, getattr(builtins, name, None))
+        if value is numpy or value is builtins:
+            out[name] = ["module", value.__name__]
+        elif isinstance(value, complex):
+            out[name] = ["complex", repr(value)]
+        else:
+            home = next(
+                (
+                    module.__name__
+                    for module in (numpy, numpy.linalg, builtins)
+                    if any(getattr(module, attr, None) is value for attr in (name, name.lower()))
+                ),
+                None,
+            )
+            if home is None:
+                return None
+            module = {"numpy": numpy, "numpy.linalg": numpy.linalg, "builtins": builtins}[home]
+            attr = name if getattr(module, name, None) is value else name.lower()
+            out[name] = [home, attr]
+    return out
+
+
+def _globals(origins: dict[str, list[str]]) -> dict[str, Any]:
+    """The globals recorded by :func:`_origins`, rebuilt without sympy."""
+    import importlib
+
+    scope: dict[str, Any] = {}
+    for name, (home, what) in origins.items():
+        if home == "module":
+            scope[name] = importlib.import_module(what)
+        elif home == "complex":
+            scope[name] = complex(what)
+        elif home in ("numpy", "numpy.linalg", "builtins"):
+            scope[name] = getattr(importlib.import_module(home), what)
+        else:
+            raise ValueError(f"unknown origin {home!r}")
+    return scope
+
+
 def _file(key: str) -> Path:
     # a derivative's key ends in ".d" (or ".d.d"): the same folder, one file per key
     return evaluator_cache_folder() / f"{key}.json"
@@ -125,13 +181,14 @@ def load_functions(key: str) -> list[Callable[..., Any]] | None:
         stored = json.loads(_file(key).read_text(encoding="utf-8"))
         if stored.get("key") != key:
             return None
+        scope = _globals(stored["globals"])
         functions = []
         for source in stored["sources"]:
-            scope = dict(_namespace())
-            exec(compile(source, f"<geomotion evaluator {key}>", "exec"), scope)  # noqa: S102
-            functions.append(scope["_lambdifygenerated"])
+            local = dict(scope)
+            exec(compile(source, f"<geomotion evaluator {key}>", "exec"), local)  # noqa: S102
+            functions.append(local["_lambdifygenerated"])
         return functions
-    except (OSError, ValueError, KeyError, TypeError, SyntaxError):
+    except (OSError, ValueError, KeyError, TypeError, SyntaxError, AttributeError):
         return None
 
 
@@ -147,11 +204,10 @@ def store_functions(key: str, functions: Sequence[Callable[..., Any]]) -> None:
     """
     if not _enabled():
         return
-    import builtins
     import inspect
 
-    known = set(_namespace()) | set(dir(builtins))
-    if any(set(fn.__code__.co_names) - known for fn in functions):
+    origins = _origins({name for fn in functions for name in fn.__code__.co_names})
+    if origins is None:
         return  # a name lambdify imported for this expression alone: not reproducible here
     try:
         sources = [inspect.getsource(fn) for fn in functions]
@@ -160,7 +216,7 @@ def store_functions(key: str, functions: Sequence[Callable[..., Any]]) -> None:
         with tempfile.NamedTemporaryFile(
             "w", dir=folder, suffix=".tmp", delete=False, encoding="utf-8"
         ) as handle:
-            json.dump({"key": key, "sources": sources}, handle)
+            json.dump({"key": key, "sources": sources, "globals": origins}, handle)
             temporary = handle.name
         os.replace(temporary, _file(key))
     except (OSError, TypeError):
