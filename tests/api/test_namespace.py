@@ -1,6 +1,7 @@
 """The public namespace: every front door at the top level, unique names, a light import."""
 
 import importlib
+import inspect
 import pkgutil
 import subprocess
 import sys
@@ -82,3 +83,25 @@ def test_former_names_still_work_with_a_deprecation_warning(module, old, new):
         value = getattr(package, old)
     assert value is getattr(package, new) or value == getattr(package, new)
     assert old not in package.__all__
+
+
+def test_lazy_exports_are_their_modules_objects_even_after_every_submodule_is_imported():
+    # a lazy name equal to a submodule's name would be shadowed by the module once imported
+    for package in (
+        "planning",
+        "locomotion",
+        "impact",
+        "jumping",
+        "mechanics",
+        "geometry",
+        "empirical",
+    ):
+        module = importlib.import_module(f"geomotion.{package}")
+        for info in pkgutil.iter_modules(module.__path__):
+            importlib.import_module(f"geomotion.{package}.{info.name}")
+        for name in module.__all__:
+            home = getattr(module, "_EXPORTS", {}).get(name)
+            value = getattr(module, name)
+            assert not inspect.ismodule(value), f"geomotion.{package}.{name} is a module"
+            if home is not None:
+                assert value is getattr(importlib.import_module(home), name)

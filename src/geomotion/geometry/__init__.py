@@ -15,13 +15,16 @@ from typing import TYPE_CHECKING
 
 from geomotion._lazy import lazy_exports
 
+# eager, because the function shares its module's name: importing the submodule would otherwise
+# bind ``geomotion.geometry.christoffel`` to the module (NumPy only, light)
+from geomotion.geometry.christoffel import christoffel
+
 #: public name → defining module; each loads on first use (geomotion._lazy)
 _EXPORTS = {
     "MetricField": "geomotion.geometry._metric",
     "FunctionMetric": "geomotion.geometry._metric",
     "as_points": "geomotion.geometry._metric",
     "check_spd": "geomotion.geometry._metric",
-    "christoffel": "geomotion.geometry.christoffel",
     "christoffel_first_kind": "geomotion.geometry.christoffel",
     "christoffel_from_field": "geomotion.geometry.christoffel",
     "covariant_acceleration": "geomotion.geometry.christoffel",
