@@ -8,7 +8,8 @@ range of sizes in this process (BLAS on one thread, as the command line runs it)
 * ``plan`` of planar serial chains (TOML-equivalent ``planar_serial_chain``) against degrees of
   freedom, 2 … 5, at 100 knots (the sympy model is built outside the timing);
 * the gait optimizer (low-Re swimmer, com frame, max efficiency) against waypoints, 8 … 64, with
-  refinement off (one solve at that count);
+  refinement off (one solve at that count), and refined as the optimizer does by default (from 8
+  waypoints, doubled with warm starts up to 16, 32, 64; ``tol=0`` so every level runs);
 * the constraint curvature (x, y, θ) of the low-Re swimmer against grid points, 25² … 201²;
 * a 12 × 12 jump sweep on 1 and 2 local processes and on a two-process Dask LocalCluster.
 
@@ -84,6 +85,19 @@ def gait_against_waypoints(counts: list[int]) -> list[float]:
     return out
 
 
+def refined_gait_against_waypoints(counts: list[int]) -> list[float]:
+    """The optimizer's own path: from 8 waypoints, doubled (warm-started) up to each count, s."""
+    from geomotion.locomotion import CircleGait, PacedGait
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+    from geomotion.locomotion.models import locomotion_model
+
+    conn = locomotion_model("low-re-swimmer").connection
+    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 8)
+    return [
+        _best(lambda m=n: optimize_gait(conn, start, max_waypoints=m, tol=0.0), 1) for n in counts
+    ]
+
+
 def ccf_against_grid(grids: list[int]) -> list[float]:
     """CCF (x, y, θ) of the low-Re swimmer on grid × grid shapes, s."""
     from geomotion.locomotion import constraint_curvature, shape_grid
@@ -136,6 +150,11 @@ def main() -> None:
             "gait optimisation against waypoints",
             [8, 16] if quick else [8, 16, 32, 64],
             gait_against_waypoints,
+        ),
+        (
+            "gait optimisation refined from 8 waypoints to",
+            [16, 32] if quick else [16, 32, 64],
+            refined_gait_against_waypoints,
         ),
         ("CCF against grid points", [25, 51] if quick else [25, 51, 101, 201], ccf_against_grid),
     ]

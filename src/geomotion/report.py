@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import base64
 import html
-import io
 import json
 import logging
 import time
@@ -24,6 +23,7 @@ import numpy as np
 from tqdm import tqdm
 
 from geomotion.outputs import atomic_write
+from geomotion.report_figures import FigureRenderer
 from geomotion.studies import all_studies
 from geomotion.studies.notes import ERRATA, MODELLING_CHOICES
 from geomotion.studies.section import Claim, Section, Study
@@ -46,12 +46,6 @@ def _format(value: Any) -> str:
             return f"{v:.6g}"
         return f"{v:.4e}"
     return html.escape(str(value))
-
-
-def _png(fig: Any) -> bytes:
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=130, bbox_inches="tight")
-    return buffer.getvalue()
 
 
 _STYLE = """
@@ -203,6 +197,7 @@ def build_report(
     progress: bool = True,
     studies: list[Study] | None = None,
     vector: tuple[str, ...] = (),
+    background_figures: bool = True,
 ) -> tuple[Path, dict[str, Any]]:
     """Run the studies and write ``index.html``, ``figures/*.png`` and ``report.json``.
 
@@ -217,6 +212,9 @@ def build_report(
         Defaults to :func:`geomotion.studies.all_studies`.
     vector : tuple of {'pdf', 'svg'}
         Also write every figure in these vector formats beside its PNG (``figures/NAME.svg``).
+    background_figures : bool
+        Render the figures in a worker process while the next study runs
+        (:mod:`geomotion.report_figures`; the same bytes either way).
 
     Returns
     -------
@@ -224,41 +222,34 @@ def build_report(
         The written ``index.html`` and the numbers of every section.
     """
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
     entries = all_studies() if studies is None else studies
     out_dir.mkdir(parents=True, exist_ok=True)
     fig_dir = out_dir / "figures"
     fig_dir.mkdir(exist_ok=True)
     done: list[tuple[str, Section, float]] = []
-    figures: dict[str, bytes] = {}
     numbers: dict[str, Any] = {}
     bar = tqdm(entries, desc="geomotion report", unit="study", disable=not progress)
     incomplete = ""
-    try:
-        for entry in bar:
-            bar.set_postfix_str(entry.name)
-            start = time.perf_counter()
-            section = entry.run(quick=quick)
-            seconds = time.perf_counter() - start
-            for item in section.figures:
-                data = _png(item.figure)
-                figures[item.name] = data
-                with atomic_write(fig_dir / f"{item.name}.png", "wb") as handle:
-                    handle.write(data)
-                for kind in vector:
-                    with atomic_write(fig_dir / f"{item.name}.{kind}", "wb") as handle:
-                        item.figure.savefig(handle, format=kind, bbox_inches="tight")
-                plt.close(item.figure)
-            done.append((entry.chapter, section, seconds))
-            numbers[section.title] = {
-                **section.numbers,
-                "claims": [c.to_dict() for c in section.claims],
-                "seconds": seconds,
-            }
-            log.info("%s done in %.1f s", section.title, seconds)
-    except KeyboardInterrupt:  # keep what is done: write the report of the finished studies
-        incomplete = f"interrupted after {len(done)} of {len(entries)} studies"
+    with FigureRenderer(fig_dir, vector, background=background_figures) as renderer:
+        try:
+            for entry in bar:
+                bar.set_postfix_str(entry.name)
+                start = time.perf_counter()
+                section = entry.run(quick=quick)
+                seconds = time.perf_counter() - start
+                for item in section.figures:
+                    renderer.submit(item.name, item.figure)  # written while the next study runs
+                done.append((entry.chapter, section, seconds))
+                numbers[section.title] = {
+                    **section.numbers,
+                    "claims": [c.to_dict() for c in section.claims],
+                    "seconds": seconds,
+                }
+                log.info("%s done in %.1f s", section.title, seconds)
+        except KeyboardInterrupt:  # keep what is done: write the report of the finished studies
+            incomplete = f"interrupted after {len(done)} of {len(entries)} studies"
+        figures = renderer.results()
     index = out_dir / "index.html"
     with atomic_write(index) as handle:
         handle.write(render_html(done, figures, incomplete=incomplete))

@@ -38,6 +38,7 @@ __all__ = [
     "SweepError",
     "check_scheduler_address",
     "evaluate_point",
+    "init_local_worker",
     "silence_dask_logs",
     "stream_points",
 ]
@@ -122,13 +123,18 @@ def _failure(
     return exc
 
 
-def _init_worker(parent: int) -> None:
+def init_local_worker(parent: int) -> None:
     """Set up a local worker: Ctrl-C is the parent's; SIGTERM or its parent's death end it.
 
     Its BLAS runs on one thread (:mod:`geomotion.blas`): the pool already uses the cores.
 
     A worker whose parent was killed (``kill -9``) exits within a second instead of waiting
-    for work forever.
+    for work forever. Also the report's figure renderer (:mod:`geomotion.report_figures`).
+
+    Parameters
+    ----------
+    parent : int
+        The parent's process id (``os.getpid()`` there).
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the parent's handler (a fork copies it)
@@ -341,7 +347,7 @@ def stream_points(
         return
     if executor == "process":
         pool = ProcessPoolExecutor(
-            max_workers=workers, initializer=_init_worker, initargs=(os.getpid(),)
+            max_workers=workers, initializer=init_local_worker, initargs=(os.getpid(),)
         )
         finished = False
         try:
