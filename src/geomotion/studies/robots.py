@@ -69,7 +69,9 @@ def _rows(robot: Any, weightless: Any, motions: dict[str, AnyTrajectory]) -> lis
     return rows
 
 
-def robot_claims(rows: dict[str, list[list[Any]]], equality: float) -> list[Claim]:
+def robot_claims(
+    rows: dict[str, list[list[Any]]], equality: float, weightless_arm: str = "panda"
+) -> list[Claim]:
     """The thesis of §3.3 checked on real arms.
 
     Parameters
@@ -77,7 +79,9 @@ def robot_claims(rows: dict[str, list[list[Any]]], equality: float) -> list[Clai
     rows : dict of str to list of rows
         Per robot, the rows of the cost table (:data:`_HEADER` order).
     equality : float
-        ``|∫‖τ‖² − IC_τ| / IC_τ`` of the Panda's weightless biased geodesic.
+        ``|∫‖τ‖² − IC_τ| / IC_τ`` of the weightless biased geodesic of ``weightless_arm``.
+    weightless_arm : str
+        The arm whose weightless twin gave ``equality``.
 
     Returns
     -------
@@ -109,7 +113,8 @@ def robot_claims(rows: dict[str, list[list[Any]]], equality: float) -> list[Clai
             )
     claims.append(
         Claim.holds(
-            "without gravity, ∫‖τ‖² of a Panda motion equals its everted-metric cost IC_τ",
+            f"without gravity, ∫‖τ‖² of a {weightless_arm} motion equals its everted-metric "
+            "cost IC_τ",
             "eq. (3.6), on a URDF arm",
             condition=equality < 1e-8,
             ours=f"relative difference {equality:.2g}",
@@ -148,14 +153,15 @@ def robot_arms_study(quick: bool = False) -> Section:
     Parameters
     ----------
     quick : bool
-        Panda only, 25 knots, biased geodesic and quintic, no peer (a smoke test).
+        The UR5 only (6 joints: interpreted, no compile), 25 knots, biased geodesic and
+        quintic, no peer (a smoke test of the pipeline).
 
     Returns
     -------
     Section
     """
     knots = 25 if quick else 50
-    names = ("panda",) if quick else ("panda", "ur5")
+    names = ("ur5",) if quick else ("panda", "ur5")
     section = Section("URDF arms: the biased geodesic on the Panda and the UR5")
     section.paragraphs.append(
         "The arms come from example-robot-data's URDFs; adam-robotics gives M(q), C(q, q̇) q̇ "
@@ -190,11 +196,11 @@ def robot_arms_study(quick: bool = False) -> Section:
         )
         section.numbers[name] = {row[0]: dict(zip(_HEADER[1:], row[1:], strict=True))
                                  for row in rows}  # fmt: skip
-        if name == "panda":
+        if name == names[0]:
             light = motions.get("biased geodesic without gravity", biased)
             costs = trajectory_costs(weightless, light)
             equality = abs(costs.torque_squared - costs.ic_tau) / costs.ic_tau
-    section.claims.extend(robot_claims(all_rows, equality))
+    section.claims.extend(robot_claims(all_rows, equality, names[0]))
     if not quick:
         from geomotion.robots import load_robot
         from geomotion.robots.comparison import compare_with_drake
