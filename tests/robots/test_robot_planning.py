@@ -204,6 +204,9 @@ def test_ellipses_command_gives_tip_ellipsoids_for_robots(tmp_path):
     assert len(data["semi_axes"][0]) == 3 and data["kind"] == "everted"
     bad = CliRunner().invoke(main, ["ellipses", "minitaur", "--at-q", "0,1"])
     assert bad.exit_code == 2 and "--at-q is for robots" in bad.output
+    short = CliRunner().invoke(main, ["ellipses", "ur5", "--at-q", "0,1"])
+    assert short.exit_code == 2
+    assert short.output.startswith("error: --at-q needs 6 joint values for ur5")
 
 
 def test_a_paced_pathlength_plan_that_breaks_a_speed_limit_is_refused():

@@ -368,9 +368,16 @@ def _tip_ellipsoids(
     mechanism: Any, kind: str, at_q: Sequence[str], plot: str | None, as_json: bool
 ) -> None:
     """The robot branch of ``ellipses``: tip ellipsoids at the given configurations."""
+    from geomotion.errors import InvalidParameterError
     from geomotion.planning.task_ellipsoids import task_ellipsoids
 
     poses = [parse_required(q, "--at-q") for q in at_q] or [mechanism.home]
+    for pose in poses:
+        if len(pose) != mechanism.dim:
+            raise InvalidParameterError(
+                f"--at-q needs {mechanism.dim} joint values for {mechanism.name} "
+                f"({', '.join(mechanism.coordinate_names)}), got {len(pose)}"
+            )
     result = task_ellipsoids(mechanism, poses, kind)
     if plot:
         from geomotion.plots.fixed_base.robot import plot_tip_ellipsoids
