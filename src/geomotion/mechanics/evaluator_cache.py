@@ -29,6 +29,7 @@ from typing import Any
 
 __all__ = [
     "EVALUATOR_CACHE_VARIABLE",
+    "enabled",
     "evaluator_cache_folder",
     "expression_key",
     "load_functions",
@@ -57,7 +58,13 @@ def evaluator_cache_folder() -> Path:
     return Path(home) / "geomotion" / "evaluators"
 
 
-def _enabled() -> bool:
+def enabled() -> bool:
+    """Whether the cache is on (``GEOMOTION_EVALUATOR_CACHE`` is not ``0``).
+
+    Returns
+    -------
+    bool
+    """
     return os.environ.get(EVALUATOR_CACHE_VARIABLE, "1") != "0"
 
 
@@ -175,7 +182,7 @@ def load_functions(key: str) -> list[Callable[..., Any]] | None:
     -------
     list of callable or None
     """
-    if not _enabled():
+    if not enabled():
         return None
     try:
         stored = json.loads(_file(key).read_text(encoding="utf-8"))
@@ -202,7 +209,7 @@ def store_functions(key: str, functions: Sequence[Callable[..., Any]]) -> None:
     functions : sequence of callable
         Functions made by ``sympy.lambdify``.
     """
-    if not _enabled():
+    if not enabled():
         return
     import inspect
 

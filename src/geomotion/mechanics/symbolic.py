@@ -61,8 +61,6 @@ class CompiledArray:
     """
 
     def __init__(self, symbols: Sequence[sp.Symbol], expression: Any, shared: bool = False) -> None:
-        from geomotion.mechanics.evaluator_cache import expression_key
-
         self.symbols = tuple(symbols)
         self.shared = shared
         arr = sp.Array(expression)
@@ -71,7 +69,6 @@ class CompiledArray:
             [sp.sympify(e) for e in arr.reshape(len(arr)).tolist()] if len(arr) else []
         )
         self._parent: CompiledArray | None = None
-        self.key = expression_key(self.symbols, self._entries, shared)
         self._numpy = self._load_numpy()
 
     @classmethod
@@ -81,9 +78,25 @@ class CompiledArray:
         out.symbols, out.shared = parent.symbols, parent.shared
         out.shape = parent.shape + (len(parent.symbols),)
         out._entries, out._parent = None, parent
-        out.key = parent.key + ".d"
         out._numpy = out._load_numpy()
         return out
+
+    @cached_property
+    def key(self) -> str:
+        """The evaluator cache key (computed only when the cache is used).
+
+        Returns
+        -------
+        str
+            :func:`~geomotion.mechanics.evaluator_cache.expression_key`; a derivative's is its
+            parent's with ``.d`` appended.
+        """
+        from geomotion.mechanics.evaluator_cache import expression_key
+
+        if self._parent is not None:
+            return self._parent.key + ".d"
+        assert self._entries is not None
+        return expression_key(self.symbols, self._entries, self.shared)
 
     @property
     def _flat(self) -> list[sp.Expr]:
@@ -103,11 +116,11 @@ class CompiledArray:
 
     def _load_numpy(self) -> list[Callable[..., Any]]:
         """The NumPy evaluators: from the cache, else generated (and cached)."""
-        from geomotion.mechanics.evaluator_cache import load_functions, store_functions
+        from geomotion.mechanics.evaluator_cache import enabled, load_functions, store_functions
 
         if self.size == 0:
             return []
-        cached = load_functions(self.key)
+        cached = load_functions(self.key) if enabled() else None
         if cached is not None and len(cached) == (1 if self.shared else self.size):
             return cached  # (a file with another count of functions is not this array's)
         flat = self._flat
@@ -116,7 +129,8 @@ class CompiledArray:
             if self.shared
             else [sp.lambdify(self.symbols, e, modules="numpy", cse=True) for e in flat]
         )
-        store_functions(self.key, functions)
+        if enabled():
+            store_functions(self.key, functions)
         return functions
 
     @property
