@@ -18,8 +18,9 @@ Phases and transitions
 The jump starts as a vault exactly when the initial-reaction test (corrected eq. 6.2,
 :func:`geomotion.jumping.initial_front_reaction`) is positive. Each stance phase is integrated
 with :func:`scipy.integrate.solve_ivp` (DOP853, ``rtol = 1e-10`` by default) and terminal events;
-the right-hand sides are the closed-form, vectorised phase equations of
-:mod:`geomotion.jumping.dynamics`. A foot that has lifted never touches down again (the legs are
+the right-hand sides and events are the closed-form phase equations of
+:mod:`geomotion.jumping.dynamics`, evaluated on Python floats (the same operations, about 12×
+cheaper per call than on 0-d arrays: :mod:`geomotion.jumping._scalar`). A foot that has lifted never touches down again (the legs are
 massless and fold away freely).
 """
 
@@ -36,6 +37,7 @@ from scipy.integrate import solve_ivp
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SolverError
 from geomotion.jumping import dynamics as dyn
+from geomotion.jumping._scalar import PhaseEquations
 from geomotion.jumping.model import Jumper
 from geomotion.jumping.regimes import (
     DEFAULT_AIMING_TOLERANCE,
@@ -199,6 +201,7 @@ class _Equations:
 
     def __init__(self, jumper: Jumper) -> None:
         self.jumper = jumper
+        self.scalar = PhaseEquations(jumper)
         l1, l2, l3 = jumper.lengths
         self.l1l2, self.l3 = 2.0 * l1 * l2, l3
         self.lmax, self.lmin_sq = jumper.max_leg_length, (l1 - l2) ** 2
@@ -229,22 +232,25 @@ class _Equations:
 
     # right-hand sides: (φ, φ̇) on the front leg's circle, (x, y, ẋ, ẏ) on the rear foot
     def vault_rhs(self, t: float, z: FloatArray) -> list[float]:
-        accel, _ = dyn.vaulting_dynamics(z[0], z[1], self.jumper)
-        return [z[1], float(accel)]
+        phi, rate = z.tolist()
+        return [rate, self.scalar.vaulting(phi, rate)[0]]
 
     def pivot_rhs(self, t: float, z: FloatArray) -> list[float]:
         return [z[1], -self.jumper.gravity * math.cos(z[0]) / self.l3]
 
     def free_rhs(self, t: float, z: FloatArray) -> list[float]:
-        a = dyn.unsupported_acceleration(z[:2], self.jumper)
-        return [z[2], z[3], float(a[0]), float(a[1])]
+        x, y, vx, vy = z.tolist()
+        ax, ay = self.scalar.unsupported(x, y)
+        return [vx, vy, ax, ay]
 
     # events: C (J3), ℓ − (L₁ + L₂), y, 1 + cos α₂ − 10⁻⁶ and φ̇
     def vault_compression(self, t: float, z: FloatArray) -> float:
-        return float(dyn.vaulting_dynamics(z[0], z[1], self.jumper)[1])
+        phi, rate = z.tolist()
+        return self.scalar.vaulting(phi, rate)[1]
 
     def pivot_compression(self, t: float, z: FloatArray) -> float:
-        return float(dyn.pivoting_dynamics(z[0], z[1], self.jumper)[1])
+        phi, rate = z.tolist()
+        return self.scalar.pivoting(phi, rate)[1]
 
     def _vault_leg_sq(self, z: FloatArray) -> float:
         return (self.spacing + self.l3 * math.cos(z[0])) ** 2 + (self.l3 * math.sin(z[0])) ** 2
