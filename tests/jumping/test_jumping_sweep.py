@@ -62,3 +62,15 @@ def test_runs_under_the_sweep_runner():
     rows = run_sweep(gj.jump_sweep_point, configs, executor="serial", progress=False)
     assert [r["phase_sequence"] for r in rows] == ["vaulting>unsupported", "unsupported"]
     assert rows[0]["jump_type"] == "vaulting" and "key" in rows[0]
+
+
+@pytest.mark.parametrize("alpha", [60.0, 89.0, 91.0, 120.0])
+def test_hypothetical_columns_are_the_jump_without_the_front_leg(alpha):
+    # An unsupported start reuses the front-leg jump for its hypothetical twin: the columns are
+    # still exactly those of a separate simulation without the front leg.
+    config = {"stiffness_ratio": 1000.0, "front_leg_angle_deg": alpha}
+    row = gj.jump_sweep_point(config, 0)
+    alone = gj.jump_sweep_point({**config, "front_leg": False}, 0)
+    outputs = [k.removeprefix("hypothetical_") for k in row if k.startswith("hypothetical_")]
+    assert outputs and all(row[f"hypothetical_{k}"] == alone[k] for k in outputs)
+    assert (row["initial_front_reaction"] > 0.0) == (row["phase_sequence"] != "unsupported")

@@ -20,8 +20,8 @@ The jump starts as a vault exactly when the initial-reaction test (corrected eq.
 with :func:`scipy.integrate.solve_ivp` (DOP853, ``rtol = 1e-10`` by default) and terminal events;
 the right-hand sides and events are the closed-form phase equations of
 :mod:`geomotion.jumping.dynamics`, evaluated on Python floats (the same operations, about 12×
-cheaper per call than on 0-d arrays: :mod:`geomotion.jumping._scalar`). A foot that has lifted never touches down again (the legs are
-massless and fold away freely).
+cheaper per call than on 0-d arrays: :mod:`geomotion.jumping._scalar`). A foot that has lifted
+never touches down again (the legs are massless and fold away freely).
 """
 
 from __future__ import annotations

@@ -259,7 +259,12 @@ def jump_sweep_point(config: dict[str, Any], seed: int) -> dict[str, Any]:
     row["initial_front_reaction"] = result.initial_front_reaction
     row.update(_outputs(result))
     if hypothetical and front_leg:
-        alone = simulate_jump(jumper, front_leg=False, rtol=rtol, aiming_tolerance=tol)
+        # A start that lifts the front foot at once (no vault) is the unsupported jump itself:
+        # simulate_jump takes the same path with or without the leg, so it is not run twice.
+        if result.initial_front_reaction > 0.0:
+            alone = simulate_jump(jumper, front_leg=False, rtol=rtol, aiming_tolerance=tol)
+        else:
+            alone = result
         row.update(_outputs(alone, "hypothetical_"))
     return row
 
