@@ -9,11 +9,9 @@ from typing import Any
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.errors import GeomotionError
-from geomotion.jumping import jump_sweep_point
 from geomotion.plots.jumping import RegimeCurve
+from geomotion.studies.jumping._cache import shared_sweep
 from geomotion.studies.section import Claim
-from geomotion.sweeps import run_sweep
 
 __all__: list[str] = []
 
@@ -34,17 +32,13 @@ def rho_grid(count: int) -> FloatArray:
     return np.logspace(-1.0, 3.0, count)
 
 
-def _safe_point(config: dict[str, Any], seed: int) -> dict[str, Any]:
-    """:func:`jump_sweep_point`, with a failed simulation reported as jump type ``"error"``."""
-    try:
-        return jump_sweep_point(config, seed)
-    except GeomotionError as exc:  # pragma: no cover - not met on the studies' grids
-        return {"jump_type": "error", "success": False, "message": str(exc)}
-
-
 def sweep(configs: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Sweep rows of ``configs``, serially and without a progress bar."""
-    return run_sweep(_safe_point, list(configs), executor="serial", progress=False)
+    """:func:`jump_sweep_point` rows of ``configs``, each jump simulated once per process.
+
+    See :mod:`geomotion.studies.jumping._cache`: jumps already simulated (by this study or
+    another) are reused, the others run on the local cores.
+    """
+    return shared_sweep(configs)
 
 
 def launch(row: dict[str, Any], prefix: str = "") -> float:

@@ -10,8 +10,9 @@ from typing import Any
 import numpy as np
 
 from geomotion._typing import FloatArray
-from geomotion.jumping import Jumper, simulate_jump
+from geomotion.jumping.results import IntArray
 from geomotion.plots.jumping import FlatnessCurve, flatness_figure
+from geomotion.studies.jumping._cache import vault_starts
 from geomotion.studies.jumping._common import (
     claims_paragraph,
     decimals,
@@ -29,9 +30,24 @@ _AIMING_DEG = 1.0
 """A launch within this of the aim (deg) counts as aiming."""
 
 
+def _starting_vaults(configs: list[dict[str, Any]]) -> tuple[IntArray, list[dict[str, Any]]]:
+    """The configurations that start with a vault, and where they are in ``configs``.
+
+    Only vaults are compared, and a jump is a vault only if it starts as one: the other starts
+    are left out before any simulation (what they would give is never used).
+    """
+    index = np.flatnonzero(vault_starts(configs))
+    return index, [configs[i] for i in index]
+
+
+def _curve_configs(rho: float, alphas: FloatArray) -> tuple[IntArray, list[dict[str, Any]]]:
+    return _starting_vaults([{"stiffness_ratio": rho, "front_leg_angle_deg": a} for a in alphas])
+
+
 def _vault_curve(rho: float, alphas: FloatArray) -> tuple[FlatnessCurve, dict[str, Any]]:
     """Launch − aim and vault − unsupported over ``α₁`` at one ``ρ``, and their summary."""
-    rows = sweep([{"stiffness_ratio": rho, "front_leg_angle_deg": a} for a in alphas])
+    index, configs = _curve_configs(rho, alphas)
+    rows, alphas = sweep(configs), alphas[index]
     launch_deg = np.array([launch(r) for r in rows])
     is_vault = np.array([jump_type(r) == "vaulting" for r in rows])
     vault = is_vault & (launch_deg > 0.0) & (launch_deg < 180.0)
@@ -78,57 +94,76 @@ def _table_row(rho: float, entry: dict[str, Any]) -> list[Any]:
     ]
 
 
-def _launch_map(quick: bool) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Vault launch − aim over ``(α₁, ρ)``, deg (NaN where the jump is not an upward vault)."""
-    m_alpha = np.arange(5.0, 175.1, 10.0 if quick else 2.5)
-    m_rho = rho_grid(7 if quick else 25)
-    rows = sweep(
+def _map_axes(quick: bool) -> tuple[FloatArray, FloatArray]:
+    return np.arange(5.0, 175.1, 10.0 if quick else 2.5), rho_grid(7 if quick else 25)
+
+
+def _map_configs(m_alpha: FloatArray, m_rho: FloatArray) -> tuple[IntArray, list[dict[str, Any]]]:
+    return _starting_vaults(
         [
             {"stiffness_ratio": float(r), "front_leg_angle_deg": float(a), "hypothetical": False}
             for r in m_rho
             for a in m_alpha
         ]
     )
+
+
+def _launch_map(quick: bool) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Vault launch − aim over ``(α₁, ρ)``, deg (NaN where the jump is not an upward vault)."""
+    m_alpha, m_rho = _map_axes(quick)
+    index, configs = _map_configs(m_alpha, m_rho)
     z = np.full((m_rho.size, m_alpha.size), np.nan)
-    for k, row in enumerate(rows):
+    for k, row in zip(index.tolist(), sweep(configs), strict=True):
         if jump_type(row) == "vaulting" and 0.0 < launch(row) < 180.0:
             z[k // m_alpha.size, k % m_alpha.size] = launch(row) - float(row["aim_angle_deg"])
     return m_alpha, m_rho, z
 
 
+def _sample_configs(
+    stiffness_ratios: Sequence[float], sample_angles_deg: Sequence[float]
+) -> list[dict[str, Any]]:
+    return [
+        {"stiffness_ratio": rho, "front_leg_angle_deg": a}
+        for rho in stiffness_ratios
+        for a in sample_angles_deg
+    ]
+
+
 def _samples(
     stiffness_ratios: Sequence[float], sample_angles_deg: Sequence[float]
 ) -> tuple[list[dict[str, Any]], list[list[Any]]]:
-    """Direct simulations at a few ``(ρ, α₁)``: records and table rows."""
+    """The jumps at a few ``(ρ, α₁)`` with their hypothetical twins: records and table rows."""
     samples: list[dict[str, Any]] = []
     rows: list[list[Any]] = []
-    for rho in stiffness_ratios:
-        for a in sample_angles_deg:
-            j = Jumper.from_stiffness_ratio(rho, front_leg_angle=math.radians(a))
-            res, hyp = simulate_jump(j), simulate_jump(j, front_leg=False)
-            d = res.launch_angle_deg - res.aim_angle_deg if res.success else math.nan
-            samples.append(
-                {
-                    "stiffness_ratio": float(rho),
-                    "front_leg_angle_deg": float(a),
-                    "jump_type": res.jump_type,
-                    "launch_angle_deg": res.launch_angle_deg if res.success else None,
-                    "aim_angle_deg": res.aim_angle_deg,
-                    "hypothetical_launch_angle_deg": hyp.launch_angle_deg if hyp.success else None,
-                    "launch_minus_aim_deg": d if math.isfinite(d) else None,
-                }
-            )
-            rows.append(
-                [
-                    rho,
-                    a,
-                    res.jump_type,
-                    decimals(res.launch_angle_deg, 2) if res.success else "—",
-                    decimals(res.aim_angle_deg, 2),
-                    decimals(d, 2) if math.isfinite(d) else "—",
-                    decimals(hyp.launch_angle_deg, 2) if hyp.success else "—",
-                ]
-            )
+    configs = _sample_configs(stiffness_ratios, sample_angles_deg)
+    for config, r in zip(configs, sweep(configs), strict=True):
+        rho, a = config["stiffness_ratio"], config["front_leg_angle_deg"]
+        ok, hyp_ok = r["success"], r["hypothetical_success"]
+        d = r["launch_angle_deg"] - r["aim_angle_deg"] if ok else math.nan
+        samples.append(
+            {
+                "stiffness_ratio": float(rho),
+                "front_leg_angle_deg": float(a),
+                "jump_type": r["jump_type"],
+                "launch_angle_deg": r["launch_angle_deg"] if ok else None,
+                "aim_angle_deg": r["aim_angle_deg"],
+                "hypothetical_launch_angle_deg": r["hypothetical_launch_angle_deg"]
+                if hyp_ok
+                else None,
+                "launch_minus_aim_deg": d if math.isfinite(d) else None,
+            }
+        )
+        rows.append(
+            [
+                rho,
+                a,
+                r["jump_type"],
+                decimals(r["launch_angle_deg"], 2) if ok else "—",
+                decimals(r["aim_angle_deg"], 2),
+                decimals(d, 2) if math.isfinite(d) else "—",
+                decimals(r["hypothetical_launch_angle_deg"], 2) if hyp_ok else "—",
+            ]
+        )
     return samples, rows
 
 
@@ -240,6 +275,10 @@ def flatness_claim_study(
     """
     t0 = time.perf_counter()
     alphas = np.arange(5.0, 175.1, 5.0 if quick else 1.0)
+    # every curve's and the map's jumps at once (one pool); they are read back below
+    sweep([c for r in stiffness_ratios for c in _curve_configs(r, alphas)[1]]
+          + _map_configs(*_map_axes(quick))[1]
+          + _sample_configs(stiffness_ratios, sample_angles_deg))  # fmt: skip
     curves: list[FlatnessCurve] = []
     per_rho: dict[str, Any] = {}
     table_rows: list[list[Any]] = []

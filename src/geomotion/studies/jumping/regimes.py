@@ -44,11 +44,26 @@ def _forward_ends(c: RegimeCurve) -> list[float] | None:
     return [float(launch[forward[0]]), float(launch[forward[-1]])] if forward.size else None
 
 
+def _alpha_configs(rho: float, alphas: FloatArray) -> list[dict[str, Any]]:
+    return [{"stiffness_ratio": rho, "front_leg_angle_deg": a} for a in alphas]
+
+
+def _rho_configs(alpha: float, rhos: FloatArray) -> list[dict[str, Any]]:
+    return [{"stiffness_ratio": r, "front_leg_angle_deg": alpha} for r in rhos]
+
+
+def _length_configs(rho: float, alpha: float, lengths: FloatArray) -> list[dict[str, Any]]:
+    return [
+        {"stiffness_ratio": rho, "front_leg_angle_deg": alpha, "front_leg_length": L}
+        for L in lengths
+    ]
+
+
 def _alpha_panels(stiffness_ratios: Sequence[float], alphas: FloatArray) -> Panels:
     """Fig. 6.5: fixed ``L₃``, coarse ``ρ``, fine ``α₁``."""
     curves, summaries = [], {}
     for rho in stiffness_ratios:
-        rows = sweep([{"stiffness_ratio": rho, "front_leg_angle_deg": a} for a in alphas])
+        rows = sweep(_alpha_configs(rho, alphas))
         c, s = curve(rows, alphas, f"ρ = {rho:g}, L₃ = {1e3 * LEG:.0f} mm")
         s["forward_launch_first_last_deg"] = _forward_ends(c)
         curves.append(c)
@@ -60,7 +75,7 @@ def _rho_panels(front_leg_angles_deg: Sequence[float], rhos: FloatArray) -> Pane
     """Fig. 6.6: fixed ``L₃``, coarse ``α₁``, fine ``ρ``."""
     curves, summaries = [], {}
     for a in front_leg_angles_deg:
-        rows = sweep([{"stiffness_ratio": r, "front_leg_angle_deg": a} for r in rhos])
+        rows = sweep(_rho_configs(a, rhos))
         c, s = curve(rows, rhos, f"α₁ = {a:g}°, L₃ = {1e3 * LEG:.0f} mm")
         s["distance_m_range"] = [float(rows[0]["distance"]), float(rows[-1]["distance"])]
         s["apex_height_m_range"] = [float(rows[0]["apex_height"]), float(rows[-1]["apex_height"])]
@@ -80,10 +95,7 @@ def _length_panels(
     """Fig. 6.7: fixed ``α₁``, coarse ``ρ``, fine ``L₃``."""
     curves, summaries = [], {}
     for rho in stiffness_ratios:
-        configs = [
-            {"stiffness_ratio": rho, "front_leg_angle_deg": alpha_deg, "front_leg_length": L}
-            for L in lengths
-        ]
+        configs = _length_configs(rho, alpha_deg, lengths)
         c, s = curve(sweep(configs), lengths, f"ρ = {rho:g}, α₁ = {alpha_deg:g}°")
         launch = np.asarray(c.launch_deg, dtype=float)
         s["launch_at_shortest_deg"] = decimals(float(launch[0]))
@@ -107,25 +119,38 @@ def _sample_numbers(sample: JumpResult) -> dict[str, Any]:
     }
 
 
+_TABLE_ANGLES = (15.0, 30.0, 45.0, 60.0, 75.0, 90.0, 105.0, 120.0, 150.0)
+"""``α₁`` of the launch table, deg."""
+
+
+def _table_configs(stiffness_ratios: Sequence[float]) -> list[dict[str, Any]]:
+    return [
+        {"stiffness_ratio": rho, "front_leg_angle_deg": a}
+        for rho in stiffness_ratios
+        for a in _TABLE_ANGLES
+    ]
+
+
 def _launch_table(stiffness_ratios: Sequence[float]) -> Table:
-    """The fig. 6.5 sweep at a few ``α₁``, from direct simulations."""
+    """The fig. 6.5 sweep at a few ``α₁``, from the simulations of those jumps."""
     rows: list[list[Any]] = []
-    for rho in stiffness_ratios:
-        for a in (15.0, 30.0, 45.0, 60.0, 75.0, 90.0, 105.0, 120.0, 150.0):
-            j = Jumper.from_stiffness_ratio(rho, front_leg_angle=math.radians(a))
-            res, hyp = simulate_jump(j), simulate_jump(j, front_leg=False)
-            rows.append(
-                [
-                    rho,
-                    a,
-                    res.jump_type,
-                    decimals(res.launch_angle_deg, 1) if res.success else "—",
-                    decimals(res.aim_angle_deg, 1),
-                    decimals(hyp.launch_angle_deg, 1) if hyp.success else "—",
-                    decimals(res.takeoff_speed, 3) if res.success else "—",
-                    decimals(res.distance, 3) if res.success else "—",
-                ]
-            )
+    configs = _table_configs(stiffness_ratios)
+    for config, r in zip(configs, sweep(configs), strict=True):
+        ok = r["success"]
+        rows.append(
+            [
+                config["stiffness_ratio"],
+                config["front_leg_angle_deg"],
+                r["jump_type"],
+                decimals(r["launch_angle_deg"], 1) if ok else "—",
+                decimals(r["aim_angle_deg"], 1),
+                decimals(r["hypothetical_launch_angle_deg"], 1)
+                if r["hypothetical_success"]
+                else "—",
+                decimals(r["takeoff_speed"], 3) if ok else "—",
+                decimals(r["distance"], 3) if ok else "—",
+            ]
+        )
     header = ["ρ", "α₁ (deg)", "type", "launch (deg)", "aim β (deg)", "unsupported (deg)"]
     return Table(
         "Launch angle by front-leg angle and stiffness (L₃ = L₁ + L₂)",
@@ -379,9 +404,16 @@ def jump_regimes_study(
         claims of §6.5.1–6.5.3 and fig. 6.4 in ``claims`` (the prose is built from them).
     """
     t0 = time.perf_counter()
-    curves_a, sum_a = _alpha_panels(stiffness_ratios, alpha_grid(quick))
-    curves_b, sum_b = _rho_panels(front_leg_angles_deg, rho_grid(13 if quick else 41))
+    alphas, rhos = alpha_grid(quick), rho_grid(13 if quick else 41)
     lengths = np.linspace(0.05, 0.40, 12 if quick else 36)
+    sweep(  # every panel's jumps at once (one pool); the panels read them back
+        [c for r in stiffness_ratios for c in _alpha_configs(r, alphas)]
+        + [c for a in front_leg_angles_deg for c in _rho_configs(a, rhos)]
+        + [c for r in stiffness_ratios for c in _length_configs(r, length_study_angle_deg, lengths)]
+        + _table_configs(stiffness_ratios)
+    )
+    curves_a, sum_a = _alpha_panels(stiffness_ratios, alphas)
+    curves_b, sum_b = _rho_panels(front_leg_angles_deg, rhos)
     curves_c, sum_c = _length_panels(stiffness_ratios, length_study_angle_deg, lengths)
     sample = simulate_jump(
         Jumper.from_stiffness_ratio(_SAMPLE_RHO, front_leg_angle=math.radians(_SAMPLE_ALPHA))

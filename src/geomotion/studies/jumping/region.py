@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Sequence
@@ -29,8 +30,9 @@ _LIMIT_ATOL_DEG = 0.5
 """The dissertation prints the stiff-limit boundary as a whole degree (90°)."""
 
 
+@functools.lru_cache(maxsize=4096)
 def _boundary_deg(rho: float) -> float:
-    """``α₁*(ρ)`` of the default jumper, deg."""
+    """``α₁*(ρ)`` of the default jumper, deg (a root search: kept, asked once per grid point)."""
     return math.degrees(vaulting_boundary(Jumper.from_stiffness_ratio(float(rho))))
 
 
