@@ -127,10 +127,14 @@ def _plant(
     joint_torques = system.direct_joint_torques  # B = I: τ = u
     import scipy.linalg  # here, not at import: `geomotion plan` needs no SciPy to start
 
+    # LAPACK's Cholesky factor and solve, called directly: the routines cho_factor / cho_solve
+    # call (bit for bit the same), without their per-call argument handling (~13 µs a step).
+    potrf, potrs = scipy.linalg.get_lapack_funcs(("potrf", "potrs"), (np.zeros((n, n)),))
+
     def rhs(_t: float, y: FloatArray, qc: FloatArray, vc: FloatArray) -> FloatArray:
         q = y[:n]
         v = y[n : 2 * n]
-        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
+        if not np.isfinite(y[: 2 * n]).all():
             raise _Diverged
         u = kp * (qc - q) + kd * (vc - v)
         drive = u if joint_torques else system.actuator(q).T @ u
@@ -139,16 +143,14 @@ def _plant(
             force = force - viscous * v
             if has_coulomb:
                 force = force - coulomb * np.tanh(v / smoothing)
-        m = system.metric(q)
-        try:
-            factor = scipy.linalg.cho_factor(m, lower=True, check_finite=False)
-        except np.linalg.LinAlgError as exc:
+        factor, info = potrf(system.metric(q), lower=True, clean=False)
+        if info > 0:
             raise NotPositiveDefiniteError(
                 f"the mass matrix of {system.name} is not positive definite at "
                 f"q = {np.array2string(q, precision=4)}: the tracked motion left the region "
                 "where the model is valid"
-            ) from exc
-        qdd = scipy.linalg.cho_solve(factor, force, check_finite=False)
+            )
+        qdd, _ = potrs(factor, force, lower=True)
         out = np.empty(2 * n + 1)
         out[:n] = v
         out[n : 2 * n] = qdd
