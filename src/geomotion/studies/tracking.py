@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 import geomotion as gm
 from geomotion.planning.tracking import TrackingResult, simulate_tracking
 from geomotion.plots.fixed_base.tracking import plot_tracking
 from geomotion.studies.section import CHAPTERS, Claim, FigureItem, Section, Study, Table
+from geomotion.sweeps import run_sweep
 
 __all__ = ["tracking_study", "tracking_claims"]
 
@@ -26,6 +28,52 @@ def _row(label: str, gains: str, run: TrackingResult) -> list[Any]:
         float("nan") if task is None else task,
         run.constraint_violation,
     ]
+
+
+_PLANS = {"geodesic": "geodesic", "biased geodesic": "torque"}
+"""The tracked plans: their names in the section and their costs."""
+
+
+def _plan_and_track(job: dict[str, Any], seed: int) -> dict[str, Any]:
+    """Plan one Minitaur trajectory and track it at every ``(Kp, Kd, b)`` of ``job``.
+
+    A sweep point (:func:`geomotion.sweeps.run_sweep`): the two plans run side by side on a
+    two-core machine, each in its own process.
+    """
+    leg = gm.get_system("minitaur")
+    p = gm.plan(leg, start=_START, goal=_GOAL, duration=_DURATION, cost=job["cost"],
+                knots=job["knots"])  # fmt: skip
+    return {
+        "runs": [
+            simulate_tracking(
+                leg,
+                p,
+                commands=job["commands"],
+                kp=kp,
+                kd=kd,
+                viscous_friction=friction,
+                label=job["name"],
+            )  # fmt: skip
+            for kp, kd, friction in job["settings"]
+        ]
+    }
+
+
+def _track_plans(jobs: list[dict[str, Any]]) -> dict[str, list[TrackingResult]]:
+    """Each job's runs by plan name, the jobs side by side where there are the cores.
+
+    One worker process per job (each with one BLAS thread, :mod:`geomotion.sweep_executors`),
+    or one job after the other on one core; a worker runs the same code, so the same numbers.
+    """
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not on Linux
+        cores = os.cpu_count() or 1
+    workers = min(cores, len(jobs))
+    executor = "process" if workers > 1 else "serial"
+    rows = run_sweep(_plan_and_track, jobs, executor=executor,
+                     workers=workers if workers > 1 else None, progress=False)  # fmt: skip
+    return {job["name"]: row["runs"] for job, row in zip(jobs, rows, strict=True)}
 
 
 def tracking_claims(
@@ -97,30 +145,20 @@ def tracking_study(
     -------
     Section
     """
-    leg = gm.get_system("minitaur")
     k = 30 if quick else knots
-    plans = {
-        "geodesic": gm.plan(
-            leg, start=_START, goal=_GOAL, duration=_DURATION, cost="geodesic", knots=k
-        ),
-        "biased geodesic": gm.plan(
-            leg, start=_START, goal=_GOAL, duration=_DURATION, cost="torque", knots=k
-        ),
-    }
+    settings = [(kp, kd, 0.0) for kp, kd in gains] + [
+        (gains[-1][0], gains[-1][1], viscous_friction)
+    ]
+    tracked = _track_plans(
+        [{"name": name, "cost": cost, "knots": k, "commands": commands, "settings": settings}
+         for name, cost in _PLANS.items()]
+    )  # fmt: skip
     rows: list[list[Any]] = []
     figures: list[FigureItem] = []
     numbers: dict[str, Any] = {}
     runs: dict[tuple[float, float, float], dict[str, TrackingResult]] = {}
-    settings = [(kp, kd, 0.0) for kp, kd in gains] + [
-        (gains[-1][0], gains[-1][1], viscous_friction)
-    ]
-    for kp, kd, friction in settings:
-        pair = {
-            name: simulate_tracking(
-                leg, p, commands=commands, kp=kp, kd=kd, viscous_friction=friction, label=name
-            )
-            for name, p in plans.items()
-        }
+    for index, (kp, kd, friction) in enumerate(settings):
+        pair = {name: tracked[name][index] for name in _PLANS}
         runs[(kp, kd, friction)] = pair
         tag = f"Kp={kp:g}, Kd={kd:g}" + (f", b={friction:g}" if friction else "")
         for name, run in pair.items():
