@@ -70,6 +70,7 @@ def _track_plans(jobs: list[dict[str, Any]]) -> dict[str, list[TrackingResult]]:
     except AttributeError:  # pragma: no cover - not on Linux
         cores = os.cpu_count() or 1
     workers = min(cores, len(jobs))
+    gm.get_system("minitaur")  # built (or kept) here: forked workers inherit it
     executor = "process" if workers > 1 else "serial"
     rows = run_sweep(_plan_and_track, jobs, executor=executor,
                      workers=workers if workers > 1 else None, progress=False)  # fmt: skip
