@@ -52,13 +52,14 @@ DEFAULT_STIFFNESS_RANGE = "0.5:50:12"
 MAX_JUMP_SWEEP_POINTS = 100_000
 """Ceiling of a jump sweep's grid, ``m n`` points (``GEOMOTION_MAX_JUMP_SWEEP_POINTS``).
 
-Measured: a point (the jump and its hypothetical twin) takes 19 ms on average over the README's
-grid (45 ms at most) and 26 ms over the studies' wider one, and its row holds about 4 kB in
-memory and 1.8 kB of JSON. At the ceiling a sweep is about 40 CPU-minutes, 0.4 GB of rows and
-180 MB of ``--json``: a mistyped ``N`` (``30:120:99999``) is refused instead of running for days.
+Measured: a point (the jump and its hypothetical twin) takes 6 ms on average over the README's
+grid (11 ms at most) and 6 ms over the studies' wider one (22 ms at most), and its row holds
+about 4 kB in memory and 1.8 kB of JSON. At the ceiling a sweep is about 10 CPU-minutes, 0.4 GB
+of rows and 180 MB of ``--json``: a mistyped ``N`` (``30:120:99999``) is refused instead of
+running for hours.
 """
 
-_POINT_SECONDS = 0.025
+_POINT_SECONDS = 0.006
 _ROW_BYTES = 4000
 
 _FIELDS = (
@@ -378,7 +379,7 @@ def _check_grid(base: Mapping[str, Any], alpha: FloatArray, rho: FloatArray) -> 
     """Refuse a grid that is too large, or one of whose values no jumper can have, up front."""
     points = alpha.size * rho.size
     why = (
-        f"about {points * _POINT_SECONDS / 60:.0f} CPU-minutes at ~25 ms a point, and "
+        f"about {points * _POINT_SECONDS / 60:.0f} CPU-minutes at ~6 ms a point, and "
         f"{points * _ROW_BYTES / 1e9:.1f} GB of rows"
     )
     check_size(points, "jump sweep points (angles × stiffnesses)", "JUMP_SWEEP_POINTS",
