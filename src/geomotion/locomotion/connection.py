@@ -30,6 +30,7 @@ from geomotion.errors import InvalidParameterError, SingularConfigurationError
 from geomotion.mechanics.locomotor import Locomotor
 
 __all__ = [
+    "CHUNK_POINTS",
     "Connection",
     "ConnectionValues",
     "FrameChange",
@@ -40,6 +41,9 @@ __all__ = [
     "connection_from_pfaffian",
     "shape_grid",
 ]
+
+#: shapes per chunk of :meth:`LocalConnection.values` (Pfaffian and connection in one pass)
+CHUNK_POINTS = 2048
 
 
 @dataclass(frozen=True)
@@ -139,37 +143,66 @@ def connection_from_pfaffian(m: FloatArray, dm: FloatArray) -> ConnectionValues:
     Returns
     -------
     ConnectionValues
-        Raises :class:`SingularConfigurationError` where ``𝓜_gg`` is singular.
+        Raises :class:`SingularConfigurationError` where ``𝓜_gg`` is singular. ``𝓜_gg⁻¹`` is
+        its closed-form adjugate over its determinant, evaluated with the batch axis last.
     """
-    mgg, mgr, mrr = m[..., :3, :3], m[..., :3, 3:], m[..., 3:, 3:]
-    if not np.all(np.isfinite(m)):
+    size = m.shape[-1]  # batch axis last below (a view when the Pfaffian was computed that way)
+    mm = np.moveaxis(np.reshape(m, (-1, size, size)), 0, -1)
+    dd = np.moveaxis(np.reshape(dm, (-1, size, size, size - 3)), 0, -1)
+    out = _columns_out(size - 3, mm.shape[-1])
+    _connection_columns(mm, dd, out)
+    return _values_view(out, m.shape[:-2])
+
+
+def _columns_out(n: int, count: int) -> tuple[FloatArray, ...]:
+    return tuple(np.empty(shape + (count,)) for shape in ((3, n), (3, n, n), (n, n), (n, n, n)))
+
+
+def _values_view(out: tuple[FloatArray, ...], batch: tuple[int, ...]) -> ConnectionValues:
+    """:class:`ConnectionValues` viewing batch-last storage with the batch axes first."""
+    return ConnectionValues(*(np.moveaxis(x, -1, 0).reshape(batch + x.shape[:-1]) for x in out))
+
+
+def _connection_columns(mm: FloatArray, dd: FloatArray, out: tuple[FloatArray, ...]) -> None:
+    """A, ∂A, M, ∂M from ``𝓜 (s, s, N)`` and ``∂𝓜 (s, s, n, N)`` into ``out``, batch axis last."""
+    if not np.all(np.isfinite(mm)):
         raise SingularConfigurationError("the model is not defined at this shape (non-finite)")
-    det = np.linalg.det(mgg)
-    scale = np.abs(np.diagonal(mgg, axis1=-2, axis2=-1)).prod(axis=-1)
+    a, da, metric, dmetric = out
+    inverse = _inverse_3x3(mm[:3, :3])
+    mgr, mrr = mm[:3, 3:], mm[3:, 3:]
+    _apply_3x3(inverse, mgr, a)  # (3, n, N)
+    dmgg, dmgr, dmrr = dd[:3, :3], dd[:3, 3:], dd[3:, 3:]  # (…, k, N)
+    rhs = dmgr - sum(dmgg[:, d, None] * a[d][None, :, None] for d in range(3))  # (3, i, k, N)
+    _apply_3x3(inverse, rhs, da)
+    full = mrr - sum(mgr[c][:, None] * a[c][None] for c in range(3))
+    np.multiply(full + full.swapaxes(0, 1), 0.5, out=metric)
+    full = dmrr - sum(
+        dmgr[c][:, None] * a[c][None, :, None] + mgr[c][:, None, None] * da[c][None]
+        for c in range(3)
+    )
+    np.multiply(full + full.swapaxes(0, 1), 0.5, out=dmetric)
+
+
+def _inverse_3x3(g: FloatArray) -> FloatArray:
+    """Closed-form inverse of ``g (3, 3, N)`` (adjugate over determinant); raises where singular."""
+    i1, i2 = [1, 2, 0], [2, 0, 1]
+    rows1, rows2 = g[i1], g[i2]
+    cofactor = rows1[:, i1] * rows2[:, i2] - rows1[:, i2] * rows2[:, i1]
+    det = g[0, 0] * cofactor[0, 0] + g[0, 1] * cofactor[0, 1] + g[0, 2] * cofactor[0, 2]
+    scale = np.abs(g[0, 0] * g[1, 1] * g[2, 2])
     if np.any(~(np.abs(det) > 1e-12 * np.maximum(scale, 1e-300))):
         raise SingularConfigurationError(
             "the locked inertia (or drag) of the body frame is singular at this shape"
         )
-    inverse = np.linalg.inv(mgg)
-    a = inverse @ mgr
-    dmgg = np.moveaxis(dm[..., :3, :3, :], -1, -3)  # (..., n, 3, 3)
-    dmgr = np.moveaxis(dm[..., :3, 3:, :], -1, -3)  # (..., n, 3, n)
-    dmrr = np.moveaxis(dm[..., 3:, 3:, :], -1, -3)  # (..., n, n, n)
-    da = inverse[..., None, :, :] @ (dmgr - dmgg @ a[..., None, :, :])  # (..., k, 3, n)
-    metric = mrr - np.swapaxes(mgr, -1, -2) @ a
-    metric = 0.5 * (metric + np.swapaxes(metric, -1, -2))
-    dmetric = (
-        dmrr
-        - np.swapaxes(dmgr, -1, -2) @ a[..., None, :, :]
-        - np.swapaxes(mgr, -1, -2)[..., None, :, :] @ da
-    )
-    dmetric = 0.5 * (dmetric + np.swapaxes(dmetric, -1, -2))
-    return ConnectionValues(
-        connection=a,
-        connection_derivative=np.moveaxis(da, -3, -1),
-        metric=metric,
-        metric_derivative=np.moveaxis(dmetric, -3, -1),
-    )
+    return cofactor.swapaxes(0, 1) / det
+
+
+def _apply_3x3(matrix: FloatArray, x: FloatArray, out: FloatArray) -> None:
+    """``out = matrix (3, 3, N) @ x (3, …, N)`` over the first axes."""
+    extra = (None,) * (x.ndim - 2)
+    np.multiply(matrix[:, 0][(slice(None), *extra)], x[0][None], out=out)
+    for d in (1, 2):
+        out += matrix[:, d][(slice(None), *extra)] * x[d][None]
 
 
 class LocalConnection:
@@ -204,7 +237,16 @@ class LocalConnection:
         """
         pts = self.locomotor.points(r)
         self.locomotor.check_shape(pts)
-        return connection_from_pfaffian(*self.locomotor.pfaffian(pts))
+        n = self.dim
+        flat = pts.reshape(-1, n)
+        count = flat.shape[0]
+        out = _columns_out(n, count)
+        for lo in range(0, count, CHUNK_POINTS):  # chunks keep the temporaries in cache
+            part = slice(lo, lo + CHUNK_POINTS)
+            m, dm = self.locomotor.pfaffian(flat[part])
+            mm, dd = np.moveaxis(m, 0, -1), np.moveaxis(dm, 0, -1)  # views when batch-last
+            _connection_columns(mm, dd, tuple(x[..., part] for x in out))
+        return _values_view(out, pts.shape[:-1])
 
     def metric(self, q: ArrayLike) -> FloatArray:
         """The reduced metric, exact (from the Pfaffian).

@@ -5,7 +5,8 @@ Joint angles follow eqs. 4.38–4.40: ``α_j`` is the orientation of link ``j+1`
 three-link chain at orientation θ, link 1 is at ``θ − α1`` and link 3 at ``θ + α2``. Element
 poses are written symbolically (sympy) in the frame of link 1, moved into the chosen body frame,
 differentiated exactly and compiled to vectorised NumPy (and CasADi) through
-:class:`~geomotion.mechanics.symbolic.CompiledArray`.
+:class:`~geomotion.mechanics.symbolic.CompiledArray`; the Pfaffian of a batch comes from the same
+kinematics in closed form (:func:`~geomotion.mechanics._planar_pfaffian.chain_elements`).
 
 Body frames: ``link:K`` (centre of link K, along it), ``link:K:start`` / ``link:K:end`` (its
 proximal / distal joint, along it), ``tail`` (= ``link:1:start``), ``head`` (= ``link:N:end``),
@@ -28,6 +29,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SingularConfigurationError, SpecificationError
+from geomotion.mechanics._planar_pfaffian import PlanarElements, chain_elements
 from geomotion.mechanics.locomotor import (
     COUPLED_PANELS,
     MAX_CHAIN_LINKS,
@@ -319,10 +321,6 @@ class LinkChain(Locomotor):
         return CompiledArray(self._symbols, sp.Matrix.vstack(*self._jacobians), shared=True)
 
     @cached_property
-    def _stacked_jacobian_derivative(self) -> CompiledArray:
-        return self._stacked_jacobian.jacobian()
-
-    @cached_property
     def _tensors(self) -> FloatArray:
         return np.stack(self.body_tensors())
 
@@ -343,8 +341,17 @@ class LinkChain(Locomotor):
             out[3 * e : 3 * e + 3, 3 * e : 3 * e + 3] = tensor
         return out
 
+    @cached_property
+    def _elements(self) -> tuple[PlanarElements, FloatArray, FloatArray]:
+        """The links as point elements in the body frame, and their along/across weights."""
+        match = _FRAME.match(self.frame)
+        place = (int(match.group(1)) - 1, match.group(2)) if match else None
+        half = np.array([link.length / 2 for link in self.links])
+        masses = np.array([link.mass for link in self.links])
+        return chain_elements(half, masses, self._tensors, self.frame, place)
+
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``(𝓜, ∂𝓜/∂r)``, exact: ``Σ J_eᵀ C_e J_e`` and its product-rule derivative.
+        """``(𝓜, ∂𝓜/∂r)``, exact: ``Σ J_eᵀ C_e J_e`` and its derivative (closed-form kinematics).
 
         Parameters
         ----------
@@ -359,12 +366,14 @@ class LinkChain(Locomotor):
             ``∂𝓜/∂r_k`` in the last axis.
         """
         pts = self.points(r)
-        jac = self._stacked_jacobian(pts)  # (..., 3N, m)
-        djac = np.moveaxis(self._stacked_jacobian_derivative(pts), -1, -3)  # (..., k, 3N, m)
-        tj = self._block_tensor @ jac
-        pfaffian = np.swapaxes(jac, -1, -2) @ tj
-        half = np.moveaxis(np.swapaxes(djac, -1, -2) @ tj[..., None, :, :], -3, -1)
-        return pfaffian, half + np.swapaxes(half, -2, -3)
+        n = self.shape_dim
+        batch = pts.shape[:-1]
+        body, along, across = self._elements
+        m, dm = body.pfaffian(pts.reshape(-1, n).T, along, across)
+        return (
+            np.moveaxis(m, -1, 0).reshape(batch + (3 + n, 3 + n)),
+            np.moveaxis(dm, -1, 0).reshape(batch + (3 + n, 3 + n, n)),
+        )
 
     def pfaffian_casadi(self, r: Any) -> Any:
         """The Pfaffian as a CasADi expression (for the gait optimizers).

@@ -12,9 +12,11 @@ Each backbone point is an element with a per-unit-length tensor (:func:`strip_te
 (``viscous``), drag weighted by a Gaussian contact distribution (``viscous-contact``,
 eqs. A.12–A.14), or body inertia plus the cross-flow added mass of a slender body
 (``ideal-fluid``). The Pfaffian and its exact derivative are evaluated in vectorised NumPy from
-hand-derived first and second derivatives of the backbone kinematics; the same model written in
-CasADi (:meth:`Serpenoid.pfaffian_ad`, automatic differentiation) serves the optimizers and checks
-the NumPy path to round-off in the tests.
+hand-derived first and second derivatives of the backbone kinematics, the nodes taken as the
+point elements of :mod:`geomotion.mechanics._planar_pfaffian` (batch axis last, sums over the
+nodes as matrix products); the same model written in CasADi (:meth:`Serpenoid.pfaffian_ad`,
+automatic differentiation) serves the optimizers and checks the NumPy path to round-off in the
+tests.
 
 Body frames: ``com`` (centroid at the mean tangent angle; the default), ``middle`` (the point
 ``s = L/2``, along the tangent), ``head`` (``s = L``), ``tail`` (``s = 0``).
@@ -32,6 +34,7 @@ from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError
+from geomotion.mechanics._planar_pfaffian import PlanarElements
 from geomotion.mechanics.locomotor import (
     MAX_SERPENOID_NODES,
     Locomotor,
@@ -293,45 +296,52 @@ class Serpenoid(Locomotor):
         return m, dm
 
     @cached_property
-    def _tables(self) -> dict[str, FloatArray]:
+    def _elements(self) -> tuple[PlanarElements, FloatArray, FloatArray]:
+        """The backbone as point elements, their quadrature weights and ∂κ/∂α (K, 2)."""
         s, q = spectral_integration(self.nodes, self.length)
         k = 2.0 * np.pi * self.wavelengths / self.length
         modes = np.column_stack([(1.0 - np.cos(k * s)) / k, np.sin(k * s) / k])  # ∂θ/∂α
         curvature = np.column_stack([np.sin(k * s), np.cos(k * s)])  # ∂κ/∂α
-        return {"q": q, "w": q[-1], "S": modes, "K": curvature}
-
-    def _frame(self, values: FloatArray, first: FloatArray, second: FloatArray) -> tuple:
-        """Frame value and derivatives of a nodal field (com: arc-length mean; else a node)."""
+        weights = q[-1]
         if self.frame == "com":
-            w = self._tables["w"] / self.length
-            return values @ w, first @ w, second @ w
-        index = {"tail": 0, "head": self.nodes - 1, "middle": self.nodes // 2}[self.frame]
-        return values[..., index], first[..., index], second[..., index]
+            frame = weights / self.length
+        else:
+            frame = np.zeros(self.nodes)
+            frame[{"tail": 0, "head": self.nodes - 1, "middle": self.nodes // 2}[self.frame]] = 1.0
+        body = PlanarElements(q, modes, frame, np.zeros(self.nodes), frame)
+        return body, weights, curvature
 
-    def _contact_weights(self, pts: FloatArray) -> tuple[FloatArray, FloatArray]:
-        """Contact weight G (N, K) and ∂G/∂α (N, K, 2) (eqs. A.12–A.14)."""
-        modes = self._tables["K"]
-        count = pts.shape[0]
-        if self.contact == "normal":
-            return np.ones((count, self.nodes)), np.zeros((count, self.nodes, 2))
-        kappa = pts @ modes.T
-        norm = np.sqrt(np.sum(pts**2, axis=1) + self.contact_scale**2)[:, None]
-        big = kappa / norm
-        dbig = modes[None, :, :] / norm[..., None] - (kappa / norm**3)[..., None] * pts[:, None, :]
+    def _contact_weights(self, r: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """Contact weight G (K, N) and ∂ log G/∂α (2, K, N) at ``r (2, N)`` (eqs. A.12–A.14).
+
+        ``K = κ/ν`` with ``ν = √(‖α‖² + α₀²)``: ``∂K/∂α_k = (∂κ/∂α_k − K α_k/ν)/ν``.
+        """
+        modes = self._elements[2]
+        inverse = 1.0 / np.sqrt(r[0] ** 2 + r[1] ** 2 + self.contact_scale**2)
+        big = (modes @ r) * inverse
         if self.contact == "elbow-up":
             weight = np.exp(-self.sharpness * big**2)
-            return weight, (-2.0 * self.sharpness * big * weight)[..., None] * dbig
-        if self.smoothing:
-            size = np.sqrt(big**2 + self.smoothing**2)
-            dsize = big / size
+            slope = (-2.0 * self.sharpness * inverse) * big  # ∂ log G/∂K / ν
         else:
-            size, dsize = np.abs(big), np.sign(big)
-        weight = np.exp(-self.sharpness * (size - 1.0) ** 2)
-        slope = -2.0 * self.sharpness * (size - 1.0) * dsize * weight
-        return weight, slope[..., None] * dbig
+            if self.smoothing:
+                size = np.sqrt(big**2 + self.smoothing**2)
+                dsize = big / size
+            else:
+                size, dsize = np.abs(big), np.sign(big)
+            weight = np.exp(-self.sharpness * (size - 1.0) ** 2)
+            slope = (-2.0 * self.sharpness * inverse) * (size - 1.0) * dsize
+        gradient = np.empty((2,) + big.shape)
+        for k in range(2):
+            np.multiply(big, r[k] * inverse, out=gradient[k])
+            np.subtract(modes[:, k, None], gradient[k], out=gradient[k])
+            gradient[k] *= slope
+        return weight, gradient
 
     def pfaffian(self, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """``(𝓜, ∂𝓜/∂r)``, exact, vectorised NumPy; equals :meth:`pfaffian_ad` to round-off.
+
+        The backbone nodes are point elements of :mod:`geomotion.mechanics._planar_pfaffian`
+        (their weights along and across the body include the Clenshaw–Curtis weights).
 
         Parameters
         ----------
@@ -347,108 +357,27 @@ class Serpenoid(Locomotor):
         """
         pts = self.points(r)
         batch = pts.shape[:-1]
-        a = pts.reshape(-1, 2)
-        t = self._tables
-        q, modes = t["q"].T, t["S"]
-        theta = a @ modes.T  # (N, K)
-        c, s = np.cos(theta), np.sin(theta)
-        pos = np.stack([c @ q, s @ q], axis=1)  # (N, 2, K)
-        d1 = np.stack(
-            [np.stack([(-s * modes[:, j]) @ q, (c * modes[:, j]) @ q], axis=1) for j in range(2)],
-            axis=-1,
-        )  # (N, 2, K, j)
-        d2 = np.empty(pos.shape + (2, 2))
-        for j in range(2):
-            for k in range(2):
-                mm = modes[:, j] * modes[:, k]
-                d2[..., j, k] = np.stack([(-c * mm) @ q, (-s * mm) @ q], axis=1)
-        centre, dcentre, d2centre = self._frame(
-            pos, d1.swapaxes(-1, -2), d2.reshape(d2.shape[:3] + (4,)).swapaxes(-1, -2)
-        )
-        phi, _, _ = self._frame(theta, theta, theta)
-        dphi = self._frame(modes.T, modes.T, modes.T)[0]  # (2,) constant
-        rel = pos - centre[..., None]
-        drel = d1 - dcentre[:, :, None, :]
-        d2rel = d2 - d2centre.reshape(-1, 2, 1, 2, 2)
-        cp, sp_ = np.cos(phi)[:, None], np.sin(phi)[:, None]
-
-        def rot(v: FloatArray) -> FloatArray:
-            """R(−φ) applied to (N, 2, K, ...) vectors."""
-            extra = (None,) * (v.ndim - 3)
-            cc, ss = cp[(..., *extra)], sp_[(..., *extra)]
-            return np.stack([cc * v[:, 0] + ss * v[:, 1], -ss * v[:, 0] + cc * v[:, 1]], axis=1)
-
-        qq = rot(rel)  # (N, 2, K)
-        perp_q = np.stack([-qq[:, 1], qq[:, 0]], axis=1)
-        dq = rot(drel) - perp_q[..., None] * dphi  # (N, 2, K, j)
-        rot_drel = rot(drel)
-        d2q = rot(d2rel)
-        for j in range(2):
-            for k in range(2):
-                turned = np.stack([-rot_drel[:, 1, :, j], rot_drel[:, 0, :, j]], axis=1)
-                dq_perp = np.stack([-dq[:, 1, :, k], dq[:, 0, :, k]], axis=1)
-                d2q[..., j, k] -= dphi[k] * turned + dphi[j] * dq_perp
-        rel_angle = theta - phi[:, None]
-        tilt = modes - dphi  # ∂θ_rel/∂α, (K, 2)
-        ct, st = np.cos(rel_angle), np.sin(rel_angle)
-        qx, qy = qq[:, 0], qq[:, 1]
-        row1 = np.concatenate(
-            [
-                np.stack([ct, st, -ct * qy + st * qx], axis=-1),
-                ct[..., None] * dq[:, 0] + st[..., None] * dq[:, 1],
-            ],
-            axis=-1,
-        )  # (N, K, 5)
-        row2 = np.concatenate(
-            [
-                np.stack([-st, ct, st * qy + ct * qx], axis=-1),
-                -st[..., None] * dq[:, 0] + ct[..., None] * dq[:, 1],
-            ],
-            axis=-1,
-        )
-        drow1 = np.empty(row1.shape + (2,))
-        drow2 = np.empty(row2.shape + (2,))
-        for k in range(2):
-            tk = tilt[:, k]
-            dqx, dqy = dq[:, 0, :, k], dq[:, 1, :, k]
-            drow1[..., 0, k] = -st * tk
-            drow1[..., 1, k] = ct * tk
-            drow1[..., 2, k] = st * tk * qy - ct * dqy + ct * tk * qx + st * dqx
-            drow2[..., 0, k] = -ct * tk
-            drow2[..., 1, k] = -st * tk
-            drow2[..., 2, k] = ct * tk * qy + st * dqy - st * tk * qx + ct * dqx
-            for j in range(2):
-                ax, ay = dq[:, 0, :, j], dq[:, 1, :, j]
-                bx, by = d2q[:, 0, :, j, k], d2q[:, 1, :, j, k]
-                drow1[..., 3 + j, k] = -st * tk * ax + ct * bx + ct * tk * ay + st * by
-                drow2[..., 3 + j, k] = -ct * tk * ax - st * bx - st * tk * ay + ct * by
+        shapes = pts.reshape(-1, 2).T
+        body, weights, _ = self._elements
         medium = self.medium
-        w = t["w"]
+        gradient = None
         if medium.kind == "viscous":
-            weight, dweight = self._contact_weights(a)
-            c1 = medium.drag * weight
-            c2 = medium.drag * medium.drag_ratio * weight
-            dc1 = medium.drag * dweight
-            dc2 = medium.drag * medium.drag_ratio * dweight
+            along = medium.drag * weights
+            across = along * medium.drag_ratio
+            if self.contact != "normal":
+                contact, gradient = self._contact_weights(shapes)
+                along, across = along[:, None] * contact, across[:, None] * contact
         else:
             added = (
                 np.pi * medium.density * self.half_depth**2 if medium.name == "ideal-fluid" else 0.0
             )
-            c1 = np.full(theta.shape, self.line_density)
-            c2 = np.full(theta.shape, self.line_density + added)
-            dc1 = dc2 = np.zeros(theta.shape + (2,))
-        w1, w2 = w * c1, w * c2
-        r1t, r2t = row1.swapaxes(1, 2), row2.swapaxes(1, 2)  # (N, 5, K)
-        t1, t2 = w1[..., None] * row1, w2[..., None] * row2  # (N, K, 5)
-        m = r1t @ t1 + r2t @ t2
-        half = np.moveaxis(drow1, -1, 1).swapaxes(-1, -2) @ t1[:, None]  # (N, l, 5, 5)
-        half += np.moveaxis(drow2, -1, 1).swapaxes(-1, -2) @ t2[:, None]
-        dm = half + half.swapaxes(-1, -2)
-        for k in range(2):
-            dm[:, k] += r1t @ ((w * dc1[..., k])[..., None] * row1)
-            dm[:, k] += r2t @ ((w * dc2[..., k])[..., None] * row2)
-        dm = np.moveaxis(dm, 1, -1)
-        return m.reshape(batch + (5, 5)), dm.reshape(batch + (5, 5, 2))
+            along = self.line_density * weights
+            across = (self.line_density + added) * weights
+        m, dm = body.pfaffian(shapes, along, across, gradient)
+        return (
+            np.moveaxis(m, -1, 0).reshape(batch + (5, 5)),
+            np.moveaxis(dm, -1, 0).reshape(batch + (5, 5, 2)),
+        )
 
     def pfaffian_casadi(self, r: Any) -> Any:
         """The Pfaffian as a CasADi expression (for the gait optimizers).
