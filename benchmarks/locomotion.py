@@ -1,9 +1,14 @@
 """Locomotion benchmark: CCF grids, exact displacement, coupled added mass per shape.
 
-Run with ``python benchmarks/locomotion.py``. Prints best-of-N wall times of
+Run with ``python benchmarks/locomotion.py`` (BLAS limited to one thread, as the library's
+command line does). Prints best-of-N wall times of
 
-* the constraint curvature functions (x, y, θ) on a 101×101 shape grid for each three-link
-  system (target ≤ 50 ms), and for the serpenoid continua (33 Chebyshev points),
+* the constraint curvature functions (x, y, θ) with exact derivatives on a 101×101 shape grid
+  and at 256 random shapes (the gait optimizer's batch size), for each three-link system
+  (target ≤ 10 ms on the grid) and the serpenoid continua (33 Chebyshev points; target ≤ 50 ms),
+  beside the implementation before issue 16 (``tests/locomotion/ccf_reference.py``: generated
+  link Jacobians and stacked small matmuls, the serpenoid's (N, 2, K, …) arrays,
+  ``np.linalg.inv``) measured in the same run,
 * the exact displacement (SE(2) reconstruction, rtol 1e-10) of a circle gait, against DOP853
   with one connection evaluation per right-hand side,
 * the coupled potential-flow added mass of the three-link swimmer per shape point (BEM with
@@ -18,12 +23,15 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from geomotion.blas import limit_blas_threads
 from geomotion.locomotion import (
     CircleGait,
     build_connection,
@@ -37,6 +45,22 @@ from geomotion.systems.locomotors import get_locomotor
 
 THREE_LINK = ("floating-snake", "high-re-swimmer", "low-re-swimmer")
 CONTINUA = ("serpenoid-low-re", "serpenoid-high-re", "contact-snake")
+TARGETS = {name: 10.0 for name in THREE_LINK} | {"serpenoid-low-re": 50.0, "contact-snake": 50.0}
+
+
+def previous_ccf() -> Callable[[Any, np.ndarray], np.ndarray] | None:
+    """The CCF pipeline before issue 16 (kept in the tests), or None outside a checkout."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+    try:
+        from tests.locomotion import ccf_reference as reference
+    except ImportError:
+        return None
+
+    def ccf(conn: Any, mesh: np.ndarray) -> np.ndarray:
+        values = reference.reference_values(conn.locomotor, mesh)
+        return reference.constraint_curvature(values)
+
+    return ccf
 
 
 def best(func: Callable[[], Any], repeats: int) -> float:
@@ -81,24 +105,41 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args()
 
-    print(f"CCF (x, y, θ) on a {args.grid}×{args.grid} grid, exact derivatives vs finite diff.")
+    limit_blas_threads(1)
+    previous = previous_ccf()
+    print(
+        f"CCF (x, y, θ) with exact derivatives on a {args.grid}×{args.grid} grid and at 256 "
+        f"shapes, best of {args.repeats}: now | before issue 16 (same run) | finite differences"
+    )
     for name in THREE_LINK + CONTINUA:
         conn = build_connection(get_locomotor(name))
         lo, hi = conn.shape_range
         inset = 1e-4 * (hi - lo)  # room for the finite-difference baseline's steps
         _, mesh = shape_grid([(lo + inset, hi - inset)] * 2, args.grid)
-        repeats = args.repeats if name in THREE_LINK else 1
-        exact = best(lambda c=conn, m=mesh: constraint_curvature(c.values(m)), repeats)
-        fd = best(lambda c=conn, m=mesh: finite_difference_ccf(c, m), repeats)
+        batch = np.random.default_rng(0).uniform(lo + inset, hi - inset, (256, 2))
+        exact = best(lambda c=conn, m=mesh: constraint_curvature(c.values(m)), args.repeats)
+        small = best(lambda c=conn, m=batch: constraint_curvature(c.values(m)), 10 * args.repeats)
+        fd = best(lambda c=conn, m=mesh: finite_difference_ccf(c, m), args.repeats)
         gap = np.max(
             np.abs(
                 finite_difference_ccf(conn, mesh) - constraint_curvature(conn.values(mesh))[..., 0]
             )
         )
-        target = "  (target ≤ 50 ms)" if name in THREE_LINK else ""
+        before = ""
+        if previous is not None and hasattr(conn, "locomotor"):  # (a table has no former path)
+            old = best(lambda c=conn, m=mesh: previous(c, m), args.repeats)
+            old_small = best(lambda c=conn, m=batch: previous(c, m), 10 * args.repeats)
+            now, then = constraint_curvature(conn.values(mesh)), previous(conn, mesh)
+            change = np.max(np.abs(now - then)) / np.max(np.abs(then))
+            before = (
+                f" | before {old * 1e3:6.1f} ms (×{old / exact:.1f}; 256: "
+                f"{old_small * 1e3:.2f} ms, ×{old_small / small:.1f}; max |ΔD|/|D| {change:.0e})"
+            )
+        target = f"  (target ≤ {TARGETS[name]:g} ms)" if name in TARGETS else ""
         print(
-            f"  {name:<20} {exact * 1e3:8.1f} ms   finite differences {fd * 1e3:8.1f} ms "
-            f"(×{fd / exact:.1f}, max |ΔD| {gap:.1e}){target}"
+            f"  {name:<18} {exact * 1e3:6.1f} ms (256: {small * 1e3:.2f} ms){before} | "
+            f"finite differences {fd * 1e3:6.1f} ms (×{fd / exact:.1f}, max |ΔD| {gap:.1e})"
+            f"{target}"
         )
 
     print("exact displacement of a circle gait (centre 0,0, radius 1, rtol 1e-10)")

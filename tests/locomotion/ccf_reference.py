@@ -8,6 +8,7 @@ them to round-off; ``benchmarks/locomotion.py`` times them beside the library.
 
 from __future__ import annotations
 
+import weakref
 from functools import cache
 from typing import Any
 
@@ -40,6 +41,16 @@ def _cached_tables(nodes: int, length: float, wavelengths: float) -> dict[str, F
 
 def _tables(body: Any) -> dict[str, FloatArray]:
     return _cached_tables(body.nodes, body.length, body.wavelengths)
+
+
+_DERIVATIVES: weakref.WeakKeyDictionary[Any, Any] = weakref.WeakKeyDictionary()
+
+
+def _jacobian_derivative(chain: Any) -> Any:
+    """The former ``LinkChain._stacked_jacobian_derivative`` (cached per chain, as it was)."""
+    if chain not in _DERIVATIVES:
+        _DERIVATIVES[chain] = chain._stacked_jacobian.jacobian()
+    return _DERIVATIVES[chain]
 
 
 def _frame(body: Any, values: FloatArray, first: FloatArray, second: FloatArray) -> tuple:
@@ -184,7 +195,7 @@ def chain_pfaffian(chain: Any, r: ArrayLike) -> tuple[FloatArray, FloatArray]:
     """``LinkChain.pfaffian`` before issue 16 (generated link Jacobians, stacked matmuls)."""
     pts = chain.points(r)
     jac = chain._stacked_jacobian(pts)  # (..., 3N, m)
-    djac = np.moveaxis(chain._stacked_jacobian.jacobian()(pts), -1, -3)  # (..., k, 3N, m)
+    djac = np.moveaxis(_jacobian_derivative(chain)(pts), -1, -3)  # (..., k, 3N, m)
     tj = chain._block_tensor @ jac
     pfaffian = np.swapaxes(jac, -1, -2) @ tj
     half = np.moveaxis(np.swapaxes(djac, -1, -2) @ tj[..., None, :, :], -3, -1)

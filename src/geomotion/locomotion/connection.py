@@ -147,8 +147,8 @@ def connection_from_pfaffian(m: FloatArray, dm: FloatArray) -> ConnectionValues:
         its closed-form adjugate over its determinant, evaluated with the batch axis last.
     """
     size = m.shape[-1]  # batch axis last below (a view when the Pfaffian was computed that way)
-    mm = np.moveaxis(np.reshape(m, (-1, size, size)), 0, -1)
-    dd = np.moveaxis(np.reshape(dm, (-1, size, size, size - 3)), 0, -1)
+    mm = np.reshape(m, (-1, size, size)).transpose(1, 2, 0)
+    dd = np.reshape(dm, (-1, size, size, size - 3)).transpose(1, 2, 3, 0)
     out = _columns_out(size - 3, mm.shape[-1])
     _connection_columns(mm, dd, out)
     return _values_view(out, m.shape[:-2])
@@ -160,12 +160,13 @@ def _columns_out(n: int, count: int) -> tuple[FloatArray, ...]:
 
 def _values_view(out: tuple[FloatArray, ...], batch: tuple[int, ...]) -> ConnectionValues:
     """:class:`ConnectionValues` viewing batch-last storage with the batch axes first."""
-    return ConnectionValues(*(np.moveaxis(x, -1, 0).reshape(batch + x.shape[:-1]) for x in out))
+    views = (x.transpose((x.ndim - 1, *range(x.ndim - 1))) for x in out)
+    return ConnectionValues(*(v.reshape(batch + v.shape[1:]) for v in views))
 
 
 def _connection_columns(mm: FloatArray, dd: FloatArray, out: tuple[FloatArray, ...]) -> None:
     """A, ∂A, M, ∂M from ``𝓜 (s, s, N)`` and ``∂𝓜 (s, s, n, N)`` into ``out``, batch axis last."""
-    if not np.all(np.isfinite(mm)):
+    if not np.isfinite(mm).all():
         raise SingularConfigurationError("the model is not defined at this shape (non-finite)")
     a, da, metric, dmetric = out
     inverse = _inverse_3x3(mm[:3, :3])
@@ -190,7 +191,7 @@ def _inverse_3x3(g: FloatArray) -> FloatArray:
     cofactor = rows1[:, i1] * rows2[:, i2] - rows1[:, i2] * rows2[:, i1]
     det = g[0, 0] * cofactor[0, 0] + g[0, 1] * cofactor[0, 1] + g[0, 2] * cofactor[0, 2]
     scale = np.abs(g[0, 0] * g[1, 1] * g[2, 2])
-    if np.any(~(np.abs(det) > 1e-12 * np.maximum(scale, 1e-300))):
+    if not (np.abs(det) > 1e-12 * np.maximum(scale, 1e-300)).all():
         raise SingularConfigurationError(
             "the locked inertia (or drag) of the body frame is singular at this shape"
         )
@@ -237,14 +238,12 @@ class LocalConnection:
         """
         pts = self.locomotor.points(r)
         self.locomotor.check_shape(pts)
-        n = self.dim
-        flat = pts.reshape(-1, n)
-        count = flat.shape[0]
-        out = _columns_out(n, count)
-        for lo in range(0, count, CHUNK_POINTS):  # chunks keep the temporaries in cache
+        flat = pts.reshape(-1, self.dim)
+        out = _columns_out(self.dim, flat.shape[0])
+        for lo in range(0, flat.shape[0], CHUNK_POINTS):  # chunks keep the temporaries in cache
             part = slice(lo, lo + CHUNK_POINTS)
             m, dm = self.locomotor.pfaffian(flat[part])
-            mm, dd = np.moveaxis(m, 0, -1), np.moveaxis(dm, 0, -1)  # views when batch-last
+            mm, dd = m.transpose(1, 2, 0), dm.transpose(1, 2, 3, 0)  # views when batch-last
             _connection_columns(mm, dd, tuple(x[..., part] for x in out))
         return _values_view(out, pts.shape[:-1])
 

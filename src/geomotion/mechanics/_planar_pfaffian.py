@@ -25,6 +25,7 @@ Pfaffian is evaluated in the body frame directly (no per-shape change of frame).
 
 from __future__ import annotations
 
+import math
 import threading
 
 import numpy as np
@@ -190,7 +191,7 @@ class _Work:
         self.store: dict[str, FloatArray] = {}
 
     def take(self, name: str, shape: tuple[int, ...]) -> FloatArray:
-        size = int(np.prod(shape))
+        size = math.prod(shape)
         flat = self.store.get(name)
         if flat is None or flat.size < size:
             flat = self.store[name] = np.empty(size)

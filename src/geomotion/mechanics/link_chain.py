@@ -371,8 +371,8 @@ class LinkChain(Locomotor):
         body, along, across = self._elements
         m, dm = body.pfaffian(pts.reshape(-1, n).T, along, across)
         return (
-            np.moveaxis(m, -1, 0).reshape(batch + (3 + n, 3 + n)),
-            np.moveaxis(dm, -1, 0).reshape(batch + (3 + n, 3 + n, n)),
+            m.transpose(2, 0, 1).reshape(batch + (3 + n, 3 + n)),
+            dm.transpose(3, 0, 1, 2).reshape(batch + (3 + n, 3 + n, n)),
         )
 
     def pfaffian_casadi(self, r: Any) -> Any:

@@ -375,8 +375,8 @@ class Serpenoid(Locomotor):
             across = (self.line_density + added) * weights
         m, dm = body.pfaffian(shapes, along, across, gradient)
         return (
-            np.moveaxis(m, -1, 0).reshape(batch + (5, 5)),
-            np.moveaxis(dm, -1, 0).reshape(batch + (5, 5, 2)),
+            m.transpose(2, 0, 1).reshape(batch + (5, 5)),
+            dm.transpose(3, 0, 1, 2).reshape(batch + (5, 5, 2)),
         )
 
     def pfaffian_casadi(self, r: Any) -> Any:
