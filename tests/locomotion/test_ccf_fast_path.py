@@ -132,6 +132,15 @@ def test_chunked_batches_equal_one_pass(name, monkeypatch):
     close(chunked.connection_derivative, old.connection_derivative, 1e-12)
 
 
+@pytest.mark.parametrize("name", ["floating-snake", "serpenoid-low-re"])
+def test_an_empty_batch_gives_empty_values(name):
+    conn = build_connection(get_locomotor(name))
+    values = conn.values(np.zeros((0, 2)))
+    assert values.connection.shape == (0, 3, 2) and values.metric_derivative.shape == (0, 2, 2, 2)
+    m, dm = conn.locomotor.pfaffian(np.zeros((0, 2)))
+    assert m.shape == (0, 5, 5) and dm.shape == (0, 5, 5, 2)
+
+
 def test_results_do_not_share_the_reused_work_arrays():
     conn = build_connection(get_locomotor("serpenoid-low-re"))
     first = conn.values(np.array([[1.0, 2.0], [3.0, -1.0]]))

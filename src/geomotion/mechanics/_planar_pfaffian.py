@@ -76,7 +76,8 @@ class PlanarElements:
         self.slopes = s
         self.pairs = {(j, k): index for index, (j, k) in enumerate(_pairs(n))}
         modes = [ones] + [s[:, j] for j in range(n)] + [s[:, j] * s[:, k] for j, k in _pairs(n)]
-        # rows of the two integration products: q, ∂q/∂r_j (as J⁻¹), ∂²q/∂r_j∂r_k
+        # rows of the two integration products ("levels"): q, then ∂q/∂r_j, then ∂²q/∂r_j∂r_k;
+        # x comes from the cos rows and y from the sin rows, except for ∂q/∂r_j = Q S_j J t
         sign_c = [1.0] + [1.0] * n + [-1.0] * len(self.pairs)
         sign_s = [1.0] + [-1.0] * n + [-1.0] * len(self.pairs)
         self.cos_rows = np.vstack([q * (f * m) for f, m in zip(sign_c, modes, strict=True)])
@@ -139,7 +140,7 @@ class PlanarElements:
         m = np.empty((3 + n, 3 + n, points))
         dm = np.empty((3 + n, 3 + n, n, points))
         chunks = max(1, -(-points * self.footprint // WORK_ENTRIES))
-        step = -(-points // chunks)
+        step = max(1, -(-points // chunks))
         work = self._work.__dict__.setdefault("work", _Work())
         for lo in range(0, points, step):
             part = slice(lo, lo + step)
@@ -166,7 +167,8 @@ class PlanarElements:
         levels = work.take("levels", (2, self.levels, count, points))
         np.matmul(self.cos_rows, cos, out=levels[0].reshape(-1, points))
         np.matmul(self.sin_rows, sin, out=levels[1].reshape(-1, points))
-        left = _left_vectors(self, levels, log_gradient, work)
+        half_gradient = None if log_gradient is None else 0.5 * log_gradient
+        left = _left_vectors(self, levels, half_gradient, work)
         sigma = _tensor_columns(left[: n + 1], cos, sin, along, across, work)
         sums = np.matmul(self.sums, sigma, out=work.take("sums", (size, 2, 1 + n, points)))
         m[0], m[1] = sums[:, 0, 0], sums[:, 1, 0]  # Σ σ_d
@@ -175,8 +177,8 @@ class PlanarElements:
         half = work.take("half", (size, size, n, points))
         np.negative(sums[:, 1, 1:], out=half[0])
         half[1] = sums[:, 0, 1:]
-        if log_gradient is not None:  # ½ Σ ℓ_k σ_d (the weights' gradient, rows 0 and 1)
-            half[:2] += np.einsum("ken,dxen->xdkn", 0.5 * log_gradient, sigma)
+        if half_gradient is not None:  # ½ Σ ℓ_k σ_d (the weights' gradient, rows 0 and 1)
+            half[:2] += np.einsum("ken,dxen->xdkn", half_gradient, sigma)
         rows = left[n + 1 :].reshape((n + 1, n) + left.shape[1:])  # L_{c,k}
         np.einsum("ckxen,dxen->cdkn", rows, sigma, out=half[2:])  # Σ L_{c,k} · σ_d
         np.add(half, half.swapaxes(0, 1), out=dm)
@@ -299,7 +301,7 @@ def _tensor_columns(
 
 
 def _left_vectors(
-    body: PlanarElements, levels: FloatArray, log_gradient: FloatArray | None, work: _Work
+    body: PlanarElements, levels: FloatArray, half_gradient: FloatArray | None, work: _Work
 ) -> FloatArray:
     """The vectors dotted with the ``σ_d``: ``u_c`` (c ≥ 2), then ``L_{c,k}``.
 
@@ -326,8 +328,8 @@ def _left_vectors(
     for j in range(n):
         for k in range(n):
             shape[j, k] += levels[:, body.hessian_levels[j, k]]  # + ∂_j∂_k q
-    if log_gradient is not None:
+    if half_gradient is not None:
         scaled = work.take("scaled", (n + 1, n) + left.shape[1:])
-        np.multiply(left[: n + 1, None], 0.5 * log_gradient[None, :, None], out=scaled)
+        np.multiply(left[: n + 1, None], half_gradient[None, :, None], out=scaled)
         left[n + 1 :] += scaled.reshape(left[n + 1 :].shape)
     return left
