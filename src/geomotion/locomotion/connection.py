@@ -171,16 +171,13 @@ def _connection_columns(mm: FloatArray, dd: FloatArray, out: tuple[FloatArray, .
     a, da, metric, dmetric = out
     inverse = _inverse_3x3(mm[:3, :3])
     mgr, mrr = mm[:3, 3:], mm[3:, 3:]
-    _apply_3x3(inverse, mgr, a)  # (3, n, N)
     dmgg, dmgr, dmrr = dd[:3, :3], dd[:3, 3:], dd[3:, 3:]  # (…, k, N)
-    rhs = dmgr - sum(dmgg[:, d, None] * a[d][None, :, None] for d in range(3))  # (3, i, k, N)
-    _apply_3x3(inverse, rhs, da)
-    full = mrr - sum(mgr[c][:, None] * a[c][None] for c in range(3))
+    np.einsum("cdn,din->cin", inverse, mgr, out=a)
+    rhs = dmgr - np.einsum("cdkn,din->cikn", dmgg, a)  # (3, i, k, N)
+    np.einsum("cdn,dikn->cikn", inverse, rhs, out=da)
+    full = mrr - np.einsum("cin,cjn->ijn", mgr, a)
     np.multiply(full + full.swapaxes(0, 1), 0.5, out=metric)
-    full = dmrr - sum(
-        dmgr[c][:, None] * a[c][None, :, None] + mgr[c][:, None, None] * da[c][None]
-        for c in range(3)
-    )
+    full = dmrr - np.einsum("cikn,cjn->ijkn", dmgr, a) - np.einsum("cin,cjkn->ijkn", mgr, da)
     np.multiply(full + full.swapaxes(0, 1), 0.5, out=dmetric)
 
 
@@ -196,14 +193,6 @@ def _inverse_3x3(g: FloatArray) -> FloatArray:
             "the locked inertia (or drag) of the body frame is singular at this shape"
         )
     return cofactor.swapaxes(0, 1) / det
-
-
-def _apply_3x3(matrix: FloatArray, x: FloatArray, out: FloatArray) -> None:
-    """``out = matrix (3, 3, N) @ x (3, …, N)`` over the first axes."""
-    extra = (None,) * (x.ndim - 2)
-    np.multiply(matrix[:, 0][(slice(None), *extra)], x[0][None], out=out)
-    for d in (1, 2):
-        out += matrix[:, d][(slice(None), *extra)] * x[d][None]
 
 
 class LocalConnection:
