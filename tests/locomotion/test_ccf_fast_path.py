@@ -154,6 +154,20 @@ def test_results_do_not_share_the_reused_work_arrays():
     np.testing.assert_array_equal(m, m_kept)
 
 
+def test_bodies_share_one_thread_s_work_arrays_without_mixing():
+    """Chains (3 elements) and backbones (33 nodes) take turns on the same work store."""
+    names = ["contact-snake", "floating-snake", "serpenoid-low-re", "low-re-swimmer"]
+    conns = [build_connection(get_locomotor(name)) for name in names]
+    batches = [
+        shapes(conn.locomotor, (n,), n) for conn, n in zip(conns, (700, 3, 40, 2500), strict=True)
+    ]
+    first = [conn.values(r).connection_derivative for conn, r in zip(conns, batches, strict=True)]
+    for conn, r, value in zip(conns[::-1], batches[::-1], first[::-1], strict=True):
+        np.testing.assert_array_equal(conn.values(r).connection_derivative, value)
+        old = reference.reference_values(conn.locomotor, r).connection_derivative
+        close(value, old, 1e-12)
+
+
 def test_threads_get_their_own_work_arrays():
     conn = build_connection(get_locomotor("contact-snake"))
     batches = [np.random.default_rng(seed).uniform(-8, 8, (400, 2)) for seed in range(4)]
@@ -182,7 +196,7 @@ def test_threads_get_their_own_work_arrays():
     ids=["chain", "serpenoid"],
 )
 def test_locomotors_pickle_and_copy_after_use(body):
-    """The per-thread work arrays are not part of a body's state."""
+    """The per-thread work arrays are not part of a body."""
     r = shapes(body, (3,), 17)
     m, dm = body.pfaffian(r)
     for other in (pickle.loads(pickle.dumps(body)), copy.deepcopy(body)):

@@ -37,8 +37,10 @@ from geomotion.errors import SpecificationError
 __all__ = ["WORK_ENTRIES", "PlanarElements", "chain_elements"]
 
 #: numbers in the work arrays of one chunk of shapes (4 MiB): they stay in cache, and they are
-#: kept from call to call (per thread), so that a large batch costs no fresh memory
+#: kept from call to call (one set per thread, shared by all bodies: chunks never nest), so that
+#: a large batch costs no fresh memory (fresh pages cost more than the arithmetic)
 WORK_ENTRIES = 2**19
+_THREAD = threading.local()
 
 
 class PlanarElements:
@@ -98,18 +100,6 @@ class PlanarElements:
         # half of ∂𝓜
         self.footprint = count * (3 + 2 * self.levels + 2 * rows + 2 * size + n + 1)
         self.footprint += 2 * size * (n + 1) + size * size * n
-        self._work = threading.local()
-
-    def __getstate__(self) -> dict[str, object]:
-        """The tables without the per-thread work arrays (pickling, copies)."""
-        state = dict(self.__dict__)
-        del state["_work"]
-        return state
-
-    def __setstate__(self, state: dict[str, object]) -> None:
-        """Restore the tables with fresh per-thread work arrays."""
-        self.__dict__.update(state)
-        self._work = threading.local()
 
     def pfaffian(
         self,
@@ -141,7 +131,7 @@ class PlanarElements:
         dm = np.empty((3 + n, 3 + n, n, points))
         chunks = max(1, -(-points * self.footprint // WORK_ENTRIES))
         step = max(1, -(-points // chunks))
-        work = self._work.__dict__.setdefault("work", _Work())
+        work = _THREAD.__dict__.setdefault("work", _Work())
         for lo in range(0, points, step):
             part = slice(lo, lo + step)
             gradient = None if log_gradient is None else log_gradient[..., part]
