@@ -32,6 +32,7 @@ if TYPE_CHECKING:  # SciPy's splines load with the first table
     from scipy.interpolate import NdBSpline
 
 __all__ = [
+    "CHUNK_POINTS",
     "Connection",
     "ConnectionValues",
     "FrameChange",
@@ -42,6 +43,9 @@ __all__ = [
     "connection_from_pfaffian",
     "shape_grid",
 ]
+
+#: shapes per chunk of :meth:`LocalConnection.values` (Pfaffian and connection in one pass)
+CHUNK_POINTS = 2048
 
 
 @dataclass(frozen=True)
@@ -141,37 +145,56 @@ def connection_from_pfaffian(m: FloatArray, dm: FloatArray) -> ConnectionValues:
     Returns
     -------
     ConnectionValues
-        Raises :class:`SingularConfigurationError` where ``𝓜_gg`` is singular.
+        Raises :class:`SingularConfigurationError` where ``𝓜_gg`` is singular. ``𝓜_gg⁻¹`` is
+        its closed-form adjugate over its determinant, evaluated with the batch axis last.
     """
-    mgg, mgr, mrr = m[..., :3, :3], m[..., :3, 3:], m[..., 3:, 3:]
-    if not np.all(np.isfinite(m)):
+    size = m.shape[-1]  # batch axis last below (a view when the Pfaffian was computed that way)
+    mm = np.reshape(m, (-1, size, size)).transpose(1, 2, 0)
+    dd = np.reshape(dm, (-1, size, size, size - 3)).transpose(1, 2, 3, 0)
+    out = _columns_out(size - 3, mm.shape[-1])
+    _connection_columns(mm, dd, out)
+    return _values_view(out, m.shape[:-2])
+
+
+def _columns_out(n: int, count: int) -> tuple[FloatArray, ...]:
+    return tuple(np.empty(shape + (count,)) for shape in ((3, n), (3, n, n), (n, n), (n, n, n)))
+
+
+def _values_view(out: tuple[FloatArray, ...], batch: tuple[int, ...]) -> ConnectionValues:
+    """:class:`ConnectionValues` viewing batch-last storage with the batch axes first."""
+    views = (x.transpose((x.ndim - 1, *range(x.ndim - 1))) for x in out)
+    return ConnectionValues(*(v.reshape(batch + v.shape[1:]) for v in views))
+
+
+def _connection_columns(mm: FloatArray, dd: FloatArray, out: tuple[FloatArray, ...]) -> None:
+    """A, ∂A, M, ∂M from ``𝓜 (s, s, N)`` and ``∂𝓜 (s, s, n, N)`` into ``out``, batch axis last."""
+    if not np.isfinite(mm).all():
         raise SingularConfigurationError("the model is not defined at this shape (non-finite)")
-    det = np.linalg.det(mgg)
-    scale = np.abs(np.diagonal(mgg, axis1=-2, axis2=-1)).prod(axis=-1)
-    if np.any(~(np.abs(det) > 1e-12 * np.maximum(scale, 1e-300))):
+    a, da, metric, dmetric = out
+    inverse = _inverse_3x3(mm[:3, :3])
+    mgr, mrr = mm[:3, 3:], mm[3:, 3:]
+    dmgg, dmgr, dmrr = dd[:3, :3], dd[:3, 3:], dd[3:, 3:]  # (…, k, N)
+    np.einsum("cdn,din->cin", inverse, mgr, out=a)
+    rhs = dmgr - np.einsum("cdkn,din->cikn", dmgg, a)  # (3, i, k, N)
+    np.einsum("cdn,dikn->cikn", inverse, rhs, out=da)
+    full = mrr - np.einsum("cin,cjn->ijn", mgr, a)
+    np.multiply(full + full.swapaxes(0, 1), 0.5, out=metric)
+    full = dmrr - np.einsum("cikn,cjn->ijkn", dmgr, a) - np.einsum("cin,cjkn->ijkn", mgr, da)
+    np.multiply(full + full.swapaxes(0, 1), 0.5, out=dmetric)
+
+
+def _inverse_3x3(g: FloatArray) -> FloatArray:
+    """Closed-form inverse of ``g (3, 3, N)`` (adjugate over determinant); raises where singular."""
+    i1, i2 = [1, 2, 0], [2, 0, 1]
+    rows1, rows2 = g[i1], g[i2]
+    cofactor = rows1[:, i1] * rows2[:, i2] - rows1[:, i2] * rows2[:, i1]
+    det = g[0, 0] * cofactor[0, 0] + g[0, 1] * cofactor[0, 1] + g[0, 2] * cofactor[0, 2]
+    scale = np.abs(g[0, 0] * g[1, 1] * g[2, 2])
+    if not (np.abs(det) > 1e-12 * np.maximum(scale, 1e-300)).all():
         raise SingularConfigurationError(
             "the locked inertia (or drag) of the body frame is singular at this shape"
         )
-    inverse = np.linalg.inv(mgg)
-    a = inverse @ mgr
-    dmgg = np.moveaxis(dm[..., :3, :3, :], -1, -3)  # (..., n, 3, 3)
-    dmgr = np.moveaxis(dm[..., :3, 3:, :], -1, -3)  # (..., n, 3, n)
-    dmrr = np.moveaxis(dm[..., 3:, 3:, :], -1, -3)  # (..., n, n, n)
-    da = inverse[..., None, :, :] @ (dmgr - dmgg @ a[..., None, :, :])  # (..., k, 3, n)
-    metric = mrr - np.swapaxes(mgr, -1, -2) @ a
-    metric = 0.5 * (metric + np.swapaxes(metric, -1, -2))
-    dmetric = (
-        dmrr
-        - np.swapaxes(dmgr, -1, -2) @ a[..., None, :, :]
-        - np.swapaxes(mgr, -1, -2)[..., None, :, :] @ da
-    )
-    dmetric = 0.5 * (dmetric + np.swapaxes(dmetric, -1, -2))
-    return ConnectionValues(
-        connection=a,
-        connection_derivative=np.moveaxis(da, -3, -1),
-        metric=metric,
-        metric_derivative=np.moveaxis(dmetric, -3, -1),
-    )
+    return cofactor.swapaxes(0, 1) / det
 
 
 class LocalConnection:
@@ -206,7 +229,14 @@ class LocalConnection:
         """
         pts = self.locomotor.points(r)
         self.locomotor.check_shape(pts)
-        return connection_from_pfaffian(*self.locomotor.pfaffian(pts))
+        flat = pts.reshape(-1, self.dim)
+        out = _columns_out(self.dim, flat.shape[0])
+        for lo in range(0, flat.shape[0], CHUNK_POINTS):  # chunks keep the temporaries in cache
+            part = slice(lo, lo + CHUNK_POINTS)
+            m, dm = self.locomotor.pfaffian(flat[part])
+            mm, dd = m.transpose(1, 2, 0), dm.transpose(1, 2, 3, 0)  # views when batch-last
+            _connection_columns(mm, dd, tuple(x[..., part] for x in out))
+        return _values_view(out, pts.shape[:-1])
 
     def metric(self, q: ArrayLike) -> FloatArray:
         """The reduced metric, exact (from the Pfaffian).
