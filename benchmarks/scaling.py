@@ -11,7 +11,7 @@ range of sizes in this process (BLAS on one thread, as the command line runs it)
   refinement off (one solve at that count), and refined as the optimizer does by default (from 8
   waypoints, doubled with warm starts up to 16, 32, 64; ``tol=0`` so every level runs);
 * the constraint curvature (x, y, θ) of the low-Re swimmer against grid points, 25² … 201²;
-* a 12 × 12 jump sweep on 1 and 2 local processes and on a two-process Dask LocalCluster.
+* a 30 × 30 jump sweep (≈ 6 ms a point) on 1 and 2 local processes and on a two-process Dask LocalCluster.
 
 The first call of each series warms the caches and is not timed. Prints a Markdown table.
 """
@@ -169,9 +169,9 @@ def main() -> None:
             f"{_exponent(measure, times):.2f} |",
             flush=True,
         )
-    timings = sweep_against_workers(6 if quick else 12)
+    timings = sweep_against_workers(6 if quick else 30)
     row = ", ".join(f"{k}: {v:.2f}" for k, v in timings.items())
-    print(f"| jump sweep {'6 × 6' if quick else '12 × 12'} | workers | {row} | — |")
+    print(f"| jump sweep {'6 × 6' if quick else '30 × 30'} | workers | {row} | — |")
 
 
 if __name__ == "__main__":
