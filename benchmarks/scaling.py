@@ -11,7 +11,8 @@ range of sizes in this process (BLAS on one thread, as the command line runs it)
   refinement off (one solve at that count), and refined as the optimizer does by default (from 8
   waypoints, doubled with warm starts up to 16, 32, 64; ``tol=0`` so every level runs);
 * the constraint curvature (x, y, θ) of the low-Re swimmer against grid points, 25² … 201²;
-* a 30 × 30 jump sweep (≈ 6 ms a point) on 1 and 2 local processes and on a two-process Dask LocalCluster.
+* a 30 × 30 jump sweep (≈ 6 ms a point) on 1 and 2 local processes and on a two-process Dask
+  LocalCluster.
 
 The first call of each series warms the caches and is not timed. Prints a Markdown table.
 """
