@@ -23,13 +23,19 @@ from geomotion.locomotion import (
     LocomotionModel,
     build_connection,
     constraint_curvature,
-    displacement,
     exact_displacement,
     shape_field,
     shape_grid,
     stokes_displacement,
 )
 from geomotion.plots.locomotion import locomotor_field_figure
+from geomotion.studies.locomotion._shared import (
+    Call,
+    circle_displacement,
+    shared_calls,
+    shared_connection,
+    shared_connections,
+)
 from geomotion.studies.section import Claim, FigureItem, Section, Table, rounded
 from geomotion.systems.locomotors import LOCOMOTORS, get_locomotor
 
@@ -56,7 +62,7 @@ def _reference_gait(name: str) -> tuple[list[float], float]:
 
 def _field_claims(numbers: dict[str, Any], grid: int) -> list[Claim]:
     """Fig. 4.4b (com-frame D_x = D_y = 0), figs. 4.9–4.10 (+x swimming), serpenoids' θ."""
-    conn = build_connection(get_locomotor("floating-snake", frame="com"))
+    conn = shared_connection("floating-snake", frame="com")
     _, mesh = shape_grid([conn.shape_range] * 2, grid)
     peaks = np.max(np.abs(constraint_curvature(conn.values(mesh))[..., 0]), axis=(0, 1))
     translation = float(max(peaks[0], peaks[1]) / peaks[2])
@@ -92,20 +98,38 @@ def _field_claims(numbers: dict[str, Any], grid: int) -> list[Claim]:
     ]
 
 
+def _reference_call(name: str) -> Call:
+    """The shareable displacement of ``name``'s reference gait (:mod:`._shared`)."""
+    centre, radius = _reference_gait(name)
+    frame = LOCOMOTORS[name].frame  # named, as the body-frames study names it
+    return (
+        circle_displacement,
+        {"system": name, "centre": centre, "radius": radius, "frame": frame},
+    )
+
+
 def _reference_rows(grid: int) -> tuple[list[list[Any]], list[FigureItem], dict[str, Any]]:
     """Table rows, figures and numbers of the reference gait of every catalogue locomotor."""
     figures, rows = [], []
     numbers: dict[str, Any] = {"systems": {}}
+    closed = [n for n in LOCOMOTORS if not get_locomotor(n).tabulated]
+    closed.sort(key=lambda n: "serpenoid" not in n and "contact" not in n)  # slowest first
+    for name in closed:
+        shared_connection(name)  # built here: forked workers inherit them
+    # the coupled fluid's tabulations (seconds with a cold cache) beside the other displacements
+    calls = [_reference_call(n) for n in closed]
+    results = dict(zip(closed, shared_connections(list(LOCOMOTORS), calls), strict=True))
     for name, entry in LOCOMOTORS.items():
         locomotor = get_locomotor(name)
-        conn = build_connection(locomotor)
+        conn = shared_connection(name)
         centre, radius = _reference_gait(name)
         gait = CircleGait(centre, radius, clockwise=True)
-        result = displacement(conn, gait)
-        _, mesh = shape_grid([conn.shape_range] * 2, grid)
-        ccf = constraint_curvature(conn.values(mesh))[..., 0]
-        peaks = np.max(np.abs(ccf), axis=(0, 1))
+        if name not in results:  # a tabulated one: its displacement is quick
+            results[name] = shared_calls([_reference_call(name)])[0]
+        result = results[name]
         field = shape_field(LocomotionModel(locomotor, conn), "metric", "x", grid=grid, lattice=5)
+        # the curvature of the field's own grid values: the same grid as the figure's panels
+        peaks = np.max(np.abs(field.curvature[..., 0]), axis=(0, 1))
         fig = locomotor_field_figure(
             locomotor, field, gait_points=gait.point(np.linspace(0, 1, 200))
         )
@@ -225,20 +249,32 @@ _FRAME_CASES = {
 }
 
 
+def _frame_calls(name: str, radii: np.ndarray, grid: int) -> list[Call]:
+    """The shareable displacements of :func:`_frame_errors` (its connections built here)."""
+    calls: list[Call] = []
+    for frame in FRAMES:
+        options: dict[str, Any] = {"frame": frame}
+        if frame == MINIMUM_PERTURBATION:
+            options["grid"] = grid
+        shared_connection(name, **options)  # built here: forked workers inherit it
+        calls += [
+            (
+                circle_displacement,
+                {"system": name, "centre": [0.0, 0.0], "radius": float(r), **options},
+            )
+            for r in radii
+        ]
+    return calls
+
+
 def _frame_errors(name: str, radii: np.ndarray, grid: int) -> dict[str, np.ndarray]:
     """Relative Stokes error of clockwise circles in each of :data:`FRAMES`."""
-    connections = {
-        "middle": build_connection(get_locomotor(name, frame="middle")),
-        "com": build_connection(get_locomotor(name, frame="com")),
-        MINIMUM_PERTURBATION: build_connection(
-            get_locomotor(name), frame=MINIMUM_PERTURBATION, grid=grid
-        ),
-    }
+    results = iter(shared_calls(_frame_calls(name, radii, grid)))
     out = {}
-    for frame, conn in connections.items():
+    for frame in FRAMES:
         errors = []
-        for radius in radii:
-            result = displacement(conn, CircleGait([0.0, 0.0], radius, clockwise=True))
+        for _ in radii:
+            result = next(results)
             errors.append(
                 np.linalg.norm(result.stokes - result.exact) / np.linalg.norm(result.exact)
             )
@@ -252,6 +288,8 @@ def _frame_panels(grid: int) -> tuple[Figure, list[list[Any]], dict[str, Any]]:
     axes = fig.subplots(1, 3)
     rows: list[list[Any]] = []
     numbers: dict[str, Any] = {}
+    # every displacement of the figure at once, the slowest system's first
+    shared_calls([c for n, r in reversed(_FRAME_CASES.items()) for c in _frame_calls(n, r, grid)])
     for ax, (letter, (name, radii)) in zip(
         axes, zip("abc", _FRAME_CASES.items(), strict=True), strict=True
     ):

@@ -17,6 +17,15 @@ from geomotion.locomotion import CircleGait, build_connection, shape_grid
 from geomotion.locomotion.fields import cartographic_chart, shape_field
 from geomotion.locomotion.models import LocomotionModel
 from geomotion.plots.locomotion import shape_unit
+from geomotion.studies.locomotion._gait_calls import (
+    STOKES_FRAMES,
+    case_call,
+    case_runs,
+    flow_calls,
+    optimise_all,
+    stokes_calls,
+)
+from geomotion.studies.locomotion._shared import shared_calls, shared_connection
 from geomotion.studies.section import Claim, FigureItem, Section, Table, rounded
 from geomotion.systems.locomotors import get_locomotor
 
@@ -217,8 +226,6 @@ def _high_re_serpenoid_surface(
 SCALING_RADII = (0.05, 0.1, 0.2, 0.4)
 #: systems whose cost scaling is measured (§4.5.1)
 SCALING_SYSTEMS = ("low-re-swimmer", "high-re-swimmer", "floating-snake")
-#: the body frames in which the Stokes objective is compared with the exact one (app. A.3)
-STOKES_FRAMES = ("com", "minimum-perturbation")
 #: tolerance on a log–log slope: the printed laws are exact exponents (r, √r); at finite radii
 #: the metric's variation bends the lines slightly
 SLOPE_ATOL = 0.05
@@ -274,27 +281,18 @@ def _optimise_case(
     ``max_waypoints`` caps the waypoint refinement (16: none, for the quick report).
     """
     from geomotion.locomotion import PacedGait
-    from geomotion.locomotion.gait_optimizer import optimize_gait
     from geomotion.plots.locomotion.gait import GAIT_ELLIPSE_GRID, GAIT_FIGURE_GRID, gait_figure
 
     name, direction, centre, radius, figure = case
     locomotor = get_locomotor(name)
-    conn = build_connection(locomotor)
+    conn = shared_connection(name)
     model = LocomotionModel(locomotor, conn)
     start = PacedGait.from_gait(CircleGait(list(centre), radius, clockwise=True), 16)
-    runs = [("efficiency", "pathlength"), ("efficiency", "inertial")]
-    if direction != "theta":
-        runs.append(("displacement", "pathlength"))
+    runs = case_runs(case)
+    optima = shared_calls([case_call(case, run, max_waypoints) for run in runs])
     results = {}
-    for objective, cost in runs:
-        res = optimize_gait(
-            conn,
-            start,
-            objective=objective,
-            direction=direction,
-            cost=cost,
-            max_waypoints=max_waypoints,
-        )
+    for (objective, cost), optimum in zip(runs, optima, strict=True):
+        res = optimum["result"]
         results[objective, cost] = res
         moved = res.displacement[2] if direction == "theta" else np.hypot(*res.displacement[:2])
         rows.append(_gait_row(name, objective, cost, res, float(moved)))
@@ -340,24 +338,13 @@ def _optimise_case(
 
 def _flow_against_nlp(numbers: dict[str, Any]) -> dict[str, Any]:
     """The soap-bubble flow (eq. 4.16) and the NLP on the low-Re swimmer's same problem."""
-    from geomotion.locomotion import PacedGait
-    from geomotion.locomotion.gait_optimizer import optimize_gait
-    from geomotion.locomotion.soap_bubble import soap_bubble_flow
-
-    low_re = build_connection(get_locomotor("low-re-swimmer"))
-    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 16)
-    t_flow = time.perf_counter()
-    flowed = soap_bubble_flow(low_re, start)
-    t_flow = time.perf_counter() - t_flow
-    t_nlp = time.perf_counter()
-    eta_nlp = optimize_gait(low_re, start).efficiency
-    t_nlp = time.perf_counter() - t_nlp
+    flow, nlp = shared_calls(flow_calls())
     out = {
-        "flow": flowed.value,
-        "nlp": eta_nlp,
-        "flow_iterations": flowed.iterations,
-        "flow_s": t_flow,
-        "nlp_s": t_nlp,
+        "flow": flow["result"].value,
+        "nlp": nlp["result"].efficiency,
+        "flow_iterations": flow["result"].iterations,
+        "flow_s": flow["wall_s"],
+        "nlp_s": nlp["wall_s"],
     }
     numbers["soap_bubble_vs_nlp"] = out
     return out
@@ -371,15 +358,9 @@ def _stokes_against_exact(numbers: dict[str, Any], max_waypoints: int | None = N
     Stokes gait's *exact* efficiency measures what the approximation costs a designer.
     ``max_waypoints=16`` (the quick report) solves once at 16 waypoints.
     """
-    from geomotion.locomotion import PacedGait
-    from geomotion.locomotion.gait_optimizer import optimize_gait
-    from geomotion.locomotion.models import locomotion_model
-
-    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 1.0, clockwise=True), 16)
+    optima = iter(shared_calls(stokes_calls(max_waypoints)))
     for frame in STOKES_FRAMES:
-        conn = locomotion_model("low-re-swimmer", frame=frame).connection
-        exact = optimize_gait(conn, start, max_waypoints=max_waypoints)
-        stokes = optimize_gait(conn, start, objective="stokes", max_waypoints=max_waypoints)
+        exact, stokes = (next(optima)["result"] for _ in range(2))
         numbers[f"stokes_objective/{frame}"] = {
             "exact_optimum_efficiency": exact.efficiency,
             "stokes_optimum_efficiency": stokes.efficiency,
@@ -542,6 +523,7 @@ def gait_optimizer_study(quick: bool = False) -> Section:
     figures: list[FigureItem] = []
     numbers: dict[str, Any] = {}
     cases = GAIT_CASES[:2] if quick else GAIT_CASES
+    optimise_all(cases, 16 if quick else None)
     for case in cases:
         figures += _optimise_case(case, rows, numbers, 16 if quick else None)
     scaling = _scaling_rows(numbers)
