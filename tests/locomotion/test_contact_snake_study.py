@@ -1,8 +1,12 @@
 """The contact-weighted snake study (app. A.4–A.5): its optima and its figure helpers."""
 
+import numpy as np
 import pytest
 
-from geomotion.studies.contact_snake import optimise_contact_case
+from geomotion.blas import small_matrix_kernel
+from geomotion.studies._contact_runs import OBJECTIVES, _expected_s, _height_field, height_panel
+from geomotion.studies.contact_snake import _cases, optimise_contact_case
+from geomotion.studies.locomotion._shared import clear_shared_work, shared_calls
 
 
 @pytest.fixture(scope="module")
@@ -26,3 +30,55 @@ def test_optima_are_converged_and_ordered(one_wave):
 def test_more_wavelengths_move_less_at_the_same_curvature_bound(one_wave):
     two = optimise_contact_case("normal", 2.0, 4.0)
     assert two["displacement"]["moved"] < 0.6 * one_wave["normal"]["displacement"]["moved"]
+
+
+def _old_case(contact, wavelengths, sharpness, bound):
+    """The study's optimisation as it was written before its work was shared (issue 16)."""
+    from geomotion.locomotion import CircleGait, PacedGait, build_connection
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+    from geomotion.systems.locomotors import get_locomotor
+
+    params = {"contact": contact, "wavelengths": wavelengths, "sharpness": sharpness}
+    span = (-bound, bound)
+    conn = build_connection(get_locomotor("contact-snake", params), shape_range=span)
+    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0 * bound / 8.0, clockwise=True), 16)
+    return {
+        objective: optimize_gait(
+            conn, start, objective=objective, shape_range=span, max_waypoints=16
+        )
+        for objective in ("displacement", "efficiency")
+    }
+
+
+def test_a_shared_case_is_the_direct_optimisation():
+    clear_shared_work()
+    case = optimise_contact_case("normal", 4.0, 4.0, 32.0)  # both optima side by side
+    for objective, res in _old_case("normal", 4.0, 4.0, 32.0).items():
+        mine = case[objective]
+        assert mine["waypoints"] == res.gait.waypoints.tolist()
+        assert mine["moved"] == float(np.hypot(*res.displacement[:2]))
+        assert (mine["efficiency"], mine["iterations"]) == (res.efficiency, res.iterations)
+        assert mine["path_length"] == res.costs.path_length
+        assert mine["bounds"] == bool(res.active_bounds) and mine["success"] == res.success
+    assert optimise_contact_case("normal", 4.0, 4.0, 32.0) == case  # kept: the same numbers
+
+
+def test_pool_height_fields_are_the_direct_ones():
+    clear_shared_work()
+    panels = [("normal", 2.0), ("elbow-up", 3.0)]
+    shared_calls([(_height_field, {"contact": c, "wavelengths": n}) for c, n in panels])
+    for contact, n in panels:
+        panel = height_panel(contact, n, [[0.0, 0.0], [1.0, 1.0]])
+        direct = small_matrix_kernel(_height_field)(contact, n)  # one BLAS thread, as the pool
+        np.testing.assert_array_equal(panel["ccf"], direct["ccf"])
+        np.testing.assert_array_equal(panel["chart"].positions, direct["chart"].positions)
+        assert panel["chart"].distortion_after == direct["chart"].distortion_after
+        np.testing.assert_array_equal(panel["gait"], [[0.0, 0.0], [1.0, 1.0]])
+    clear_shared_work()
+
+
+def test_the_slowest_optimisations_start_first():
+    cases = _cases(False)[3]
+    order = sorted(((c, o) for c in cases for o in OBJECTIVES), key=lambda job: -_expected_s(*job))
+    assert all(c[0] == "elbow-down" and o == "efficiency" for c, o in order[:4])
+    assert {c for c, _ in order} == set(cases)

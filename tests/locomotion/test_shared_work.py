@@ -9,6 +9,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from geomotion.blas import small_matrix_kernel
 from geomotion.locomotion import (
     MINIMUM_PERTURBATION,
     CircleGait,
@@ -155,3 +156,12 @@ def test_the_fields_study_reads_its_peaks_from_the_figure_s_field():
     field = shape_field(LocomotionModel(locomotor, conn), "metric", "x", grid=13, lattice=5)
     _, mesh = shape_grid([conn.shape_range] * 2, 13)
     np.testing.assert_array_equal(field.curvature, constraint_curvature(conn.values(mesh)))
+
+
+def test_pool_recovery_fits_are_the_direct_ones():
+    from geomotion.studies.locomotion.empirical import _recovery_calls, _recovery_point
+
+    made = shared_calls(_recovery_calls(True))  # the quick table's two fits, side by side
+    assert [p["row"][0] for p in made] == [2, 4]
+    for point in made:  # the direct call with geomotion's one BLAS thread, as the pool's
+        assert point == small_matrix_kernel(_recovery_point)(point["row"][0])

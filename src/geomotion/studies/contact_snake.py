@@ -13,118 +13,30 @@ elbow-down; eqs. A.12–A.14) this reproduces
 
 Every optimum is found by :func:`~geomotion.locomotion.gait_optimizer.optimize_gait` from a
 clockwise circle of radius 3 rad/m about the straight shape, 16 waypoints, for the norm of the
-net translation with zero net rotation (frame-invariant). The optimisations run in parallel
-processes. ``quick=True`` keeps two wavelengths and two contact modes.
+net translation with zero net rotation (frame-invariant). The optimisations and the fig. A.4
+fields run side by side on the local cores, the slowest first
+(:mod:`geomotion.studies.locomotion._shared`). ``quick=True`` keeps two wavelengths and two
+contact modes.
 """
 
 from __future__ import annotations
 
-import os
 import time
-from concurrent.futures import ProcessPoolExecutor
 from typing import Any
 
 import numpy as np
 
+from geomotion.studies._contact_runs import (
+    BOUND,
+    DEFAULT_SHARPNESS,
+    height_panel,
+    optimise_contact_case,
+    run_contact_cases,
+)
+from geomotion.studies.locomotion._shared import shared_workers
 from geomotion.studies.section import CHAPTERS, Claim, FigureItem, Section, Study, Table, rounded
 
 __all__ = ["contact_snake_study", "optimise_contact_case"]
-
-START_RADIUS = 3.0
-WAYPOINTS = 16
-#: the catalogue's curvature bound, rad/m
-BOUND = 8.0
-DEFAULT_SHARPNESS = 4.0
-
-
-def optimise_contact_case(
-    contact: str, wavelengths: float, sharpness: float, bound: float = BOUND
-) -> dict[str, Any]:
-    """Maximum-displacement and maximum-efficiency gaits of one contact-weighted snake.
-
-    The shape box is ``±bound`` rad/m and the start a clockwise circle of radius
-    ``bound · START_RADIUS / BOUND`` about the straight shape.
-
-    Parameters
-    ----------
-    contact : {'normal', 'elbow-up', 'elbow-down'}
-        Contact mode (eqs. A.12–A.14).
-    wavelengths : float
-        Wavelengths along the body.
-    sharpness : float
-        Contact sharpness ``a``.
-    bound : float
-        Curvature bound, rad/m.
-
-    Returns
-    -------
-    dict
-        The case's settings and, under ``displacement`` and ``efficiency``, each optimum's
-        ``moved`` (body lengths), ``efficiency``, ``path_length``, ``waypoints``, solver report.
-    """
-    from geomotion.locomotion import CircleGait, PacedGait, build_connection
-    from geomotion.locomotion.gait_optimizer import optimize_gait
-    from geomotion.systems.locomotors import get_locomotor
-
-    params: dict[str, float | str] = {
-        "contact": contact,
-        "wavelengths": wavelengths,
-        "sharpness": sharpness,
-    }
-    span = (-bound, bound)
-    conn = build_connection(get_locomotor("contact-snake", params), shape_range=span)
-    radius = START_RADIUS * bound / BOUND
-    start = PacedGait.from_gait(CircleGait([0.0, 0.0], radius, clockwise=True), WAYPOINTS)
-    out: dict[str, Any] = {
-        "contact": contact,
-        "wavelengths": wavelengths,
-        "sharpness": sharpness,
-        "bound": bound,
-    }
-    for objective in ("displacement", "efficiency"):
-        t0 = time.perf_counter()
-        # 16 waypoints, not refined: the study compares optima across some twenty cases
-        res = optimize_gait(conn, start, objective=objective, shape_range=span, max_waypoints=16)
-        out[objective] = {
-            "moved": float(np.hypot(*res.displacement[:2])),
-            "efficiency": res.efficiency,
-            "path_length": res.costs.path_length,
-            "waypoints": res.gait.waypoints.tolist(),
-            "iterations": res.iterations,
-            "success": res.success,
-            "bounds": bool(res.active_bounds),
-            "wall_s": time.perf_counter() - t0,
-        }
-    return out
-
-
-def _run_all(cases: list[tuple[str, float, float, float]], parallel: bool) -> list[dict[str, Any]]:
-    if not parallel:
-        return [optimise_contact_case(*case) for case in cases]
-    workers = max(1, min(len(cases), os.cpu_count() or 1))
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(optimise_contact_case, *zip(*cases, strict=True)))
-
-
-def _height_panel(contact: str, wavelengths: float, gait: list[list[float]]) -> dict[str, Any]:
-    """Fig. A.4 panel: ``D_x`` in minimum perturbation on the power metric's cartographic map."""
-    from geomotion.empirical.cartographic import cartographic_map
-    from geomotion.locomotion import build_connection, constraint_curvature
-    from geomotion.locomotion.build import minimum_perturbation_connection
-    from geomotion.systems.locomotors import get_locomotor
-
-    params: dict[str, float | str] = {"contact": contact, "wavelengths": wavelengths}
-    base = build_connection(get_locomotor("contact-snake", params))
-    frame = minimum_perturbation_connection(base, base.shape_range, 31)
-    mesh = np.stack(np.meshgrid(*frame.axes, indexing="ij"), axis=-1)
-    values = frame.values(mesh)
-    return {
-        "contact": contact,
-        "wavelengths": wavelengths,
-        "chart": cartographic_map(frame.axes, values.metric),
-        "ccf": constraint_curvature(values)[..., 0, 0],
-        "gait": np.asarray(gait),
-    }
 
 
 def _force_panels(case: dict[str, Any], phases: tuple[float, ...]) -> list[dict[str, Any]]:
@@ -277,7 +189,7 @@ def _figures(
     )
 
     panels = [
-        _height_panel(r["contact"], r["wavelengths"], r["displacement"]["waypoints"])
+        height_panel(r["contact"], r["wavelengths"], r["displacement"]["waypoints"])
         for r in fixed
         if r["wavelengths"] in waves[:3]
     ]
@@ -531,7 +443,7 @@ def contact_snake_study(quick: bool = False) -> Section:
     Parameters
     ----------
     quick : bool
-        Two contact modes and two wavelengths, no sharpness sweep, run sequentially.
+        Two contact modes and two wavelengths, no sharpness sweep.
 
     Returns
     -------
@@ -541,7 +453,7 @@ def contact_snake_study(quick: bool = False) -> Section:
     """
     t0 = time.perf_counter()
     contacts, waves, sharp, cases = _cases(quick)
-    results = _run_all(cases, parallel=not quick)
+    results = run_contact_cases(cases, [(c, n) for c in contacts for n in waves[:3]])
     optimise_s = time.perf_counter() - t0
     a0 = DEFAULT_SHARPNESS
     fixed = [r for r in results if r["sharpness"] == a0 and r["bound"] == BOUND]
@@ -574,7 +486,8 @@ def contact_snake_study(quick: bool = False) -> Section:
     paragraphs = _contact_paragraphs(fixed, claims, facts, contacts)
     paragraphs.append(
         f"Optimisations: {len(results) * 2} gaits in {optimise_s:.1f} s "
-        f"({'sequential' if quick else 'parallel processes'})"
+        f"({'parallel processes' if shared_workers() > 1 else 'sequential'}, with the fig. A.4 "
+        "fields)"
         + (f"; {len(failed)} case(s) did not converge (marked *)" if failed else "")
         + f"; runtime {time.perf_counter() - t0:.1f} s."
     )

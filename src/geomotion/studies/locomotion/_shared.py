@@ -13,8 +13,9 @@ A study hands :func:`shared_calls` all the calls it is going to need, slowest fi
 kept yet run on a local process pool (one worker per core, each with one BLAS thread,
 :func:`geomotion.sweeps.run_sweep`), and the study then reads every value back with
 :func:`shared_call` (which makes a call itself, in this process, when it is not kept: the direct
-path). A worker makes the same call, with the same arguments, as this process would: the values
-are the same (``tests/locomotion/test_shared_work.py``). Connections are kept the same way
+path). A worker makes the same call, with the same arguments and the same BLAS thread count
+(:func:`geomotion.blas.small_matrix_kernel`), as this process would: the values are the same
+(``tests/locomotion/test_shared_work.py``). Connections are kept the same way
 (:func:`shared_connection`), so that a worker or a later study builds each one once.
 """
 
@@ -25,6 +26,8 @@ import json
 import os
 from collections.abc import Callable, Hashable, Mapping, Sequence
 from typing import Any
+
+from geomotion.blas import small_matrix_kernel
 
 __all__ = [
     "circle_displacement",
@@ -37,6 +40,7 @@ __all__ = [
     "shared_connection",
     "shared_connections",
     "shared_work_size",
+    "shared_workers",
 ]
 
 #: Fewer missing calls than this run in this process (a pool costs ~0.1 s to start).
@@ -54,6 +58,17 @@ def _workers() -> int:
         return os.cpu_count() or 1
 
 
+def shared_workers() -> int:
+    """How many worker processes :func:`shared_calls` uses (1: it makes the calls here).
+
+    Returns
+    -------
+    int
+        The local cores (this process's CPU affinity).
+    """
+    return _workers()
+
+
 def _config(function: Callable[..., Any], kwargs: Mapping[str, Any]) -> dict[str, Any]:
     """A call as a JSON-safe sweep configuration (its keyword arguments as sorted JSON text)."""
     return {
@@ -67,8 +82,12 @@ def _key(config: Mapping[str, Any]) -> Hashable:
     return ("call", config["module"], config["name"], config["kwargs"])
 
 
+@small_matrix_kernel
 def _make(config: Mapping[str, Any]) -> Any:
-    """Make the call ``config`` here: the function with its arguments read back from JSON."""
+    """Make the call ``config`` here: the function with its arguments read back from JSON.
+
+    With geomotion's BLAS thread count (one), here as in a pool worker: the same rounding.
+    """
     function = getattr(importlib.import_module(config["module"]), config["name"])
     return function(**json.loads(config["kwargs"]))
 

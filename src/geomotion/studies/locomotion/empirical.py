@@ -12,9 +12,14 @@ from typing import Any
 
 import numpy as np
 
-from geomotion.locomotion import CircleGait, build_connection, shape_grid
+from geomotion.locomotion import CircleGait, shape_grid
+from geomotion.studies.locomotion._shared import (
+    Call,
+    optimum_call,
+    shared_calls,
+    shared_connection,
+)
 from geomotion.studies.section import Claim, FigureItem, Section, Table, rounded
-from geomotion.systems.locomotors import get_locomotor
 
 __all__ = ["empirical_study"]
 
@@ -65,33 +70,65 @@ def _metric_claims(fitted: Any, chart: Any) -> list[Claim]:
     ]
 
 
-def _recovery(truth_model: Any, quick: bool) -> tuple[list[list[Any]], list[dict[str, Any]]]:
-    """Relative error of fits of synthetic samples of the known model, growing sample counts."""
+#: motions per shape of the recovery table's fits
+_PER_SHAPE = (2, 4, 8, 16)
+
+
+def _recovery_point(per_shape: int) -> dict[str, Any]:
+    """One row of the recovery table: a fit of synthetic samples of the known model (shareable)."""
     from geomotion.empirical import fit_samples, synthetic_samples
 
+    truth_model = shared_connection("serpenoid-low-re")
     axes_, mesh = shape_grid([(-6.0, 6.0)] * 2, 15)
     true = truth_model.values(mesh)
-    rows: list[list[Any]] = []
-    recovery: list[dict[str, Any]] = []
-    for per_shape in (2, 4) if quick else (2, 4, 8, 16):
-        conn_samples, power_samples = synthetic_samples(
-            truth_model, shapes=mesh.reshape(-1, 2), per_shape=per_shape, noise=0.02, seed=3
-        )
-        result = fit_samples(conn_samples, power_samples, axes=axes_)
-        err_a = float(
-            np.linalg.norm(result.connection - true.connection) / np.linalg.norm(true.connection)
-        )
-        err_m = float(np.linalg.norm(result.metric - true.metric) / np.linalg.norm(true.metric))
-        rows.append(
-            [
-                per_shape,
-                conn_samples.shape.shape[0],
-                rounded(100 * err_a, 3),
-                rounded(100 * err_m, 3),
-            ]
-        )
-        recovery.append({"per_shape": per_shape, "connection_error": err_a, "metric_error": err_m})
-    return rows, recovery
+    conn_samples, power_samples = synthetic_samples(
+        truth_model, shapes=mesh.reshape(-1, 2), per_shape=per_shape, noise=0.02, seed=3
+    )
+    result = fit_samples(conn_samples, power_samples, axes=axes_)
+    err_a = float(
+        np.linalg.norm(result.connection - true.connection) / np.linalg.norm(true.connection)
+    )
+    err_m = float(np.linalg.norm(result.metric - true.metric) / np.linalg.norm(true.metric))
+    row = [per_shape, conn_samples.shape.shape[0], rounded(100 * err_a, 3), rounded(100 * err_m, 3)]
+    return {
+        "row": row,
+        "recovery": {"per_shape": per_shape, "connection_error": err_a, "metric_error": err_m},
+    }
+
+
+def _recovery_calls(quick: bool) -> list[Call]:
+    return [(_recovery_point, {"per_shape": n}) for n in _PER_SHAPE[: 2 if quick else 4]]
+
+
+def _recovery(quick: bool) -> tuple[list[list[Any]], list[dict[str, Any]]]:
+    """Relative error of fits of synthetic samples of the known model, growing sample counts."""
+    points = shared_calls(_recovery_calls(quick))
+    return [p["row"] for p in points], [p["recovery"] for p in points]
+
+
+def _shipped_fit() -> Any:
+    """The fit of the shipped SYNTHETIC dataset (a shareable call: kept for the workers)."""
+    from geomotion.empirical import fit_from_csv, shipped_dataset
+
+    return fit_from_csv(shipped_dataset("connection"), shipped_dataset("power"))
+
+
+def _fit_optimum(max_waypoints: int | None) -> dict[str, Any]:
+    """Max-efficiency x gait on the fitted model from a clockwise circle r = 3 (shareable)."""
+    from geomotion.locomotion import PacedGait
+    from geomotion.locomotion.gait_optimizer import optimize_gait
+
+    fitted = shared_calls([(_shipped_fit, {})])[0]
+    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0, clockwise=True), 16)
+    return {"result": optimize_gait(fitted.connection_field(), start, max_waypoints=max_waypoints)}
+
+
+def _gait_calls(max_waypoints: int | None) -> list[Call]:
+    """The two optimisations of :func:`_gait_on_fit`, the fitted model's (slower) first."""
+    return [
+        (_fit_optimum, {"max_waypoints": max_waypoints}),
+        optimum_call("serpenoid-low-re", [0.0, 0.0], 3.0, max_waypoints=max_waypoints),
+    ]
 
 
 def empirical_study(quick: bool = False) -> Section:
@@ -107,14 +144,15 @@ def empirical_study(quick: bool = False) -> Section:
     Section
         With the claims of fig. 7.2 (the metric's anisotropy and the cartographic map).
     """
-    from geomotion.empirical import fit_from_csv, shipped_dataset
     from geomotion.empirical.fitted import fit_figure_data
     from geomotion.plots.empirical import empirical_figure
 
     t0 = time.perf_counter()
-    truth_model = build_connection(get_locomotor("serpenoid-low-re"))
-    fitted = fit_from_csv(shipped_dataset("connection"), shipped_dataset("power"))
-    rows, recovery = _recovery(truth_model, quick)
+    truth_model = shared_connection("serpenoid-low-re")
+    fitted = shared_calls([(_shipped_fit, {})])[0]  # kept here: forked workers inherit it
+    # the two gait optimisations and the recovery fits side by side, the slowest first
+    shared_calls([*_gait_calls(16 if quick else None), *_recovery_calls(quick)[::-1]])
+    rows, recovery = _recovery(quick)
     numbers: dict[str, Any] = {"recovery": recovery}
     views = fit_figure_data(fitted)
     fig = empirical_figure(views)
@@ -123,7 +161,7 @@ def empirical_study(quick: bool = False) -> Section:
         "distortion_before": views.chart.distortion_before,
         "distortion_after": views.chart.distortion_after,
     }
-    gait = _gait_on_fit(fitted, truth_model, 16 if quick else None)
+    gait = _gait_on_fit(truth_model, 16 if quick else None)
     numbers["gait"] = gait
     worst = max(r["connection_error"] for r in recovery[-1:]) * 100
     worst_m = max(r["metric_error"] for r in recovery[-1:]) * 100
@@ -181,17 +219,14 @@ def empirical_study(quick: bool = False) -> Section:
     )
 
 
-def _gait_on_fit(fitted: Any, truth: Any, max_waypoints: int | None = None) -> dict[str, float]:
-    """Max-efficiency x gait on a fitted and on the true model (path-length cost).
+def _gait_on_fit(truth: Any, max_waypoints: int | None = None) -> dict[str, float]:
+    """Max-efficiency x gait on the shipped fit and on the true model (path-length cost).
 
     ``max_waypoints`` caps the waypoint refinement (16: none, for the quick report).
     """
-    from geomotion.locomotion import PacedGait, exact_displacement, gait_path_length
-    from geomotion.locomotion.gait_optimizer import optimize_gait
+    from geomotion.locomotion import exact_displacement, gait_path_length
 
-    start = PacedGait.from_gait(CircleGait([0.0, 0.0], 3.0, clockwise=True), 16)
-    on_fit = optimize_gait(fitted.connection_field(), start, max_waypoints=max_waypoints)
-    on_true = optimize_gait(truth, start, max_waypoints=max_waypoints)
+    on_fit, on_true = (v["result"] for v in shared_calls(_gait_calls(max_waypoints)))
     g = exact_displacement(truth, on_fit.gait.as_gait())
     return {
         "fitted": on_fit.efficiency,
