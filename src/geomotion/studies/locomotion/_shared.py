@@ -16,7 +16,8 @@ kept yet run on a local process pool (one worker per core, each with one BLAS th
 path). A worker makes the same call, with the same arguments and the same BLAS thread count
 (:func:`geomotion.blas.small_matrix_kernel`), as this process would: the values are the same
 (``tests/locomotion/test_shared_work.py``). Connections are kept the same way
-(:func:`shared_connection`), so that a worker or a later study builds each one once.
+(:func:`shared_connection`, evaluated once when built so that the workers a pool forks inherit
+its generated code), so that a worker or a later study builds each one once.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ import json
 import os
 from collections.abc import Callable, Hashable, Mapping, Sequence
 from typing import Any
+
+import numpy as np
 
 from geomotion.blas import small_matrix_kernel
 
@@ -202,12 +205,15 @@ def shared_connection(
     if key not in _KEPT:
         derived = frame == MINIMUM_PERTURBATION
         locomotor = get_locomotor(system, dict(items) or None, None if derived else frame)
-        _KEPT[key] = build_connection(
+        conn = build_connection(
             locomotor,
             frame=MINIMUM_PERTURBATION if derived else None,
             shape_range=span,
             grid=grid,
         )
+        # evaluated once here, so that its generated code is loaded before a pool forks
+        conn.values(np.full((1, conn.dim), 0.5 * sum(conn.shape_range)))
+        _KEPT[key] = conn
     return _KEPT[key]
 
 
