@@ -1,11 +1,13 @@
 """Contact-weighted snake (app. A.4–A.5): time and result of each optimal gait of the study.
 
 Run with ``python benchmarks/contact_snake.py`` (about 1–2 minutes on 2 cores, one case at a
-time). For contact = normal, elbow-up and elbow-down and n = 1…4 wavelengths it prints the
-maximum-displacement and the maximum-efficiency gait's net translation per cycle (body lengths),
-efficiency (translation / power-metric path length), SLSQP iterations, wall time and whether a
-shape bound is active — the cases of the report's contact-snake section
-(:func:`geomotion.studies.contact_snake.optimise_contact_case`), timed one by one.
+time, its two optimisations side by side). For contact = normal, elbow-up and elbow-down and
+n = 1…4 wavelengths it prints the maximum-displacement and the maximum-efficiency gait's net
+translation per cycle (body lengths), efficiency (translation / power-metric path length), SLSQP
+iterations, wall time and whether a shape bound is active — the cases of the report's contact-snake section
+(:func:`geomotion.studies.contact_snake.optimise_contact_case`), timed one by one. The section
+itself, as the report runs it: ``python benchmarks/report_sections.py
+contact_snake:contact_snake_study``.
 """
 
 from __future__ import annotations
