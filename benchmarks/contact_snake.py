@@ -4,8 +4,9 @@ Run with ``python benchmarks/contact_snake.py`` (about 1–2 minutes on 2 cores,
 time, its two optimisations side by side). For contact = normal, elbow-up and elbow-down and
 n = 1…4 wavelengths it prints the maximum-displacement and the maximum-efficiency gait's net
 translation per cycle (body lengths), efficiency (translation / power-metric path length), SLSQP
-iterations, wall time and whether a shape bound is active — the cases of the report's contact-snake section
-(:func:`geomotion.studies.contact_snake.optimise_contact_case`), timed one by one. The section
+iterations, wall time and whether a shape bound is active — the cases of the report's
+contact-snake section (:func:`geomotion.studies.contact_snake.optimise_contact_case`), timed one
+by one. The section
 itself, as the report runs it: ``python benchmarks/report_sections.py
 contact_snake:contact_snake_study``.
 """
