@@ -10,7 +10,7 @@ from geomotion.studies.robots import robot_arms_study  # noqa: E402
 def test_quick_robot_section_reproduces_its_claims_on_the_ur5():
     section = robot_arms_study(quick=True)
     assert [c.verdict for c in section.claims] == ["reproduced", "reproduced"]
-    assert "ur5" in section.claims[-1].statement
+    assert "of a UR5 motion" in section.claims[-1].statement
     (table,) = section.tables
     labels = [row[0] for row in table.rows]
     assert labels == ["biased geodesic", "joint-space quintic"]

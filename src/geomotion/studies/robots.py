@@ -29,6 +29,8 @@ MOVES: dict[str, tuple[float, ...]] = {
 }
 """Each arm's move, ``q_goal − home`` (rad)."""
 _DURATION = 1.0
+#: how the arms are written in prose
+_DISPLAY = {"panda": "Panda", "ur5": "UR5"}
 _HEADER = ("plan", "∫‖τ‖² (g) [N²m²s]", "∫‖τ‖² (no g) [N²m²s]", "IC_F [N²m²s]",
            "path length [√(kg)·m]", "peak speed / limit")  # fmt: skip
 
@@ -113,7 +115,8 @@ def robot_claims(
             )
     claims.append(
         Claim.holds(
-            f"without gravity, ∫‖τ‖² of a {weightless_arm} motion equals its everted-metric "
+            f"without gravity, ∫‖τ‖² of a {_DISPLAY.get(weightless_arm, weightless_arm)} motion "
+            "equals its everted-metric "
             "cost IC_τ",
             "eq. (3.6), on a URDF arm",
             condition=equality < 1e-8,
