@@ -82,3 +82,27 @@ def test_the_slowest_optimisations_start_first():
     order = sorted(((c, o) for c in cases for o in OBJECTIVES), key=lambda job: -_expected_s(*job))
     assert all(c[0] == "elbow-down" and o == "efficiency" for c, o in order[:4])
     assert {c for c, _ in order} == set(cases)
+
+
+def _row(contact, n, moved, eta, converged=True):
+    optimum = {"moved": moved, "efficiency": eta, "success": converged}
+    return {"contact": contact, "wavelengths": n, "sharpness": 4.0,
+            "displacement": dict(optimum), "efficiency": {**optimum, "success": True}}  # fmt: skip
+
+
+def test_a_trend_resting_on_an_unconverged_optimum_is_not_counted_as_reproduced():
+    from geomotion.studies.contact_snake import _contact_claims
+
+    contacts = ("normal", "elbow-up")
+    fixed = [_row("normal", 1.0, 0.20, 0.25), _row("normal", 2.0, 0.17, 0.24),
+             _row("elbow-up", 1.0, 0.47, 0.76), _row("elbow-up", 2.0, 0.40, 0.70)]  # fmt: skip
+    claims, _ = _contact_claims(fixed, fixed, [], contacts)
+    trend = next(c for c in claims if c.statement.startswith("more wavelengths"))
+    assert trend.verdict == "reproduced" and trend.note == ""
+    fixed[3] = _row("elbow-up", 2.0, 0.40, 0.70, converged=False)
+    claims, _ = _contact_claims(fixed, fixed, [], contacts)
+    trend = next(c for c in claims if c.statement.startswith("more wavelengths"))
+    assert trend.verdict == "not reproduced"
+    assert "did not converge for elbow-up n = 2" in trend.note
+    furthest = next(c for c in claims if "moves furthest" in c.statement)
+    assert furthest.verdict == "reproduced"  # it rests on the n = 1 optima only

@@ -80,6 +80,21 @@ def _trend(xs: list[float], values: list[float]) -> str:
     return f"peaks at n = {xs[peak]:g}" if 0 < peak < len(values) - 1 else "varies"
 
 
+def _unconverged(rows: list[dict[str, Any]], objective: str) -> list[str]:
+    """The cases whose ``objective`` optimum SLSQP did not converge to (``success`` false)."""
+    return [f"{r['contact']} n = {r['wavelengths']:g}" for r in rows if not r[objective]["success"]]
+
+
+def _stalled_note(stalled: list[str]) -> str:
+    """Why a claim is undecided: optima it rests on that did not converge (else empty)."""
+    if not stalled:
+        return ""
+    return (
+        f"undecided: the maximum-displacement optimisation did not converge for "
+        f"{', '.join(stalled)} (a multimodal problem; the value is where SLSQP stopped)"
+    )
+
+
 def _cases(quick: bool) -> tuple[tuple[str, ...], tuple[float, ...], tuple[float, ...], list[Any]]:
     """Contact modes, wavelengths, sharpness values and the optimisation cases of the study."""
     contacts = ("normal", "elbow-up") if quick else ("normal", "elbow-up", "elbow-down")
@@ -293,20 +308,24 @@ def _contact_claims(
         "best": best,
         "furthest": furthest,
     }
+    stalled = _unconverged(fixed, "displacement")
+    at_one = _unconverged([r for r in fixed if r["wavelengths"] == 1.0], "displacement")
     claims = [
         Claim.holds(
             "more wavelengths move the snake less per cycle",
             "app. A.4, fig. A.5a",
-            condition=all(t == "falls" for t in moved.values()),
+            condition=all(t == "falls" for t in moved.values()) and not stalled,
             ours=", ".join(f"{c}: {t}" for c, t in moved.items()),
             dissertation="increasing the number of wavelengths decreases the displacement",
+            note=_stalled_note(stalled),
         ),
         Claim.holds(
             "elbow-up contact is the most efficient and moves furthest at one wavelength",
             "app. A.5",
-            condition=best == "elbow-up" and furthest == "elbow-up",
+            condition=best == "elbow-up" and furthest == "elbow-up" and not at_one,
             ours=f"most efficient: {best}; furthest: {furthest}",
             dissertation="the elbow up case is more efficient in both displacement and efficiency",
+            note=_stalled_note(at_one),
         ),
     ]
     for contact in ("elbow-up", "normal"):
