@@ -85,17 +85,33 @@ def test_a_killed_sweep_leaves_its_rows_and_a_lock_that_does_not_block(tmp_path,
     _resume(table, reference, kept, ["--serial"])
 
 
-def test_a_killed_worker_stops_the_sweep_with_one_line_and_keeps_the_rows(tmp_path, reference):
+#: long enough that the workers are still busy when one is killed (a jump point takes ≈ 6 ms, so
+#: the 20-point sweep is done by the workers before the parent has kept its second row)
+LONG = ["jump-sweep", "--front-leg-angle", "40:100:31", "--stiffness", "1:10:20"]
+LONG_POINTS = 620
+
+
+def test_a_killed_worker_stops_the_sweep_with_one_line_and_keeps_the_rows(tmp_path):
+    expected = tmp_path / "reference.csv"
+    done = CliRunner().invoke(main, [*LONG, "--serial", "--out", str(expected)])
+    assert done.exit_code == 0, done.stderr
     table = tmp_path / "sweep.csv"
-    sweep = start([*JUMP, "--workers", "2", "--out", str(table)], delay=0.1)
+    sweep = start([*LONG, "--workers", "2", "--out", str(table)], delay=0.1)
     wait_for_rows(table, 2, sweep)
     psutil.Process(sweep.pid).children()[0].kill()
-    out, err = sweep.communicate(timeout=60)
+    out, err = sweep.communicate(timeout=120)
     assert sweep.returncode == 2 and out == ""
-    kept = _interrupted(table, reference)
+    kept = data_rows(table)
+    assert 0 < kept < LONG_POINTS and len(read_table(table)) == kept
     message = "a worker process died (killed, or out of memory)"
-    assert err.splitlines() == [f"error: {message}; {_kept_line(kept, table)}"]
-    _resume(table, reference, kept, ["--workers", "2"])
+    assert err.splitlines() == [
+        f"error: {message}; {kept} of {LONG_POINTS} points are in {table}: run the same sweep "
+        "again to resume"
+    ]
+    again = CliRunner().invoke(main, [*LONG, "--workers", "2", "--out", str(table)])
+    assert again.exit_code == 0, again.stderr
+    assert again.stderr == f"resuming: {kept} of {LONG_POINTS} done in {table}\n"
+    assert table.read_bytes() == expected.read_bytes()
 
 
 def test_a_second_writer_is_refused_naming_the_first(tmp_path, reference):
