@@ -92,23 +92,3 @@ def test_parse_range():
     assert parse_range("5", "x").tolist() == [5.0]
     with pytest.raises(InvalidParameterError):
         parse_range("1:2", "x")
-
-
-def test_dask_gets_points_in_chunks_with_the_same_rows_and_the_failing_point_named():
-    distributed = pytest.importorskip("distributed")
-    from tests.sweeps.helpers import failing_at_three
-
-    from geomotion.sweeps import SweepError
-
-    configs = grid(a=[float(k) for k in range(1, 41)], b=[1.0])  # 40 points: chunks of 2
-    serial = run_sweep(noisy_square, configs, seed=3, executor="serial", progress=False)
-    with (
-        distributed.LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None
-        ) as cluster,
-        distributed.Client(cluster) as client,
-    ):
-        remote = run_sweep(noisy_square, configs, seed=3, executor=client, progress=False)
-        with pytest.raises(SweepError, match=r"^point 3 of 40 \(a=3, b=1\) failed: a = 3"):
-            run_sweep(failing_at_three, configs, executor=client, progress=False)
-    assert remote == serial

@@ -261,26 +261,6 @@ def check_scheduler_address(address: str) -> str:
     return address
 
 
-#: a Dask task costs ≈ 15–20 ms of scheduling, more than a jump sweep's point (≈ 6 ms): points
-#: go to Dask in chunks of up to this many (at least 16 chunks per sweep, so both the workers
-#: and the resumable file keep moving)
-DASK_CHUNK_POINTS = 64
-
-
-def _evaluate_chunk(
-    point: Point, items: Sequence[tuple[int, Mapping[str, Any], int, str]]
-) -> list[tuple[int, Any, BaseException | None]]:
-    """:func:`_evaluate_remote` on several points in one task; stops at the first that raises."""
-    out: list[tuple[int, Any, BaseException | None]] = []
-    for index, config, seed, key in items:
-        try:
-            out.append((index, _evaluate_remote(point, config, seed, key), None))
-        except Exception as exc:  # the caller turns it into the point's error
-            out.append((index, None, exc))
-            break
-    return out
-
-
 def _collect(
     pool: Executor,
     point: Point,
@@ -290,31 +270,21 @@ def _collect(
     todo: Sequence[int],
     dask: bool = False,
 ) -> Iterator[tuple[int, dict[str, Any]]]:
-    futures: dict[Future[Any], Sequence[int]] = {}
-    if dask:
-        size = max(1, min(DASK_CHUNK_POINTS, len(todo) // 16))
-        for k in range(0, len(todo), size):
-            chunk = todo[k : k + size]
-            items = [(i, configs[i], seeds[i], keys[i]) for i in chunk]
-            futures[pool.submit(_evaluate_chunk, point, items)] = chunk
-    else:  # one point a task: a worker's exception arrives with its traceback
-        for i in todo:
-            futures[pool.submit(_evaluate_remote, point, configs[i], seeds[i], keys[i])] = [i]
+    futures: dict[Future[Any], int] = {
+        pool.submit(_evaluate_remote, point, configs[i], seeds[i], keys[i]): i for i in todo
+    }
     failure: tuple[BaseException, BaseException] | None = None
     try:
         for future in as_completed(futures):
+            index = futures[future]
             try:
-                results = future.result() if dask else [(futures[future][0], future.result(), None)]
-            except Exception as lost:  # the point raised, or its task was lost (a dead worker)
-                results = [(futures[future][0], None, lost)]
-            for index, outcome, raised in results:
-                if raised is not None:
-                    if failure is None:
-                        failure = (_failure(raised, index, configs, dask), raised)
-                        for other in futures:  # stop what has not started; the rest is collected
-                            other.cancel()
-                    continue
-                row, caught = outcome
+                row, caught = future.result()
+            except Exception as exc:
+                if failure is None:
+                    failure = (_failure(exc, index, configs, dask), exc)
+                    for other in futures:  # stop what has not started; the rest is collected
+                        other.cancel()
+            else:
                 for category, message in caught:  # a worker's warnings, as if raised here
                     warnings.warn(message, category, stacklevel=1)
                 yield index, row
