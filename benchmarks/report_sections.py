@@ -5,8 +5,9 @@ Run with ``python benchmarks/report_sections.py [--quick] [--baseline REV] [--re
 locomotion chapter, ``locomotion.fields:locomotion_fields_study`` …
 ``contact_snake:contact_snake_study``, in report order). The studies run one after another in
 one fresh process with empty caches (``GEOMOTION_CACHE`` and ``GEOMOTION_JIT_CACHE`` in a new
-folder) and one BLAS thread, as ``geomotion report`` runs them: so they share what the process
-keeps, and the first pays for the code generation and the coupled-fluid tabulations.
+folder; ``--warm``: the user's) and one BLAS thread, as ``geomotion report`` runs them: so they
+share what the process keeps, and the first pays for the code generation and the coupled-fluid
+tabulations.
 ``--baseline REV`` runs the same studies at a git revision (its ``src`` exported to a temporary
 folder), e.g. the commit before issue 16, interleaved with this tree's runs so that a busy spell
 on a shared machine hits both. The best wall time of ``--repeats`` runs is printed with its CPU
@@ -112,11 +113,14 @@ def _child(quick: bool, compare: bool, studies: list[str]) -> None:
     print(json.dumps(out))
 
 
-def _run(src: Path, quick: bool, studies: list[str], compare: bool = False) -> list[list[Any]]:
+def _run(
+    src: Path, quick: bool, studies: list[str], compare: bool = False, warm: bool = False
+) -> list[list[Any]]:
     """``[study, wall s, CPU s, digest]`` of each study, in a fresh process with empty caches."""
     with tempfile.TemporaryDirectory() as cache:
-        env = {**os.environ, "PYTHONPATH": str(src), "MPLBACKEND": "Agg",
-               "GEOMOTION_CACHE": f"{cache}/c", "GEOMOTION_JIT_CACHE": f"{cache}/jit"}  # fmt: skip
+        env = {**os.environ, "PYTHONPATH": str(src), "MPLBACKEND": "Agg"}
+        if not warm:
+            env.update(GEOMOTION_CACHE=f"{cache}/c", GEOMOTION_JIT_CACHE=f"{cache}/jit")
         flags = ["--child", *(["--quick"] if quick else []), *(["--compare"] if compare else [])]
         run = subprocess.run([sys.executable, __file__, *flags, *studies], env=env, check=True,
                              capture_output=True, text=True)  # fmt: skip
@@ -172,13 +176,14 @@ def _timings(args: argparse.Namespace, here: Path) -> None:
         best: dict[str, dict[str, list[float]]] = {label: {} for label, _ in runs}
         for _ in range(args.repeats):  # interleaved: a busy spell hits every configuration
             for label, src in runs:
-                for spec, wall, cpu, _ in _run(src, args.quick, args.studies):
+                for spec, wall, cpu, _ in _run(src, args.quick, args.studies, warm=args.warm):
                     kept = best[label].get(spec)
                     if kept is None or wall < kept[0]:
                         best[label][spec] = [wall, cpu]
     mode = "quick" if args.quick else "full"
+    caches = "the user's caches" if args.warm else "cold caches"
     print(f"{mode} report sections, best of {args.repeats} (wall s / CPU s, "
-          f"{os.cpu_count()} cores, cold caches):")  # fmt: skip
+          f"{os.cpu_count()} cores, {caches}):")  # fmt: skip
     for spec in args.studies:
         cells = "  ".join(f"{label}: {best[label][spec][0]:6.2f} / {best[label][spec][1]:6.2f}"
                           for label, _ in runs)  # fmt: skip
@@ -198,6 +203,8 @@ def main() -> None:
     parser.add_argument("--compare", action="store_true",
                         help="instead of timing, compare every number, table, claim, paragraph "
                         "and figure (PNG) with the baseline's, timings masked")  # fmt: skip
+    parser.add_argument("--warm", action="store_true",
+                        help="use the user's caches, not empty ones")  # fmt: skip
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:

@@ -10,6 +10,9 @@
 
 Each records the dissertation's statements it checks as :class:`~geomotion.studies.section.Claim`
 s in ``section.claims``; ``quick=True`` lowers the resolutions (a smoke test of the pipeline).
+Their displacements, optimal gaits and connections are kept per process and shared between them
+(and the contact-snake study), the independent ones made side by side on the local cores
+(:mod:`._shared`).
 """
 
 from geomotion.studies.locomotion.coupled import coupled_flow_study
