@@ -165,3 +165,19 @@ def test_pool_recovery_fits_are_the_direct_ones():
     assert [p["row"][0] for p in made] == [2, 4]
     for point in made:  # the direct call with geomotion's one BLAS thread, as the pool's
         assert point == small_matrix_kernel(_recovery_point)(point["row"][0])
+
+
+def _without_timings(numbers):
+    return {k: v for k, v in numbers.items() if k != "runtime_s"}
+
+
+def test_a_study_on_the_pool_reports_what_it_reports_serially(monkeypatch):
+    from geomotion.studies.locomotion import body_frames_study
+
+    pooled = body_frames_study(quick=True)
+    clear_shared_work()
+    monkeypatch.setattr(_shared, "_workers", lambda: 1)
+    serial = body_frames_study(quick=True)
+    assert _without_timings(pooled.numbers) == _without_timings(serial.numbers)
+    assert pooled.tables == serial.tables
+    assert [c.ours for c in pooled.claims] == [c.ours for c in serial.claims]
