@@ -155,7 +155,9 @@ def test_the_fields_study_reads_its_peaks_from_the_figure_s_field():
     conn = build_connection(locomotor)
     field = shape_field(LocomotionModel(locomotor, conn), "metric", "x", grid=13, lattice=5)
     _, mesh = shape_grid([conn.shape_range] * 2, 13)
-    np.testing.assert_array_equal(field.curvature, constraint_curvature(conn.values(mesh)))
+    # the same BLAS threads as shape_field's (one): the batch-last products round alike
+    direct = small_matrix_kernel(lambda: constraint_curvature(conn.values(mesh)))()
+    np.testing.assert_array_equal(field.curvature, direct)
 
 
 def test_pool_recovery_fits_are_the_direct_ones():
