@@ -27,6 +27,7 @@ import time
 from pathlib import Path
 
 import geomotion.jumping as gj
+from _revision import export_source  # benchmarks/ is the script's path
 
 CASES = {
     "vault (α1 = 60°, ρ = 10)": (60.0, 10.0),
@@ -108,20 +109,13 @@ def _sections(src: Path, mode: str) -> dict[str, list[float]]:
     return result
 
 
-def _export(rev: str, folder: str) -> Path:
-    """``src`` of the git revision ``rev``, exported into ``folder``."""
-    root = Path(__file__).resolve().parents[1]
-    archive = subprocess.run(["git", "-C", str(root), "archive", rev, "src"], check=True,
-                             capture_output=True).stdout  # fmt: skip
-    subprocess.run(["tar", "-x", "-C", folder], input=archive, check=True)
-    return Path(folder) / "src"
-
-
 def sections_report(baseline: str | None, repeats: int) -> None:
     """Print the sections' best wall time (and its CPU time) for each configuration."""
     here = Path(__file__).resolve().parents[1] / "src"
     with tempfile.TemporaryDirectory() as folder:
-        runs = [(f"{baseline}, serial", _export(baseline, folder), "serial")] if baseline else []
+        runs = (
+            [(f"{baseline}, serial", export_source(baseline, folder), "serial")] if baseline else []
+        )
         runs += [("this tree, serial", here, "serial"), ("this tree, as the report", here, "pool")]
         best: dict[str, dict[str, list[float]]] = {}
         for _ in range(repeats):  # interleaved, so that a busy spell hits every configuration

@@ -31,6 +31,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from _revision import export_source  # benchmarks/ is the script's path
+
 DEFAULT = [
     "locomotion.fields:locomotion_fields_study",
     "locomotion.fields:body_frames_study",
@@ -128,15 +130,6 @@ def _run(
     return rows
 
 
-def _export(rev: str, folder: str) -> Path:
-    """``src`` of the git revision ``rev``, exported into ``folder``."""
-    root = Path(__file__).resolve().parents[1]
-    archive = subprocess.run(["git", "-C", str(root), "archive", rev, "src"], check=True,
-                             capture_output=True).stdout  # fmt: skip
-    subprocess.run(["tar", "-x", "-C", folder], input=archive, check=True)
-    return Path(folder) / "src"
-
-
 def _differences(before: Any, after: Any, where: str = "") -> list[str]:
     """Where two digests differ (paths into them)."""
     if isinstance(before, dict) and isinstance(after, dict):
@@ -171,7 +164,7 @@ def compare(baseline: Path, here: Path, quick: bool, studies: list[str]) -> int:
 def _timings(args: argparse.Namespace, here: Path) -> None:
     """Print the best wall (and its CPU) time of each study for each configuration."""
     with tempfile.TemporaryDirectory() as folder:
-        runs = [(args.baseline, _export(args.baseline, folder))] if args.baseline else []
+        runs = [(args.baseline, export_source(args.baseline, folder))] if args.baseline else []
         runs.append(("this tree", here))
         best: dict[str, dict[str, list[float]]] = {label: {} for label, _ in runs}
         for _ in range(args.repeats):  # interleaved: a busy spell hits every configuration
@@ -217,7 +210,7 @@ def main() -> None:
     if not args.baseline:
         parser.error("--compare needs --baseline")
     with tempfile.TemporaryDirectory() as folder:
-        failed = compare(_export(args.baseline, folder), here, args.quick, args.studies)
+        failed = compare(export_source(args.baseline, folder), here, args.quick, args.studies)
     sys.exit(1 if failed else 0)
 
 
