@@ -23,6 +23,7 @@ import numpy as np
 from tqdm import tqdm
 
 from geomotion.outputs import atomic_write
+from geomotion.report_alongside import AlongsideStudies, run_study
 from geomotion.report_figures import FigureRenderer
 from geomotion.studies import all_studies
 from geomotion.studies.notes import ERRATA, MODELLING_CHOICES
@@ -198,6 +199,7 @@ def build_report(
     studies: list[Study] | None = None,
     vector: tuple[str, ...] = (),
     background_figures: bool = True,
+    background_studies: bool = True,
 ) -> tuple[Path, dict[str, Any]]:
     """Run the studies and write ``index.html``, ``figures/*.png`` and ``report.json``.
 
@@ -215,6 +217,9 @@ def build_report(
     background_figures : bool
         Render the figures in a worker process while the next study runs
         (:mod:`geomotion.report_figures`; the same bytes either way).
+    background_studies : bool
+        Run the ``alongside`` studies in a worker process from the start, beside the others
+        (:mod:`geomotion.report_alongside`; else each runs in this process, after the others).
 
     Returns
     -------
@@ -227,29 +232,50 @@ def build_report(
     out_dir.mkdir(parents=True, exist_ok=True)
     fig_dir = out_dir / "figures"
     fig_dir.mkdir(exist_ok=True)
-    done: list[tuple[str, Section, float]] = []
-    numbers: dict[str, Any] = {}
-    bar = tqdm(entries, desc="geomotion report", unit="study", disable=not progress)
+    finished: dict[int, tuple[Section, float]] = {}  # by the study's place in ``entries``
+    places = {id(entry): i for i, entry in enumerate(entries)}
+    bar = tqdm(total=len(entries), desc="geomotion report", unit="study", disable=not progress)
     incomplete = ""
-    with FigureRenderer(fig_dir, vector, background=background_figures) as renderer:
+    with (
+        AlongsideStudies(
+            [e for e in entries if e.alongside], quick, background_studies
+        ) as alongside,
+        FigureRenderer(fig_dir, vector, background=background_figures) as renderer,
+    ):
+
+        def finish(entry: Study, section: Section, seconds: float) -> None:
+            for item in section.figures:
+                renderer.submit(item.name, item.figure)  # written while the next study runs
+            finished[places[id(entry)]] = (section, seconds)
+            bar.update()
+            log.info("%s done in %.1f s", section.title, seconds)
+
         try:
-            for entry in bar:
+            for entry in entries:
+                for done_beside in alongside.collect():
+                    finish(*done_beside)
+                if entry.alongside:
+                    continue
                 bar.set_postfix_str(entry.name)
-                start = time.perf_counter()
-                section = entry.run(quick=quick)
-                seconds = time.perf_counter() - start
-                for item in section.figures:
-                    renderer.submit(item.name, item.figure)  # written while the next study runs
-                done.append((entry.chapter, section, seconds))
-                numbers[section.title] = {
-                    **section.numbers,
-                    "claims": [c.to_dict() for c in section.claims],
-                    "seconds": seconds,
-                }
-                log.info("%s done in %.1f s", section.title, seconds)
+                finish(entry, *run_study(entry, quick))
+            bar.set_postfix_str(", ".join(e.name for e in entries if e.alongside))
+            for done_beside in alongside.collect(wait=True):
+                finish(*done_beside)
         except KeyboardInterrupt:  # keep what is done: write the report of the finished studies
-            incomplete = f"interrupted after {len(done)} of {len(entries)} studies"
+            for done_beside in alongside.collect():
+                finish(*done_beside)
+            incomplete = f"interrupted after {len(finished)} of {len(entries)} studies"
+        bar.close()
         figures = renderer.results()
+    done = [(entries[i].chapter, *finished[i]) for i in sorted(finished)]
+    numbers: dict[str, Any] = {
+        section.title: {
+            **section.numbers,
+            "claims": [c.to_dict() for c in section.claims],
+            "seconds": seconds,
+        }
+        for _chapter, section, seconds in done
+    }
     index = out_dir / "index.html"
     with atomic_write(index) as handle:
         handle.write(render_html(done, figures, incomplete=incomplete))

@@ -4,9 +4,12 @@ The C source CasADi generates for a function is compiled once (``$CC``, default 
 shared library under :func:`jit_folder`. A library is named either after the SHA-256 of its
 source and flags, or — when the system states a model key (a URDF robot) — after that key, so
 that a later process loads it without building the symbolic function at all (for the Panda's
-torque cost that skips 3 s of differentiation). Large sources (the Hessian of a 7-joint robot,
-4 MB of C) are compiled with ``-Og``: the same speed as ``-O2`` here (12 ms for 196 node
-Hessians) at a tenth of the compile time (19 s against 220 s); small ones with ``-O2``.
+torque cost that skips 3 s of differentiation). Long functions are first cut into parts of a few
+thousand statements (:mod:`geomotion.planning._c_split`: the same operations in the same order,
+so the same bits), which makes compiling them linear in their length: the Panda's node Hessian
+(100 000 statements) compiled at ``-Og`` in 40–80 s as one function and in 12 s cut. Large
+sources (over 0.5 MB of C) are compiled with ``-Og``, as fast here as ``-O2`` (8–10 ms for 196
+node Hessians) in half the compile time; small ones with ``-O2``.
 """
 
 from __future__ import annotations
@@ -20,6 +23,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 import casadi as ca
+
+from geomotion.planning._c_split import split_long_functions
 
 __all__ = ["compiled", "compiled_by_key", "compiler_available", "jit_folder", "jit_wanted"]
 
@@ -77,7 +82,7 @@ def _source(fn: ca.Function, differentiable: bool) -> str:
     if differentiable:
         generator.add(fn.forward(1))
         generator.add(fn.reverse(1))
-    return str(generator.dump())
+    return split_long_functions(str(generator.dump()))
 
 
 def _flags(source: str) -> list[str]:

@@ -219,5 +219,6 @@ def robot_arms_study(quick: bool = False) -> Section:
     return section
 
 
-STUDIES: list[Study] = [Study(CHAPTERS[1], robot_arms_study)]
-"""This module's report study (chapter 3)."""
+STUDIES: list[Study] = [Study(CHAPTERS[1], robot_arms_study, alongside=True)]
+"""This module's report study (chapter 3), run beside the others: its gcc compiles and Drake's
+solve keep one core busy for most of two minutes from cold caches."""

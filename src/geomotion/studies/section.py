@@ -246,11 +246,14 @@ class Study:
     """A report study: the chapter heading it belongs to (one of :data:`CHAPTERS`) and its run.
 
     ``run(quick=...)`` returns the :class:`Section`; ``quick`` lowers resolutions (a smoke
-    test of the pipeline).
+    test of the pipeline). An ``alongside`` study runs in a worker process from the report's
+    start, beside the others (:mod:`geomotion.report_alongside`): one that is long and keeps a
+    single core busy outside Python (compilers, a peer's solver); its section must pickle.
     """
 
     chapter: str
     run: Callable[..., Section]
+    alongside: bool = False
 
     def __post_init__(self) -> None:
         if self.chapter not in CHAPTERS:
