@@ -106,3 +106,50 @@ def test_a_trend_resting_on_an_unconverged_optimum_is_not_counted_as_reproduced(
     assert "did not converge for elbow-up n = 2" in trend.note
     furthest = next(c for c in claims if "moves furthest" in c.statement)
     assert furthest.verdict == "reproduced"  # it rests on the n = 1 optima only
+
+
+def _synthetic_optimum(moved: float, success: bool) -> dict:
+    from types import SimpleNamespace
+
+    return {"result": SimpleNamespace(displacement=np.array([moved, 0.0, 0.0]), success=success)}
+
+
+def test_the_furthest_converged_start_is_kept_else_the_first():
+    from geomotion.studies._contact_runs import RESTART_RADII, START_RADIUS, _furthest
+
+    first = _synthetic_optimum(0.30, False)  # further, but SLSQP did not converge there
+    kept, starts = _furthest([first, _synthetic_optimum(0.12, True), _synthetic_optimum(0.2, True)])
+    assert kept["start_radius"] == RESTART_RADII[1] and kept["result"].displacement[0] == 0.2
+    assert [s["radius"] for s in starts] == [START_RADIUS, *RESTART_RADII]
+    assert [s["success"] for s in starts] == [False, True, True]
+    kept, _ = _furthest([first, _synthetic_optimum(0.4, False), _synthetic_optimum(0.5, False)])
+    assert kept["start_radius"] == START_RADIUS and kept["result"] is first["result"]
+    kept, starts = _furthest([_synthetic_optimum(0.1, True)])
+    assert kept["start_radius"] == START_RADIUS and len(starts) == 1
+
+
+def test_an_unconverged_maximum_displacement_optimisation_starts_again(monkeypatch):
+    import geomotion.studies._contact_runs as runs
+
+    calls = []
+
+    def fake_shared_calls(batch):
+        out = []
+        for _fn, kwargs in batch:
+            calls.append((kwargs["objective"], kwargs["radius"]))
+            converged = kwargs["objective"] == "efficiency" or kwargs["radius"] != 3.0
+            optimum = _synthetic_optimum(kwargs["radius"] / 10, converged)
+            res = optimum["result"]
+            res.efficiency, res.iterations, res.active_bounds = 1.0, 5, []
+            res.costs = type("C", (), {"path_length": 1.0})()
+            res.gait = type("G", (), {"waypoints": np.zeros((2, 2))})()
+            out.append({**optimum, "wall_s": 0.1})
+        return out
+
+    monkeypatch.setattr(runs, "shared_calls", fake_shared_calls)
+    case = runs.optimise_contact_case("elbow-down", 1.0, 4.0)
+    assert sorted(calls) == sorted(
+        [("displacement", 3.0), ("efficiency", 3.0), ("displacement", 2.0), ("displacement", 4.0)]
+    )
+    assert case["displacement"]["start_radius"] == 4.0 and case["displacement"]["success"]
+    assert [s["radius"] for s in case["displacement_starts"]] == [3.0, 2.0, 4.0]

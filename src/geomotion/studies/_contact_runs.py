@@ -18,6 +18,7 @@ __all__ = [
     "DEFAULT_SHARPNESS",
     "OBJECTIVES",
     "PANEL_S",
+    "RESTART_RADII",
     "START_RADIUS",
     "WAYPOINTS",
     "height_panel",
@@ -26,6 +27,8 @@ __all__ = [
 ]
 
 START_RADIUS = 3.0
+#: where a maximum-displacement optimisation that did not converge from START_RADIUS starts again
+RESTART_RADII = (2.0, 4.0)
 WAYPOINTS = 16
 #: the catalogue's curvature bound, rad/m
 BOUND = 8.0
@@ -36,10 +39,10 @@ OBJECTIVES = ("displacement", "efficiency")
 Case = tuple[str, float, float, float]
 
 
-def _optimum_call(case: Case, objective: str) -> Call:
+def _optimum_call(case: Case, objective: str, radius: float = START_RADIUS) -> Call:
     """One optimisation of a case as a shareable call (:mod:`geomotion.studies.locomotion._shared`).
 
-    From a clockwise circle of radius ``bound · START_RADIUS / BOUND`` about the straight shape,
+    From a clockwise circle of radius ``bound · radius / BOUND`` about the straight shape,
     16 waypoints, not refined: the study compares optima across some twenty cases.
     """
     contact, wavelengths, sharpness, bound = case
@@ -47,12 +50,34 @@ def _optimum_call(case: Case, objective: str) -> Call:
     return optimum_call(
         "contact-snake",
         [0.0, 0.0],
-        START_RADIUS * bound / BOUND,
+        radius * bound / BOUND,
         objective=objective,
         max_waypoints=WAYPOINTS,
         params=params,
         shape_range=[-bound, bound],
     )
+
+
+def _restart_calls(case: Case) -> list[Call]:
+    """The maximum-displacement optimisation of ``case`` from each of :data:`RESTART_RADII`."""
+    return [_optimum_call(case, "displacement", r) for r in RESTART_RADII]
+
+
+def _furthest(optima: list[dict[str, Any]]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+    """The furthest converged optimum (else the first) and every start's summary.
+
+    ``optima`` are the maximum-displacement optima from ``START_RADIUS`` and then from each of
+    :data:`RESTART_RADII`.
+    """
+    radii = (START_RADIUS, *RESTART_RADII)[: len(optima)]
+    starts = [
+        {"radius": r, "moved": float(np.hypot(*o["result"].displacement[:2])),
+         "success": bool(o["result"].success)}
+        for r, o in zip(radii, optima, strict=True)
+    ]  # fmt: skip
+    converged = [i for i, start in enumerate(starts) if start["success"]]
+    best = max(converged, key=lambda i: starts[i]["moved"]) if converged else 0
+    return {**optima[best], "start_radius": radii[best]}, starts
 
 
 def _case_result(case: Case, optima: list[dict[str, Any]]) -> dict[str, Any]:
@@ -75,6 +100,7 @@ def _case_result(case: Case, optima: list[dict[str, Any]]) -> dict[str, Any]:
             "success": res.success,
             "bounds": bool(res.active_bounds),
             "wall_s": optimum["wall_s"],
+            "start_radius": optimum.get("start_radius", START_RADIUS),
         }
     return out
 
@@ -85,9 +111,11 @@ def optimise_contact_case(
     """Maximum-displacement and maximum-efficiency gaits of one contact-weighted snake.
 
     The shape box is ``±bound`` rad/m and the start a clockwise circle of radius
-    ``bound · START_RADIUS / BOUND`` about the straight shape. The two optimisations run side
-    by side where there are two cores, and are kept for the process
-    (:mod:`geomotion.studies.locomotion._shared`).
+    ``bound · START_RADIUS / BOUND`` about the straight shape. A maximum-displacement
+    optimisation SLSQP does not converge in (the problem is multimodal) starts again from the
+    circles of :data:`RESTART_RADII`, and the furthest converged optimum is kept (else the
+    first, with ``success`` false). The optimisations run side by side where there are two
+    cores, and are kept for the process (:mod:`geomotion.studies.locomotion._shared`).
 
     Parameters
     ----------
@@ -104,10 +132,17 @@ def optimise_contact_case(
     -------
     dict
         The case's settings and, under ``displacement`` and ``efficiency``, each optimum's
-        ``moved`` (body lengths), ``efficiency``, ``path_length``, ``waypoints``, solver report.
+        ``moved`` (body lengths), ``efficiency``, ``path_length``, ``waypoints``, solver report
+        and ``start_radius``; under ``displacement_starts`` each maximum-displacement start's
+        ``radius``, ``moved`` and ``success``.
     """
     case = (contact, wavelengths, sharpness, bound)
-    return _case_result(case, shared_calls([_optimum_call(case, o) for o in OBJECTIVES]))
+    displacement, efficiency = shared_calls([_optimum_call(case, o) for o in OBJECTIVES])
+    optima = [displacement]
+    if not displacement["result"].success:
+        optima += shared_calls(_restart_calls(case))
+    furthest, starts = _furthest(optima)
+    return {**_case_result(case, [furthest, efficiency]), "displacement_starts": starts}
 
 
 def _expected_s(case: Case, objective: str) -> float:
@@ -150,6 +185,12 @@ def run_contact_cases(cases: list[Case], panels: list[tuple[str, float]]) -> lis
     jobs = [(_expected_s(c, o), _optimum_call(c, o)) for c in cases for o in OBJECTIVES]
     jobs += [(PANEL_S, _panel_call(contact, n)) for contact, n in panels]
     shared_calls([call for _, call in sorted(jobs, key=lambda job: -job[0])])
+    stalled = [  # read back: kept by shared_calls
+        case
+        for case in cases
+        if not shared_calls([_optimum_call(case, "displacement")])[0]["result"].success
+    ]
+    shared_calls([call for case in stalled for call in _restart_calls(case)])  # on the pool
     return [optimise_contact_case(*case) for case in cases]  # kept: read back
 
 

@@ -29,6 +29,7 @@ import numpy as np
 from geomotion.studies._contact_runs import (
     BOUND,
     DEFAULT_SHARPNESS,
+    RESTART_RADII,
     height_panel,
     optimise_contact_case,
     run_contact_cases,
@@ -83,6 +84,16 @@ def _trend(xs: list[float], values: list[float]) -> str:
 def _unconverged(rows: list[dict[str, Any]], objective: str) -> list[str]:
     """The cases whose ``objective`` optimum SLSQP did not converge to (``success`` false)."""
     return [f"{r['contact']} n = {r['wavelengths']:g}" for r in rows if not r[objective]["success"]]
+
+
+def _restart_summary(r: dict[str, Any]) -> str:
+    """Which start of a restarted maximum-displacement optimisation was kept, and why."""
+    starts = ", ".join(
+        f"R {s['radius']:g}: {s['moved']:.3g}{'' if s['success'] else '*'}"
+        for s in r["displacement_starts"]
+    )
+    kept = r["displacement"]["start_radius"]
+    return f"{r['contact']} n = {r['wavelengths']:g}: {starts}, kept R {kept:g}"
 
 
 def _stalled_note(stalled: list[str]) -> str:
@@ -496,6 +507,8 @@ def contact_snake_study(quick: bool = False) -> Section:
             "max_efficiency": r["efficiency"]["efficiency"],
             "max_efficiency_displacement": r["efficiency"]["moved"],
             "success": bool(r["displacement"]["success"] and r["efficiency"]["success"]),
+            "displacement_start_radius": r["displacement"]["start_radius"],
+            "displacement_starts": r["displacement_starts"],
         }
         for r in results
     }
@@ -503,10 +516,20 @@ def contact_snake_study(quick: bool = False) -> Section:
     numbers["not_converged"] = len(failed)
     claims, facts = _contact_claims(fixed, angle, by_sharpness, contacts)
     paragraphs = _contact_paragraphs(fixed, claims, facts, contacts)
+    restarted = [r for r in results if len(r["displacement_starts"]) > 1]
+    gaits = sum(1 + len(r["displacement_starts"]) for r in results)
     paragraphs.append(
-        f"Optimisations: {len(results) * 2} gaits in {optimise_s:.1f} s "
+        f"Optimisations: {gaits} gaits in {optimise_s:.1f} s "
         f"({'parallel processes' if shared_workers() > 1 else 'sequential'}, with the fig. A.4 "
         "fields)"
+        + (
+            f"; {len(restarted)} maximum-displacement optimisation(s) started again from the "
+            f"radius-{RESTART_RADII[0]:g} and -{RESTART_RADII[1]:g} circles ("
+            + ", ".join(_restart_summary(r) for r in restarted)
+            + ")"
+            if restarted
+            else ""
+        )
         + (f"; {len(failed)} case(s) did not converge (marked *)" if failed else "")
         + f"; runtime {time.perf_counter() - t0:.1f} s."
     )

@@ -280,7 +280,10 @@ MODELLING_CHOICES: list[tuple[str, str]] = [
     ),
     (
         "Contact-weighted snake study (app. A.4–A.5)",
-        "Each optimum starts from a clockwise circle of 3/8 of the shape box, 16 waypoints. Fig. "
+        "Each optimum starts from a clockwise circle of 3/8 of the shape box, 16 waypoints; a "
+        "maximum-displacement optimisation SLSQP does not converge in (the problem is "
+        "multimodal) starts again from circles of 2/8 and 4/8 of the box, and the furthest "
+        "converged optimum is kept (else the first, and claims resting on it are undecided). Fig. "
         "A.5 is drawn for the fixed curvature bound ±8 rad/m and for ±8n rad/m (the same bending "
         "angle per wave); the dissertation does not say which it held. Fig. A.4 draws D_x "
         "(minimum perturbation) over the cartographic map of the power metric, each panel scaled "
