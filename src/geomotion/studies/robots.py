@@ -95,7 +95,8 @@ def robot_claims(
         best = min(costs, key=costs.__getitem__)
         claims.append(
             Claim.holds(
-                f"on the {name}, the biased geodesic needs the least ∫‖τ‖² (gravity included)",
+                f"on the {_DISPLAY.get(name, name)}, the biased geodesic needs the least ∫‖τ‖² "
+                "(gravity included)",
                 "§3.3, eq. (3.12), on a URDF arm",
                 condition=best == "biased geodesic",
                 ours=", ".join(f"{k} {v:.5g}" for k, v in costs.items()),
@@ -106,7 +107,7 @@ def robot_claims(
         if "geodesic" in inertial:
             claims.append(
                 Claim.holds(
-                    f"on the {name}, the geodesic has the least IC_F",
+                    f"on the {_DISPLAY.get(name, name)}, the geodesic has the least IC_F",
                     "§3.3, eq. (3.11), on a URDF arm",
                     condition=min(inertial, key=inertial.__getitem__) == "geodesic",
                     ours=", ".join(f"{k} {v:.5g}" for k, v in inertial.items()),
@@ -182,17 +183,18 @@ def robot_arms_study(quick: bool = False) -> Section:
         robot, motions, weightless = _motions(name, knots, quick)
         rows = _rows(robot, weightless, motions)
         all_rows[name] = rows
-        section.tables.append(Table(f"{name}: the same move, {len(rows)} plans", _HEADER, rows))
+        label = _DISPLAY.get(name, name)
+        section.tables.append(Table(f"{label}: the same move, {len(rows)} plans", _HEADER, rows))
         biased = motions["biased geodesic"]
         instants = biased.evaluate(np.linspace(0.0, _DURATION, 7))[0]
         ellipsoids = task_ellipsoids(robot, instants, "everted")
         drawn = {k: v for k, v in motions.items() if "no speed limits" not in k}
-        figure = plot_robot_motions(robot, drawn, ellipsoids, f"{name}: start–stop, T = 1 s")
+        figure = plot_robot_motions(robot, drawn, ellipsoids, f"{label}: start–stop, T = 1 s")
         section.figures.append(
             FigureItem(
                 f"fig_robot_{name}",
                 figure,
-                f"{name}: end-effector paths of the plans "
+                f"{label}: end-effector paths of the plans "
                 "with the torque ellipsoids along the biased geodesic; ‖τ‖ and the "
                 "fastest joint over its limit.",
             )  # fmt: skip
