@@ -234,14 +234,14 @@ def build_report(
     fig_dir.mkdir(exist_ok=True)
     finished: dict[int, tuple[Section, float]] = {}  # by the study's place in ``entries``
     places = {id(entry): i for i, entry in enumerate(entries)}
-    bar = tqdm(total=len(entries), desc="geomotion report", unit="study", disable=not progress)
     incomplete = ""
-    with (
+    with (  # the worker forks before any other thread (the bar's monitor) exists
         AlongsideStudies(
             [e for e in entries if e.alongside], quick, background_studies
         ) as alongside,
         FigureRenderer(fig_dir, vector, background=background_figures) as renderer,
     ):
+        bar = tqdm(total=len(entries), desc="geomotion report", unit="study", disable=not progress)
 
         def finish(entry: Study, section: Section, seconds: float) -> None:
             for item in section.figures:
