@@ -151,3 +151,32 @@ def test_an_alongside_study_s_error_is_the_report_s_error(tmp_path, flags):
     studies = [Study(CHAPTERS[0], first), Study(CHAPTERS[1], fails, alongside=True)]
     with pytest.raises(ValueError, match="the study's own error"):
         build_report(tmp_path / "r", progress=False, studies=studies)
+
+
+def compiles_for_long(quick: bool = False) -> Section:
+    """Waits on a child process, as a study compiling with gcc does."""
+    import subprocess
+
+    pid_file = _flag("child.pid")
+    subprocess.run(["sh", "-c", f"echo $$ > {pid_file}.part && mv {pid_file}.part {pid_file} "
+                    "&& exec sleep 300"], check=True)  # fmt: skip
+    raise AssertionError("not stopped")
+
+
+def interrupted_once_the_child_runs(quick: bool = False) -> Section:
+    _wait_for(_flag("child.pid"))
+    raise KeyboardInterrupt
+
+
+def test_ctrl_c_stops_what_an_alongside_study_was_waiting_for(tmp_path, flags):
+    studies = [
+        Study(CHAPTERS[0], compiles_for_long, alongside=True),
+        Study(CHAPTERS[1], interrupted_once_the_child_runs),
+    ]
+    with pytest.raises(KeyboardInterrupt, match="interrupted after 0 of 2 studies"):
+        build_report(tmp_path / "r", progress=False, studies=studies)
+    child = int(_flag("child.pid").read_text())
+    deadline = time.monotonic() + 10
+    while os.path.exists(f"/proc/{child}") and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not os.path.exists(f"/proc/{child}")  # killed and reaped, not orphaned

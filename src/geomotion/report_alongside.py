@@ -7,14 +7,18 @@ one worker process before anything else and runs the other studies meanwhile, so
 core is used; a finished section (its figures pickle) takes its chapter's place in the report.
 
 The worker ignores Ctrl-C (:func:`~geomotion.sweep_executors.init_local_worker`): on an
-interrupt a study it has finished is kept and one it has not is stopped. Where no worker can be
-started, or the worker dies, the study runs in the main process instead, when collected.
+interrupt a study it has finished is kept and one it has not is stopped. Stopping raises
+``SystemExit`` in the study (its SIGTERM handler), so that what it runs cleans up as on any
+error: a compiler it waits for is killed and its temporary folder removed, rather than left
+compiling after the report has gone. Where no worker can be started, or the worker dies, the
+study runs in the main process instead, when collected.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
+import signal
 import time
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -22,6 +26,24 @@ from concurrent.futures.process import BrokenProcessPool
 from geomotion.studies.section import Section, Study
 
 __all__ = ["AlongsideStudies", "run_study"]
+
+
+def _stop_here(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)
+
+
+def _init_worker(parent: int) -> None:
+    """Set up a local worker that SIGTERM stops by ``SystemExit``, unwinding its study.
+
+    Parameters
+    ----------
+    parent : int
+        The report process's id (:func:`~geomotion.sweep_executors.init_local_worker`).
+    """
+    from geomotion.sweep_executors import init_local_worker
+
+    init_local_worker(parent)
+    signal.signal(signal.SIGTERM, _stop_here)
 
 
 def run_study(study: Study, quick: bool) -> tuple[Section, float]:
@@ -63,11 +85,9 @@ class AlongsideStudies:
         ]
         self._pool: ProcessPoolExecutor | None = None
         if background and studies:
-            from geomotion.sweep_executors import init_local_worker
-
             try:
                 self._pool = ProcessPoolExecutor(
-                    max_workers=1, initializer=init_local_worker, initargs=(os.getpid(),)
+                    max_workers=1, initializer=_init_worker, initargs=(os.getpid(),)
                 )
                 self._waiting = [
                     (study, self._pool.submit(run_study, study, quick)) for study in studies

@@ -103,3 +103,23 @@ def test_a_library_by_key_is_built_once(tmp_path, monkeypatch):
     assert len(builds) == 2 and first.class_name() == other.class_name() == "External"
     x = np.linspace(-1, 1, 4)
     assert np.array_equal(np.asarray(first(x)[0]), np.asarray(again(x)[0]))
+
+
+def test_a_stopped_compile_leaves_no_compiler_process_behind(tmp_path):
+    import os
+    import subprocess
+    import time
+
+    from geomotion.planning._jit import _run_compiler
+
+    pid_file = tmp_path / "grandchild.pid"
+    script = f"sleep 300 & echo $! > {pid_file}; wait"  # a driver whose child compiles on
+    with pytest.raises(subprocess.TimeoutExpired):
+        _run_compiler(["sh", "-c", script], timeout=1.0)
+    grandchild = int(pid_file.read_text())
+    deadline = time.monotonic() + 10
+    while os.path.exists(f"/proc/{grandchild}") and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not os.path.exists(f"/proc/{grandchild}")
+    with pytest.raises(subprocess.CalledProcessError):
+        _run_compiler(["sh", "-c", "exit 3"])

@@ -14,8 +14,10 @@ node Hessians) in half the compile time; small ones with ``-O2``.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
+import signal
 import subprocess
 import tempfile
 import warnings
@@ -89,6 +91,27 @@ def _flags(source: str) -> list[str]:
     return ["-Og" if len(source) > _LARGE_SOURCE else "-O2", "-shared", "-fPIC"]
 
 
+def _run_compiler(command: list[str], timeout: float = 900.0) -> None:
+    """Run the compiler in its own process group; on any exit but its own, kill the group.
+
+    gcc runs ``cc1`` and ``as`` as children: killing gcc alone (what ``subprocess.run`` does on
+    an exception, a timeout or a stopped report worker's ``SystemExit``) would leave them
+    compiling. Raises ``CalledProcessError`` on failure, ``TimeoutExpired`` after ``timeout``.
+    """
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True
+    )
+    try:
+        output, errors = process.communicate(timeout=timeout)
+    except BaseException:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+        raise
+    if process.returncode:
+        raise subprocess.CalledProcessError(process.returncode, command, output, errors)
+
+
 def _build(source: str, name: str, library: Path) -> bool:
     """Compile ``source`` into ``library`` (atomically); False with a warning on failure."""
     compiler = os.environ.get("CC", "gcc")
@@ -98,12 +121,7 @@ def _build(source: str, name: str, library: Path) -> bool:
             c_file = Path(tmp) / f"{name}.c"
             c_file.write_text(source)
             built = Path(tmp) / "library.so"
-            subprocess.run(
-                [compiler, *_flags(source), str(c_file), "-o", str(built), "-lm"],
-                check=True,
-                capture_output=True,
-                timeout=900,
-            )
+            _run_compiler([compiler, *_flags(source), str(c_file), "-o", str(built), "-lm"])
             os.replace(built, library)  # concurrent plans never see a partial file
     except (OSError, subprocess.SubprocessError) as error:
         warnings.warn(
