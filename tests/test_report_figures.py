@@ -75,20 +75,3 @@ def test_both_modes_close_their_worker(tmp_path, background):
     assert set(renderer.results()) == {"one"}
     renderer.close()
     assert renderer._pool is None
-
-
-def test_the_main_process_renders_what_the_worker_has_not_started(tmp_path):
-    here, there = tmp_path / "here", tmp_path / "there"
-    here.mkdir()
-    there.mkdir()
-    expected = {f"f{k}": render_figure(_figure(k), here, f"f{k}") for k in range(8)}
-    plt.close("all")
-    with FigureRenderer(there) as renderer:
-        for k in range(8):
-            renderer.submit(f"f{k}", _figure(k))
-        got = renderer.results()
-        assert renderer.rendered_here[0] == "f7"  # the last submitted first
-        assert 0 < len(renderer.rendered_here) < 8
-    assert got == expected
-    for name, data in expected.items():
-        assert (there / f"{name}.png").read_bytes() == data

@@ -1,12 +1,11 @@
 """The report's figures rendered to PNG in a background process, beside the next study.
 
-Rendering a figure (``savefig`` at 130 dpi with a tight bounding box) takes 0.3–2 s on this
-machine (mostly text layout), some 30–46 s for the report's 41 figures — time the main process
-would otherwise spend before it starts the next study. :class:`FigureRenderer` pickles each
-finished figure (≈ 20 ms), closes it, and lets one worker process render and write it (PNG, and
-the vector formats asked for) while the main process computes on; once the studies are done, the
-main process renders the figures the worker has not reached yet, from the last one back. The
-bytes are identical to rendering in place (a pickled figure is the same figure; tested).
+Rendering a figure (``savefig`` at 130 dpi with a tight bounding box) takes 0.3–1 s on this
+machine, some 30 s for the report's 41 figures — time the main process would otherwise spend
+before it starts the next study. :class:`FigureRenderer` pickles each finished figure (≈ 20 ms),
+closes it, and lets one worker process render and write it (PNG, and the vector formats asked
+for) while the main process computes on. The bytes are identical to rendering in place (a
+pickled figure is the same figure; tested).
 
 The worker ignores Ctrl-C (:func:`~geomotion.sweep_executors.init_local_worker`): an
 interrupted report still gets every figure of the studies it finished. Where no worker can be
@@ -90,8 +89,6 @@ class FigureRenderer:
     def __init__(self, folder: Path, vector: tuple[str, ...] = (), background: bool = True):
         self.folder, self.vector = folder, tuple(vector)
         self._done: dict[str, bytes] = {}
-        #: names of the submitted figures this process rendered at :meth:`results`
-        self.rendered_here: list[str] = []
         self._pending: dict[str, tuple[Future[bytes], bytes]] = {}
         self._pool: ProcessPoolExecutor | None = None
         if background:
@@ -133,19 +130,12 @@ class FigureRenderer:
     def results(self) -> dict[str, bytes]:
         """Wait for every submitted figure; the PNG of each by name.
 
-        This process has nothing else to do by then: it renders the figures the worker has
-        not started, the last submitted first, while the worker finishes the others (the same
-        bytes either way). A figure whose worker died is rendered here from its pickle.
+        A figure whose worker died is rendered here from its pickle.
 
         Returns
         -------
         dict of str to bytes
         """
-        for name, (future, pickled) in reversed(list(self._pending.items())):
-            if future.cancel():  # not started by the worker
-                self._done[name] = _render_pickled(pickled, str(self.folder), name, self.vector)
-                self.rendered_here.append(name)
-                del self._pending[name]
         for name, (future, pickled) in list(self._pending.items()):
             try:
                 self._done[name] = future.result()
