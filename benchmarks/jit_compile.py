@@ -38,7 +38,7 @@ def _compile(source: str, folder: Path, stem: str) -> tuple[Path, float]:
 
 def _evaluate(name: str, library: Path, inputs: np.ndarray) -> tuple[list[np.ndarray], float]:
     mapped = ca.external(name, str(library)).map(NODES)
-    out = [np.asarray(v) for v in mapped(inputs)]
+    out = [np.asarray(v) for v in mapped.call([inputs])]
     best = np.inf
     for _ in range(30):
         start = time.perf_counter()
