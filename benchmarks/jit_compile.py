@@ -13,7 +13,6 @@ same bits on random inputs.
 from __future__ import annotations
 
 import argparse
-import subprocess
 import tempfile
 import time
 from pathlib import Path
@@ -22,17 +21,17 @@ import casadi as ca
 import numpy as np
 
 from geomotion.blas import limit_blas_threads
-from geomotion.planning._c_split import split_long_functions
-from geomotion.planning._jit import _flags, _source
+from geomotion.planning._jit import _build, _generated, _source
 
 NODES = 196
 
 
-def _compile(source: str, folder: Path, stem: str) -> tuple[Path, float]:
-    c_file, library = folder / f"{stem}.c", folder / f"{stem}.so"
-    c_file.write_text(source)
+def _compile(source: str, folder: Path, name: str, stem: str) -> tuple[Path, float]:
+    """geomotion's own compile of ``source`` (its compiler and flags) and its wall time."""
+    library = folder / f"{stem}.so"
     start = time.perf_counter()
-    subprocess.run(["gcc", *_flags(source), str(c_file), "-o", str(library), "-lm"], check=True)
+    if not _build(source, name, library):
+        raise SystemExit(f"could not compile {stem}")
     return library, time.perf_counter() - start
 
 
@@ -58,16 +57,9 @@ def compare(robot_name: str, folder: Path) -> list[str]:
     for what, name, differentiable in (("hessian", "node_hessian", False),
                                        ("value", "integrand", True)):  # fmt: skip
         fn = getattr(node, what)
-        cut = _source(fn, differentiable)
-        generator = ca.CodeGenerator(f"{name}.c")
-        generator.add(fn)
-        if differentiable:
-            generator.add(fn.forward(1))
-            generator.add(fn.reverse(1))
-        whole = str(generator.dump())
-        assert split_long_functions(whole) == cut
-        lib_whole, t_whole = _compile(whole, folder, f"{robot_name}_{name}_whole")
-        lib_cut, t_cut = _compile(cut, folder, f"{robot_name}_{name}_cut")
+        whole, cut = _generated(fn, differentiable), _source(fn, differentiable)
+        lib_whole, t_whole = _compile(whole, folder, name, f"{robot_name}_{name}_whole")
+        lib_cut, t_cut = _compile(cut, folder, name, f"{robot_name}_{name}_cut")
         out_whole, e_whole = _evaluate(name, lib_whole, inputs)
         out_cut, e_cut = _evaluate(name, lib_cut, inputs)
         same = all(np.array_equal(a, b) for a, b in zip(out_whole, out_cut, strict=True))

@@ -80,21 +80,17 @@ class AlongsideStudies:
 
     def __init__(self, studies: list[Study], quick: bool, background: bool = True) -> None:
         self.quick = quick
-        self._waiting: list[tuple[Study, Future[tuple[Section, float]] | None]] = [
-            (study, None) for study in studies
-        ]
         self._pool: ProcessPoolExecutor | None = None
+        futures: list[Future[tuple[Section, float]] | None] = [None] * len(studies)
         if background and studies:
             try:
                 self._pool = ProcessPoolExecutor(
                     max_workers=1, initializer=_init_worker, initargs=(os.getpid(),)
                 )
-                self._waiting = [
-                    (study, self._pool.submit(run_study, study, quick)) for study in studies
-                ]
+                futures = [self._pool.submit(run_study, study, quick) for study in studies]
             except (OSError, ValueError, BrokenProcessPool):
-                self.close()
-                self._waiting = [(study, None) for study in studies]
+                self.close()  # (each study then runs here when collected)
+        self._waiting = list(zip(studies, futures, strict=True))
 
     @property
     def pending(self) -> int:

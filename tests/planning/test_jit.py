@@ -7,7 +7,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from geomotion.planning._c_split import split_long_functions
-from geomotion.planning._jit import _source, compiled, compiled_by_key, compiler_available
+from geomotion.planning._jit import (
+    _build,
+    _generated,
+    _source,
+    compiled,
+    compiled_by_key,
+    compiler_available,
+)
 
 pytestmark = pytest.mark.skipif(not compiler_available(), reason="no C compiler")
 
@@ -26,13 +33,8 @@ def _random_function(seed: int, size: int = 60) -> ca.Function:
 
 
 def _compile(source: str, tmp_path, name: str) -> ca.Function:
-    import subprocess
-
-    c_file = tmp_path / f"{name}.c"
-    c_file.write_text(source)
     library = tmp_path / f"{name}.so"
-    subprocess.run(["gcc", "-O2", "-shared", "-fPIC", str(c_file), "-o", str(library), "-lm"],
-                   check=True)  # fmt: skip
+    assert _build(source, "random_fn", library)
     return ca.external("random_fn", str(library))
 
 
@@ -41,9 +43,7 @@ def _compile(source: str, tmp_path, name: str) -> ca.Function:
 def test_a_cut_function_computes_the_same_bits_as_the_whole_one(tmp_path_factory, seed, size):
     tmp_path = tmp_path_factory.mktemp("cut")
     fn = _random_function(seed)
-    generator = ca.CodeGenerator("random_fn.c")
-    generator.add(fn)
-    whole = str(generator.dump())
+    whole = _generated(fn, differentiable=False)
     cut = split_long_functions(whole, size)
     assert cut != whole and "_part1(" in cut
     x = np.random.default_rng(seed).uniform(-2, 2, 4)
@@ -60,15 +60,11 @@ def test_a_cut_function_computes_the_same_bits_as_the_whole_one(tmp_path_factory
 
 def test_short_and_non_straight_line_functions_are_left_alone():
     fn = _random_function(1, size=10)
-    generator = ca.CodeGenerator("random_fn.c")
-    generator.add(fn)
-    source = str(generator.dump())
+    source = _generated(fn, differentiable=False)
     assert split_long_functions(source, 10_000) == source
     x = ca.MX.sym("x", 4)
     mx = ca.Function("mx_fn", [x], [fn(x)[0] * 2, ca.mtimes(ca.MX.ones(3, 4), x)])
-    generator = ca.CodeGenerator("mx_fn.c")
-    generator.add(mx)
-    mx_source = str(generator.dump())
+    mx_source = _generated(mx, differentiable=False)
     cut = split_long_functions(mx_source, 5)  # fn inside is cut; the MX caller is not
     assert "casadi_f0_part" in cut or "casadi_f1_part" in cut
     assert cut.count("static int casadi_f") == mx_source.count("static int casadi_f")

@@ -54,6 +54,11 @@ def _statements(body: list[str]) -> list[tuple[str, set[str], str | None]] | Non
     return out
 
 
+def _in_order(scalars: set[str]) -> list[str]:
+    """Scalar names (``a0123``) by their number."""
+    return sorted(scalars, key=lambda s: int(s[1:]))
+
+
 def _cut(name: str, statements: list[tuple[str, set[str], str | None]], size: int) -> list[str]:
     """The parts of one function and the function itself calling them in order."""
     parts = [statements[i : i + size] for i in range(0, len(statements), size)]
@@ -71,11 +76,11 @@ def _cut(name: str, statements: list[tuple[str, set[str], str | None]], size: in
     live_out: list[set[str]] = [set() for _ in parts]
     for k in range(len(parts) - 2, -1, -1):  # backward liveness, part by part
         live_out[k] = reads[k + 1] | (live_out[k + 1] - writes[k + 1])
-    crossing = sorted(set().union(*reads), key=lambda s: int(s[1:]))
+    crossing = _in_order(set().union(*reads))
     slot = {scalar: i for i, scalar in enumerate(crossing)}
     lines: list[str] = []
     for k, part in enumerate(parts):
-        local = sorted(reads[k] | writes[k], key=lambda s: int(s[1:]))
+        local = _in_order(reads[k] | writes[k])
         lines.append(
             f"static __attribute__((noinline)) void {name}_part{k}(const casadi_real** arg, "
             "casadi_real** res, casadi_real* v) {"
@@ -83,9 +88,9 @@ def _cut(name: str, statements: list[tuple[str, set[str], str | None]], size: in
         lines += [
             f"  casadi_real {', '.join(local[i : i + 12])};" for i in range(0, len(local), 12)
         ]
-        lines += [f"  {s}=v[{slot[s]}];" for s in sorted(reads[k], key=lambda s: int(s[1:]))]
+        lines += [f"  {s}=v[{slot[s]}];" for s in _in_order(reads[k])]
         lines += [line for line, _used, _target in part]
-        stored = sorted(writes[k] & live_out[k], key=lambda s: int(s[1:]))
+        stored = _in_order(writes[k] & live_out[k])
         lines += [f"  v[{slot[s]}]={s};" for s in stored]
         lines.append("}")
         lines.append("")

@@ -78,13 +78,19 @@ def jit_wanted(prefers: bool) -> bool:
     return wanted and compiler_available()
 
 
-def _source(fn: ca.Function, differentiable: bool) -> str:
+def _generated(fn: ca.Function, differentiable: bool) -> str:
+    """The C source CasADi writes for ``fn`` (and its first derivatives), as written."""
     generator = ca.CodeGenerator(f"{fn.name()}.c")
     generator.add(fn)
     if differentiable:
         generator.add(fn.forward(1))
         generator.add(fn.reverse(1))
-    return split_long_functions(str(generator.dump()))
+    return str(generator.dump())
+
+
+def _source(fn: ca.Function, differentiable: bool) -> str:
+    """The C source compiled for ``fn``: :func:`_generated`, long functions cut in parts."""
+    return split_long_functions(_generated(fn, differentiable))
 
 
 def _flags(source: str) -> list[str]:

@@ -58,8 +58,14 @@ def _optimum_call(case: Case, objective: str, radius: float = START_RADIUS) -> C
     )
 
 
-def _restart_calls(case: Case) -> list[Call]:
-    """The maximum-displacement optimisation of ``case`` from each of :data:`RESTART_RADII`."""
+def _restart_calls(case: Case, first: dict[str, Any]) -> list[Call]:
+    """The restarts of ``case``'s maximum-displacement optimisation (none if ``first`` converged).
+
+    ``first`` is the optimum from :data:`START_RADIUS`; the restarts start from each of
+    :data:`RESTART_RADII`.
+    """
+    if first["result"].success:
+        return []
     return [_optimum_call(case, "displacement", r) for r in RESTART_RADII]
 
 
@@ -138,10 +144,7 @@ def optimise_contact_case(
     """
     case = (contact, wavelengths, sharpness, bound)
     displacement, efficiency = shared_calls([_optimum_call(case, o) for o in OBJECTIVES])
-    optima = [displacement]
-    if not displacement["result"].success:
-        optima += shared_calls(_restart_calls(case))
-    furthest, starts = _furthest(optima)
+    furthest, starts = _furthest([displacement, *shared_calls(_restart_calls(case, displacement))])
     return {**_case_result(case, [furthest, efficiency]), "displacement_starts": starts}
 
 
@@ -185,12 +188,11 @@ def run_contact_cases(cases: list[Case], panels: list[tuple[str, float]]) -> lis
     jobs = [(_expected_s(c, o), _optimum_call(c, o)) for c in cases for o in OBJECTIVES]
     jobs += [(PANEL_S, _panel_call(contact, n)) for contact, n in panels]
     shared_calls([call for _, call in sorted(jobs, key=lambda job: -job[0])])
-    stalled = [  # read back: kept by shared_calls
-        case
-        for case in cases
-        if not shared_calls([_optimum_call(case, "displacement")])[0]["result"].success
-    ]
-    shared_calls([call for case in stalled for call in _restart_calls(case)])  # on the pool
+    firsts = shared_calls([_optimum_call(case, "displacement") for case in cases])  # read back
+    shared_calls(  # the restarts on the pool too
+        [call for case, first in zip(cases, firsts, strict=True)
+         for call in _restart_calls(case, first)]
+    )  # fmt: skip
     return [optimise_contact_case(*case) for case in cases]  # kept: read back
 
 
