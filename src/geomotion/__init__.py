@@ -270,7 +270,6 @@ if TYPE_CHECKING:  # the static view of the lazy names, for mypy and editors
         connection_at,
         constraint_curvature,
         displacement,
-        gait_costs,
         gait_from_csv,
         locomotion_model,
         metric_surface_field,
@@ -281,6 +280,7 @@ if TYPE_CHECKING:  # the static view of the lazy names, for mypy and editors
         soap_bubble_flow,
     )
     from geomotion.locomotion.embedding import metric_surface
+    from geomotion.locomotion.gait_costs import gait_costs
     from geomotion.mechanics import Body, Link, Locomotor, Mechanism, planar_serial_chain
     from geomotion.planning import (
         PLAN_COSTS,

@@ -18,7 +18,8 @@ import sympy
 calls = []
 original = sympy.lambdify
 def counting(*args, **kwargs):
-    calls.append(1)
+    if kwargs.get("modules") == "numpy":  # NumPy evaluators (not a snapshot's CasADi function)
+        calls.append(1)
     return original(*args, **kwargs)
 sympy.lambdify = counting
 from geomotion.systems import get_system

@@ -201,7 +201,7 @@ def chain_elements(
 
     In the frame of link 1 the link angles are ``ψ_e = Σ_{j<e} α_j`` and the centres sums of
     half-lengths along the links; the body frame is a link centre or end, the middle or the
-    centroid, as :meth:`~geomotion.mechanics.link_chain.LinkChain._frame_pose` builds it.
+    centroid, as :func:`geomotion.mechanics.chain_kinematics.chain_poses` builds it.
 
     Parameters
     ----------

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import numpy as np
-import sympy as sp
 
 from geomotion._typing import FloatArray
 from geomotion.errors import InvalidParameterError, SpecificationError, UnreachableError
@@ -136,6 +136,8 @@ def planar_serial_chain(
     Mechanism
         With the tip as task point and, for two links, analytic inverse kinematics.
     """
+    import sympy as sp
+
     links, tip_mass, n = _checked_chain(name, links, tip_mass, description)
     q = sp.symbols(f"q1:{n + 1}", real=True)
     absolute = [sum(q[: i + 1]) for i in range(n)]
@@ -161,11 +163,8 @@ def planar_serial_chain(
                 raise SpecificationError(f"joint {i + 1}: lower bound must be below upper bound")
             constraints.append(PathConstraint(f"joint {i + 1} bounds", q[i], lo[i], hi[i]))
     ik = None
-    if n == 2:
-        l1, l2 = links[0].length, links[1].length
-
-        def ik(x: FloatArray) -> FloatArray:
-            return two_link_inverse_kinematics(x, l1, l2)
+    if n == 2:  # a partial, not a closure: a snapshot of the mechanism pickles it
+        ik = partial(two_link_inverse_kinematics, l1=links[0].length, l2=links[1].length)
 
     reach = float(sum(link.length for link in links))
     params: dict[str, float] = {}

@@ -21,10 +21,9 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy as sp
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
@@ -45,7 +44,10 @@ from geomotion.mechanics.locomotor import (
 from geomotion.mechanics.media import Medium, ellipse_added_mass_diagonal, link_tensor
 from geomotion.mechanics.symbolic import CompiledArray
 
-__all__ = ["ChainLink", "CoupledFluidChain", "LinkChain", "chain_frame_names", "element_jacobian"]
+if TYPE_CHECKING:
+    import sympy as sp
+
+__all__ = ["ChainLink", "CoupledFluidChain", "LinkChain", "chain_frame_names"]
 
 
 _FRAME = re.compile(r"^link:(\d+)(?::(start|end))?$")
@@ -142,31 +144,6 @@ def chain_frame_names(count: int) -> list[str]:
     return names
 
 
-def element_jacobian(position: sp.Matrix, angle: sp.Expr, shape: Sequence[sp.Symbol]) -> sp.Matrix:
-    """``J_e`` of an element at ``(position, angle)`` in the body frame (module docstring).
-
-    Parameters
-    ----------
-    position : sympy.Matrix, shape=(2, 1)
-        The element's position in the body frame, m.
-    angle : sympy.Expr
-        Its orientation, rad.
-    shape : sequence of sympy.Symbol
-        The shape variables ``r``.
-
-    Returns
-    -------
-    sympy.Matrix, shape=(3, 3+n)
-        ``ζ_e = J_e (ξ, ṙ)`` (eqs. 4.38–4.40 generalised).
-    """
-    c, s = sp.cos(angle), sp.sin(angle)
-    rot_t = sp.Matrix([[c, s], [-s, c]])
-    perp = sp.Matrix([-position[1], position[0]])
-    top = rot_t.row_join(rot_t * perp).row_join(rot_t * position.jacobian(list(shape)))
-    bottom = sp.Matrix([[0, 0, 1]]).row_join(sp.Matrix([[angle]]).jacobian(list(shape)))
-    return top.col_join(bottom)
-
-
 class LinkChain(Locomotor):
     """A planar chain of ``N ≥ 2`` rigid links in a medium, with ``N − 1`` joint angles.
 
@@ -231,66 +208,25 @@ class LinkChain(Locomotor):
 
     @cached_property
     def _symbols(self) -> tuple[sp.Symbol, ...]:
+        import sympy as sp
+
         return tuple(sp.symbols(f"a1:{len(self.links)}", real=True))
-
-    def _raw_poses(self) -> tuple[list[sp.Matrix], list[sp.Expr]]:
-        """Link centres and orientations in the frame of link 1 (at its centre)."""
-        alphas = self._symbols
-        angles: list[sp.Expr] = [sp.Integer(0)]
-        for a in alphas:
-            angles.append(angles[-1] + a)
-        centres = [sp.zeros(2, 1)]
-        for k in range(1, len(self.links)):
-            prev, cur = self.links[k - 1].length / 2, self.links[k].length / 2
-            step = sp.Matrix([sp.cos(angles[k - 1]), sp.sin(angles[k - 1])]) * prev
-            step += sp.Matrix([sp.cos(angles[k]), sp.sin(angles[k])]) * cur
-            centres.append(centres[-1] + step)
-        return centres, angles
-
-    def _frame_pose(self, centres: list[sp.Matrix], angles: list[sp.Expr]) -> tuple[Any, Any]:
-        count = len(self.links)
-
-        def end(k: int, which: str | None) -> tuple[Any, Any]:
-            half = self.links[k].length / 2
-            direction = sp.Matrix([sp.cos(angles[k]), sp.sin(angles[k])])
-            offset = {None: 0, "start": -half, "end": half}[which]
-            return centres[k] + direction * offset, angles[k]
-
-        if self.frame == "com":
-            masses = [link.mass for link in self.links]
-            if sum(masses) <= 0:
-                masses = [link.length for link in self.links]
-            total = sum(masses)
-            centre = sum(
-                (c * (m / total) for c, m in zip(centres, masses, strict=True)), sp.zeros(2, 1)
-            )
-            lengths = [link.length for link in self.links]
-            angle = sum(a * (w / sum(lengths)) for a, w in zip(angles, lengths, strict=True))
-            return centre, angle
-        if self.frame == "middle":
-            if count % 2:
-                return end(count // 2, None)
-            left, right = count // 2 - 1, count // 2
-            point, _ = end(left, "end")
-            return point, (angles[left] + angles[right]) / 2
-        if self.frame == "tail":
-            return end(0, "start")
-        if self.frame == "head":
-            return end(count - 1, "end")
-        match = _FRAME.match(self.frame)
-        assert match is not None  # validated in __init__
-        return end(int(match.group(1)) - 1, match.group(2))
 
     @cached_property
     def _element_poses(self) -> tuple[list[sp.Matrix], list[sp.Expr]]:
-        """Link centres and orientations in the chosen body frame."""
-        centres, angles = self._raw_poses()
-        origin, phi = self._frame_pose(centres, angles)
-        rot_t = sp.Matrix([[sp.cos(phi), sp.sin(phi)], [-sp.sin(phi), sp.cos(phi)]])
-        return [rot_t * (c - origin) for c in centres], [a - phi for a in angles]
+        """Link centres and orientations in the chosen body frame (sympy)."""
+        from geomotion.mechanics.chain_kinematics import chain_poses
+
+        match = _FRAME.match(self.frame)
+        place = (int(match.group(1)) - 1, match.group(2)) if match else None
+        lengths = [link.length for link in self.links]
+        masses = [link.mass for link in self.links]
+        return chain_poses(lengths, masses, self.frame, place, self._symbols)
 
     @cached_property
     def _jacobians(self) -> list[sp.Matrix]:
+        from geomotion.mechanics.chain_kinematics import element_jacobian
+
         positions, angles = self._element_poses
         return [
             element_jacobian(p, a, self._symbols) for p, a in zip(positions, angles, strict=True)
@@ -318,6 +254,8 @@ class LinkChain(Locomotor):
 
     @cached_property
     def _stacked_jacobian(self) -> CompiledArray:
+        import sympy as sp
+
         return CompiledArray(self._symbols, sp.Matrix.vstack(*self._jacobians), shared=True)
 
     @cached_property
@@ -326,6 +264,8 @@ class LinkChain(Locomotor):
 
     @cached_property
     def _poses(self) -> CompiledArray:
+        import sympy as sp
+
         positions, angles = self._element_poses
         rows = [[p[0], p[1], a] for p, a in zip(positions, angles, strict=True)]
         return CompiledArray(self._symbols, sp.Matrix(rows))

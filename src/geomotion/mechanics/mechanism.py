@@ -10,11 +10,10 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import casadi as ca
 import numpy as np
-import sympy as sp
 from numpy.typing import ArrayLike
 
 from geomotion._typing import FloatArray
@@ -23,6 +22,9 @@ from geomotion.geometry import as_points
 from geomotion.mechanics.fixed_base import FixedBaseSystem
 from geomotion.mechanics.symbolic import CompiledArray
 from geomotion.validation import finite_scalar, non_negative_scalar
+
+if TYPE_CHECKING:
+    import sympy as sp
 
 __all__ = ["Body", "Mechanism", "PathConstraint", "mass_matrix_of_bodies"]
 
@@ -69,6 +71,8 @@ class Body:
     angle: sp.Expr | None = None
 
     def __post_init__(self) -> None:
+        import sympy as sp
+
         for name, unit in (("mass", "kg"), ("inertia", "kg·m²")):
             value = non_negative_scalar(finite_scalar(getattr(self, name), name), name, unit)
             object.__setattr__(self, name, value)
@@ -96,6 +100,8 @@ def mass_matrix_of_bodies(bodies: Sequence[Body], coordinates: Sequence[sp.Symbo
     sympy.Matrix, shape=(n, n)
         The symbolic mass matrix.
     """
+    import sympy as sp
+
     n = len(coordinates)
     total = sp.zeros(n, n)
     for body in bodies:
@@ -164,6 +170,8 @@ class Mechanism(FixedBaseSystem):
     linkage: Sequence[sp.Matrix] = ()
 
     def __post_init__(self) -> None:
+        import sympy as sp
+
         n = len(self.coordinates)
         if self.mass_matrix is None:
             if not self.bodies:
@@ -194,14 +202,15 @@ class Mechanism(FixedBaseSystem):
         )
         self._bodies = [
             (
-                b,
+                b.mass,
+                b.inertia,
                 CompiledArray(self.coordinates, b.position),
                 None if b.angle is None else CompiledArray(self.coordinates, sp.Matrix([b.angle])),
             )
             for b in self.bodies
         ]
         self._linkage = [CompiledArray(self.coordinates, line) for line in self.linkage]
-        self._constraints = [
+        self._constraints: list[tuple[Any, CompiledArray]] = [
             (c, CompiledArray(self.coordinates, sp.Matrix([c.expression])))
             for c in self.constraints
         ]
@@ -210,7 +219,7 @@ class Mechanism(FixedBaseSystem):
     @property
     def dim(self) -> int:
         """Number of joint coordinates ``n``."""
-        return len(self.coordinates)
+        return self._metric.count
 
     def metric(self, q: ArrayLike) -> FloatArray:
         """Mass matrix ``M(q)``, ``shape=(..., n, n)``.
@@ -383,17 +392,17 @@ class Mechanism(FixedBaseSystem):
         if not self._bodies or not from_bodies:
             return super().casadi_generalized_force(q, qd, qdd)
         tau = 0
-        for body, position, angle in self._bodies:
+        for mass, inertia, position, angle in self._bodies:
             # directional derivatives: v = J q̇, a = J q̈ + J̇ q̇, force Jᵀ(m a) by reverse mode
             pos = position.casadi(q)
             vel = ca.jtimes(pos, q, qd)
             acc = ca.jtimes(pos, q, qdd) + ca.jtimes(vel, q, qd)
-            tau = tau + body.mass * ca.jtimes(pos, q, acc, True)
-            if body.inertia and angle is not None:
+            tau = tau + mass * ca.jtimes(pos, q, acc, True)
+            if inertia and angle is not None:
                 phi = angle.casadi(q)
                 omega = ca.jtimes(phi, q, qd)
                 alpha = ca.jtimes(phi, q, qdd) + ca.jtimes(omega, q, qd)
-                tau = tau + body.inertia * ca.jtimes(phi, q, alpha, True)
+                tau = tau + inertia * ca.jtimes(phi, q, alpha, True)
         return tau
 
     def casadi_actuator(self, q: Any) -> Any:
@@ -463,14 +472,18 @@ class Mechanism(FixedBaseSystem):
         return [(c, compiled(pts)[..., 0, 0]) for c, compiled in self._constraints]
 
     @property
-    def path_constraints(self) -> Sequence[PathConstraint]:
-        """The declared path constraints."""
-        return self.constraints
+    def path_constraints(self) -> Sequence[Any]:
+        """The declared path constraints.
+
+        :class:`PathConstraint` each; a mechanism restored from a snapshot gives each one's
+        ``name``, ``lower`` and ``upper`` without its expression (``constraints`` has them).
+        """
+        return tuple(c for c, _ in self._constraints)
 
     @property
     def direct_joint_torques(self) -> bool:
         """Whether ``B = I`` (no actuator map declared)."""
-        return self.actuator_matrix is None
+        return self._actuator is None
 
     def linkage_points(self, q: ArrayLike) -> list[FloatArray]:
         """Positions of the drawn polylines (``linkage``) at ``q``.

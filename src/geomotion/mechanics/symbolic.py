@@ -9,15 +9,17 @@ automatic differentiation of the same expressions).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import casadi as ca
 import numpy as np
-import sympy as sp
 
 from geomotion._typing import FloatArray
+
+if TYPE_CHECKING:
+    import sympy as sp
 
 __all__ = ["CompiledArray"]
 
@@ -61,7 +63,10 @@ class CompiledArray:
     """
 
     def __init__(self, symbols: Sequence[sp.Symbol], expression: Any, shared: bool = False) -> None:
-        self.symbols = tuple(symbols)
+        import sympy as sp
+
+        self._symbols: tuple[sp.Symbol, ...] | None = tuple(symbols)
+        self.count = len(self._symbols)
         self.shared = shared
         arr = sp.Array(expression)
         self.shape: tuple[int, ...] = tuple(int(s) for s in arr.shape)
@@ -69,17 +74,79 @@ class CompiledArray:
             [sp.sympify(e) for e in arr.reshape(len(arr)).tolist()] if len(arr) else []
         )
         self._parent: CompiledArray | None = None
+        self._origin: Callable[[], CompiledArray] | None = None
         self._numpy = self._load_numpy()
 
     @classmethod
     def _derivative_of(cls, parent: CompiledArray) -> CompiledArray:
         """``∂parent/∂q`` whose entries are derived only when needed."""
         out = cls.__new__(cls)
-        out.symbols, out.shared = parent.symbols, parent.shared
-        out.shape = parent.shape + (len(parent.symbols),)
-        out._entries, out._parent = None, parent
+        out._symbols, out.count, out.shared = None, parent.count, parent.shared
+        out.shape = parent.shape + (parent.count,)
+        out._entries, out._parent, out._origin = None, parent, None
         out._numpy = out._load_numpy()
         return out
+
+    @classmethod
+    def restored(
+        cls, state: Mapping[str, Any], origin: Callable[[], CompiledArray]
+    ) -> CompiledArray:
+        """An array from :meth:`state`, without sympy: the symbolic one only if asked for.
+
+        Parameters
+        ----------
+        state : mapping
+            What :meth:`state` returned (in an earlier process).
+        origin : callable
+            ``() -> CompiledArray``: the same array built from its sympy expressions, called
+            only when the entries are needed (an evaluator missing from the cache, ``entries``,
+            ``symbols``).
+
+        Returns
+        -------
+        CompiledArray
+            Evaluates to the same bits as the array ``state`` came from.
+        """
+        import casadi as ca
+
+        out = cls.__new__(cls)
+        out._symbols, out.count, out.shared = None, int(state["count"]), bool(state["shared"])
+        out.shape = tuple(int(s) for s in state["shape"])
+        out._entries, out._parent, out._origin = None, None, origin
+        out.__dict__["key"] = str(state["key"])
+        out.__dict__["_casadi"] = ca.Function.deserialize(state["casadi"])
+        out._numpy = out._load_numpy()
+        return out
+
+    def state(self) -> dict[str, Any]:
+        """What :meth:`restored` needs, free of sympy (plain values and a serialised function).
+
+        Returns
+        -------
+        dict
+            ``count``, ``shape``, ``shared``, the evaluator cache ``key`` and the CasADi
+            function serialised (:meth:`casadi.Function.serialize`).
+        """
+        return {
+            "count": self.count,
+            "shape": list(self.shape),
+            "shared": self.shared,
+            "key": self.key,
+            "casadi": self._casadi.serialize(),
+        }
+
+    @property
+    def symbols(self) -> tuple[sp.Symbol, ...]:
+        """The coordinates ``q_1 … q_n`` (sympy symbols; a restored array builds them)."""
+        if self._symbols is None:
+            source = self._parent if self._parent is not None else self._source()
+            self._symbols = source.symbols
+        return self._symbols
+
+    def _source(self) -> CompiledArray:
+        """The array built from sympy expressions that a restored array stands for."""
+        assert self._origin is not None
+        return self._origin()
 
     @cached_property
     def key(self) -> str:
@@ -95,17 +162,20 @@ class CompiledArray:
 
         if self._parent is not None:
             return self._parent.key + ".d"
-        assert self._entries is not None
-        return expression_key(self.symbols, self._entries, self.shared)
+        return expression_key(self.symbols, self._flat, self.shared)
 
     @property
     def _flat(self) -> list[sp.Expr]:
         """The flattened sympy entries (row-major), derived on first use for a derivative."""
+        if self._entries is None and self._parent is None:
+            self._entries = list(self._source()._flat)  # a restored array
         if self._entries is None:
+            import sympy as sp
+
             parent = self._parent
             assert parent is not None
             derived = sp.derive_by_array(sp.Array(parent._flat), self.symbols)  # (n, size)
-            n = len(self.symbols)
+            n = self.count
             self._entries = [derived[k, i] for i in range(len(parent._flat)) for k in range(n)]
         return self._entries
 
@@ -123,6 +193,8 @@ class CompiledArray:
         cached = load_functions(self.key) if enabled() else None
         if cached is not None and len(cached) == (1 if self.shared else self.size):
             return cached  # (a file with another count of functions is not this array's)
+        import sympy as sp
+
         flat = self._flat
         functions = (
             [sp.lambdify(self.symbols, flat, modules="numpy", cse=True)]
@@ -153,12 +225,21 @@ class CompiledArray:
         return out.reshape(batch + self.shape)
 
     @cached_property
-    def _casadi(self) -> Callable[..., Any]:
-        """All entries as one CasADi function with shared subexpressions, built on first use.
+    def _casadi(self) -> Any:
+        """All entries as one CasADi SX function ``q (n, 1) -> entries (size, 1)``.
 
-        Only the optimizers need it; symbolic arguments need no per-entry broadcasting.
+        Built on first use from the entries (``lambdify`` with shared subexpressions; only the
+        optimizers need it), or restored from its serialised form (:meth:`restored`).
         """
-        return sp.lambdify(self.symbols, self._flat, modules=[_CASADI_MODULE, "math"], cse=True)
+        import sympy as sp
+
+        q = ca.SX.sym("q", self.count)
+        parts = [q[i] for i in range(self.count)]
+        generated = sp.lambdify(
+            self.symbols, self._flat, modules=[_CASADI_MODULE, "math"], cse=True
+        )
+        values = [ca.SX(value) for value in generated(*parts)] if self.size else []
+        return ca.Function("entries", [q], [ca.vertcat(*values) if values else ca.SX(0, 1)])
 
     def casadi(self, q: Any) -> Any:
         """CasADi expression for a symbolic ``q``.
@@ -171,14 +252,14 @@ class CompiledArray:
         Returns
         -------
         casadi.SX or casadi.MX
-            A ``(rows, cols)`` matrix for 1-D and 2-D shapes.
+            A ``(rows, cols)`` matrix for 1-D and 2-D shapes (SX arguments give the entries
+            themselves, MX arguments a call of the function).
         """
-        parts = [q[i] for i in range(len(self.symbols))]
-        values = list(self._casadi(*parts)) if self.size else []
+        flat = self._casadi(q)
         if len(self.shape) == 1:
-            return ca.vertcat(*values)
+            return flat
         rows, cols = self.shape
-        return ca.vertcat(*[ca.horzcat(*values[r * cols : (r + 1) * cols]) for r in range(rows)])
+        return ca.reshape(flat, cols, rows).T  # entries are row-major
 
     def jacobian(self) -> CompiledArray:
         """The exact derivative with respect to the coordinates.

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import lru_cache, partial
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -67,6 +67,11 @@ MINITAUR_CONVEX_LIMIT = float(np.pi / 2)
 antiparallel), the toe at least √(L2² − L1²) from the hip."""
 
 
+def _point_mass_inverse_kinematics(point: FloatArray) -> FloatArray:
+    """The point mass's coordinates are its position."""
+    return np.array(point, dtype=float)
+
+
 def _point_mass(p: Mapping[str, float]) -> Mechanism:
     import sympy as sp
 
@@ -84,7 +89,7 @@ def _point_mass(p: Mapping[str, float]) -> Mechanism:
         params=dict(p),
         task_map=sp.Matrix([x, y]),
         elevation=y,
-        inverse_kinematics=lambda point: np.array(point, dtype=float),
+        inverse_kinematics=_point_mass_inverse_kinematics,
         task_label="mass",
         chart_range=(-1.0, 1.0, -1.0, 1.0),
         task_range=(-1.0, 1.0, -1.0, 1.0),
@@ -126,6 +131,17 @@ def _sphere_like(p: Mapping[str, float], radius_key: str, gimbal: bool) -> Mecha
     )
 
 
+def _prismatic_leg_inverse_kinematics(point: FloatArray, r_min: float, r_max: float) -> FloatArray:
+    """Leg angle and extension reaching ``point`` (extension strictly inside the range)."""
+    dist = float(np.hypot(point[0], point[1]))
+    if not r_min < dist < r_max:
+        raise UnreachableError(
+            f"point ({point[0]:.4g}, {point[1]:.4g}) at {dist:.4g} m is outside the leg's "
+            f"extension range ({r_min:.4g}, {r_max:.4g}) m"
+        )
+    return np.array([np.arctan2(point[1], point[0]), dist])
+
+
 def _prismatic_leg(p: Mapping[str, float]) -> Mechanism:
     import sympy as sp
 
@@ -136,16 +152,6 @@ def _prismatic_leg(p: Mapping[str, float]) -> Mechanism:
     tip = sp.Matrix([r * sp.cos(theta), r * sp.sin(theta)])
     jac = tip.jacobian([theta, r])
     r_min, r_max = p["r_min"], p["r_max"]
-
-    def ik(point: FloatArray) -> FloatArray:
-        dist = float(np.hypot(point[0], point[1]))
-        if not r_min < dist < r_max:
-            raise UnreachableError(
-                f"point ({point[0]:.4g}, {point[1]:.4g}) at {dist:.4g} m is outside the leg's "
-                f"extension range ({r_min:.4g}, {r_max:.4g}) m"
-            )
-        return np.array([np.arctan2(point[1], point[0]), dist])
-
     return Mechanism(
         name="prismatic-leg",
         description=CATALOGUE["prismatic-leg"].description,
@@ -158,7 +164,7 @@ def _prismatic_leg(p: Mapping[str, float]) -> Mechanism:
         task_map=tip,
         elevation=tip[1],
         constraints=(PathConstraint("leg extension range", r, r_min, r_max),),
-        inverse_kinematics=ik,
+        inverse_kinematics=partial(_prismatic_leg_inverse_kinematics, r_min=r_min, r_max=r_max),
         task_label="tip",
         chart_range=(0.0, np.pi, 0.3, 1.5),
         task_range=(-1.5, 1.5, -0.2, 1.5),
@@ -285,8 +291,8 @@ def _minitaur(p: Mapping[str, float]) -> Mechanism:
         task_map=toe,
         elevation=toe[1],
         constraints=(PathConstraint(_kite_constraint_name(psi_max), psi, psi_min, psi_max),),
-        inverse_kinematics=lambda point: minitaur_inverse_kinematics(
-            point, l1, l2, psi_min, psi_max
+        inverse_kinematics=partial(
+            minitaur_inverse_kinematics, l1=l1, l2=l2, psi_min=psi_min, psi_max=psi_max
         ),
         task_label="toe",
         chart_range=(-1.6, 0.6, -2.7, -0.5),
@@ -403,7 +409,12 @@ def _parameter_value(key: str, value: object) -> float:
 
 @lru_cache(maxsize=64)
 def _build_cached(name: str, items: tuple[tuple[str, float], ...]) -> Mechanism:
-    return CATALOGUE[name].builder(dict(items))
+    """Built once per process; restored from its snapshot in a later one (no sympy)."""
+    from geomotion.mechanics.mechanism_snapshot import cached_mechanism
+
+    return cached_mechanism(
+        f"catalogue:{name}", items, partial(CATALOGUE[name].builder, dict(items))
+    )
 
 
 def build_system(name: str, params: Mapping[str, float] | None = None) -> Mechanism:

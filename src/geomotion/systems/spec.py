@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import tomllib
 from collections.abc import Mapping
+from dataclasses import astuple
+from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -76,6 +78,7 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
         A planar serial chain (:func:`~geomotion.mechanics.planar_serial_chain`).
     """
     from geomotion.mechanics import Link, planar_serial_chain
+    from geomotion.mechanics.mechanism_snapshot import cached_mechanism
 
     if not isinstance(spec, Mapping):
         what = type(spec).__name__
@@ -106,15 +109,21 @@ def chain_from_spec(spec: dict[str, Any], source: str = "spec") -> Mechanism:
     if all(link.mass == 0 and link.inertia == 0 for link in links) and tip == 0:
         raise SpecificationError(f"{source}: a chain with no mass has no mass matrix")
     name = str(spec.get("name", Path(source).stem))
+    description = str(spec.get("description", ""))
+    lower, upper = bounds.get("lower"), bounds.get("upper")
+    build = partial(
+        planar_serial_chain,
+        name,
+        links,
+        tip_mass=tip,
+        description=description,
+        lower=lower,
+        upper=upper,
+    )
+    # the snapshot's key holds everything the chain is built from (a valid chain's only)
+    label = "chain:" + repr((name, description, [astuple(x) for x in links], tip, lower, upper))
     try:
-        return planar_serial_chain(
-            name,
-            links,
-            tip_mass=tip,
-            description=str(spec.get("description", "")),
-            lower=bounds.get("lower"),
-            upper=bounds.get("upper"),
-        )
+        return cached_mechanism(label, {}, build)
     except InvalidParameterError as exc:
         raise SpecificationError(f"{source}: {exc}") from exc
 
