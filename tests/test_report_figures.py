@@ -75,3 +75,26 @@ def test_both_modes_close_their_worker(tmp_path, background):
     assert set(renderer.results()) == {"one"}
     renderer.close()
     assert renderer._pool is None
+
+
+def test_the_main_process_renders_the_tail_the_worker_has_not_started(tmp_path):
+    here, there = tmp_path / "here", tmp_path / "there"
+    here.mkdir()
+    there.mkdir()
+    expected = {f"f{k}": render_figure(_figure(k), here, f"f{k}") for k in range(8)}
+    plt.close("all")
+    with FigureRenderer(there) as renderer:
+        renderer.submit("f0", _figure(0))
+        renderer._pending["f0"][0].result()  # the worker is up and has rendered the first
+        for k in range(1, 8):
+            renderer.submit(f"f{k}", _figure(k))
+        futures = {name: future for name, (future, _) in renderer._pending.items()}
+        got = renderer.results()
+        claims = renderer._claims
+    assert got == expected
+    mine = set(renderer.rendered_here)
+    assert mine and mine != set(expected)  # both processes rendered some
+    assert "f7" in mine and "f0" not in mine  # the worker from the front, this one from the back
+    for name, future in futures.items():  # each figure rendered by exactly one of them
+        assert (future.result() is None) == (name in mine)
+    assert claims is not None and not os.path.exists(claims)

@@ -7,6 +7,12 @@ closes it, and lets one worker process render and write it (PNG, and the vector 
 for) while the main process computes on. The bytes are identical to rendering in place (a
 pickled figure is the same figure; tested).
 
+Once the studies are done (:meth:`FigureRenderer.results`), the main process no longer waits
+idle for the worker's queue: it renders the figures the worker has not started, last first,
+while the worker works from the front. Each figure is *claimed* before it is rendered, by
+creating a file named after it (``O_EXCL``) in a private folder, so exactly one of the two
+renders it; no future is cancelled.
+
 The worker ignores Ctrl-C (:func:`~geomotion.sweep_executors.init_local_worker`): an
 interrupted report still gets every figure of the studies it finished. Where no worker can be
 started or a figure cannot be pickled, that figure is rendered in the main process.
@@ -17,6 +23,8 @@ from __future__ import annotations
 import io
 import os
 import pickle
+import shutil
+import tempfile
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
@@ -59,8 +67,25 @@ def render_figure(figure: Any, folder: Path, name: str, vector: tuple[str, ...] 
     return data
 
 
-def _render_pickled(pickled: bytes, folder: str, name: str, vector: tuple[str, ...]) -> bytes:
-    """The worker's side of :meth:`FigureRenderer.submit`."""
+def _claim(claims: str | None, name: str) -> bool:
+    """Whether this process may render ``name``: True once, for the first that asks."""
+    if claims is None:
+        return True
+    try:
+        os.close(os.open(os.path.join(claims, name), os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+    except FileExistsError:
+        return False
+    except OSError:
+        return True  # the folder is gone (the renderer closed): nobody else renders it
+    return True
+
+
+def _render_pickled(
+    pickled: bytes, folder: str, name: str, vector: tuple[str, ...], claims: str | None = None
+) -> bytes | None:
+    """The worker's side of :meth:`FigureRenderer.submit`; None if the figure was claimed."""
+    if not _claim(claims, name):
+        return None  # the main process renders it
     import matplotlib
 
     matplotlib.use("Agg")
@@ -89,12 +114,16 @@ class FigureRenderer:
     def __init__(self, folder: Path, vector: tuple[str, ...] = (), background: bool = True):
         self.folder, self.vector = folder, tuple(vector)
         self._done: dict[str, bytes] = {}
-        self._pending: dict[str, tuple[Future[bytes], bytes]] = {}
+        self._pending: dict[str, tuple[Future[bytes | None], bytes]] = {}
         self._pool: ProcessPoolExecutor | None = None
+        self._claims: str | None = None
+        #: names of the figures this process rendered (the rest the worker did)
+        self.rendered_here: list[str] = []
         if background:
             from geomotion.sweep_executors import init_local_worker
 
             try:
+                self._claims = tempfile.mkdtemp(prefix="geomotion-figures-")
                 self._pool = ProcessPoolExecutor(
                     max_workers=1, initializer=init_local_worker, initargs=(os.getpid(),)
                 )
@@ -117,38 +146,58 @@ class FigureRenderer:
                 try:
                     pickled = pickle.dumps(figure)
                     future = self._pool.submit(
-                        _render_pickled, pickled, str(self.folder), name, self.vector
+                        _render_pickled, pickled, str(self.folder), name, self.vector, self._claims
                     )
                     self._pending[name] = (future, pickled)
                     return
                 except (pickle.PicklingError, TypeError, AttributeError, BrokenProcessPool):
                     pass  # rendered here instead
             self._done[name] = render_figure(figure, self.folder, name, self.vector)
+            self.rendered_here.append(name)
         finally:
             plt.close(figure)
 
     def results(self) -> dict[str, bytes]:
         """Wait for every submitted figure; the PNG of each by name.
 
-        A figure whose worker died is rendered here from its pickle.
+        Meanwhile this process renders, last first, the figures the worker has not started
+        (module docstring); a figure whose worker died is rendered here from its pickle.
 
         Returns
         -------
         dict of str to bytes
         """
+        for name in reversed(list(self._pending)):
+            future, pickled = self._pending[name]
+            if not future.done() and _claim(self._claims, name):
+                self._render_here(name, pickled)
         for name, (future, pickled) in list(self._pending.items()):
-            try:
-                self._done[name] = future.result()
-            except BrokenProcessPool:
-                self._done[name] = _render_pickled(pickled, str(self.folder), name, self.vector)
+            if name not in self._done:
+                try:
+                    data = future.result()
+                except BrokenProcessPool:
+                    data = None
+                if data is None:  # its worker died before it (a claim needs no retry here)
+                    self._render_here(name, pickled)
+                else:
+                    self._done[name] = data
             del self._pending[name]
         return dict(self._done)
+
+    def _render_here(self, name: str, pickled: bytes) -> None:
+        data = _render_pickled(pickled, str(self.folder), name, self.vector)
+        assert data is not None  # no claims folder given: always rendered
+        self._done[name] = data
+        self.rendered_here.append(name)
 
     def close(self) -> None:
         """Stop the worker (after the figures submitted so far are written)."""
         if self._pool is not None:
             self._pool.shutdown(wait=True)
             self._pool = None
+        if self._claims is not None:
+            shutil.rmtree(self._claims, ignore_errors=True)
+            self._claims = None
 
     def __enter__(self) -> FigureRenderer:
         return self
