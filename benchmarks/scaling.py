@@ -12,7 +12,8 @@ range of sizes in this process (BLAS on one thread, as the command line runs it)
   waypoints, doubled with warm starts up to 16, 32, 64; ``tol=0`` so every level runs);
 * the constraint curvature (x, y, θ) of the low-Re swimmer against grid points, 25² … 201²;
 * a 30 × 30 jump sweep (≈ 6 ms a point) on 1 and 2 local processes and on a two-process Dask
-  LocalCluster.
+  LocalCluster, its points in chunks and, as the baseline in the same run, one point a task
+  (``--sweeps``: this row alone).
 
 The first call of each series warms the caches and is not timed. Prints a Markdown table.
 """
@@ -125,11 +126,22 @@ def sweep_against_workers(points: int) -> dict[str, float]:
         out[label] = time.perf_counter() - t0
     from dask.distributed import Client, LocalCluster
 
+    from geomotion import sweep_executors
+
+    chunk = sweep_executors.DASK_CHUNK_POINTS
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster:
         with Client(cluster) as client:
-            t0 = time.perf_counter()
-            run_jump_sweep(angles, stiffness, progress=False, executor=client)
-            out["Dask LocalCluster, 2 workers"] = time.perf_counter() - t0
+            for label, size in (
+                ("Dask LocalCluster, 2 workers", chunk),
+                ("the same, one point a task (before chunks)", 1),
+            ):
+                sweep_executors.DASK_CHUNK_POINTS = size
+                try:
+                    t0 = time.perf_counter()
+                    run_jump_sweep(angles, stiffness, progress=False, executor=client)
+                    out[label] = time.perf_counter() - t0
+                finally:
+                    sweep_executors.DASK_CHUNK_POINTS = chunk
     return out
 
 
@@ -137,6 +149,7 @@ def main() -> None:
     """Print the scaling table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="smaller ranges")
+    parser.add_argument("--sweeps", action="store_true", help="only the sweep row")
     args = parser.parse_args()
     limit_blas_threads()
     quick = args.quick
@@ -161,7 +174,7 @@ def main() -> None:
     ]
     print("| series | sizes | times (s) | fitted exponent |")
     print("|---|---|---|---|")
-    for title, sizes, run in series:
+    for title, sizes, run in [] if args.sweeps else series:
         times = run(sizes)
         measure = [s * s for s in sizes] if "grid" in title else sizes
         shown = ", ".join(f"{s}²" if "grid" in title else str(s) for s in sizes)

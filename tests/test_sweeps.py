@@ -92,3 +92,49 @@ def test_parse_range():
     assert parse_range("5", "x").tolist() == [5.0]
     with pytest.raises(InvalidParameterError):
         parse_range("1:2", "x")
+
+
+def test_dask_gets_points_in_chunks_with_the_same_rows_and_the_failing_point_named():
+    distributed = pytest.importorskip("distributed")
+    from tests.sweeps.helpers import failing_at_three
+
+    from geomotion.sweeps import SweepError
+
+    configs = grid(a=[float(k) for k in range(1, 41)], b=[1.0])  # 40 points: chunks of 2
+    serial = run_sweep(noisy_square, configs, seed=3, executor="serial", progress=False)
+    with (
+        distributed.LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        remote = run_sweep(noisy_square, configs, seed=3, executor=client, progress=False)
+        with pytest.raises(SweepError, match=r"^point 3 of 40 \(a=3, b=1\) failed: a = 3"):
+            run_sweep(failing_at_three, configs, executor=client, progress=False)
+    assert remote == serial
+
+
+def test_a_cancelled_future_that_its_executor_never_acknowledges_still_completes():
+    """Dask's ClientExecutor leaves a cancelled future unacknowledged when its task had just
+    finished; ``as_completed`` then waits for it forever (the sweep hung)."""
+    import threading
+    from concurrent.futures import Future
+
+    from geomotion.sweep_executors import _completed
+
+    first, second, third = Future(), Future(), Future()
+    first.set_result(1)
+    out: list[Future] = []
+
+    def drain():
+        for future in _completed([first, second, third], lambda: True):
+            out.append(future)
+            if future is first:
+                second.cancel()  # CANCELLED, never CANCELLED_AND_NOTIFIED
+                third.set_result(3)
+
+    worker = threading.Thread(target=drain, daemon=True)
+    worker.start()
+    worker.join(timeout=10)
+    assert not worker.is_alive()
+    assert out[0] is first and set(out) == {first, second, third}

@@ -27,8 +27,16 @@ import signal
 import threading
 import time
 import warnings
-from collections.abc import Callable, Generator, Iterator, Mapping, Sequence
-from concurrent.futures import CancelledError, Executor, Future, ProcessPoolExecutor, as_completed
+from collections.abc import Callable, Generator, Iterable, Iterator, Mapping, Sequence
+from concurrent.futures import (
+    FIRST_COMPLETED,
+    CancelledError,
+    Executor,
+    Future,
+    ProcessPoolExecutor,
+    as_completed,
+    wait,
+)
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
@@ -261,6 +269,50 @@ def check_scheduler_address(address: str) -> str:
     return address
 
 
+#: a Dask task costs ≈ 15–20 ms of scheduling, more than a jump sweep's point (≈ 6 ms): points
+#: go to Dask in chunks of up to this many (at least 16 chunks per sweep, so both the workers
+#: and the resumable file keep moving)
+DASK_CHUNK_POINTS = 64
+
+
+def _evaluate_chunk(
+    point: Point, items: Sequence[tuple[int, Mapping[str, Any], int, str]]
+) -> list[tuple[int, Any, BaseException | None]]:
+    """:func:`_evaluate_remote` on several points in one task; stops at the first that raises."""
+    out: list[tuple[int, Any, BaseException | None]] = []
+    for index, config, seed, key in items:
+        try:
+            out.append((index, _evaluate_remote(point, config, seed, key), None))
+        except Exception as exc:  # the caller turns it into the point's error
+            out.append((index, None, exc))
+            break
+    return out
+
+
+def _completed(
+    futures: Iterable[Future[Any]], cancelling: Callable[[], bool]
+) -> Iterator[Future[Any]]:
+    """Each future once it is done — finished, failed or cancelled — soonest first.
+
+    ``as_completed`` until ``cancelling()`` turns true; then the rest by polling (every 50 ms),
+    a cancelled future counting as done at once: ``as_completed`` waits for a cancelled future
+    until its executor acknowledges the cancellation, which Dask's ``ClientExecutor`` never
+    does for a task that had just finished (it fails to set the cancelled future's result) —
+    the sweep hung.
+    """
+    pending = set(futures)
+    for future in as_completed(pending):
+        pending.discard(future)
+        yield future
+        if cancelling():
+            break
+    while pending:
+        wait(pending, timeout=0.05, return_when=FIRST_COMPLETED)
+        for future in [f for f in pending if f.done()]:
+            pending.discard(future)
+            yield future
+
+
 def _collect(
     pool: Executor,
     point: Point,
@@ -270,21 +322,31 @@ def _collect(
     todo: Sequence[int],
     dask: bool = False,
 ) -> Iterator[tuple[int, dict[str, Any]]]:
-    futures: dict[Future[Any], int] = {
-        pool.submit(_evaluate_remote, point, configs[i], seeds[i], keys[i]): i for i in todo
-    }
+    futures: dict[Future[Any], Sequence[int]] = {}
+    if dask:
+        size = max(1, min(DASK_CHUNK_POINTS, len(todo) // 16))
+        for k in range(0, len(todo), size):
+            chunk = todo[k : k + size]
+            items = [(i, configs[i], seeds[i], keys[i]) for i in chunk]
+            futures[pool.submit(_evaluate_chunk, point, items)] = chunk
+    else:  # one point a task: a worker's exception arrives with its traceback
+        for i in todo:
+            futures[pool.submit(_evaluate_remote, point, configs[i], seeds[i], keys[i])] = [i]
     failure: tuple[BaseException, BaseException] | None = None
     try:
-        for future in as_completed(futures):
-            index = futures[future]
+        for future in _completed(futures, lambda: failure is not None):  # noqa: B023 (late on purpose)
             try:
-                row, caught = future.result()
-            except Exception as exc:
-                if failure is None:
-                    failure = (_failure(exc, index, configs, dask), exc)
-                    for other in futures:  # stop what has not started; the rest is collected
-                        other.cancel()
-            else:
+                results = future.result() if dask else [(futures[future][0], future.result(), None)]
+            except Exception as lost:  # the point raised, or its task was lost (a dead worker)
+                results = [(futures[future][0], None, lost)]
+            for index, outcome, raised in results:
+                if raised is not None:
+                    if failure is None:
+                        failure = (_failure(raised, index, configs, dask), raised)
+                        for other in futures:  # stop what has not started; the rest is collected
+                            other.cancel()
+                    continue
+                row, caught = outcome
                 for category, message in caught:  # a worker's warnings, as if raised here
                     warnings.warn(message, category, stacklevel=1)
                 yield index, row

@@ -6,7 +6,7 @@ import json
 import math
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
@@ -15,6 +15,7 @@ import geomotion.impact as gi
 
 @settings(max_examples=15, deadline=None)
 @given(st.floats(0.1, 2.0), st.floats(0.1, 1.3), st.floats(0.3, 1.0))
+@example(1.0, 0.5, 1.0)  # a minimum flat to fourth order (below)
 def test_closed_forms_equal_numerical_extrema(kappa, psi, e):
     p = gi.Puck(inertia_ratio=kappa)
     assert_allclose(
@@ -27,7 +28,13 @@ def test_closed_forms_equal_numerical_extrema(kappa, psi, e):
     )
     closed = gi.maximal_deceleration(p, psi, restitution_coefficient=e)
     numeric = gi.extremal_offset(p, psi, "max_deceleration", restitution_coefficient=e)
-    assert min(abs(numeric - a) for a in closed.offset_angles) < 1e-5
+    # the closed form attains the numerical minimum of the speed ratio; where that minimum is
+    # flat to fourth order (κ = 1, ψ = 0.5, e = 1: a 1e-3 rad step changes the ratio by 2e-13)
+    # its location is not resolvable to 1e-5 rad in floating point, its value is
+    found = gi.bounce(p, psi, numeric, restitution_coefficient=e).speed_ratio
+    assert closed.result.speed_ratio <= found * (1 + 1e-13)
+    near = min(abs(numeric - a) for a in closed.offset_angles)
+    assert near < 1e-5 or abs(closed.result.speed_ratio - found) <= 1e-13 * found
 
 
 def test_five_points_disk_forty_five_degrees():
