@@ -24,6 +24,7 @@ import contextlib
 import logging
 import os
 import signal
+import sys
 import threading
 import time
 import warnings
@@ -153,6 +154,9 @@ def init_local_worker(parent: int) -> None:
     def watch() -> None:
         while os.getppid() == parent:
             time.sleep(_WATCH_SECONDS)
+        jit = sys.modules.get("geomotion.planning._jit")
+        if jit is not None:
+            jit.stop_compilers()  # no compiler outlives the worker
         os._exit(1)
 
     threading.Thread(target=watch, name="geomotion-parent-watch", daemon=True).start()

@@ -119,3 +119,47 @@ def test_a_stopped_compile_leaves_no_compiler_process_behind(tmp_path):
     assert not os.path.exists(f"/proc/{grandchild}")
     with pytest.raises(subprocess.CalledProcessError):
         _run_compiler(["sh", "-c", "exit 3"])
+
+
+def _compile_forever(pid_file: str, scratch: str) -> None:
+    """A pool worker's compile that never ends (in a forked child with SIGTERM's default)."""
+    import signal
+    from pathlib import Path
+
+    from geomotion.planning._jit import _run_compiler
+
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    script = f"sleep 300 & echo $! > {pid_file}; wait"
+    _run_compiler(["sh", "-c", script], scratch=Path(scratch))
+
+
+def test_a_worker_stopped_by_sigterm_kills_its_compiler_and_removes_its_scratch(tmp_path):
+    import multiprocessing
+    import os
+    import signal
+    import time
+
+    pid_file, scratch = tmp_path / "grandchild.pid", tmp_path / "scratch"
+    scratch.mkdir()
+    (scratch / "node.c").write_text("int x;")
+    child = multiprocessing.get_context("fork").Process(
+        target=_compile_forever, args=(str(pid_file), str(scratch))
+    )
+    child.start()
+    deadline = time.monotonic() + 30
+    while not (pid_file.exists() and pid_file.read_text().strip()):
+        assert time.monotonic() < deadline and child.is_alive()
+        time.sleep(0.02)
+    grandchild = int(pid_file.read_text())
+    try:
+        os.kill(child.pid, signal.SIGTERM)
+        child.join(timeout=10)
+        assert child.exitcode == -signal.SIGTERM  # it still ends as SIGTERM ends it
+        deadline = time.monotonic() + 10
+        while os.path.exists(f"/proc/{grandchild}") and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not os.path.exists(f"/proc/{grandchild}")
+        assert not scratch.exists()
+    finally:
+        if os.path.exists(f"/proc/{grandchild}"):
+            os.kill(grandchild, signal.SIGKILL)

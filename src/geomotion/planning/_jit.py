@@ -17,18 +17,27 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import shutil
 import signal
 import subprocess
 import tempfile
+import threading
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import casadi as ca
 
 from geomotion.planning._c_split import split_long_functions
 
-__all__ = ["compiled", "compiled_by_key", "compiler_available", "jit_folder", "jit_wanted"]
+__all__ = [
+    "compiled",
+    "compiled_by_key",
+    "compiler_available",
+    "jit_folder",
+    "jit_wanted",
+    "stop_compilers",
+]
 
 _LARGE_SOURCE = 500_000  # characters of C above which -Og replaces -O2
 
@@ -97,23 +106,74 @@ def _flags(source: str) -> list[str]:
     return ["-Og" if len(source) > _LARGE_SOURCE else "-O2", "-shared", "-fPIC"]
 
 
-def _run_compiler(command: list[str], timeout: float = 900.0) -> None:
+#: compilers running now: process group → its scratch folder (or None)
+_RUNNING: dict[int, Path | None] = {}
+
+
+def stop_compilers() -> None:
+    """Kill every compiler process group this process is running, and remove their scratch.
+
+    For a process about to end without unwinding: a pool worker stopped by SIGTERM (see
+    :func:`_run_compiler`) or one whose parent died
+    (:func:`~geomotion.sweep_executors.init_local_worker`).
+    """
+    for group, scratch in list(_RUNNING.items()):
+        with contextlib.suppress(ProcessLookupError, PermissionError):
+            os.killpg(group, signal.SIGKILL)
+        if scratch is not None:
+            shutil.rmtree(scratch, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def _stopped_with_this_process() -> Iterator[None]:
+    """While a compiler runs, a SIGTERM that would end this process at once kills it first.
+
+    A local pool worker keeps SIGTERM's default action (it stops at once, even inside C code);
+    it would leave the compiler's group compiling and its scratch folder in the JIT cache.
+    Elsewhere (another handler installed, or not the main thread) nothing changes.
+    """
+    if (
+        threading.current_thread() is not threading.main_thread()
+        or signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL
+    ):
+        yield
+        return
+
+    def stop(signum: int, frame: object) -> None:
+        stop_compilers()
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        os.kill(os.getpid(), signal.SIGTERM)  # and end as SIGTERM would have
+
+    signal.signal(signal.SIGTERM, stop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def _run_compiler(command: list[str], timeout: float = 900.0, scratch: Path | None = None) -> None:
     """Run the compiler in its own process group; on any exit but its own, kill the group.
 
     gcc runs ``cc1`` and ``as`` as children: killing gcc alone (what ``subprocess.run`` does on
     an exception, a timeout or a stopped report worker's ``SystemExit``) would leave them
-    compiling. Raises ``CalledProcessError`` on failure, ``TimeoutExpired`` after ``timeout``.
+    compiling. A SIGTERM that ends the process at once kills the group and removes ``scratch``
+    first (:func:`_stopped_with_this_process`). Raises ``CalledProcessError`` on failure,
+    ``TimeoutExpired`` after ``timeout``.
     """
-    process = subprocess.Popen(
-        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True
-    )
-    try:
-        output, errors = process.communicate(timeout=timeout)
-    except BaseException:
-        with contextlib.suppress(ProcessLookupError):
-            os.killpg(process.pid, signal.SIGKILL)
-        process.wait()
-        raise
+    with _stopped_with_this_process():
+        process = subprocess.Popen(
+            command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True
+        )
+        _RUNNING[process.pid] = scratch
+        try:
+            output, errors = process.communicate(timeout=timeout)
+        except BaseException:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+            raise
+        finally:
+            _RUNNING.pop(process.pid, None)
     if process.returncode:
         raise subprocess.CalledProcessError(process.returncode, command, output, errors)
 
@@ -127,7 +187,8 @@ def _build(source: str, name: str, library: Path) -> bool:
             c_file = Path(tmp) / f"{name}.c"
             c_file.write_text(source)
             built = Path(tmp) / "library.so"
-            _run_compiler([compiler, *_flags(source), str(c_file), "-o", str(built), "-lm"])
+            command = [compiler, *_flags(source), str(c_file), "-o", str(built), "-lm"]
+            _run_compiler(command, scratch=Path(tmp))
             os.replace(built, library)  # concurrent plans never see a partial file
     except (OSError, subprocess.SubprocessError) as error:
         warnings.warn(
