@@ -34,6 +34,7 @@ import pickle
 import tempfile
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -151,6 +152,7 @@ def model_snapshot_folder() -> Path:
     return evaluator_cache_folder().parent / "models"
 
 
+@cache  # the code this process runs: read once
 def _code_fingerprint() -> str:
     """SHA-256 of the model code and sympy's version.
 
