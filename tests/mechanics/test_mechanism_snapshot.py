@@ -240,3 +240,15 @@ def test_a_toml_chain_is_restored_and_an_edited_one_is_built(cache, tmp_path) ->
     edited = load_system_file(path)
     assert not isinstance(edited, RestoredMechanism)
     assert [c.upper for c in edited.path_constraints] == [3.0, 2.4]
+
+
+def test_a_failed_write_leaves_no_temporary_file(cache, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    items = tuple(sorted(CATALOGUE["point-mass"].defaults.items()))
+    build = partial(CATALOGUE["point-mass"].builder, dict(items))
+
+    def full_disk(*args: object) -> None:
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(snapshots.os, "replace", full_disk)
+    assert not isinstance(cached_mechanism("full", items, build), RestoredMechanism)
+    assert list(model_snapshot_folder().iterdir()) == []

@@ -27,6 +27,7 @@ ignored and written again. ``GEOMOTION_EVALUATOR_CACHE=0`` turns snapshots off a
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib.util
 import os
@@ -223,7 +224,6 @@ def _snapshot_of(mechanism: Mechanism) -> dict[str, Any]:
             for c, compiled in mechanism._constraints
         ],
     }
-    pickle.dumps(state["fields"])  # e.g. an inverse kinematics closure: no snapshot
     return state
 
 
@@ -275,16 +275,20 @@ def _load(key: str, build: Callable[[], Mechanism]) -> RestoredMechanism | None:
 
 def _store(key: str, mechanism: Mechanism) -> None:
     """Write the snapshot of ``mechanism`` (best effort, atomic)."""
+    temporary = None
     try:
-        state = {**_snapshot_of(mechanism), "key": key}
+        data = pickle.dumps({**_snapshot_of(mechanism), "key": key}, pickle.HIGHEST_PROTOCOL)
         folder = model_snapshot_folder()
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile("wb", dir=folder, suffix=".tmp", delete=False) as handle:
-            pickle.dump(state, handle, protocol=pickle.HIGHEST_PROTOCOL)
             temporary = handle.name
+            handle.write(data)
         os.replace(temporary, folder / f"{key}.pickle")
     except (OSError, pickle.PicklingError, TypeError, AttributeError):
-        return  # a read-only cache or an unpicklable part costs only the build next time
+        # a read-only or full cache, or an unpicklable part, costs only the build next time
+        if temporary is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(temporary)
 
 
 def cached_mechanism(
