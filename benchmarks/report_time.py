@@ -15,36 +15,19 @@ import argparse
 import json
 import os
 import shutil
-import subprocess
-import sys
 import tempfile
-import time
 from pathlib import Path
 
-from _revision import export_source  # benchmarks/ is the script's path
+from _revision import export_source, time_geomotion  # benchmarks/ is the script's path
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def run_report(source: Path, cache: Path, out: Path, quick: bool) -> float:
     """Wall time of one ``geomotion report`` from ``source``, s."""
-    env = {
-        **os.environ,
-        "PYTHONPATH": str(source),
-        "GEOMOTION_CACHE": str(cache),
-        "GEOMOTION_JIT_CACHE": str(cache / "jit"),
-        "MPLBACKEND": "Agg",
-    }
-    args = ["report", "--out", str(out)] + (["--quick"] if quick else [])
-    start = time.perf_counter()
-    subprocess.run(
-        [sys.executable, "-c", "from geomotion.cli import main; main()", *args],
-        env=env,
-        check=True,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
+    return time_geomotion(
+        source, cache, ["report", "--out", str(out)] + (["--quick"] if quick else [])
     )
-    return time.perf_counter() - start
 
 
 def figures_differing(a: Path, b: Path) -> list[str]:

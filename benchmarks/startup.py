@@ -14,13 +14,10 @@ from __future__ import annotations
 import argparse
 import os
 import statistics
-import subprocess
-import sys
 import tempfile
-import time
 from pathlib import Path
 
-from _revision import export_source  # benchmarks/ is the script's path
+from _revision import export_source, time_geomotion  # benchmarks/ is the script's path
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -52,25 +49,6 @@ def commands(arm: Path) -> list[list[str]]:
     ]
 
 
-def run_once(source: Path, cache: Path, args: list[str]) -> float:
-    """Wall time of one process running ``geomotion ARGS`` from ``source``, s."""
-    env = {
-        **os.environ,
-        "PYTHONPATH": str(source),
-        "GEOMOTION_CACHE": str(cache),
-        "GEOMOTION_JIT_CACHE": str(cache / "jit"),
-    }
-    start = time.perf_counter()
-    subprocess.run(
-        [sys.executable, "-c", "from geomotion.cli import main; main()", *args],
-        env=env,
-        check=True,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-    return time.perf_counter() - start
-
-
 def main() -> None:
     """Print the table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -91,11 +69,11 @@ def main() -> None:
         }
         print(f"{'command':<58} {'tree':<10} {'first run':>9} {'best':>7} {'median':>7}")
         for args in commands(arm):
-            first = {name: run_once(src, cache, args) for name, (src, cache) in trees.items()}
+            first = {name: time_geomotion(src, cache, args) for name, (src, cache) in trees.items()}
             warm: dict[str, list[float]] = {name: [] for name in trees}
             for _ in range(options.repeat):
                 for name, (src, cache) in trees.items():
-                    warm[name].append(run_once(src, cache, args))
+                    warm[name].append(time_geomotion(src, cache, args))
             label = " ".join(args).replace(str(arm), "my_arm.toml")[:58]
             for name in trees:
                 print(

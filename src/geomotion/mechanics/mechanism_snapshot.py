@@ -34,7 +34,7 @@ import os
 import pickle
 import tempfile
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -65,20 +65,8 @@ _SYMBOLIC_FIELDS = (
     "embedding",
     "linkage",
 )
-#: fields kept in the snapshot as they are
-_PLAIN_FIELDS = (
-    "name",
-    "description",
-    "coordinate_names",
-    "coordinate_units",
-    "params",
-    "inverse_kinematics",
-    "task_label",
-    "effort_label",
-    "effort_units",
-    "chart_range",
-    "task_range",
-)
+#: fields kept in the snapshot as they are: all the others
+_PLAIN_FIELDS = tuple(f.name for f in fields(Mechanism) if f.name not in _SYMBOLIC_FIELDS)
 #: single compiled arrays of a mechanism (attribute names); None where the model has none
 _ARRAYS = ("_metric", "_task", "_elev", "_embed", "_actuator")
 
@@ -205,17 +193,18 @@ def snapshot_key(label: str, params: Mapping[str, float] | tuple[tuple[str, floa
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
+def _state_of(array: CompiledArray | None) -> dict[str, Any] | None:
+    return None if array is None else array.state()
+
+
 def _snapshot_of(mechanism: Mechanism) -> dict[str, Any]:
-    """What a restored mechanism needs (sympy-free; raises if a part does not pickle)."""
+    """What a restored mechanism needs, free of sympy (pickled by :func:`_store`)."""
     state = {
         "version": _SNAPSHOT_VERSION,
         "fields": {name: getattr(mechanism, name) for name in _PLAIN_FIELDS},
-        "arrays": {
-            name: None if getattr(mechanism, name) is None else getattr(mechanism, name).state()
-            for name in _ARRAYS
-        },
+        "arrays": {name: _state_of(getattr(mechanism, name)) for name in _ARRAYS},
         "bodies": [
-            (mass, inertia, position.state(), None if angle is None else angle.state())
+            (mass, inertia, position.state(), _state_of(angle))
             for mass, inertia, position, angle in mechanism._bodies
         ],
         "linkage": [line.state() for line in mechanism._linkage],

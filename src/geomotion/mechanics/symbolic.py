@@ -107,8 +107,6 @@ class CompiledArray:
         CompiledArray
             Evaluates to the same bits as the array ``state`` came from.
         """
-        import casadi as ca
-
         out = cls.__new__(cls)
         out._symbols, out.count, out.shared = None, int(state["count"]), bool(state["shared"])
         out.shape = tuple(int(s) for s in state["shape"])
